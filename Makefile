@@ -1,0 +1,45 @@
+# footlab: thin wrappers over scripts/install-deps.sh, CMake and CTest.
+#   make run    install dependencies, build, run `footlab reproduce --scale quick`
+#   make test   install dependencies, build, run the whole test suite through CTest
+#   make bench  build and run the Google Benchmark binaries (JSON results in build/bench-results/)
+#   make sanitize  build with ASan+UBSan in build-sanitize/ and run the test suite there
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
+REPORT ?= report
+
+.PHONY: deps configure build run test bench sanitize clean
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+configure: deps $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+run: build
+	$(BUILD)/footlab reproduce --scale quick --out $(REPORT) --jobs $(JOBS)
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	@mkdir -p $(BUILD)/bench-results
+	@for b in $(BUILD)/bench/bench_*; do \
+	  [ -x "$$b" ] || continue; \
+	  echo "== $$b"; \
+	  "$$b" --benchmark_out=$(BUILD)/bench-results/$$(basename $$b).json --benchmark_out_format=json || exit 1; \
+	done
+
+sanitize: deps
+	cmake -S . -B build-sanitize $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOOTLAB_SANITIZE=ON -DFOOTLAB_BENCH=OFF
+	cmake --build build-sanitize -j $(JOBS)
+	cd build-sanitize && ctest --output-on-failure -j $(JOBS)
+
+clean:
+	rm -rf $(BUILD) build-sanitize

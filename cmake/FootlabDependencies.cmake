@@ -1,0 +1,70 @@
+# Every dependency comes from a Debian package installed by scripts/install-deps.sh.
+# When one is missing, configuration stops with the package to install.
+include(FindPkgConfig)
+
+macro(footlab_missing what package)
+  message(FATAL_ERROR
+    "footlab: ${what} not found. Install the Debian package '${package}' "
+    "(scripts/install-deps.sh installs every dependency).")
+endmacro()
+
+macro(footlab_find_package name package)
+  find_package(${name} ${ARGN} QUIET)
+  if(NOT ${name}_FOUND)
+    footlab_missing(${name} ${package})
+  endif()
+endmacro()
+
+macro(footlab_pkg_config target module package)
+  pkg_check_modules(${target} QUIET IMPORTED_TARGET ${module})
+  if(NOT ${target}_FOUND)
+    footlab_missing(${module} ${package})
+  endif()
+endmacro()
+
+find_package(PkgConfig QUIET)
+if(NOT PkgConfig_FOUND)
+  footlab_missing(pkg-config pkg-config)
+endif()
+find_package(Threads REQUIRED)
+
+# CGAL first: its own FindGMP/FindMPFR read variables that our pkg-config checks below would set.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+footlab_find_package(CGAL libcgal-dev)
+
+footlab_find_package(Eigen3 libeigen3-dev NO_MODULE)
+footlab_find_package(Boost libboost-dev)
+footlab_find_package(nlohmann_json nlohmann-json3-dev)
+footlab_find_package(CLI11 libcli11-dev)
+footlab_find_package(yaml-cpp libyaml-cpp-dev)
+footlab_find_package(GTest libgtest-dev)
+footlab_find_package(benchmark libbenchmark-dev)
+footlab_pkg_config(GMP gmpxx libgmp-dev)
+footlab_pkg_config(MPFR mpfr libmpfr-dev)
+footlab_pkg_config(CAIRO cairo libcairo2-dev)
+footlab_pkg_config(IPOPT ipopt coinor-libipopt-dev)
+footlab_pkg_config(Z3 z3 libz3-dev)
+footlab_pkg_config(FCL fcl libfcl-dev)
+footlab_pkg_config(OMPL ompl libompl-dev)
+footlab_pkg_config(MUPARSER muparser libmuparser-dev)
+
+
+find_path(NANOFLANN_INCLUDE nanoflann.hpp)
+if(NOT NANOFLANN_INCLUDE)
+  footlab_missing(nanoflann libnanoflann-dev)
+endif()
+
+find_path(CADICAL_INCLUDE cadical.hpp)
+find_library(CADICAL_LIBRARY NAMES libcadical.a cadical)
+if(NOT CADICAL_INCLUDE OR NOT CADICAL_LIBRARY)
+  footlab_missing(CaDiCaL libcadical-dev)
+endif()
+add_library(footlab_cadical INTERFACE)
+target_include_directories(footlab_cadical INTERFACE ${CADICAL_INCLUDE})
+target_link_libraries(footlab_cadical INTERFACE ${CADICAL_LIBRARY})
+
+if(yaml-cpp_FOUND AND NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
+endif()
+include(GoogleTest)
+footlab_pkg_config(LIBXML2 libxml-2.0 libxml2-dev)

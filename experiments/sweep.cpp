@@ -1,0 +1,332 @@
+#include "experiments/sweep.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include "support/csv.hpp"
+#include "support/error.hpp"
+#include "support/files.hpp"
+#include "support/parallel.hpp"
+#include "support/progress.hpp"
+#include "support/yaml.hpp"
+
+namespace footlab::experiments {
+
+using support::Json;
+using support::JsonField;
+
+namespace {
+
+std::string fnv1a_hex(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) h = (h ^ c) * 0x100000001b3ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string run_key(const std::string& experiment, const Json& params, std::uint64_t seed) {
+  // nlohmann::json orders object keys, so the dump is canonical.
+  return fnv1a_hex(Json{{"experiment", experiment}, {"params", params}, {"seed", seed}}.dump());
+}
+
+// A configured value, given the type of the parameter's default.
+Json coerce(const JsonField& value, const Json& default_value) {
+  const Json& v = value.json();
+  if (default_value.is_number_float()) return value.as_double();
+  if (default_value.is_number_integer()) {
+    if (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()) return static_cast<long long>(v.get<double>());
+    return value.as_int64();
+  }
+  if (default_value.is_boolean()) return value.as_bool();
+  if (default_value.is_string()) {
+    if (v.is_number()) return v.dump();
+    return value.as_string();
+  }
+  return v;
+}
+
+}  // namespace
+
+SweepPlan plan_sweep(const std::filesystem::path& config, const std::vector<support::Experiment>& experiments) {
+  const Json doc = support::read_yaml_file(config);
+  const JsonField root(doc, config.string());
+  root.expect_keys({"experiment", "seeds", "grid", "params", "description"});
+  SweepPlan plan;
+  const JsonField name = root["experiment"];
+  plan.experiment = name.as_string();
+  const support::Experiment* experiment = nullptr;
+  for (const auto& e : experiments)
+    if (e.name == plan.experiment) experiment = &e;
+  if (!experiment) {
+    std::string known;
+    for (const auto& e : experiments) known += (known.empty() ? "" : ", ") + e.name;
+    name.fail("unknown experiment '" + plan.experiment + "' (known: " + known + ")");
+  }
+
+  std::vector<std::uint64_t> seeds{1};
+  if (auto s = root.find("seeds")) {
+    seeds.clear();
+    if (s->json().is_array()) {
+      for (size_t i = 0; i < s->size(); ++i) {
+        const auto v = (*s)[i].as_int64();
+        if (v < 0) (*s)[i].fail("seeds are non-negative");
+        seeds.push_back(static_cast<std::uint64_t>(v));
+      }
+    } else {
+      const auto n = s->as_int64();
+      if (n < 1 || n > 1000000) s->fail("expected a count of seeds between 1 and 1000000, or a list of seeds");
+      for (std::int64_t i = 1; i <= n; ++i) seeds.push_back(static_cast<std::uint64_t>(i));
+    }
+    if (seeds.empty()) s->fail("no seeds");
+  }
+
+  auto check_param = [&](const JsonField& field, const std::string& key) {
+    if (!experiment->defaults.contains(key)) {
+      std::string known;
+      for (auto it = experiment->defaults.begin(); it != experiment->defaults.end(); ++it)
+        known += (known.empty() ? "" : ", ") + it.key();
+      throw support::InputError(field.where() + "." + key, "unknown parameter of " + plan.experiment + " (known: " + known + ")");
+    }
+  };
+
+  Json base = experiment->defaults;
+  if (auto p = root.find("params")) {
+    p->expect_object();
+    for (auto it = p->json().begin(); it != p->json().end(); ++it) {
+      check_param(*p, it.key());
+      base[it.key()] = coerce((*p)[it.key()], experiment->defaults[it.key()]);
+    }
+  }
+
+  std::vector<std::vector<Json>> axes;
+  if (auto g = root.find("grid")) {
+    g->expect_object();
+    for (auto it = g->json().begin(); it != g->json().end(); ++it) {
+      check_param(*g, it.key());
+      const JsonField values = (*g)[it.key()];
+      values.expect_array(1);
+      std::vector<Json> axis;
+      for (size_t i = 0; i < values.size(); ++i) axis.push_back(coerce(values[i], experiment->defaults[it.key()]));
+      plan.grid_keys.push_back(it.key());
+      axes.push_back(std::move(axis));
+    }
+  }
+
+  // Cartesian product, the last grid key varying fastest, then seeds.
+  std::vector<size_t> at(axes.size(), 0);
+  for (;;) {
+    Json params = base;
+    for (size_t k = 0; k < axes.size(); ++k) params[plan.grid_keys[k]] = axes[k][at[k]];
+    for (auto seed : seeds)
+      plan.runs.push_back({plan.runs.size(), params, seed, run_key(plan.experiment, params, seed)});
+    size_t k = axes.size();
+    while (k > 0 && ++at[k - 1] == axes[k - 1].size()) at[--k] = 0;
+    if (k == 0) break;
+  }
+  return plan;
+}
+
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  long long i = 0, n = 0;
+  bool ok = slash != std::string::npos;
+  if (ok) {
+    auto r1 = std::from_chars(text.data(), text.data() + slash, i);
+    auto r2 = std::from_chars(text.data() + slash + 1, text.data() + text.size(), n);
+    ok = r1.ec == std::errc() && r1.ptr == text.data() + slash && r2.ec == std::errc() &&
+         r2.ptr == text.data() + text.size() && n >= 1 && i >= 1 && i <= n;
+  }
+  if (!ok) throw support::InputError("--shard", "expected i/n with 1 <= i <= n, found '" + text + "'");
+  return {static_cast<std::size_t>(i - 1), static_cast<std::size_t>(n)};
+}
+
+std::vector<Json> read_runs(const std::filesystem::path& dir) {
+  const auto path = dir / "runs.jsonl";
+  std::vector<Json> runs;
+  if (!std::filesystem::exists(path)) return runs;
+  std::istringstream in(support::read_file(path));
+  std::string line;
+  size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    try {
+      runs.push_back(Json::parse(line));
+    } catch (const Json::parse_error&) {
+      // Only the last line can be torn (a kill during the write); anything else is corruption.
+      if (!in.eof() && in.peek() != EOF)
+        throw support::InputError(path.string() + ": line " + std::to_string(number), "not a JSON run record");
+    }
+  }
+  return runs;
+}
+
+namespace {
+
+// Appends whole lines to runs.jsonl, each flushed to disk before the next run is reported.
+class RunLog {
+ public:
+  explicit RunLog(const std::filesystem::path& path) : path_(path) {
+    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (fd_ < 0) throw support::InputError(path.string(), "cannot open for appending");
+  }
+  ~RunLog() { ::close(fd_); }
+  void append(const Json& record) {
+    const std::string line = record.dump() + "\n";
+    std::lock_guard lock(mutex_);
+    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+      throw support::InputError(path_.string(), "cannot append a run");
+    ::fsync(fd_);
+  }
+
+ private:
+  std::filesystem::path path_;
+  int fd_;
+  std::mutex mutex_;
+};
+
+// Drops a torn last line left by a killed sweep, so that appending starts on a fresh line.
+void repair_torn_tail(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) return;
+  const std::string text = support::read_file(path);
+  if (text.empty() || text.back() == '\n') return;
+  const auto last_newline = text.rfind('\n');
+  std::filesystem::resize_file(path, last_newline == std::string::npos ? 0 : last_newline + 1);
+}
+
+}  // namespace
+
+SweepOutcome run_sweep(const SweepPlan& plan, const support::Experiment& experiment, const SweepOptions& options) {
+  support::make_directories(options.out);
+  const auto log_path = options.out / "runs.jsonl";
+  std::set<std::string> done;
+  if (std::filesystem::exists(log_path) && std::filesystem::file_size(log_path) > 0) {
+    if (!options.resume)
+      throw support::InputError(log_path.string(), "a sweep was already run here (use --resume to continue it, or another --out)");
+    repair_torn_tail(log_path);
+    for (const auto& r : read_runs(options.out))
+      if (r.contains("key")) done.insert(r["key"].get<std::string>());
+  }
+  std::vector<const SweepPlan::Run*> todo;
+  SweepOutcome outcome;
+  for (const auto& run : plan.runs) {
+    if (run.index % options.shard_count != options.shard_index) continue;
+    ++outcome.planned;
+    if (done.count(run.key))
+      ++outcome.skipped;
+    else
+      todo.push_back(&run);
+  }
+  RunLog log(log_path);
+  support::Progress progress("sweep " + plan.experiment, todo.size(), options.progress);
+  support::parallel_for(todo.size(), options.jobs, [&](size_t i) {
+    const SweepPlan::Run& run = *todo[i];
+    const auto t0 = std::chrono::steady_clock::now();
+    const Json metrics = experiment.run(JsonField(run.params, "run " + std::to_string(run.index) + " params"), run.seed);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    log.append({{"index", run.index},
+                {"key", run.key},
+                {"experiment", plan.experiment},
+                {"params", run.params},
+                {"seed", run.seed},
+                {"metrics", metrics},
+                {"seconds", seconds}});
+    progress.advance();
+  });
+  progress.finish();
+  outcome.ran = todo.size();
+  write_summary(read_runs(options.out), options.out / "summary.csv");
+  return outcome;
+}
+
+std::size_t merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out) {
+  std::map<std::string, Json> by_key;
+  for (const auto& dir : dirs) {
+    if (!std::filesystem::exists(dir / "runs.jsonl")) throw support::InputError(dir.string(), "no runs.jsonl in this folder");
+    for (auto& r : read_runs(dir)) {
+      const std::string key = r.value("key", "");
+      auto [it, inserted] = by_key.emplace(key, r);
+      if (!inserted && it->second["metrics"] != r["metrics"])
+        throw support::InputError(dir.string(), "run " + key + " has other results than in an earlier folder");
+    }
+  }
+  std::vector<Json> runs;
+  for (auto& [key, r] : by_key) runs.push_back(r);
+  std::sort(runs.begin(), runs.end(), [](const Json& a, const Json& b) { return a.value("index", 0) < b.value("index", 0); });
+  support::make_directories(out);
+  std::string text;
+  for (const auto& r : runs) text += r.dump() + "\n";
+  support::write_file_atomic(out / "runs.jsonl", text);
+  write_summary(runs, out / "summary.csv");
+  return runs.size();
+}
+
+void write_summary(const std::vector<Json>& runs_in, const std::filesystem::path& path) {
+  std::vector<Json> runs = runs_in;
+  std::sort(runs.begin(), runs.end(), [](const Json& a, const Json& b) { return a.value("index", 0) < b.value("index", 0); });
+  // The parameters that vary between runs name the grid points.
+  std::vector<std::string> varying;
+  if (!runs.empty())
+    for (auto it = runs[0]["params"].begin(); it != runs[0]["params"].end(); ++it)
+      for (const auto& r : runs)
+        if (r["params"][it.key()] != it.value()) {
+          varying.push_back(it.key());
+          break;
+        }
+  std::vector<std::string> metrics;
+  for (const auto& r : runs)
+    for (auto it = r["metrics"].begin(); it != r["metrics"].end(); ++it)
+      if (it.value().is_number() && std::find(metrics.begin(), metrics.end(), it.key()) == metrics.end())
+        metrics.push_back(it.key());
+  std::vector<std::string> header = varying;
+  header.push_back("runs");
+  for (const auto& m : metrics)
+    for (const char* stat : {"median", "min", "max"}) header.push_back(m + "_" + stat);
+  support::CsvTable table(header);
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const Json*>> groups;
+  for (const auto& r : runs) {
+    const std::string point = r["params"].dump();
+    if (!groups.count(point)) order.push_back(point);
+    groups[point].push_back(&r);
+  }
+  for (const auto& point : order) {
+    const auto& members = groups[point];
+    std::vector<support::CsvTable::Cell> row;
+    for (const auto& k : varying) {
+      const Json& v = (*members[0])["params"][k];
+      if (v.is_number())
+        row.push_back(v.get<double>());
+      else
+        row.push_back(v.is_string() ? v.get<std::string>() : v.dump());
+    }
+    row.push_back(static_cast<long long>(members.size()));
+    for (const auto& m : metrics) {
+      std::vector<double> values;
+      for (const Json* r : members)
+        if ((*r)["metrics"].contains(m) && (*r)["metrics"][m].is_number()) values.push_back((*r)["metrics"][m].get<double>());
+      std::sort(values.begin(), values.end());
+      if (values.empty()) {
+        row.insert(row.end(), {std::string(), std::string(), std::string()});
+        continue;
+      }
+      const size_t n = values.size();
+      const double median = n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+      row.insert(row.end(), {median, values.front(), values.back()});
+    }
+    table.add_row(std::move(row));
+  }
+  table.write(path);
+}
+
+}  // namespace footlab::experiments

@@ -1,0 +1,63 @@
+#pragma once
+// Sweeps: a registered experiment run over a parameter grid x seeds on worker threads. Each
+// finished run is one JSON line appended to DIR/runs.jsonl, flushed and fsync'd, so a killed
+// sweep loses at most the runs in flight; --resume skips runs already there (keyed by a hash of
+// experiment, parameters and seed); --shard i/n runs a disjoint part; merge joins shards.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "support/experiment.hpp"
+
+namespace footlab::experiments {
+
+struct SweepPlan {
+  std::string experiment;
+  struct Run {
+    std::size_t index;     // position in the expanded grid x seeds order
+    support::Json params;  // every parameter of the experiment
+    std::uint64_t seed;
+    std::string key;       // hash of (experiment, params, seed)
+  };
+  std::vector<Run> runs;
+  std::vector<std::string> grid_keys;  // the parameters that vary, in config order
+};
+
+// Reads and validates a YAML config:
+//   experiment: NAME          (a registered experiment)
+//   seeds: 3 | [s1, s2, ...]  (3 means seeds 1, 2, 3; default 1)
+//   grid: {param: [v1, v2, ...], ...}   (cartesian product)
+//   params: {param: value, ...}         (fixed values; others take the experiment's defaults)
+SweepPlan plan_sweep(const std::filesystem::path& config, const std::vector<support::Experiment>& experiments);
+
+struct SweepOptions {
+  std::filesystem::path out = "sweep";
+  bool resume = false;
+  std::size_t shard_index = 0, shard_count = 1;  // 0-based index of the part to run
+  int jobs = 1;
+  bool progress = true;
+};
+
+struct SweepOutcome {
+  std::size_t planned = 0, skipped = 0, ran = 0;
+};
+
+// Runs the plan's runs of the selected shard; writes out/runs.jsonl (appending) and, at the
+// end, out/summary.csv. InputError when out/runs.jsonl exists and resume is off.
+SweepOutcome run_sweep(const SweepPlan& plan, const support::Experiment& experiment, const SweepOptions& options);
+
+// Reads the runs of a sweep folder (a torn last line from a killed process is ignored).
+std::vector<support::Json> read_runs(const std::filesystem::path& dir);
+
+// Merges the runs of several folders (duplicates by key kept once) into out/runs.jsonl and
+// out/summary.csv. InputError if two folders disagree on the result of the same run.
+std::size_t merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out);
+
+// summary.csv: per grid point, the number of runs and median, min and max of every numeric metric.
+void write_summary(const std::vector<support::Json>& runs, const std::filesystem::path& path);
+
+// "i/n" with 1 <= i <= n -> (i - 1, n); InputError naming --shard otherwise.
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text);
+
+}  // namespace footlab::experiments
