@@ -15,17 +15,23 @@ int main(int argc, char** argv) {
   experiments::add_reproduce_command(app);
   experiments::add_sweep_command(app);
   experiments::add_bounds_commands(app);
+  experiments::add_wpg_commands(app);
+  experiments::add_jumpgrid_commands(app);
+  experiments::add_approx_commands(app);
+  experiments::add_geometry_commands(app);
+  experiments::add_automata_commands(app);
+  experiments::add_automata_ii_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a verdict (e.g. reproduce with a failed claim), already reported
   } catch (const CLI::ParseError& e) {
     std::cerr << "footlab: error: " << e.what() << "\n";
     return 2;
-  } catch (const CLI::RuntimeError& e) {
-    return e.get_exit_code();  // a verdict (e.g. reproduce with a failed claim), already reported
   } catch (const InputError& e) {
     std::cerr << "footlab: error: " << e.what() << "\n";
     return 2;

@@ -95,7 +95,7 @@ SweepPlan plan_sweep(const std::filesystem::path& config, const std::vector<supp
       std::string known;
       for (auto it = experiment->defaults.begin(); it != experiment->defaults.end(); ++it)
         known += (known.empty() ? "" : ", ") + it.key();
-      throw support::InputError(field.where() + "." + key, "unknown parameter of " + plan.experiment + " (known: " + known + ")");
+      throw InputError(field.where() + "." + key, "unknown parameter of " + plan.experiment + " (known: " + known + ")");
     }
   };
 
@@ -146,7 +146,7 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
     ok = r1.ec == std::errc() && r1.ptr == text.data() + slash && r2.ec == std::errc() &&
          r2.ptr == text.data() + text.size() && n >= 1 && i >= 1 && i <= n;
   }
-  if (!ok) throw support::InputError("--shard", "expected i/n with 1 <= i <= n, found '" + text + "'");
+  if (!ok) throw InputError("--shard", "expected i/n with 1 <= i <= n, found '" + text + "'");
   return {static_cast<std::size_t>(i - 1), static_cast<std::size_t>(n)};
 }
 
@@ -165,7 +165,7 @@ std::vector<Json> read_runs(const std::filesystem::path& dir) {
     } catch (const Json::parse_error&) {
       // Only the last line can be torn (a kill during the write); anything else is corruption.
       if (!in.eof() && in.peek() != EOF)
-        throw support::InputError(path.string() + ": line " + std::to_string(number), "not a JSON run record");
+        throw InputError(path.string() + ": line " + std::to_string(number), "not a JSON run record");
     }
   }
   return runs;
@@ -178,14 +178,14 @@ class RunLog {
  public:
   explicit RunLog(const std::filesystem::path& path) : path_(path) {
     fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd_ < 0) throw support::InputError(path.string(), "cannot open for appending");
+    if (fd_ < 0) throw InputError(path.string(), "cannot open for appending");
   }
   ~RunLog() { ::close(fd_); }
   void append(const Json& record) {
     const std::string line = record.dump() + "\n";
     std::lock_guard lock(mutex_);
     if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
-      throw support::InputError(path_.string(), "cannot append a run");
+      throw InputError(path_.string(), "cannot append a run");
     ::fsync(fd_);
   }
 
@@ -212,7 +212,7 @@ SweepOutcome run_sweep(const SweepPlan& plan, const support::Experiment& experim
   std::set<std::string> done;
   if (std::filesystem::exists(log_path) && std::filesystem::file_size(log_path) > 0) {
     if (!options.resume)
-      throw support::InputError(log_path.string(), "a sweep was already run here (use --resume to continue it, or another --out)");
+      throw InputError(log_path.string(), "a sweep was already run here (use --resume to continue it, or another --out)");
     repair_torn_tail(log_path);
     for (const auto& r : read_runs(options.out))
       if (r.contains("key")) done.insert(r["key"].get<std::string>());
@@ -252,12 +252,12 @@ SweepOutcome run_sweep(const SweepPlan& plan, const support::Experiment& experim
 std::size_t merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out) {
   std::map<std::string, Json> by_key;
   for (const auto& dir : dirs) {
-    if (!std::filesystem::exists(dir / "runs.jsonl")) throw support::InputError(dir.string(), "no runs.jsonl in this folder");
+    if (!std::filesystem::exists(dir / "runs.jsonl")) throw InputError(dir.string(), "no runs.jsonl in this folder");
     for (auto& r : read_runs(dir)) {
       const std::string key = r.value("key", "");
       auto [it, inserted] = by_key.emplace(key, r);
       if (!inserted && it->second["metrics"] != r["metrics"])
-        throw support::InputError(dir.string(), "run " + key + " has other results than in an earlier folder");
+        throw InputError(dir.string(), "run " + key + " has other results than in an earlier folder");
     }
   }
   std::vector<Json> runs;

@@ -136,10 +136,16 @@ std::string tick_label(double v) {
 std::vector<double> ticks(const Axis& axis) {
   std::vector<double> out;
   if (axis.log) {
-    const int first = static_cast<int>(std::ceil(std::log10(axis.lo) - 1e-9));
-    const int last = static_cast<int>(std::floor(std::log10(axis.hi) + 1e-9));
-    const int stride = std::max(1, (last - first + 1) / 8 + 1);
-    for (int e = first; e <= last; e += stride) out.push_back(std::pow(10.0, e));
+    const int first = static_cast<int>(std::floor(std::log10(axis.lo)));
+    const int last = static_cast<int>(std::ceil(std::log10(axis.hi)));
+    const bool few_decades = last - first <= 2;  // then label 2 and 5 times the powers of ten too
+    const int stride = std::max(1, (last - first) / 8 + 1);
+    for (int e = first; e <= last; e += stride)
+      for (double m : {1.0, 2.0, 5.0}) {
+        if (m != 1.0 && !few_decades) continue;
+        const double t = m * std::pow(10.0, e);
+        if (t >= axis.lo * (1 - 1e-9) && t <= axis.hi * (1 + 1e-9)) out.push_back(t);
+      }
     if (out.size() < 2) out = {axis.lo, axis.hi};
     return out;
   }
@@ -191,12 +197,18 @@ void draw_axes(cairo_t* cr, const Axis& x, const Axis& y, const std::string& x_l
   draw_text(cr, width / 2.0, 24, title, Anchor::centre, 15, true);
 }
 
-void draw_legend(cairo_t* cr, const std::vector<std::pair<std::string, Color>>& entries, double x_right, double y_top) {
+struct LegendEntry {
+  std::string name;
+  Color color;
+  bool line = true, marker = false, dashed = false;
+};
+
+void draw_legend(cairo_t* cr, const std::vector<LegendEntry>& entries, double x_right, double y_top) {
   double widest = 0;
   set_font(cr, 11);
-  for (const auto& [name, c] : entries) {
+  for (const auto& entry : entries) {
     cairo_text_extents_t ext;
-    cairo_text_extents(cr, name.c_str(), &ext);
+    cairo_text_extents(cr, entry.name.c_str(), &ext);
     widest = std::max(widest, ext.x_advance);
   }
   if (entries.empty()) return;
@@ -209,13 +221,23 @@ void draw_legend(cairo_t* cr, const std::vector<std::pair<std::string, Color>>& 
   cairo_stroke(cr);
   for (size_t i = 0; i < entries.size(); ++i) {
     const double yy = y0 + 14 + 16.0 * i;
-    set_color(cr, entries[i].second);
-    cairo_set_line_width(cr, 2);
-    cairo_move_to(cr, x0 + 6, yy - 4);
-    cairo_line_to(cr, x0 + 24, yy - 4);
-    cairo_stroke(cr);
+    const LegendEntry& e = entries[i];
+    set_color(cr, e.color);
+    if (e.line) {
+      cairo_set_line_width(cr, 2);
+      const double dash[] = {5, 3};
+      cairo_set_dash(cr, dash, e.dashed ? 2 : 0, 0);
+      cairo_move_to(cr, x0 + 6, yy - 4);
+      cairo_line_to(cr, x0 + 24, yy - 4);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, dash, 0, 0);
+    }
+    if (e.marker) {
+      cairo_arc(cr, x0 + 15, yy - 4, 3, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
     cairo_set_source_rgb(cr, 0, 0, 0);
-    draw_text(cr, x0 + 30, yy, entries[i].first, Anchor::left, 11);
+    draw_text(cr, x0 + 30, yy, e.name, Anchor::left, 11);
   }
 }
 
@@ -248,10 +270,18 @@ void LinePlot::save(const std::filesystem::path& path) const {
   if (y_range) ylo = (*y_range)[0], yhi = (*y_range)[1];
   normalise_range(xlo, xhi, x_log);
   normalise_range(ylo, yhi, y_log);
-  if (!y_range && !y_log) {
-    const double pad = (yhi - ylo) * 0.05;
-    ylo -= pad, yhi += pad;
-  }
+  // A little room around the data, so that markers on the extremes are not cut by the frame.
+  auto pad = [](double& lo, double& hi, bool log, double fraction) {
+    if (log) {
+      const double f = std::pow(hi / lo, fraction);
+      lo /= f, hi *= f;
+    } else {
+      const double d = (hi - lo) * fraction;
+      lo -= d, hi += d;
+    }
+  };
+  if (!x_range) pad(xlo, xhi, x_log, 0.02);
+  if (!y_range) pad(ylo, yhi, y_log, 0.05);
   ax.lo = xlo, ax.hi = xhi, ax.pixel_lo = f.left, ax.pixel_hi = width - f.right;
   ay.lo = ylo, ay.hi = yhi, ay.pixel_lo = height - f.bottom, ay.pixel_hi = f.top;
 
@@ -260,7 +290,7 @@ void LinePlot::save(const std::filesystem::path& path) const {
     cairo_save(cr);
     cairo_rectangle(cr, f.left, f.top, width - f.left - f.right, height - f.top - f.bottom);
     cairo_clip(cr);
-    std::vector<std::pair<std::string, Color>> legend;
+    std::vector<LegendEntry> legend;
     for (size_t k = 0; k < series.size(); ++k) {
       const Series& s = series[k];
       const Color c = s.color.value_or(palette(k));
@@ -294,7 +324,8 @@ void LinePlot::save(const std::filesystem::path& path) const {
           cairo_arc(cr, ax.to_pixel(s.x[i]), ay.to_pixel(s.y[i]), 2.8, 0, 2 * M_PI);
           cairo_fill(cr);
         }
-      if (!s.name.empty()) legend.emplace_back(s.name, c);
+      if (!s.name.empty())
+        legend.push_back({s.name, c, s.style != Series::Style::points, s.style != Series::Style::line, s.dashed});
     }
     cairo_restore(cr);
     draw_legend(cr, legend, width - f.right, f.top);
@@ -323,7 +354,7 @@ void BarChart::save(const std::filesystem::path& path) const {
     const double slot = (width - f.left - f.right) / std::max<size_t>(1, categories.size());
     const double bar = slot * 0.8 / std::max<size_t>(1, groups.size());
     const double base = y_log ? ay.pixel_lo : ay.to_pixel(0);
-    std::vector<std::pair<std::string, Color>> legend;
+    std::vector<LegendEntry> legend;
     for (size_t g = 0; g < groups.size(); ++g) {
       set_color(cr, palette(g));
       for (size_t c = 0; c < categories.size(); ++c) {
@@ -334,7 +365,7 @@ void BarChart::save(const std::filesystem::path& path) const {
         cairo_rectangle(cr, x0, std::min(top, base), bar, std::abs(base - top));
         cairo_fill(cr);
       }
-      if (!groups[g].name.empty()) legend.emplace_back(groups[g].name, palette(g));
+      if (!groups[g].name.empty()) legend.push_back({groups[g].name, palette(g), false, true});
     }
     cairo_set_source_rgb(cr, 0, 0, 0);
     for (size_t c = 0; c < categories.size(); ++c)
@@ -486,16 +517,23 @@ void Scene::save(const std::filesystem::path& path, int width) const {
   const double aspect = (hi.y - lo.y) / (hi.x - lo.x);
   const int height = static_cast<int>(std::clamp(width * aspect, 60.0, 8.0 * width) + title_px);
   const ViewMap main{lo, hi, 0, title_px, static_cast<double>(width), height - title_px};
-  render_to_file(path, width, height, [&](cairo_t* cr) {
+  // Insets stand in a column to the right of the scene, so they hide nothing.
+  const double column = insets_.empty() ? 0 : width * 0.35;
+  double column_height = title_px + 8;
+  for (const Inset& in : insets_)
+    if (in.hi.x > in.lo.x && in.hi.y > in.lo.y) column_height += (column - 16) * (in.hi.y - in.lo.y) / (in.hi.x - in.lo.x) + 24;
+  const int canvas_width = width + static_cast<int>(column);
+  const int canvas_height = std::max(height, static_cast<int>(column_height));
+  render_to_file(path, canvas_width, canvas_height, [&](cairo_t* cr) {
     draw_items(cr, items_, main);
-    // Insets along the right edge, each a quarter of the width, framed in the scene.
+    // Each inset magnifies a window, whose frame in the scene has the inset's colour.
     double next_top = title_px + 8;
     for (size_t k = 0; k < insets_.size(); ++k) {
       const Inset& in = insets_[k];
       if (!(in.hi.x > in.lo.x && in.hi.y > in.lo.y)) continue;
-      const double w = width * 0.28;
+      const double w = column - 16;
       const double h = w * (in.hi.y - in.lo.y) / (in.hi.x - in.lo.x);
-      const ViewMap inset{in.lo, in.hi, width - w - 8, next_top, w, h};
+      const ViewMap inset{in.lo, in.hi, width + 8.0, next_top, w, h};
       const Color frame = palette(k + 1);
       set_color(cr, frame);
       cairo_set_line_width(cr, 1.5);
@@ -518,7 +556,7 @@ void Scene::save(const std::filesystem::path& path, int width) const {
     }
     if (!title_.empty()) {
       cairo_set_source_rgb(cr, 0, 0, 0);
-      draw_text(cr, width / 2.0, 20, title_, Anchor::centre, 15, true);
+      draw_text(cr, canvas_width / 2.0, 20, title_, Anchor::centre, 15, true);
     }
   });
 }

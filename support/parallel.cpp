@@ -18,25 +18,24 @@ void parallel_for(std::size_t count, int jobs, const std::function<void(std::siz
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;
   }
+  // After a failure at index f, indices above f are skipped but those below still run, so the
+  // error rethrown is that of the lowest failing index, whatever the scheduling.
   std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
+  std::atomic<std::size_t> first_failure{count};
   std::mutex mutex;
   std::exception_ptr first_error;
-  std::size_t first_index = count;
   auto worker = [&] {
     for (;;) {
-      if (stop.load()) return;
       const std::size_t i = next.fetch_add(1);
-      if (i >= count) return;
+      if (i >= count || i > first_failure.load()) return;
       try {
         body(i);
       } catch (...) {
         std::lock_guard lock(mutex);
-        if (i < first_index) {
-          first_index = i;
+        if (i < first_failure.load()) {
+          first_failure = i;
           first_error = std::current_exception();
         }
-        stop = true;
       }
     }
   };

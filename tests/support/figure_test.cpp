@@ -39,7 +39,7 @@ TEST(Figure, SceneWithInsetAndBarChart) {
   scene.polygon({{0, 0}, {4, 0}, {4, 1}, {0, 1}}, Style{Color{0, 0, 0}, Color{0.8, 0.8, 0.8}});
   scene.circle({2, 3}, 0.5, Style{});
   scene.arc({2, 3}, 1.0, 0, M_PI / 2, Style{});
-  scene.polyline({{0, 2}, {1, 3}, {2, 2}}, Style{Color{1, 0, 0}});
+  scene.polyline({{0, 2}, {1, 3}, {2, 2}}, Style{Color{1, 0, 0}, std::nullopt});
   scene.point({3, 3}, Style{});
   scene.label({3, 3}, "G", Style{});
   scene.add_inset({1.5, 2.5}, {2.5, 3.5}, "zoom");

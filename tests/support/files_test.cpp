@@ -24,9 +24,7 @@ TEST(Files, AtomicWriteLeavesOnlyTheFinalFile) {
   write_file_atomic(dir / "a.txt", "hello");
   write_file_atomic(dir / "a.txt", "world");
   EXPECT_EQ(read_file(dir / "a.txt"), "world");
-  size_t entries = 0;
-  for (const auto& e : fs::directory_iterator(dir)) entries += 1 + 0 * e.path().size();
-  EXPECT_EQ(entries, 1u);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
   EXPECT_THROW(write_file_atomic(dir / "missing-folder" / "b.txt", "x"), footlab::InputError);
   EXPECT_FALSE(fs::exists(dir / "missing-folder"));
   fs::remove_all(dir);

@@ -25,7 +25,8 @@ TEST(JsonField, NamesTheFileAndPathOfAMissingField) {
   EXPECT_EQ(error_of([&] { root["transitions"][0][3]; }),
             "m.json: transitions[0]: expected at least 4 elements, found 3");
   EXPECT_EQ(error_of([&] { root["transitions"][0][0].as_int64(); }),
-            "m.json: transitions[0][0]: expected an integer, found string");
+            "m.json: transitions[0][0]: expected a decimal integer, found \"q0\"");
+  EXPECT_EQ(error_of([&] { root["transitions"].as_string(); }), "m.json: transitions: expected a string, found array");
 }
 
 TEST(JsonField, ReadsBigIntegersFromStringsAndNumbers) {
