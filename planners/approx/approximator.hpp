@@ -1,0 +1,114 @@
+#pragma once
+// Algorithm 1 (§3.3) with the leaf picking of Algorithm 2 (§3.3.1), the sampling variants of
+// §3.3.2, cyclic splitting (§3.3.3) and the local fits of §3.3.4.
+#include <cstdint>
+#include <functional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planners/approx/basis.hpp"
+#include "planners/approx/box.hpp"
+#include "planners/approx/leaf_function.hpp"
+#include "support/rng.hpp"
+
+namespace footlab::planners::approx {
+
+// C: B0 -> R, called with a pointer to m coordinates.
+using Function = std::function<double(const double* x)>;
+
+// §3.3.2: N uniform samples per visit; the farthest-point-like choice of N among
+// candidate_factor * N uniform candidates; or uniform samples in the box grown by
+// spill_fraction of its width on each side (clipped to B0), which land in neighbouring leaves.
+enum class SamplingVariant { uniform, farthest, spill };
+std::string to_string(SamplingVariant v);
+SamplingVariant parse_variant(const std::string& text, const std::string& where);
+
+struct Parameters {
+  std::size_t samples_per_visit = 10;   // N
+  std::size_t max_samples_per_fit = 50; // N_max > N: more mixed samples than this -> split
+  double frontier_probability = 0.5;    // first coin of Algorithm 2
+  double positive_probability = 0.5;    // second coin of Algorithm 2
+  SamplingVariant variant = SamplingVariant::uniform;
+  std::size_t candidate_factor = 10;    // farthest variant: 10N candidates
+  double spill_fraction = 0.1;          // spill variant
+  double margin_factor = 1e-3;          // eps of the local QP, relative to max |C| in the box
+  std::uint64_t seed = 1;
+};
+// InputError naming `where` for a parameter out of range.
+void validate(const Parameters& p, const std::string& where);
+
+enum class LeafKind { positive, negative, frontier };  // the three leaf sets of §3.3.1
+
+struct Node {
+  Box box;
+  int depth = 0;  // splits orthogonally to dimension depth mod m (§3.3.3)
+  int parent = -1, left = -1, right = -1;
+  std::vector<std::uint32_t> samples;  // leaves only: indices into the sample store
+  double sum_abs = 0;                  // sum of |C(s_i)| over the samples
+  LeafFunction function;
+  LeafKind kind = LeafKind::frontier;
+  double co_empty = 0;        // co(B) while the leaf has no sample: (3.5), or 1/volume(B0)
+  std::uint64_t picks = 0;    // times chosen by Algorithm 2
+  std::uint64_t last_pick = 0;  // iteration of the last pick (0: never)
+  bool is_leaf() const { return left < 0; }
+};
+
+class Approximator {
+ public:
+  Approximator(Box box, Function function, Basis basis, Parameters parameters);
+
+  void iterate();                              // one pass of the while loop of Algorithm 1
+  void run_until(std::size_t total_samples);   // iterates until at least that many samples
+  // Called after every iteration (tests check invariants there).
+  void set_observer(std::function<void(const Approximator&)> observer) { observer_ = std::move(observer); }
+
+  std::uint64_t iterations() const { return iterations_; }
+  std::size_t sample_count() const { return values_.size(); }
+  const double* sample(std::size_t i) const { return &points_[i * box_.dimension()]; }
+  double sample_value(std::size_t i) const { return values_[i]; }
+  const std::vector<double>& sample_points() const { return points_; }
+  const std::vector<double>& sample_values() const { return values_; }
+  double max_value() const { return max_value_; }
+
+  const Box& box() const { return box_; }
+  const Basis& basis() const { return basis_; }
+  const Parameters& parameters() const { return parameters_; }
+  const std::vector<Node>& nodes() const { return nodes_; }
+  std::vector<int> leaves() const;
+  std::size_t leaf_count(LeafKind kind) const { return sets_[static_cast<int>(kind)].size(); }
+
+  double co(int node) const;        // (3.4) with at least one sample, else co_empty (3.5)
+  int locate(const double* x) const;  // the leaf containing x (x[dim] >= midpoint: right)
+  double evaluate(const double* x) const;  // f_n(x)
+
+ private:
+  using LeafSet = std::set<std::pair<double, int>>;
+  int pick_leaf();                                  // Algorithm 2
+  std::vector<double> draw_samples(int leaf);       // §3.3.2
+  void add_sample(const double* x, double value, int leaf);
+  void remove_from_set(int leaf);
+  void insert_in_set(int leaf);
+  void rebuild_sets();
+  void process(int leaf);                 // lines 6-20 of Algorithm 1
+  bool locally_approximate(int node);     // §3.3.4
+  void split(int node);                   // §3.3.3
+
+  Box box_;
+  Function function_;
+  Basis basis_;
+  Parameters parameters_;
+  support::Rng flips_, sampler_;
+  std::vector<Node> nodes_;
+  std::vector<double> points_, values_;
+  double max_value_ = 0;  // max |C| over all samples so far
+  LeafSet sets_[3];
+  std::vector<double> key_;      // co(B) under which a leaf is stored in its set
+  std::vector<char> in_set_;
+  std::vector<int> fresh_leaves_;  // leaves produced by the current iteration
+  std::uint64_t iterations_ = 0;
+  std::function<void(const Approximator&)> observer_;
+};
+
+}  // namespace footlab::planners::approx

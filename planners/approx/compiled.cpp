@@ -1,0 +1,171 @@
+#include "planners/approx/compiled.hpp"
+
+#include <algorithm>
+#include <deque>
+
+#include "support/error.hpp"
+
+namespace footlab::planners::approx {
+
+CompiledApproximation::CompiledApproximation(ApproximationData data, const std::string& where)
+    : data_(std::move(data)), m_(data_.box.dimension()), affine_(data_.basis.is_affine()) {
+  const std::size_t m = m_;
+  if (m < 1 || m > 32) throw InputError(where, "dimension " + std::to_string(m) + " outside 1..32");
+  if (data_.basis.dimension() != m) throw InputError(where, "basis dimension differs from the box's");
+  if (data_.box.hi.size() != m) throw InputError(where, "malformed box");
+  for (std::size_t i = 0; i < m; ++i)
+    if (!(data_.box.lo[i] < data_.box.hi[i])) throw InputError(where, "empty box in dimension " + std::to_string(i + 1));
+  if (data_.nodes.empty()) throw InputError(where, "no tree node");
+  if (data_.leaves.size() % data_.leaf_stride() != 0) throw InputError(where, "leaf array of wrong length");
+  if (data_.sample_points.size() != data_.sample_values.size() * m)
+    throw InputError(where, "sample arrays of different lengths");
+  check_structure(where);
+  const std::size_t leaves = data_.leaf_count();
+  if (affine_) {
+    global_.resize(leaves * (m + 1));
+    LeafFunction f;
+    for (std::size_t l = 0; l < leaves; ++l) {
+      const double* p = &data_.leaves[l * data_.leaf_stride()];
+      f.centre.assign(p, p + m);
+      f.inv_half.assign(p + m, p + 2 * m);
+      f.coefficients.assign(p + 2 * m, p + 2 * m + data_.basis.size());
+      affine_global_coefficients(f, m, &global_[l * (m + 1)]);
+    }
+  }
+  if (m <= 4) build_wide_nodes();
+}
+
+void CompiledApproximation::check_structure(const std::string& where) const {
+  const std::size_t m = m_, leaves = data_.leaf_count();
+  // Children after their parent (so every descent ends) and in range; each leaf used once;
+  // splits cyclic and at the midpoint of the node's box (§3.3.3), which the wide nodes rely on.
+  std::vector<char> leaf_used(leaves, 0);
+  std::vector<Box> box(data_.nodes.size());
+  std::vector<std::size_t> depth(data_.nodes.size(), 0);
+  box[0] = data_.box;
+  for (std::size_t i = 0; i < data_.nodes.size(); ++i) {
+    const FlatNode& n = data_.nodes[i];
+    const std::string at = "node " + std::to_string(i);
+    if (n.dim >= 0) {
+      if (static_cast<std::size_t>(n.dim) != depth[i] % m)
+        throw InputError(where, at + ": split dimension breaks the cyclic order");
+      if (n.child <= static_cast<std::int64_t>(i) || static_cast<std::size_t>(n.child) + 1 >= data_.nodes.size())
+        throw InputError(where, at + ": child index out of range");
+      const auto d = static_cast<std::size_t>(n.dim);
+      if (n.split != box[i].centre(d)) throw InputError(where, at + ": split is not the midpoint of its box");
+      box[n.child] = box[i].left_half(d);
+      box[n.child + 1] = box[i].right_half(d);
+      depth[n.child] = depth[n.child + 1] = depth[i] + 1;
+    } else {
+      if (n.dim != -1 || n.child < 0 || static_cast<std::size_t>(n.child) >= leaves)
+        throw InputError(where, at + ": leaf index out of range");
+      if (leaf_used[n.child]++) throw InputError(where, at + ": leaf used twice");
+    }
+  }
+  for (std::size_t l = 0; l < leaves; ++l)
+    if (!leaf_used[l]) throw InputError(where, "leaf " + std::to_string(l) + " is not in the tree");
+}
+
+void CompiledApproximation::build_wide_nodes() {
+  const std::size_t m = m_, fan = std::size_t{1} << m;
+  const auto& nodes = data_.nodes;
+  // One wide node per binary node at a depth that is a multiple of m (the root first).
+  std::vector<std::int32_t> pending{0};
+  std::vector<std::int32_t> wide_of(nodes.size(), -1);
+  wide_of[0] = 0;
+  wide_splits_.clear();
+  wide_children_.clear();
+  for (std::size_t w = 0; w < pending.size(); ++w) {
+    const std::int32_t top = pending[w];
+    std::vector<double> splits(m, 0.0);
+    std::vector<std::int32_t> slots(fan);
+    for (std::size_t slot = 0; slot < fan; ++slot) {
+      std::int32_t b = top;
+      for (std::size_t level = 0; level < m && nodes[b].dim >= 0; ++level) {
+        splits[level] = nodes[b].split;  // the same for every path (cyclic midpoints)
+        b = nodes[b].child + static_cast<std::int32_t>((slot >> level) & 1);
+      }
+      if (nodes[b].dim < 0) {
+        slots[slot] = ~nodes[b].child;
+      } else {
+        if (wide_of[b] < 0) {
+          wide_of[b] = static_cast<std::int32_t>(pending.size());
+          pending.push_back(b);
+        }
+        slots[slot] = wide_of[b];
+      }
+    }
+    wide_splits_.insert(wide_splits_.end(), splits.begin(), splits.end());
+    wide_children_.insert(wide_children_.end(), slots.begin(), slots.end());
+  }
+  wide_ = true;
+}
+
+double CompiledApproximation::evaluate_general(int leaf, const double* x) const {
+  const std::size_t m = m_, K = data_.basis.size();
+  const double* p = &data_.leaves[static_cast<std::size_t>(leaf) * data_.leaf_stride()];
+  double u[32], phi[1024];
+  ensure(K <= 1024, "basis too large");
+  for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - p[i]) * p[m + i];
+  data_.basis.evaluate(u, phi);
+  double v = 0;
+  for (std::size_t k = 0; k < K; ++k) v += p[2 * m + k] * phi[k];
+  return v;
+}
+
+std::size_t CompiledApproximation::depth() const {
+  std::vector<std::size_t> d(data_.nodes.size(), 0);
+  std::size_t best = 0;
+  for (std::size_t i = 0; i < data_.nodes.size(); ++i) {
+    best = std::max(best, d[i]);
+    if (data_.nodes[i].dim >= 0) d[data_.nodes[i].child] = d[data_.nodes[i].child + 1] = d[i] + 1;
+  }
+  return best;
+}
+
+CompiledApproximation compile(const Approximator& a, Provenance provenance) {
+  ApproximationData data;
+  const std::size_t m = a.box().dimension();
+  data.box = a.box();
+  data.basis = a.basis();
+  provenance.seed = a.parameters().seed;
+  provenance.variant = to_string(a.parameters().variant);
+  provenance.samples_per_visit = a.parameters().samples_per_visit;
+  provenance.max_samples_per_fit = a.parameters().max_samples_per_fit;
+  provenance.frontier_probability = a.parameters().frontier_probability;
+  provenance.positive_probability = a.parameters().positive_probability;
+  provenance.iterations = a.iterations();
+  data.provenance = std::move(provenance);
+  // Breadth-first layout: the two children of a split node get adjacent slots.
+  const auto& nodes = a.nodes();
+  std::deque<std::pair<int, std::size_t>> queue{{0, 0}};  // (tree node, flat slot)
+  data.nodes.resize(1);
+  while (!queue.empty()) {
+    auto [id, slot] = queue.front();
+    queue.pop_front();
+    const Node& n = nodes[id];
+    FlatNode flat;
+    if (n.is_leaf()) {
+      flat.dim = -1;
+      flat.child = static_cast<std::int32_t>(data.leaves.size() / (2 * m + data.basis.size()));
+      const LeafFunction& f = n.function;
+      data.leaves.insert(data.leaves.end(), f.centre.begin(), f.centre.end());
+      data.leaves.insert(data.leaves.end(), f.inv_half.begin(), f.inv_half.end());
+      data.leaves.insert(data.leaves.end(), f.coefficients.begin(), f.coefficients.end());
+    } else {
+      const std::size_t dim = static_cast<std::size_t>(n.depth) % m;
+      flat.dim = static_cast<std::int32_t>(dim);
+      flat.split = n.box.centre(dim);
+      flat.child = static_cast<std::int32_t>(data.nodes.size());
+      data.nodes.resize(data.nodes.size() + 2);
+      queue.push_back({n.left, static_cast<std::size_t>(flat.child)});
+      queue.push_back({n.right, static_cast<std::size_t>(flat.child) + 1});
+    }
+    data.nodes[slot] = flat;
+  }
+  data.sample_points = a.sample_points();
+  data.sample_values = a.sample_values();
+  return CompiledApproximation(std::move(data));
+}
+
+}  // namespace footlab::planners::approx

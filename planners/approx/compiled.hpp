@@ -1,0 +1,113 @@
+#pragma once
+// The compiled evaluator: the final tree flattened into contiguous arrays, split nodes in
+// breadth-first order (the two children of a node are adjacent) and one coefficient block per
+// leaf. An affine basis is compiled to global affine coefficients, so a query is a descent
+// of comparisons and one dot product of length m+1.
+//
+// Since splits are cyclic and at midpoints (§3.3.3), m consecutive levels of the binary tree
+// cut each dimension once at a value that depends only on that dimension's path: they form
+// one 2^m-way node (a quadtree or octree node, as §3.3.3 suggests for 2 and 3 dimensions).
+// In up to 4 dimensions queries descend these wide nodes: m independent comparisons and one
+// load per m levels. A binary leaf above the bottom of a wide node fills all its slots.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planners/approx/approximator.hpp"
+#include "planners/approx/basis.hpp"
+#include "planners/approx/box.hpp"
+
+namespace footlab::planners::approx {
+
+struct FlatNode {
+  double split = 0;        // midpoint of the node's box along `dim`
+  std::int32_t dim = -1;   // split dimension; -1 for a leaf
+  std::int32_t child = 0;  // split node: index of the left child (right = child + 1); leaf: leaf index
+};
+
+// Where an approximation comes from: recorded in the file header and in --json outputs.
+struct Provenance {
+  std::string function;  // the expression or the built-in function's name
+  std::uint64_t seed = 0;
+  std::string variant = "uniform";
+  std::uint64_t samples_per_visit = 0, max_samples_per_fit = 0;
+  double frontier_probability = 0, positive_probability = 0;
+  std::uint64_t iterations = 0;
+};
+
+// Everything the binary format stores (docs/formats-approx.md).
+struct ApproximationData {
+  Box box;
+  Basis basis = Basis::affine(1);
+  Provenance provenance;
+  std::vector<FlatNode> nodes;
+  // Per leaf: centre (m), inv_half (m), coefficients (basis size), the LeafFunction's fields.
+  std::vector<double> leaves;
+  std::vector<double> sample_points, sample_values;  // the training samples (for render)
+
+  std::size_t leaf_stride() const { return 2 * box.dimension() + basis.size(); }
+  std::size_t leaf_count() const { return leaves.size() / leaf_stride(); }
+  std::size_t sample_count() const { return sample_values.size(); }
+};
+
+class CompiledApproximation {
+ public:
+  // Checks the structure (InputError naming `where` if malformed) and prepares the fast arrays.
+  explicit CompiledApproximation(ApproximationData data, const std::string& where = "approximation");
+
+  std::size_t dimension() const { return m_; }
+  const ApproximationData& data() const { return data_; }
+  std::size_t depth() const;  // longest root-to-leaf path
+
+  int leaf_of(const double* x) const {
+    switch (wide_ ? m_ : 0) {
+      case 1: return wide_leaf<1>(x);
+      case 2: return wide_leaf<2>(x);
+      case 3: return wide_leaf<3>(x);
+      case 4: return wide_leaf<4>(x);
+      default: return binary_leaf(x);
+    }
+  }
+  // The same leaf by descending the binary tree (the reference for leaf_of).
+  int binary_leaf(const double* x) const {
+    const FlatNode* n = data_.nodes.data();
+    std::int32_t i = 0;
+    while (n[i].dim >= 0) i = n[i].child + (x[n[i].dim] >= n[i].split ? 1 : 0);
+    return n[i].child;
+  }
+
+  double evaluate(const double* x) const {
+    const int leaf = leaf_of(x);
+    if (affine_) return affine_value(&global_[static_cast<std::size_t>(leaf) * (m_ + 1)], x, m_);
+    return evaluate_general(leaf, x);
+  }
+
+ private:
+  template <int M>
+  int wide_leaf(const double* x) const {
+    const double* splits = wide_splits_.data();
+    const std::int32_t* children = wide_children_.data();
+    std::int32_t c = 0;
+    for (;;) {
+      const double* s = splits + static_cast<std::size_t>(c) * M;
+      unsigned slot = 0;
+      for (int d = 0; d < M; ++d) slot |= static_cast<unsigned>(x[d] >= s[d]) << d;
+      c = children[(static_cast<std::size_t>(c) << M) + slot];
+      if (c < 0) return ~c;
+    }
+  }
+  void check_structure(const std::string& where) const;
+  void build_wide_nodes();
+  double evaluate_general(int leaf, const double* x) const;
+  ApproximationData data_;
+  std::size_t m_;
+  bool affine_;
+  std::vector<double> global_;  // affine: m+1 global coefficients per leaf
+  bool wide_ = false;
+  std::vector<double> wide_splits_;           // m per wide node
+  std::vector<std::int32_t> wide_children_;   // 2^m per wide node: wide node index, or ~leaf
+};
+
+CompiledApproximation compile(const Approximator& approximator, Provenance provenance);
+
+}  // namespace footlab::planners::approx

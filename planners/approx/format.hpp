@@ -1,0 +1,25 @@
+#pragma once
+// The binary file of a compiled approximation (docs/formats-approx.md): magic, version,
+// little-endian fields, and an FNV-1a 64 checksum of everything before it.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "planners/approx/compiled.hpp"
+
+namespace footlab::planners::approx {
+
+inline constexpr char kFileMagic[8] = {'F', 'O', 'O', 'T', 'A', 'P', 'X', '\n'};
+inline constexpr std::uint32_t kFormatVersion = 1;
+
+std::uint64_t fnv1a64(std::string_view bytes);
+
+std::string serialise(const CompiledApproximation& approximation);
+// InputError(where, one line) for a foreign, truncated, corrupted or malformed file.
+CompiledApproximation deserialise(std::string_view bytes, const std::string& where);
+
+void save(const CompiledApproximation& approximation, const std::filesystem::path& path);  // atomic
+CompiledApproximation load(const std::filesystem::path& path);
+
+}  // namespace footlab::planners::approx
