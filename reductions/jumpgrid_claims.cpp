@@ -1,0 +1,199 @@
+#include "reductions/jumpgrid_claims.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "reductions/jumpgrid_3sat.hpp"
+#include "reductions/jumpgrid_solve.hpp"
+#include "reductions/sat3_family.hpp"
+#include "support/csv.hpp"
+#include "support/figure.hpp"
+#include "support/parallel.hpp"
+#include "support/progress.hpp"
+#include "support/rng.hpp"
+
+namespace footlab::reductions {
+
+namespace {
+
+struct Case {
+  std::string family;
+  Cnf3 formula;
+};
+
+struct Outcome {
+  bool sat_cadical = false, sat_enumeration = false;
+  std::int64_t ref = 0;
+  std::optional<std::int64_t> distance, queue_distance;
+  std::size_t polygons = 0, vertices = 0;
+  std::uint64_t expected_polygons = 0, cells = 0;
+  std::int64_t box_width = 0, box_height = 0;
+  double generate_seconds = 0, solve_seconds = 0;
+  std::optional<DecodedPath> decoded;
+  bool path_valid = false;
+  std::string failure;  // empty: every check passed
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::vector<Case> family(const support::ClaimContext& ctx) {
+  std::vector<Case> cases;
+  for (auto& f : three_variable_formulas_up_to_symmetry(3)) cases.push_back({"3 variables, <= 3 clauses, up to symmetry", f});
+  cases.push_back({"all 8 sign patterns (unsat)", all_sign_patterns()});
+  std::uint64_t stream = 0;
+  const int above = ctx.quick() ? 20 : 100;
+  for (int i = 0; i < above; ++i) {
+    // Far above the threshold (about 4.27 asymptotically, higher for small k): mostly unsat.
+    const int k = 5 + i % 2;
+    cases.push_back({"random above threshold (K = 8k)", random_3cnf(k, 8 * k, support::derive_seed(ctx.seed, stream++))});
+  }
+  const int small = ctx.quick() ? 200 : 1000;
+  for (int i = 0; i < small; ++i) {
+    support::Rng rng(support::derive_seed(ctx.seed, stream++));
+    const int k = int(rng.between(3, 4)), K = int(rng.between(1, 10));
+    cases.push_back({"random k <= 4, K <= 10", random_3cnf(k, K, rng.next())});
+  }
+  const int max_k = ctx.quick() ? 16 : 18;
+  for (int k = 3; k <= max_k; ++k)
+    cases.push_back({"scaling (K = 2k)", random_3cnf(k, 2 * k, support::derive_seed(ctx.seed, stream++))});
+  return cases;
+}
+
+Outcome run_case(const Case& c) {
+  Outcome o;
+  o.sat_cadical = solve_with_cadical(c.formula).has_value();
+  o.sat_enumeration = solve_by_enumeration(c.formula).has_value();
+  auto t0 = std::chrono::steady_clock::now();
+  const JumpInstance instance = reduce_3sat_to_jumpgrid(c.formula);
+  validate_instance(instance, "generated instance");  // disjoint, simple, S and G free
+  o.generate_seconds = seconds_since(t0);
+  o.ref = *instance.ref;
+  o.polygons = instance.polygons.size();
+  o.vertices = vertex_count(instance);
+  o.expected_polygons = expected_polygon_count(c.formula);
+  const JumpSolution s = solve_instance(instance);
+  o.cells = s.stats.cells;
+  const LatticeBox box = instance_box(instance);
+  o.box_width = box.xhi - box.xlo + 1, o.box_height = box.yhi - box.ylo + 1;
+  o.solve_seconds = s.stats.raster_seconds + s.stats.search_seconds;
+  o.distance = s.jumps;
+  if (o.cells <= 2'000'000) o.queue_distance = solve_instance(instance, JumpSolver::queue).jumps;
+  if (s.jumps) {
+    o.path_valid = !path_error(instance, s.path) && std::int64_t(s.path.size()) - 1 == *s.jumps;
+    o.decoded = decode_path(instance, c.formula, s.path);
+  }
+  const bool sat = o.sat_cadical;
+  if (o.sat_cadical != o.sat_enumeration) o.failure = "CaDiCaL and enumeration disagree";
+  else if (o.polygons != o.expected_polygons) o.failure = "polygon count differs from the formula";
+  else if (!o.distance) o.failure = "G unreachable";
+  else if (!o.path_valid) o.failure = "the solver's path failed the independent check";
+  else if (o.queue_distance && *o.queue_distance != *o.distance) o.failure = "bitset and queue BFS disagree";
+  else if (*o.distance < o.ref) o.failure = "distance below ref";
+  else if (sat != (*o.distance == o.ref)) o.failure = sat ? "satisfiable but distance > ref" : "unsatisfiable but distance = ref";
+  else if (sat && !(o.decoded && o.decoded->satisfies)) o.failure = "decoded assignment does not satisfy the formula";
+  return o;
+}
+
+support::ClaimResult run_thm_2_4(const support::ClaimContext& ctx) {
+  const std::vector<Case> cases = family(ctx);
+  std::vector<Outcome> outcomes(cases.size());
+  {
+    support::Progress progress("thm-2.4 formulas", cases.size(), ctx.progress);
+    support::parallel_for(cases.size(), ctx.jobs, [&](std::size_t i) {
+      outcomes[i] = run_case(cases[i]);
+      progress.advance();
+    });
+    progress.finish();
+  }
+  support::CsvTable table({"family", "k", "K", "sat_cadical", "sat_enumeration", "ref", "distance", "queue_distance",
+                           "polygons", "expected_polygons", "vertices", "box_width", "box_height", "cells",
+                           "generate_s", "solve_s", "decoded_group", "check"});
+  std::size_t failures = 0, sat_count = 0, unsat_count = 0;
+  std::string first_failure;
+  support::Series scaling_time, scaling_polygons, formula_polygons;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Outcome& o = outcomes[i];
+    const Cnf3& f = cases[i].formula;
+    if (!o.failure.empty() && failures++ == 0) first_failure = cases[i].family + ": " + o.failure + "\n" + to_dimacs(f);
+    (o.sat_cadical ? sat_count : unsat_count) += 1;
+    table.add_row({cases[i].family, (long long)f.variables, (long long)f.clauses.size(),
+                   std::string(o.sat_cadical ? "sat" : "unsat"), std::string(o.sat_enumeration ? "sat" : "unsat"),
+                   (long long)o.ref, o.distance ? support::CsvTable::Cell((long long)*o.distance) : std::string("none"),
+                   o.queue_distance ? support::CsvTable::Cell((long long)*o.queue_distance) : std::string("-"),
+                   (long long)o.polygons, (long long)o.expected_polygons, (long long)o.vertices,
+                   (long long)o.box_width, (long long)o.box_height, (long long)o.cells, o.generate_seconds,
+                   o.solve_seconds, o.decoded ? support::CsvTable::Cell((long long)o.decoded->group) : std::string("-"),
+                   o.failure.empty() ? std::string("ok") : o.failure});
+    if (cases[i].family.rfind("scaling", 0) == 0) {
+      scaling_time.x.push_back(double(o.cells)), scaling_time.y.push_back(std::max(o.solve_seconds, 1e-6));
+      scaling_polygons.x.push_back(f.variables), scaling_polygons.y.push_back(double(o.polygons));
+    }
+  }
+  table.write(ctx.artifact("thm-2.4-instances.csv"));
+  {
+    support::LinePlot plot;
+    plot.title = "thm-2.4: solve time of the generated instances (scaling family, K = 2k)";
+    plot.x_label = "lattice points of the box";
+    plot.y_label = "raster + bitset BFS, seconds";
+    plot.x_log = plot.y_log = true;
+    plot.add("bitset BFS", scaling_time.x, scaling_time.y);
+    plot.save(ctx.artifact("thm-2.4-solve-time.svg"));
+  }
+  {
+    support::LinePlot plot;
+    plot.title = "thm-2.4: polygons of the lane layout = 2^k - 1 + K 2^(k-3) (exponential in k)";
+    plot.x_label = "k (variables)";
+    plot.y_label = "polygons";
+    plot.y_log = true;
+    plot.add("generated", scaling_polygons.x, scaling_polygons.y, support::Series::Style::points);
+    std::vector<double> fx, fy;
+    for (double k : scaling_polygons.x) fx.push_back(k), fy.push_back(std::pow(2.0, k) - 1 + 2 * k * std::pow(2.0, k - 3));
+    plot.add("formula", fx, fy, support::Series::Style::line);
+    plot.save(ctx.artifact("thm-2.4-size.svg"));
+  }
+  support::ClaimResult r;
+  r.artifacts = {"thm-2.4-instances.csv", "thm-2.4-solve-time.svg", "thm-2.4-size.svg"};
+  std::ostringstream ours;
+  ours << cases.size() << " formulas (" << sat_count << " sat, " << unsat_count << " unsat): distance = ref iff sat in "
+       << cases.size() - failures << "/" << cases.size() << "; layout size 2^k-1+K*2^(k-3) polygons";
+  r.ours = ours.str();
+  r.comparisons = {
+      {"distance = ref iff satisfiable", "yes (App. D)",
+       std::to_string(cases.size() - failures) + " of " + std::to_string(cases.size()) + " formulas"},
+      {"distance > ref if unsatisfiable", "yes", std::to_string(unsat_count) + " unsatisfiable formulas checked"},
+      {"decoded assignment satisfies", "yes", failures == 0 ? "every optimal path" : "see CSV"},
+      {"polygons / vertices", "polynomial in k and K", "2^k - 1 + K 2^(k-3) polygons, 4 vertices each (exponential in k)"},
+  };
+  r.measured = {{"formulas", cases.size()}, {"satisfiable", sat_count}, {"unsatisfiable", unsat_count},
+                {"failures", failures}};
+  r.details =
+      "Satisfiability is decided by CaDiCaL (C++ API) and, as a second opinion, by enumerating the 2^k assignments. "
+      "Every instance is generated by `reduce 3sat-jumpgrid`, validated exactly (simple, pairwise disjoint polygons), "
+      "solved by the bitset BFS (cross-checked by the queue BFS on boxes up to 2*10^6 points), its path replayed "
+      "by the independent checker and decoded. The generator uses the lane layout of docs/reduction-3sat.md, "
+      "which rests on the reference lemma (distance = ref iff a monotone walk on S + 4Z^2 exists) but spends one "
+      "lane per assignment; App. D's polynomial-size compression by periodic slanted strips is not implemented.";
+  if (failures > 0) {
+    r.verdict = support::Verdict::failed;
+    r.reason = std::to_string(failures) + " formulas failed a check; first: " + first_failure;
+  } else {
+    r.verdict = support::Verdict::deviates;
+    r.reason =
+        "distance = ref iff satisfiable holds on every formula of the family, but our generator's layout has "
+        "2^k - 1 + K 2^(k-3) polygons (exponential in k), so it does not exhibit the polynomial-size reduction "
+        "that NP-hardness needs; App. D's periodic-strip gadgets are not implemented";
+  }
+  return r;
+}
+
+}  // namespace
+
+std::vector<support::Claim> jumpgrid_claims() {
+  return {{"thm-2.4", "§2.4, App. D", "3-SAT reduces to the 2D discrete jump shortest path problem",
+           "the 2D discrete jump shortest path problem is NP-hard: distance = ref iff the 3-CNF is satisfiable",
+           run_thm_2_4}};
+}
+
+}  // namespace footlab::reductions
