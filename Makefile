@@ -8,6 +8,8 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 GENERATOR := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 REPORT ?= report
+# ccache keys on paths relative to the checkout, so that clones share the cache.
+export CCACHE_BASEDIR := $(CURDIR)
 
 .PHONY: deps configure build run test bench sanitize clean
 

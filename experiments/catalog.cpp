@@ -1,6 +1,13 @@
 #include "experiments/catalog.hpp"
 
+#include "automata/claims.hpp"
+#include "automata/claims_ii.hpp"
+#include "reductions/subset_sum_claims.hpp"
 #include "bounds/claims.hpp"
+#include "geometry/claims.hpp"
+#include "planners/wpg/claims.hpp"
+#include "reductions/jumpgrid_claims.hpp"
+#include "planners/approx/claims.hpp"
 
 namespace footlab::experiments {
 
@@ -14,6 +21,13 @@ void append(std::vector<T>& to, std::vector<T> from) {
 std::vector<support::Claim> all_claims() {
   std::vector<support::Claim> claims;
   append(claims, bounds::claims());
+  append(claims, geometry::claims());
+  append(claims, automata::claims());
+  append(claims, automata::claims_ii());
+  append(claims, reductions::subset_sum_claims());
+  append(claims, planners::wpg::claims());
+  append(claims, reductions::jumpgrid_claims());
+  append(claims, planners::approx::claims());
   return claims;
 }
 

@@ -7,5 +7,11 @@ namespace footlab::experiments {
 void add_reproduce_command(CLI::App& root);
 void add_sweep_command(CLI::App& root);
 void add_bounds_commands(CLI::App& root);
+void add_wpg_commands(CLI::App& root);
+void add_jumpgrid_commands(CLI::App& root);
+void add_approx_commands(CLI::App& root);
+void add_geometry_commands(CLI::App& root);
+void add_automata_commands(CLI::App& root);
+void add_automata_ii_commands(CLI::App& root);  // after add_automata_commands
 
 }  // namespace footlab::experiments

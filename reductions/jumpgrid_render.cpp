@@ -36,11 +36,11 @@ void label_lane_layout(support::Scene& scene, const JumpInstance& instance) {
   const double left = double(instance.start.x) - 2.8;
   if (clauses <= 40)
     for (std::int64_t i = 0; i < clauses; ++i)
-      scene.label({left, double(top - 4 * i) - 0.3}, "C" + std::to_string(i + 1), text, 10);
+      scene.label({left, double(top - 4 * i) - 0.3}, std::string("C") + std::to_string(i + 1), text, 10);
   const std::int64_t lanes = std::int64_t{1} << variables;
   if (lanes <= 32)
     for (std::int64_t g = 0; g < lanes; ++g)
-      scene.label({double(pitch * g) + 0.3, double(top) + 1.6}, "g" + std::to_string(g), text, 10);
+      scene.label({double(pitch * g) + 0.3, double(top) + 1.6}, std::string("g") + std::to_string(g), text, 10);
   scene.label({double(instance.start.x) + 3, double(instance.start.y) + 0.6}, "splitter: free row", text, 11);
   scene.label({double(instance.goal.x) - 12, double(instance.goal.y) - 1.6}, "merger: free row", text, 11);
 }

@@ -2,3 +2,13 @@
 footlab_test_suite(support DEPENDS footlab_support)
 footlab_test_suite(experiments DEPENDS footlab_experiments PkgConfig::LIBXML2)
 footlab_test_suite(bounds DEPENDS footlab_bounds)
+footlab_test_suite(planners/approx DEPENDS footlab_planners_approx PkgConfig::IPOPT)
+footlab_test_suite(automata DEPENDS footlab_automata)
+footlab_test_suite(reductions DEPENDS footlab_reductions)
+footlab_test_suite(geometry DEPENDS footlab_geometry)
+footlab_test_suite(planners/robot DEPENDS footlab_planners_robot)
+footlab_test_suite(planners/wpg DEPENDS footlab_planners_wpg)
+
+# Every command of the README's tour runs.
+add_test(NAME readme_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:footlab>)
+set_tests_properties(readme_examples PROPERTIES TIMEOUT 600)

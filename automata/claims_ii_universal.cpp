@@ -1,0 +1,267 @@
+// Claims thm-2.2.2 (the algorithm of App. A agrees with the 9 reachability queries of §2.2 plus
+// a graph search) and app-a-linear (its running time is linear in the machine's size).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <map>
+
+#include "automata/claims_ii.hpp"
+#include "automata/reach.hpp"
+#include "automata/universal.hpp"
+#include "automata/uturn_random.hpp"
+#include "automata/witness_check.hpp"
+#include "support/csv.hpp"
+#include "support/error.hpp"
+#include "support/figure.hpp"
+#include "support/parallel.hpp"
+#include "support/progress.hpp"
+#include "support/rng.hpp"
+
+namespace footlab::automata {
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+// CPU time of the calling thread: the timing of app-a-linear does not count the time other
+// processes of a loaded machine take from us.
+double thread_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// §2.2: universal from q0 iff every state is reachable from q0 (graph search) and
+// (q0, u, v) is reachable from (q0, 0, 0) for the 9 vectors (u, v) in {-1, 0, 1}^2.
+bool universal_by_queries(const Machine& m, StateId q0, std::uint64_t& queries) {
+  std::vector<char> seen(m.state_count(), 0);
+  std::vector<StateId> queue{q0};
+  seen[q0] = 1;
+  const auto out = m.outgoing();
+  for (std::size_t h = 0; h < queue.size(); ++h)
+    for (TransitionId t : out[queue[h]])
+      if (!seen[m.transition(t).to]) seen[m.transition(t).to] = 1, queue.push_back(m.transition(t).to);
+  if (queue.size() != m.state_count()) return false;
+  for (int u = -1; u <= 1; ++u)
+    for (int v = -1; v <= 1; ++v) {
+      ++queries;
+      ReachQuery q{&m, Configuration{q0, 0, 0}, Configuration{q0, u, v}};
+      if (!reach(q).reachable) return false;
+    }
+  return true;
+}
+
+BigInt huge(support::Rng& rng) {
+  BigInt v = 0;
+  for (int i = 0; i < 4; ++i) v = v * BigInt("18446744073709551616") + BigInt(std::to_string(rng.next()));
+  return rng.coin(0.5) ? BigInt(-v) : v;
+}
+
+struct Row {
+  std::size_t states = 0, transitions = 0;
+  Obstruction obstruction = Obstruction::none;
+  bool ours = false, reference = false, involution_found = false;
+  UniversalStep step = UniversalStep::none;
+  double ours_seconds = 0, reference_seconds = 0;
+  std::uint64_t queries = 0;
+  int witnesses = 0, witnesses_replayed = 0;
+  std::string error;
+};
+
+Row run_one(std::uint64_t seed) {
+  support::Rng rng(seed);
+  RandomUturnSpec spec;
+  spec.states = 3 + rng.below(5);
+  spec.transitions = 3 + rng.below(8);
+  spec.max_weight = 1 + static_cast<std::int64_t>(rng.below(3));
+  const std::uint64_t pick = rng.below(8);
+  spec.obstruction = pick < 4 ? Obstruction::none : static_cast<Obstruction>(pick - 3);
+  const RandomUturnMachine rm = random_uturn_machine(spec, rng);
+  const Machine& m = rm.machine;
+  Row row;
+  row.states = m.state_count();
+  row.transitions = m.transition_count();
+  row.obstruction = rm.obstruction;
+  ensure(check_involution(m, rm.involution).ok, "thm-2.2.2: the generator broke conditions 1-2");
+  row.involution_found = search_involution(m).involution.has_value();
+  auto t0 = std::chrono::steady_clock::now();
+  const UniversalResult r = decide_universal(m, 0);
+  row.ours_seconds = seconds_since(t0);
+  row.ours = r.universal;
+  row.step = r.failed_step;
+  t0 = std::chrono::steady_clock::now();
+  row.reference = universal_by_queries(m, 0, row.queries);
+  row.reference_seconds = seconds_since(t0);
+  if (r.universal) {
+    UturnPaths uturn(m, rm.involution);
+    for (int k = 0; k < 2; ++k) {
+      const Configuration target{static_cast<StateId>(rng.below(m.state_count())), huge(rng), huge(rng)};
+      ++row.witnesses;
+      try {
+        const Witness w = universal_witness(m, r, uturn, target);
+        row.witnesses_replayed += check_witness(m, Configuration{0, 0, 0}, target, w).ok;
+      } catch (const std::exception& e) {
+        row.error = e.what();
+      }
+    }
+  }
+  return row;
+}
+
+support::ClaimResult run_universal_claim(const support::ClaimContext& ctx) {
+  const std::size_t n = ctx.quick() ? 300 : 2000;
+  std::vector<Row> rows(n);
+  support::Progress progress("thm-2.2.2 machines", n, ctx.progress);
+  support::parallel_for(n, ctx.jobs, [&](std::size_t i) {
+    rows[i] = run_one(support::derive_seed(ctx.seed, i));
+    progress.advance();
+  });
+  progress.finish();
+  support::CsvTable csv({"machine", "states", "transitions", "planted", "appendix_a", "nine_queries", "failed_step",
+                         "appendix_a_seconds", "queries_seconds", "queries", "witnesses", "replayed"});
+  std::size_t agree = 0, universal = 0, witnesses = 0, replayed = 0, found = 0;
+  double ours = 0, reference = 0;
+  std::map<std::string, std::size_t> steps;
+  std::string first_error;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Row& r = rows[i];
+    agree += r.ours == r.reference;
+    universal += r.reference;
+    witnesses += r.witnesses;
+    replayed += r.witnesses_replayed;
+    found += r.involution_found;
+    ours += r.ours_seconds;
+    reference += r.reference_seconds;
+    steps[to_string(r.step)]++;
+    if (first_error.empty() && !r.error.empty()) first_error = r.error;
+    csv.add_row({static_cast<long long>(i), static_cast<long long>(r.states), static_cast<long long>(r.transitions),
+                 to_string(r.obstruction), r.ours ? "true" : "false", r.reference ? "true" : "false", to_string(r.step),
+                 r.ours_seconds, r.reference_seconds, static_cast<long long>(r.queries),
+                 static_cast<long long>(r.witnesses), static_cast<long long>(r.witnesses_replayed)});
+  }
+  csv.write(ctx.artifact("universal.csv"));
+  support::ClaimResult res;
+  res.artifacts = {"universal.csv"};
+  support::Json by_step = support::Json::object();
+  for (const auto& [k, v] : steps) by_step[k] = v;
+  res.measured = {{"machines", n},           {"agree", agree},
+                  {"universal", universal},  {"not_universal", n - universal},
+                  {"failed_step", by_step},  {"witnesses", witnesses},
+                  {"replayed", replayed},    {"involution_search_found", found},
+                  {"appendix_a_seconds_total", ours}, {"queries_seconds_total", reference}};
+  res.ours = std::to_string(agree) + "/" + std::to_string(n) + " machines agree with the 9 queries (" +
+             std::to_string(universal) + " universal), " + std::to_string(replayed) + "/" + std::to_string(witnesses) +
+             " witnesses replay";
+  res.comparisons = {
+      {"answer of App. A vs 9 reachability queries + graph search", "equal (Thm 2.2.2)",
+       std::to_string(agree) + "/" + std::to_string(n) + " equal"},
+      {"universal / not universal", "-", std::to_string(universal) + " / " + std::to_string(n - universal)},
+      {"witnesses for random targets (|x|,|y| ~ 2^256)", "exist", std::to_string(replayed) + "/" + std::to_string(witnesses) + " replay"},
+      {"time: App. A vs queries (total)", "linear vs NP", support::format_number(ours) + " s vs " + support::format_number(reference) + " s"},
+      {"involution search (conditions 1-2)", "-", std::to_string(found) + "/" + std::to_string(n) + " found"}};
+  const bool balanced = universal * 5 >= n && (n - universal) * 5 >= n;
+  if (agree == n && replayed == witnesses && found == n) {
+    res.verdict = balanced ? support::Verdict::reproduced : support::Verdict::deviates;
+    if (!balanced) res.reason = "the random machines are not balanced between universal and not";
+  } else {
+    res.verdict = support::Verdict::failed;
+    res.reason = std::to_string(n - agree) + " disagreements, " + std::to_string(witnesses - replayed) +
+                 " witnesses not replayed, " + std::to_string(n - found) + " involutions not found" +
+                 (first_error.empty() ? "" : "; first error: " + first_error);
+  }
+  res.details = "Random machines closed under a random involution (conditions 1-2 of Def. 2.2.4) with planted "
+                "zero-displacement U-turn paths (condition 3), half of them with an obstruction planted (parity of x, "
+                "gcd of x, a congruence y = c x mod m, an unreachable state). Each is decided by the four steps of "
+                "Appendix A and, independently, by a graph search plus the 9 reachability queries of §2.2 with the smt "
+                "engine. For every universal machine two random targets with 256-bit counters get a compressed witness, "
+                "replayed by the independent checker without expansion.";
+  return res;
+}
+
+support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
+  std::vector<std::size_t> sizes = {1000, 3000, 10000, 30000, 100000};
+  if (!ctx.quick()) sizes.insert(sizes.end(), {300000, 1000000});
+  support::CsvTable csv({"transitions", "states", "conditions_1_2_seconds", "appendix_a_seconds", "total_seconds",
+                         "nanoseconds_per_transition", "universal"});
+  std::vector<double> xs, ys, per;
+  support::Progress progress("app-a-linear sizes", sizes.size(), ctx.progress);
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    support::Rng rng(support::derive_seed(ctx.seed, k));
+    RandomUturnSpec spec;
+    spec.states = sizes[k] / 10;
+    spec.transitions = sizes[k] / 2 - spec.states - spec.states / 2;
+    spec.max_weight = 1'000'000;
+    const RandomUturnMachine rm = random_uturn_machine(spec, rng);
+    double best_check = 1e300, best_decide = 1e300;
+    bool universal = false;
+    for (int rep = 0; rep < 5; ++rep) {
+      double t0 = thread_seconds();
+      const InvolutionCheck c = check_involution(rm.machine, rm.involution);
+      best_check = std::min(best_check, thread_seconds() - t0);
+      ensure(c.ok, "app-a-linear: conditions 1-2 fail on a generated machine");
+      t0 = thread_seconds();
+      universal = decide_universal(rm.machine, 0).universal;
+      best_decide = std::min(best_decide, thread_seconds() - t0);
+    }
+    const double total = best_check + best_decide;
+    const double m = static_cast<double>(rm.machine.transition_count());
+    xs.push_back(m);
+    ys.push_back(total);
+    per.push_back(total / m * 1e9);
+    csv.add_row({static_cast<long long>(m), static_cast<long long>(rm.machine.state_count()), best_check, best_decide,
+                 total, total / m * 1e9, universal ? "true" : "false"});
+    progress.advance();
+  }
+  progress.finish();
+  csv.write(ctx.artifact("linear-time.csv"));
+  // Least-squares slope of log(time) against log(size).
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double count = static_cast<double>(xs.size());
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    const double lx = std::log(xs[i]), ly = std::log(ys[i]);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  const double slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
+  const double spread = *std::max_element(per.begin(), per.end()) / *std::min_element(per.begin(), per.end());
+  support::LinePlot plot;
+  plot.title = "Universal reachability (App. A): time per transition";
+  plot.x_label = "transitions";
+  plot.y_label = "nanoseconds per transition (conditions 1-2 + steps 1-4)";
+  plot.x_log = true;
+  plot.add("measured", xs, per);
+  plot.y_range = std::array<double, 2>{0, 2 * *std::max_element(per.begin(), per.end())};
+  plot.save(ctx.artifact("linear-time.svg"));
+  support::ClaimResult res;
+  res.artifacts = {"linear-time.csv", "linear-time.svg"};
+  res.measured = {{"sizes", xs}, {"seconds", ys}, {"ns_per_transition", per}, {"slope", slope}, {"spread", spread}};
+  res.ours = "slope " + support::format_number(std::round(slope * 100) / 100) + ", per-transition time within a factor " +
+             support::format_number(std::round(spread * 100) / 100) + " from " + std::to_string(sizes.front()) + " to " +
+             std::to_string(sizes.back()) + " transitions";
+  res.comparisons = {{"complexity", "O(|(Q,T)|_B) (Thm 2.2.2)", "log-log slope " + support::format_number(slope)},
+                     {"time per transition, max / min", "constant (target: within 2x)", support::format_number(spread)},
+                     {"time at the largest size", "10^6 transitions < 2 s (target)",
+                      support::format_number(ys.back()) + " s at " + std::to_string(static_cast<long long>(xs.back()))}};
+  const bool ok = spread <= 2 && (ctx.quick() || ys.back() < 2);
+  res.verdict = ok ? support::Verdict::reproduced : support::Verdict::deviates;
+  if (!ok) res.reason = "time per transition varies by " + support::format_number(spread) + "x over the range";
+  res.details = "Random U-turn machines with weights up to 10^6, one tenth as many states as transitions. Timed: the "
+                "exact check of conditions 1-2 of Def. 2.2.4 (hash index of the transitions) and the four steps of "
+                "Appendix A; thread CPU time, best of 5 runs.";
+  return res;
+}
+}  // namespace
+
+support::Claim universal_claim() {
+  return {"thm-2.2.2", "§2.2.2, Thm 2.2.2, App. A", "universal reachability with U-turns",
+          "For machines with the U-turn property, universal reachability is decided in linear time; equivalently "
+          "to the 9 reachability queries of §2.2 plus a graph search",
+          run_universal_claim};
+}
+
+support::Claim linear_time_claim() {
+  return {"app-a-linear", "App. A", "universal reachability in linear time",
+          "The algorithm of Appendix A runs in time O(|(Q,T)|_B)", run_linear_claim};
+}
+
+}  // namespace footlab::automata

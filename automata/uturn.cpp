@@ -1,0 +1,403 @@
+#include "automata/uturn.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <string_view>
+
+#include "automata/reach.hpp"
+#include "automata/witness_check.hpp"
+#include "support/error.hpp"
+
+namespace footlab::automata {
+
+namespace {
+std::size_t hash_bigint(const BigInt& v) {
+  const mpz_srcptr z = v.get_mpz_t();
+  const std::size_t limbs = mpz_size(z);
+  std::string_view bytes(reinterpret_cast<const char*>(mpz_limbs_read(z)), limbs * sizeof(mp_limb_t));
+  return std::hash<std::string_view>{}(bytes) ^ (mpz_sgn(z) < 0 ? 0x9e3779b97f4a7c15ULL : 0);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+std::size_t TransitionIndex::Hash::operator()(const Key& k) const {
+  std::size_t h = k.from * 0x100000001b3ULL ^ (k.to + 0x9e3779b9);
+  h ^= hash_bigint(k.dx) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  h ^= hash_bigint(k.dy) + 0x7f4a7c159e3779b9ULL + (h << 6) + (h >> 2);
+  return h;
+}
+
+namespace {
+std::uint64_t mix(std::uint64_t h) {  // splitmix64 finaliser
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebULL;
+  return h ^ (h >> 31);
+}
+std::uint64_t small_hash(StateId from, std::int64_t dx, std::int64_t dy, StateId to) {
+  return mix(mix(mix(from * 0x9e3779b97f4a7c15ULL + to) + static_cast<std::uint64_t>(dx)) + static_cast<std::uint64_t>(dy));
+}
+}  // namespace
+
+TransitionIndex::TransitionIndex(const Machine& m) : machine_(&m) {
+  const BigInt limit = BigInt(1) << 62;
+  dx_.resize(m.transition_count());
+  dy_.resize(m.transition_count());
+  for (TransitionId t = 0; t < m.transition_count() && small_; ++t) {
+    const Transition& tr = m.transition(t);
+    small_ = abs(tr.dx) < limit && abs(tr.dy) < limit && m.transition_count() < (1u << 31);
+    if (small_) dx_[t] = tr.dx.get_si(), dy_[t] = tr.dy.get_si();
+  }
+  if (small_) {
+    std::size_t capacity = 16;
+    while (capacity < 2 * m.transition_count()) capacity *= 2;
+    slots_.assign(capacity, 0);
+    for (TransitionId t = 0; t < m.transition_count(); ++t) {
+      const Transition& tr = m.transition(t);
+      if (find_small(tr.from, dx_[t], dy_[t], tr.to)) continue;  // a repeated tuple: keep the first
+      std::size_t i = small_hash(tr.from, dx_[t], dy_[t], tr.to) & (capacity - 1);
+      while (slots_[i]) i = (i + 1) & (capacity - 1);
+      slots_[i] = static_cast<std::uint32_t>(t + 1);
+    }
+    return;
+  }
+  dx_.clear();
+  dy_.clear();
+  index_.reserve(m.transition_count() * 2);
+  for (TransitionId t = 0; t < m.transition_count(); ++t) {
+    const Transition& tr = m.transition(t);
+    index_.emplace(Key{tr.from, tr.to, tr.dx, tr.dy}, t);
+  }
+}
+
+std::optional<TransitionId> TransitionIndex::find_small(StateId from, std::int64_t dx, std::int64_t dy, StateId to) const {
+  const std::size_t mask = slots_.size() - 1;
+  for (std::size_t i = small_hash(from, dx, dy, to) & mask; slots_[i]; i = (i + 1) & mask) {
+    const TransitionId t = slots_[i] - 1;
+    if (dx_[t] == dx && dy_[t] == dy) {
+      const Transition& tr = machine_->transition(t);
+      if (tr.from == from && tr.to == to) return t;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<TransitionId> TransitionIndex::find(StateId from, const BigInt& dx, const BigInt& dy, StateId to) const {
+  if (small_) {
+    const BigInt limit = BigInt(1) << 62;
+    if (!(abs(dx) < limit && abs(dy) < limit)) return std::nullopt;
+    return find_small(from, dx.get_si(), dy.get_si(), to);
+  }
+  auto it = index_.find(Key{from, to, dx, dy});
+  if (it == index_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<TransitionId> TransitionIndex::find_negated(StateId from, TransitionId t, StateId to) const {
+  if (small_) return find_small(from, -dx_[t], -dy_[t], to);
+  const Transition& tr = machine_->transition(t);
+  return find(from, -tr.dx, -tr.dy, to);
+}
+
+InvolutionCheck check_involution(const Machine& m, const Involution& inv) {
+  InvolutionCheck out;
+  if (inv.size() != m.state_count()) {
+    out.reason = "the involution has " + std::to_string(inv.size()) + " images for " +
+                 std::to_string(m.state_count()) + " states";
+    return out;
+  }
+  for (StateId q = 0; q < inv.size(); ++q) {
+    if (inv[q] >= m.state_count() || inv[inv[q]] != q) {
+      out.reason = "condition 1 of Def. 2.2.4 fails: (" + m.state_name(q) + "^T)^T != " + m.state_name(q);
+      return out;
+    }
+  }
+  const TransitionIndex index(m);
+  out.image.resize(m.transition_count());
+  for (TransitionId t = 0; t < m.transition_count(); ++t) {
+    const Transition& tr = m.transition(t);
+    auto u = index.find_negated(inv[tr.from], t, inv[tr.to]);
+    if (!u) {
+      out.reason = "condition 2 of Def. 2.2.4 fails: transition (" + m.state_name(tr.from) + ", " + tr.dx.get_str() +
+                   ", " + tr.dy.get_str() + ", " + m.state_name(tr.to) + ") has no image (" +
+                   m.state_name(inv[tr.from]) + ", " + BigInt(-tr.dx).get_str() + ", " + BigInt(-tr.dy).get_str() +
+                   ", " + m.state_name(inv[tr.to]) + ")";
+      out.image.clear();
+      return out;
+    }
+    out.image[t] = *u;
+  }
+  out.ok = true;
+  return out;
+}
+
+namespace {
+// The multiset of outgoing and incoming displacements of a state, negated or not: condition 2
+// maps the outgoing transitions of q bijectively onto the negated ones of q^T, so
+// signature(q^T) = negated signature(q) is necessary.
+std::string signature(const Machine& m, const std::vector<std::vector<TransitionId>>& out,
+                      const std::vector<std::vector<TransitionId>>& in, StateId q, bool negate) {
+  auto list = [&](const std::vector<TransitionId>& ids) {
+    std::vector<std::string> items;
+    items.reserve(ids.size());
+    for (TransitionId t : ids) {
+      const Transition& tr = m.transition(t);
+      items.push_back(BigInt(negate ? -tr.dx : tr.dx).get_str() + "," + BigInt(negate ? -tr.dy : tr.dy).get_str());
+    }
+    std::sort(items.begin(), items.end());
+    std::string s;
+    for (auto& i : items) s += i + ";";
+    return s;
+  };
+  return list(out[q]) + "|" + list(in[q]);
+}
+}  // namespace
+
+InvolutionSearch search_involution(const Machine& m, std::uint64_t max_nodes) {
+  const auto start = std::chrono::steady_clock::now();
+  InvolutionSearch result;
+  const std::size_t n = m.state_count();
+  const auto out = m.outgoing();
+  std::vector<std::vector<TransitionId>> in(n);
+  for (TransitionId t = 0; t < m.transition_count(); ++t) in[m.transition(t).to].push_back(t);
+  std::map<std::string, std::vector<StateId>> by_signature;
+  std::vector<std::string> negated(n);
+  for (StateId q = 0; q < n; ++q) {
+    by_signature[signature(m, out, in, q, false)].push_back(q);
+    negated[q] = signature(m, out, in, q, true);
+  }
+  result.signature_classes = by_signature.size();
+  std::vector<std::vector<StateId>> candidates(n);
+  for (StateId q = 0; q < n; ++q) {
+    auto it = by_signature.find(negated[q]);
+    if (it == by_signature.end()) {
+      result.seconds = seconds_since(start);
+      return result;  // no state can be q^T
+    }
+    candidates[q] = it->second;
+  }
+  const TransitionIndex index(m);
+  constexpr StateId kNone = static_cast<StateId>(-1);
+  std::vector<StateId> image(n, kNone);
+  // The transitions at q whose other end is assigned must have their image.
+  auto consistent_at = [&](StateId q) {
+    for (TransitionId t : out[q]) {
+      const Transition& tr = m.transition(t);
+      if (image[tr.to] != kNone && !index.find_negated(image[q], t, image[tr.to])) return false;
+    }
+    for (TransitionId t : in[q]) {
+      const Transition& tr = m.transition(t);
+      if (image[tr.from] != kNone && !index.find_negated(image[tr.from], t, image[q])) return false;
+    }
+    return true;
+  };
+  bool exhausted = false;
+  std::function<bool()> solve = [&]() -> bool {
+    // Most constrained unassigned state first (fewest free candidates).
+    StateId best = kNone;
+    std::size_t best_count = 0;
+    for (StateId q = 0; q < n; ++q) {
+      if (image[q] != kNone) continue;
+      std::size_t c = 0;
+      for (StateId p : candidates[q]) c += image[p] == kNone;
+      if (best == kNone || c < best_count) best = q, best_count = c;
+      if (c == 0) return false;
+    }
+    if (best == kNone) return true;
+    for (StateId p : candidates[best]) {
+      if (image[p] != kNone) continue;
+      if (++result.nodes > max_nodes) {
+        exhausted = true;
+        return false;
+      }
+      image[best] = p;
+      image[p] = best;
+      if (consistent_at(best) && consistent_at(p) && solve()) return true;
+      image[best] = kNone;
+      image[p] = kNone;
+      if (exhausted) return false;
+    }
+    return false;
+  };
+  if (solve()) {
+    ensure(check_involution(m, image).ok, "search_involution: the involution found violates Def. 2.2.4");
+    result.involution = image;
+  }
+  result.exhausted = exhausted;
+  result.seconds = seconds_since(start);
+  return result;
+}
+
+Involution involution_from_json(const Machine& m, const support::JsonField& field) {
+  field.expect_object();
+  std::vector<std::optional<StateId>> map(m.state_count());
+  for (auto it = field.json().begin(); it != field.json().end(); ++it) {
+    const support::JsonField value = field[it.key()];
+    auto q = m.find_state(it.key());
+    if (!q) value.fail("unknown state '" + it.key() + "'");
+    if (!value.json().is_string()) value.fail("expected a state name (string)");
+    auto p = m.find_state(value.as_string());
+    if (!p) value.fail("unknown state '" + value.as_string() + "'");
+    map[*q] = *p;
+  }
+  Involution inv(m.state_count());
+  for (StateId q = 0; q < m.state_count(); ++q) {
+    if (!map[q]) field.fail("no image for state '" + m.state_name(q) + "'");
+    inv[q] = *map[q];
+  }
+  for (StateId q = 0; q < m.state_count(); ++q)
+    if (inv[inv[q]] != q)
+      field[m.state_name(q)].fail("not an involution: " + m.state_name(q) + " -> " + m.state_name(inv[q]) + " -> " +
+                                  m.state_name(inv[inv[q]]) + " (condition 1 of Def. 2.2.4)");
+  return inv;
+}
+
+Involution read_involution(const Machine& m, const std::filesystem::path& path) {
+  const support::Json doc = support::read_json_file(path);
+  return involution_from_json(m, support::JsonField(doc, support::json_root_name(path)));
+}
+
+std::optional<Involution> machine_involution(const Machine& m, const std::string& where) {
+  if (!m.uturn) return std::nullopt;
+  const Involution& inv = *m.uturn;
+  for (StateId q = 0; q < m.state_count(); ++q)
+    if (inv[inv[q]] != q)
+      throw InputError(where + ": uturn." + m.state_name(q), "not an involution: " + m.state_name(q) + " -> " +
+                                                              m.state_name(inv[q]) + " -> " +
+                                                              m.state_name(inv[inv[q]]) + " (condition 1 of Def. 2.2.4)");
+  return inv;
+}
+
+support::Json involution_to_json(const Machine& m, const Involution& inv) {
+  support::Json j = support::Json::object();
+  for (StateId q = 0; q < inv.size(); ++q) j[m.state_name(q)] = m.state_name(inv[q]);
+  return j;
+}
+
+Path involute(const Path& path, const std::vector<TransitionId>& image) {
+  Path out;
+  out.reserve(path.size());
+  for (TransitionId t : path) out.push_back(image.at(t));
+  return out;
+}
+
+void append(Path& to, const Path& from) { to.insert(to.end(), from.begin(), from.end()); }
+
+Path expand_witness(const Witness& w, std::uint64_t max_length, const std::string& what) {
+  if (w.expanded_length() > BigInt(static_cast<unsigned long>(max_length)))
+    throw InputError(what, "the path has " + w.expanded_length().get_str() + " transitions, more than " +
+                               std::to_string(max_length) + " that an explicit walk may hold");
+  Path out;
+  std::size_t next_cycle = 0;
+  for (std::size_t p = 0; p <= w.walk.size(); ++p) {
+    for (; next_cycle < w.cycles.size() && w.cycles[next_cycle].position == p; ++next_cycle) {
+      const CycleInsertion& c = w.cycles[next_cycle];
+      for (unsigned long r = 0; r < c.repetitions.get_ui(); ++r) append(out, c.cycle);
+    }
+    if (p < w.walk.size()) out.push_back(w.walk[p]);
+  }
+  return out;
+}
+
+UturnPaths::UturnPaths(const Machine& m, Involution inv) : machine_(&m), involution_(std::move(inv)) {
+  InvolutionCheck check = check_involution(m, involution_);
+  if (!check.ok) throw InputError("uturn", check.reason);
+  image_ = std::move(check.image);
+  cache_.resize(m.state_count());
+}
+
+const Path& UturnPaths::at(StateId q) {
+  if (cache_[q]) return *cache_[q];
+  if (involution_[q] == q) return cache_[q].emplace();
+  ++queries_;
+  ReachQuery query{machine_, Configuration{q, 0, 0}, Configuration{involution_[q], 0, 0}};
+  ReachResult r = reach(query);
+  if (!r.reachable)
+    throw InputError("uturn", "condition 3 of Def. 2.2.4 fails: " + machine_->state_name(involution_[q]) +
+                                  " is not reachable from " + machine_->state_name(q) + " with displacement (0, 0)");
+  return cache_[q].emplace(expand_witness(*r.witness, 1'000'000, "uturn path of " + machine_->state_name(q)));
+}
+
+UturnReport check_uturn(const Machine& m, const std::optional<Involution>& given) {
+  const auto start = std::chrono::steady_clock::now();
+  UturnReport report;
+  if (given) {
+    report.involution = given;
+  } else {
+    report.searched = true;
+    report.search = search_involution(m);
+    if (!report.search.involution) {
+      report.reason = report.search.exhausted
+                          ? "the search for an involution stopped after " + std::to_string(report.search.nodes) +
+                                " assignments without an answer"
+                          : "no permutation satisfies conditions 1 and 2 of Def. 2.2.4";
+      report.seconds = seconds_since(start);
+      return report;
+    }
+    report.involution = report.search.involution;
+  }
+  const InvolutionCheck check = check_involution(m, *report.involution);
+  if (!check.ok) {
+    report.reason = check.reason;
+    report.seconds = seconds_since(start);
+    return report;
+  }
+  const Involution& inv = *report.involution;
+  report.witnesses.resize(m.state_count());
+  for (StateId q = 0; q < m.state_count(); ++q) {
+    if (inv[q] == q) {
+      report.witnesses[q] = Witness{};
+      continue;
+    }
+    // (q^T)^T = q: the U-turn of q^T is the image of the one of q, so one query per pair.
+    if (inv[q] < q && report.witnesses[inv[q]]) {
+      Witness w = *report.witnesses[inv[q]];
+      w.walk = involute(w.walk, check.image);
+      for (auto& c : w.cycles) c.cycle = involute(c.cycle, check.image);
+      const Configuration from{q, 0, 0}, to{inv[q], 0, 0};
+      ensure(check_witness(m, from, to, w).ok, "check_uturn: the involuted U-turn path does not replay");
+      report.witnesses[q] = std::move(w);
+      continue;
+    }
+    ReachQuery query{&m, Configuration{q, 0, 0}, Configuration{inv[q], 0, 0}};
+    ReachResult r = reach(query);
+    if (!r.reachable) {
+      report.reason = "condition 3 of Def. 2.2.4 fails: " + m.state_name(inv[q]) + " is not reachable from " +
+                      m.state_name(q) + " with displacement (0, 0)";
+      report.seconds = seconds_since(start);
+      return report;
+    }
+    report.witnesses[q] = std::move(r.witness);
+  }
+  report.uturn = true;
+  report.reason = "conditions 1-3 of Def. 2.2.4 hold";
+  report.seconds = seconds_since(start);
+  return report;
+}
+
+support::Json uturn_report_to_json(const Machine& m, const UturnReport& r) {
+  support::Json j;
+  j["uturn"] = r.uturn;
+  j["involution"] = r.involution ? involution_to_json(m, *r.involution) : support::Json(nullptr);
+  j["reason"] = r.reason;
+  j["searched"] = r.searched;
+  if (r.searched)
+    j["search"] = {{"nodes", r.search.nodes},
+                   {"signature_classes", r.search.signature_classes},
+                   {"exhausted", r.search.exhausted},
+                   {"seconds", r.search.seconds}};
+  support::Json paths = support::Json::object();
+  for (StateId q = 0; q < r.witnesses.size(); ++q)
+    if (r.witnesses[q]) paths[m.state_name(q)] = witness_to_json(m, *r.witnesses[q]);
+  j["uturn_paths"] = std::move(paths);
+  j["seconds"] = r.seconds;
+  return j;
+}
+
+}  // namespace footlab::automata

@@ -1,0 +1,132 @@
+// Benchmarks of the walking pattern generator, each beside its baseline in the same binary:
+// half-step generation (closed-form boundary solve vs the thesis's dichotomy), a transition
+// sampled at 5 ms with IK (analytic vs numeric IK), f_sigma of one transition (lower-bound
+// pruning vs every FCL pair at every sample), and one leg IK (analytic vs Newton).
+#include <benchmark/benchmark.h>
+
+#include <time.h>
+#include <functional>
+
+#include "planners/wpg/feasibility.hpp"
+#include "planners/wpg/sampling.hpp"
+
+namespace {
+
+using namespace footlab::planners;
+
+const robot::Robot& R() { return robot::default_robot(); }
+const wpg::Placement kStep{0.2, -0.19, 0.17};
+
+double thread_cpu_ns() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
+}
+
+// Mean thread CPU time of `f` in nanoseconds over enough repetitions to last ~0.2 s (CPU time,
+// so that the ratio survives a loaded machine).
+double mean_ns(const std::function<void()>& f) {
+  int reps = 1;
+  for (;;) {
+    const double t0 = thread_cpu_ns();
+    for (int i = 0; i < reps; ++i) f();
+    const double ns = thread_cpu_ns() - t0;
+    if (ns > 2e8 || reps > (1 << 24)) return ns / reps;
+    reps *= 4;
+  }
+}
+
+// Sets "baseline_ns" and "speedup" (baseline / ours) from side-by-side timings.
+void report_against(benchmark::State& state, const std::function<void()>& ours, const std::function<void()>& baseline) {
+  const double o = mean_ns(ours), b = mean_ns(baseline);
+  state.counters["ours_ns"] = o;
+  state.counters["baseline_ns"] = b;
+  state.counters["speedup"] = b / o;
+}
+
+void BM_HalfStep(benchmark::State& state) {
+  auto make = [](wpg::BoundarySolve solve) {
+    return [solve] {
+      wpg::HalfStep h(R(), wpg::HalfStepKind::upward, robot::Side::left, {0, 0, 0}, kStep, solve);
+      benchmark::DoNotOptimize(h);
+    };
+  };
+  const auto ours = make(wpg::BoundarySolve::closed_form), baseline = make(wpg::BoundarySolve::dichotomy);
+  for (auto _ : state) ours();
+  report_against(state, ours, baseline);
+}
+BENCHMARK(BM_HalfStep)->Unit(benchmark::kMicrosecond);
+
+// The transition sampled at 5 ms; the baseline replaces the analytic IK by Newton-Raphson
+// warm-started from the previous sample.
+std::vector<wpg::Sample> sample_with_numeric_ik(const wpg::Sequence& seq) {
+  const double dt = R().gait.sample_dt;
+  std::vector<wpg::Sample> out;
+  robot::LegAngles start[2] = {{0, 0, -0.4, 0.8, -0.4, 0}, {0, 0, -0.4, 0.8, -0.4, 0}};
+  for (double t = 0; t <= seq.duration() + 1e-9; t += dt) {
+    wpg::Sample s;
+    s.t = t;
+    s.state = seq.at(t);
+    const robot::Pose waist = wpg::waist_pose(R(), s.state);
+    for (robot::Side side : {robot::Side::right, robot::Side::left}) {
+      const auto q = robot::numeric_leg_ik(R(), side, waist, wpg::foot_pose(s.state, side), start[static_cast<int>(side)]);
+      s.reachable = s.reachable && q.has_value();
+      if (q) robot::set_leg_angles(s.q, side, *q), start[static_cast<int>(side)] = *q;
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+void BM_TransitionSampledWithIK(benchmark::State& state) {
+  const auto ours = [] {
+    const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
+    benchmark::DoNotOptimize(wpg::sample(R(), seq, R().gait.sample_dt));
+  };
+  const auto baseline = [] {
+    const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
+    benchmark::DoNotOptimize(sample_with_numeric_ik(seq));
+  };
+  for (auto _ : state) ours();
+  report_against(state, ours, baseline);
+  state.counters["samples"] = static_cast<double>(wpg::sample(R(), wpg::make_walk(R(), robot::Side::left, {kStep}),
+                                                              R().gait.sample_dt).size());
+}
+BENCHMARK(BM_TransitionSampledWithIK)->Unit(benchmark::kMicrosecond);
+
+void BM_FSigma(benchmark::State& state) {
+  const robot::SelfCollision collision(R());
+  const auto ours = [&] {
+    const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
+    benchmark::DoNotOptimize(wpg::evaluate_feasibility(R(), collision, wpg::sample(R(), seq, R().gait.sample_dt)));
+  };
+  // Baseline: the same f_sigma with every non-adjacent pair's FCL distance at every sample.
+  const auto baseline = [&] {
+    const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
+    const auto samples = wpg::sample(R(), seq, R().gait.sample_dt);
+    double sc = 1e9;
+    for (const auto& s : samples) {
+      const auto frames = robot::body_frames(R(), wpg::waist_pose(R(), s.state), s.q);
+      for (const auto& [a, b] : collision.pairs()) sc = std::min(sc, collision.pair_distance(frames, a, b));
+    }
+    benchmark::DoNotOptimize(sc);
+    benchmark::DoNotOptimize(wpg::multibody_zmp(R(), samples));
+  };
+  for (auto _ : state) ours();
+  report_against(state, ours, baseline);
+}
+BENCHMARK(BM_FSigma)->Unit(benchmark::kMicrosecond);
+
+void BM_LegIK(benchmark::State& state) {
+  const robot::Pose waist = robot::yaw_pose(0.05, -0.05, R().gait.waist_height, 0.1);
+  const robot::Pose foot = robot::yaw_pose(0.2, -0.19, 0.05, 0.17);
+  const auto ours = [&] { benchmark::DoNotOptimize(robot::leg_ik(R(), robot::Side::right, waist, foot)); };
+  const auto baseline = [&] {
+    benchmark::DoNotOptimize(robot::numeric_leg_ik(R(), robot::Side::right, waist, foot, {0, 0, -0.4, 0.8, -0.4, 0}));
+  };
+  for (auto _ : state) ours();
+  report_against(state, ours, baseline);
+}
+BENCHMARK(BM_LegIK)->Unit(benchmark::kNanosecond);
+
+}  // namespace

@@ -1,0 +1,181 @@
+// footlab 2cm reach|check|from-steps and footlab reduce subset-sum (Chapter 2).
+#include <iostream>
+
+#include "automata/reach.hpp"
+#include "automata/stepping.hpp"
+#include "automata/witness_check.hpp"
+#include "experiments/cli_automata_ii.hpp"
+#include "experiments/cli_common.hpp"
+#include "experiments/cli_reduce.hpp"
+#include "experiments/commands.hpp"
+#include "reductions/subset_sum.hpp"
+#include "support/error.hpp"
+
+namespace footlab::experiments {
+
+namespace {
+
+struct ReachOptions {
+  std::string machine, from, to, engine = "smt";
+  std::int64_t box = 1000;
+  bool json = false;
+};
+
+void run_reach(const ReachOptions& o) {
+  // --engine fourvec: Thm 2.3.2 / App. B, with the machine's finite guards (experiments/cli_automata_ii.cpp).
+  if (o.engine == "fourvec") return run_reach_fourvec(o.machine, o.from, o.to, o.json);
+  const automata::Machine m = automata::read_machine(o.machine);
+  automata::ReachQuery q;
+  q.machine = &m;
+  q.source = automata::parse_configuration(m, o.from, "--from");
+  q.target = automata::parse_configuration(m, o.to, "--to");
+  q.engine = automata::parse_engine(o.engine, "--engine");
+  q.box = o.box;
+  const automata::ReachResult r = automata::reach(q);
+  if (o.json) return print_json(automata::reach_result_to_json(m, q, r));
+  std::cout << (r.reachable ? "reachable" : "unreachable") << " (engine " << o.engine
+            << (q.engine == automata::Engine::bfs ? ", box " + std::to_string(o.box) : std::string()) << ", "
+            << r.stats.seconds << " s)\n";
+  if (r.witness)
+    std::cout << "witness: walk of " << r.witness->walk.size() << " transitions, " << r.witness->cycles.size()
+              << " counted cycles, expanded length " << r.witness->expanded_length().get_str() << " (replayed)\n";
+}
+
+struct CheckOptions {
+  std::string machine, from, to, witness;
+  bool json = false;
+};
+
+void run_check(const CheckOptions& o) {
+  const automata::Machine m = automata::read_machine(o.machine);
+  const auto source = automata::parse_configuration(m, o.from, "--from");
+  const auto target = automata::parse_configuration(m, o.to, "--to");
+  const support::Json doc = support::read_json_file(o.witness);
+  support::JsonField root(doc, o.witness);
+  // Accepts a bare witness or the output of `2cm reach --json` (its "witness" field).
+  const support::JsonField field = root.has("walk") ? root : root["witness"];
+  const automata::Witness w = automata::witness_from_json(m, field);
+  const automata::WitnessCheck check = automata::check_witness(m, source, target, w);
+  if (o.json) return print_json({{"valid", check.ok}, {"failure", check.failure}});
+  std::cout << (check.ok ? "valid witness" : "invalid witness: " + check.failure) << "\n";
+}
+
+struct FromStepsOptions {
+  std::string steps, output;
+  double resolution = 0;
+  bool json = false;
+};
+
+void run_from_steps(const FromStepsOptions& o) {
+  const automata::SteppingCapabilities caps = automata::read_stepping(o.steps);
+  const automata::SteppingMachine sm = automata::stepping_to_machine(caps, o.resolution);
+  if (!o.output.empty()) automata::write_machine(o.output, sm.machine);
+  support::Json report = {{"states", sm.machine.state_count()},
+                          {"transitions", sm.machine.transition_count()},
+                          {"resolution", sm.resolution},
+                          {"max_snapping_error", sm.max_snapping_error},
+                          {"output", o.output.empty() ? support::Json(nullptr) : support::Json(o.output)}};
+  if (o.output.empty()) report["machine"] = automata::machine_to_json(sm.machine);
+  if (o.json || o.output.empty()) return print_json(report);
+  std::cout << sm.machine.state_count() << " states, " << sm.machine.transition_count()
+            << " transitions, largest snapping error " << sm.max_snapping_error << " -> " << o.output << "\n";
+}
+
+struct SubsetSumOptions {
+  std::string items, target, output;
+  bool json = false, solve = false;
+};
+
+std::vector<support::BigInt> parse_bigint_list(const std::string& text, const std::string& flag) {
+  std::vector<support::BigInt> values;
+  for (const std::string& part : split(text, ',')) {
+    auto v = support::parse_bigint(part);
+    if (!v) throw InputError(flag, "'" + part + "' is not an integer (expected a comma-separated list)");
+    values.push_back(*v);
+  }
+  return values;
+}
+
+void run_subset_sum(const SubsetSumOptions& o) {
+  reductions::SubsetSumInstance instance;
+  instance.items = parse_bigint_list(o.items, "--items");
+  auto b = support::parse_bigint(o.target);
+  if (!b) throw InputError("--target", "'" + o.target + "' is not an integer");
+  instance.target = *b;
+  const reductions::SubsetSumReduction r = reductions::reduce_subset_sum(instance);
+  if (!o.output.empty()) automata::write_machine(o.output, r.machine);
+  support::Json doc = {{"from", automata::configuration_to_json(r.machine, r.source)},
+                       {"to", automata::configuration_to_json(r.machine, r.target)},
+                       {"states", r.machine.state_count()},
+                       {"transitions", r.machine.transition_count()},
+                       {"output", o.output.empty() ? support::Json(nullptr) : support::Json(o.output)}};
+  if (o.output.empty() && o.json) doc["machine"] = automata::machine_to_json(r.machine);
+  if (o.solve) {
+    automata::ReachQuery q{&r.machine, r.source, r.target};
+    const automata::ReachResult res = automata::reach(q);
+    doc["reachable"] = res.reachable;
+    doc["seconds"] = res.stats.seconds;
+    doc["subset"] = nullptr;
+    if (res.witness) {
+      const auto chosen = reductions::decode_subset(instance, *res.witness);
+      ensure(chosen && reductions::subset_total(instance, *chosen) == instance.target,
+             "reduce subset-sum: the witness does not decode to a solution");
+      support::Json subset = support::Json::array();
+      for (size_t i = 0; i < chosen->size(); ++i)
+        if ((*chosen)[i]) subset.push_back(i + 1);
+      doc["subset"] = subset;
+    }
+  }
+  if (o.json) return print_json(doc);
+  std::cout << "query: (" << automata::format_configuration(r.machine, r.source) << ") -> ("
+            << automata::format_configuration(r.machine, r.target) << ")";
+  if (!o.output.empty()) std::cout << ", machine in " << o.output;
+  std::cout << "\n";
+  if (o.solve) std::cout << (doc["reachable"].get<bool>() ? "reachable, subset " + doc["subset"].dump() : "unreachable") << "\n";
+  if (o.output.empty() && !o.json) print_json(automata::machine_to_json(r.machine));
+}
+
+}  // namespace
+
+void add_automata_commands(CLI::App& root) {
+  CLI::App* cm = root.add_subcommand("2cm", "2-counter machines (Chapter 2): reachability, stepping capabilities");
+  cm->require_subcommand(1);
+
+  auto reach_opts = std::make_shared<ReachOptions>();
+  CLI::App* reach = cm->add_subcommand("reach", "Is (q',x',y') reachable from (q,x,y)? (Def. 2.2.1)");
+  reach->add_option("machine", reach_opts->machine, "Machine JSON")->required();
+  reach->add_option("--from", reach_opts->from, "Source configuration q,x,y")->required();
+  reach->add_option("--to", reach_opts->to, "Target configuration q,x,y")->required();
+  reach->add_option("--engine", reach_opts->engine, "smt (exact), bfs (box baseline) or fourvec (finite guards, App. B)")->capture_default_str();
+  reach->add_option("--box", reach_opts->box, "bfs: half-width R of the box around the source")->capture_default_str();
+  reach->add_flag("--json", reach_opts->json, "Print the answer as JSON");
+  reach->callback([reach_opts] { run_reach(*reach_opts); });
+
+  auto check_opts = std::make_shared<CheckOptions>();
+  CLI::App* check = cm->add_subcommand("check", "Replay a compressed witness with exact arithmetic");
+  check->add_option("machine", check_opts->machine, "Machine JSON")->required();
+  check->add_option("--from", check_opts->from, "Source configuration q,x,y")->required();
+  check->add_option("--to", check_opts->to, "Target configuration q,x,y")->required();
+  check->add_option("--witness", check_opts->witness, "Witness JSON (or the output of 2cm reach --json)")->required();
+  check->add_flag("--json", check_opts->json, "Print the verdict as JSON");
+  check->callback([check_opts] { run_check(*check_opts); });
+
+  auto steps_opts = std::make_shared<FromStepsOptions>();
+  CLI::App* steps = cm->add_subcommand("from-steps", "Stepping capabilities -> 2-counter machine (§2.1)");
+  steps->add_option("steps", steps_opts->steps, "Stepping capabilities JSON")->required();
+  steps->add_option("--resolution", steps_opts->resolution, "Grid resolution rho (length unit of the input)")->required();
+  steps->add_option("-o,--output", steps_opts->output, "Machine JSON to write");
+  steps->add_flag("--json", steps_opts->json, "Print the report as JSON");
+  steps->callback([steps_opts] { run_from_steps(*steps_opts); });
+
+  auto ss_opts = std::make_shared<SubsetSumOptions>();
+  CLI::App* ss = reduce_command(root).add_subcommand("subset-sum", "SUBSET-SUM -> 2-counter machine (Fig. 2.5, Thm 2.2.1)");
+  ss->add_option("--items", ss_opts->items, "a1,...,ap (integers of any length)")->required();
+  ss->add_option("--target", ss_opts->target, "b")->required();
+  ss->add_option("-o,--output", ss_opts->output, "Machine JSON to write");
+  ss->add_flag("--solve", ss_opts->solve, "Also decide the query (engine smt) and decode the subset");
+  ss->add_flag("--json", ss_opts->json, "Print the query as JSON");
+  ss->callback([ss_opts] { run_subset_sum(*ss_opts); });
+}
+
+}  // namespace footlab::experiments

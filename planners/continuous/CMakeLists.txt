@@ -1,0 +1,1 @@
+footlab_module(planners_continuous DEPENDS footlab_support)

@@ -1,0 +1,1 @@
+footlab_module(planners_discrete DEPENDS footlab_support)

@@ -1,0 +1,54 @@
+#pragma once
+// Forward and analytic inverse kinematics of one 6-joint leg (hip yaw, roll, pitch; knee
+// pitch; ankle pitch, roll), the leg geometry of §4.3.3: hip, knee and ankle in one plane,
+// the foot the end effector. Rotation axes: yaw about z, roll about x, pitch about y; a
+// positive knee angle bends the knee forward.
+#include <array>
+#include <optional>
+
+#include <Eigen/Core>
+
+#include "planners/robot/robot_model.hpp"
+
+namespace footlab::planners::robot {
+
+struct Pose {
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  Eigen::Vector3d apply(const Eigen::Vector3d& v) const { return R * v + p; }
+  Pose operator*(const Pose& o) const { return {R * o.R, R * o.p + p}; }
+};
+
+Eigen::Matrix3d rot_x(double a);
+Eigen::Matrix3d rot_y(double a);
+Eigen::Matrix3d rot_z(double a);
+// A horizontal pose: position (x, y, z) and yaw (the waist and the flat feet of §4.2).
+Pose yaw_pose(double x, double y, double z, double yaw);
+
+using LegAngles = std::array<double, kLegJoints>;
+
+// The frames of the three links of one leg: thigh (at the hip centre, z down the thigh when
+// straight), shin (at the knee), foot (at the sole centre, the foot's frame).
+struct LegFrames {
+  Pose thigh, shin, foot;
+};
+
+Eigen::Vector3d hip_position(const Robot& robot, Side side, const Pose& waist);
+LegFrames leg_frames(const Robot& robot, Side side, const Pose& waist, const LegAngles& q);
+Pose foot_pose(const Robot& robot, Side side, const Pose& waist, const LegAngles& q);  // FK
+
+// Analytic inverse kinematics: the joint angles that put the sole of `side` at `foot` for the
+// waist at `waist` (knee bent forward, |hip roll| < 90°), or nullopt when the ankle is out of
+// the leg's reach or above the hip. Joint limits are not checked here (see JL in §3.1).
+std::optional<LegAngles> leg_ik(const Robot& robot, Side side, const Pose& waist, const Pose& foot);
+
+// Baseline for the benchmark: Newton-Raphson on FK with a finite-difference Jacobian, from
+// `start`; nullopt when it does not converge to `tolerance` within `max_iterations`.
+std::optional<LegAngles> numeric_leg_ik(const Robot& robot, Side side, const Pose& waist,
+                                        const Pose& foot, const LegAngles& start,
+                                        double tolerance = 1e-12, int max_iterations = 50);
+
+// Pose error: |Δp| + |rotation angle of R_a^T R_b|.
+double pose_distance(const Pose& a, const Pose& b);
+
+}  // namespace footlab::planners::robot

@@ -1,0 +1,109 @@
+#include "planners/wpg/half_step.hpp"
+
+#include <cmath>
+
+namespace footlab::planners::wpg {
+
+Placement compose(const Placement& f, const Placement& l) {
+  const double c = std::cos(f.yaw), s = std::sin(f.yaw);
+  return {f.x + c * l.x - s * l.y, f.y + s * l.x + c * l.y, f.yaw + l.yaw};
+}
+
+Placement relative(const Placement& f, const Placement& w) {
+  const double c = std::cos(f.yaw), s = std::sin(f.yaw), dx = w.x - f.x, dy = w.y - f.y;
+  return {c * dx + s * dy, -s * dx + c * dy, w.yaw - f.yaw};
+}
+
+State& State::operator+=(const State& o) {
+  com += o.com, com_velocity += o.com_velocity, com_acceleration += o.com_acceleration;
+  zmp += o.zmp, waist_yaw += o.waist_yaw;
+  for (int i = 0; i < 2; ++i) foot[i] += o.foot[i], foot_velocity[i] += o.foot_velocity[i];
+  return *this;
+}
+State& State::operator-=(const State& o) {
+  com -= o.com, com_velocity -= o.com_velocity, com_acceleration -= o.com_acceleration;
+  zmp -= o.zmp, waist_yaw -= o.waist_yaw;
+  for (int i = 0; i < 2; ++i) foot[i] -= o.foot[i], foot_velocity[i] -= o.foot_velocity[i];
+  return *this;
+}
+State State::values_only() const {
+  State s = *this;
+  s.com_velocity.setZero(), s.com_acceleration.setZero();
+  s.foot_velocity[0].setZero(), s.foot_velocity[1].setZero();
+  return s;
+}
+
+const char* to_string(HalfStepKind kind) { return kind == HalfStepKind::upward ? "upward" : "downward"; }
+
+namespace {
+
+ComAxis solve_axis(const Pendulum& p, const CubicShift& z, double T, BoundarySolve solve) {
+  return solve == BoundarySolve::closed_form ? ComAxis::closed_form(p, z, T)
+                                             : ComAxis::dichotomy(p, z, T);
+}
+
+// ZMP and CoM go from the midpoint of the feet to the support foot's centre (upward, eqs.
+// 4.11-4.14) or back (downward).
+CubicShift zmp_shift(HalfStepKind kind, double mid, const robot::GaitParameters& G) {
+  return kind == HalfStepKind::upward ? CubicShift{mid, 0, G.t1, G.t2()}
+                                      : CubicShift{0, mid, G.t1, G.t2()};
+}
+
+}  // namespace
+
+HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, Placement support_pose,
+                   Placement ground, BoundarySolve solve)
+    : kind_(kind),
+      support_(support),
+      support_pose_(support_pose),
+      ground_(ground),
+      T_(robot.gait.T),
+      com_x_(solve_axis({robot.gait.z_c, robot.gait.g}, zmp_shift(kind, ground.x / 2, robot.gait), T_, solve)),
+      com_y_(solve_axis({robot.gait.z_c, robot.gait.g}, zmp_shift(kind, ground.y / 2, robot.gait), T_, solve)) {
+  const robot::GaitParameters& G = robot.gait;
+  cos_yaw_ = std::cos(support_pose.yaw);
+  sin_yaw_ = std::sin(support_pose.yaw);
+  const double via_y = robot::lateral_sign(robot::other(support)) * G.via_y;
+  // The swing foot moves while the other is the only support: [t1, T] upward, [0, t2]
+  // downward. It leaves and lands vertically: the horizontal motion leaves out a share
+  // `lift_fraction` of that interval at the ground end (assumed; §4.2.1 only says "vertically").
+  const double lift = G.lift_fraction * G.t2();
+  if (kind == HalfStepKind::upward) {
+    swing_z_ = {0, G.via_z, G.t1, T_};
+    swing_x_ = {ground.x, 0, G.t1 + lift, T_};  // (4.24)
+    swing_y_ = {ground.y, via_y, G.t1 + lift, T_};  // (4.25)
+    swing_yaw_ = {ground.yaw, 0, G.t1 + lift, T_};  // (4.26)
+    waist_yaw_ = {0, 0, 0, T_};  // (4.15): the support foot's orientation throughout
+  } else {
+    swing_z_ = {G.via_z, 0, 0, G.t2()};
+    swing_x_ = {0, ground.x, 0, G.t2() - lift};
+    swing_y_ = {via_y, ground.y, 0, G.t2() - lift};
+    swing_yaw_ = {0, ground.yaw, 0, G.t2() - lift};
+    // From the support foot's orientation to the landed foot's (§4.2.1); over [0, T] (assumed).
+    waist_yaw_ = {0, ground.yaw, 0, T_};
+  }
+}
+
+State HalfStep::at(double t) const {
+  const double c = cos_yaw_, s = sin_yaw_;
+  auto rotate = [&](double x, double y) { return Eigen::Vector2d(c * x - s * y, s * x + c * y); };
+  const Eigen::Vector2d origin(support_pose_.x, support_pose_.y);
+  State st;
+  // Both axes share w and the phase times (§4.2.1): one exp for the two (4.4).
+  const ComAxis::Hyperbolic hy = com_x_.hyperbolic(t);
+  const Jet cx = com_x_.com(t, hy), cy = com_y_.same_phases(com_x_) ? com_y_.com(t, hy) : com_y_.com(t), px = com_x_.zmp(t), py = com_y_.zmp(t);
+  st.com = origin + rotate(cx.v, cy.v);
+  st.com_velocity = rotate(cx.d, cy.d);
+  st.com_acceleration = rotate(cx.dd, cy.dd);
+  st.zmp = origin + rotate(px.v, py.v);
+  st.waist_yaw = support_pose_.yaw + waist_yaw_.at(t).v;
+  const Jet fx = swing_x_.at(t), fy = swing_y_.at(t), fz = swing_z_.at(t), fyaw = swing_yaw_.at(t);
+  const int sw = static_cast<int>(robot::other(support_)), su = static_cast<int>(support_);
+  const Eigen::Vector2d p = origin + rotate(fx.v, fy.v), v = rotate(fx.d, fy.d);
+  st.foot[sw] << p.x(), p.y(), fz.v, support_pose_.yaw + fyaw.v;
+  st.foot_velocity[sw] << v.x(), v.y(), fz.d, fyaw.d;
+  st.foot[su] << support_pose_.x, support_pose_.y, 0, support_pose_.yaw;
+  return st;
+}
+
+}  // namespace footlab::planners::wpg

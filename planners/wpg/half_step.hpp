@@ -1,0 +1,72 @@
+#pragma once
+// Isolated half-steps (§4.2.1). An upward half-step goes from double support to the via-point
+// posture (swing foot raised at (0, SF_y(T), SF_z(T)) in the support foot's frame); a downward
+// one from the via-point posture to double support. With SF_y(T) and SF_z(T) fixed by the
+// robot's gait, 3 parameters (x, y, theta) define a half-step: the swing foot's placement on
+// the ground in the support foot's frame (at t = 0 upward, at t = T downward).
+#include <array>
+
+#include <Eigen/Core>
+
+#include "planners/robot/robot_model.hpp"
+#include "planners/wpg/lipm.hpp"
+
+namespace footlab::planners::wpg {
+
+using robot::Side;
+
+// A placement on the ground: position and yaw (radians).
+struct Placement {
+  double x = 0, y = 0, yaw = 0;
+};
+Placement compose(const Placement& frame, const Placement& local);   // frame * local
+Placement relative(const Placement& frame, const Placement& world);  // frame^-1 * world
+
+// The 7 time functions of §4.2 for both feet, in the world frame, with derivatives where the
+// checks need them. Feet: (x, y, z, yaw) indexed by Side.
+struct State {
+  Eigen::Vector2d com = Eigen::Vector2d::Zero(), com_velocity = Eigen::Vector2d::Zero(),
+                  com_acceleration = Eigen::Vector2d::Zero(), zmp = Eigen::Vector2d::Zero();
+  double waist_yaw = 0;
+  std::array<Eigen::Vector4d, 2> foot{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
+  std::array<Eigen::Vector4d, 2> foot_velocity{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
+
+  State& operator+=(const State& o);
+  State& operator-=(const State& o);
+  State values_only() const;  // derivatives set to zero (a function held constant)
+};
+
+enum class HalfStepKind { upward, downward };
+const char* to_string(HalfStepKind kind);
+
+// How the boundary condition x(T) = p(T) is met (§4.2.1).
+enum class BoundarySolve { closed_form, dichotomy };
+
+class HalfStep {
+ public:
+  // `support_pose`: the support foot in the world; `ground`: the swing foot's ground placement
+  // in the support foot's frame.
+  HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, Placement support_pose,
+           Placement ground, BoundarySolve solve = BoundarySolve::closed_form);
+
+  HalfStepKind kind() const { return kind_; }
+  Side support() const { return support_; }
+  const Placement& support_pose() const { return support_pose_; }
+  const Placement& ground() const { return ground_; }
+  double duration() const { return T_; }
+  const ComAxis& com_x() const { return com_x_; }  // in the support foot's frame
+  const ComAxis& com_y() const { return com_y_; }
+
+  // The world-frame state at t in [0, T].
+  State at(double t) const;
+
+ private:
+  HalfStepKind kind_;
+  Side support_;
+  Placement support_pose_, ground_;
+  double T_, cos_yaw_ = 1, sin_yaw_ = 0;
+  ComAxis com_x_, com_y_;
+  SmoothRamp waist_yaw_, swing_x_, swing_y_, swing_yaw_, swing_z_;
+};
+
+}  // namespace footlab::planners::wpg

@@ -1,0 +1,82 @@
+#include "planners/wpg/lipm.hpp"
+
+#include <cmath>
+
+#include "support/error.hpp"
+
+namespace footlab::planners::wpg {
+
+double Pendulum::omega() const { return std::sqrt(g / z_c); }
+
+namespace {
+// Particular solution r = p + p''/w^2 of the phase containing t (p'''' = 0 for a cubic), with
+// r' = p' + p'''/w^2 and r'' = p''.
+Jet particular(const CubicShift& p, double t, double w2, int phase) {
+  if (phase == 0) return {p.a, 0, 0};
+  if (phase == 2) return {p.b, 0, 0};
+  const Jet j = p.polynomial(t);
+  return {j.v + j.dd / w2, j.d + p.third_derivative() / w2, j.dd};
+}
+}  // namespace
+
+ComAxis::ComAxis(Pendulum pendulum, CubicShift zmp, double T, double v0)
+    : pendulum_(pendulum), zmp_(zmp), T_(T), v0_(v0), omega_(pendulum.omega()) {
+  ensure(0 < zmp.t1 && zmp.t1 < zmp.t2 && zmp.t2 < T, "ComAxis: phases must satisfy 0 < t1 < t2 < T");
+  const double w = omega_, w2 = w * w;
+  phase_start_ = {0, zmp.t1, zmp.t2};
+  h_[0] = 0;
+  hd_[0] = v0 / w;
+  for (int i = 1; i < 3; ++i) {
+    const double s = phase_start_[i] - phase_start_[i - 1];
+    const double c = std::cosh(w * s), sh = std::sinh(w * s);
+    const double h = h_[i - 1] * c + hd_[i - 1] * sh;
+    const double hd = h_[i - 1] * sh + hd_[i - 1] * c;
+    // x and x' are continuous: the homogeneous part absorbs the jumps of r and r'.
+    const double t = phase_start_[i];
+    const Jet before = particular(zmp, t, w2, i - 1), after = particular(zmp, t, w2, i);
+    h_[i] = h - (after.v - before.v);
+    hd_[i] = hd - (after.d - before.d) / w;
+  }
+}
+
+ComAxis::Hyperbolic ComAxis::hyperbolic(double t) const {
+  const int phase = t < zmp_.t1 ? 0 : (t < zmp_.t2 ? 1 : 2);
+  const double e = std::exp(omega_ * (t - phase_start_[phase])), ei = 1 / e;
+  return {phase, 0.5 * (e + ei), 0.5 * (e - ei)};
+}
+
+Jet ComAxis::com(double t) const { return com(t, hyperbolic(t)); }
+
+Jet ComAxis::com(double t, const Hyperbolic& hy) const {
+  const int phase = hy.phase;
+  const double w = omega_, c = hy.cosh, sh = hy.sinh;
+  const double h = h_[phase] * c + hd_[phase] * sh;
+  const double hd = w * (h_[phase] * sh + hd_[phase] * c);
+  const Jet r = particular(zmp_, t, w * w, phase);
+  return {r.v + h, r.d + hd, r.dd + w * w * h};
+}
+
+ComAxis ComAxis::closed_form(Pendulum pendulum, CubicShift zmp, double T) {
+  const ComAxis free(pendulum, zmp, T, 0.0);
+  const double w = pendulum.omega();
+  const double miss = free.com(T).v - zmp.b;
+  return ComAxis(pendulum, zmp, T, -miss * w / std::sinh(w * T));
+}
+
+ComAxis ComAxis::dichotomy(Pendulum pendulum, CubicShift zmp, double T, int* iterations) {
+  auto end_error = [&](double v0) { return ComAxis(pendulum, zmp, T, v0).com(T).v - zmp.b; };
+  double lo = -1, hi = 1;
+  int n = 0;
+  while (end_error(lo) > 0) lo *= 2, ++n;
+  while (end_error(hi) < 0) hi *= 2, ++n;
+  for (; n < 400; ++n) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    (end_error(mid) < 0 ? lo : hi) = mid;
+  }
+  if (iterations) *iterations = n;
+  const double v = std::abs(end_error(lo)) <= std::abs(end_error(hi)) ? lo : hi;
+  return ComAxis(pendulum, zmp, T, v);
+}
+
+}  // namespace footlab::planners::wpg

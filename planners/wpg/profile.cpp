@@ -1,0 +1,48 @@
+#include "planners/wpg/profile.hpp"
+
+namespace footlab::planners::wpg {
+
+Jet smooth_profile(double u) {
+  if (u <= 0) return {0, 0, 0};
+  if (u >= 1) return {1, 0, 0};
+  // v = 3u in [0, 3]; B(v) = v^3/6, 1/2 - v^3/3 + 3v^2/2 - 3v/2, 1 - (3 - v)^3/6.
+  const double v = 3 * u;
+  Jet j;
+  if (v < 1) {
+    j = {v * v * v / 6, v * v / 2, v};
+  } else if (v < 2) {
+    j = {0.5 - v * v * v / 3 + 1.5 * v * v - 1.5 * v, -v * v + 3 * v - 1.5, -2 * v + 3};
+  } else {
+    const double w = 3 - v;
+    j = {1 - w * w * w / 6, w * w / 2, -w};
+  }
+  j.d *= 3;   // d/du = 3 d/dv
+  j.dd *= 9;
+  return j;
+}
+
+Jet SmoothRamp::at(double t) const {
+  const double span = t_end - t_begin;
+  const Jet s = smooth_profile((t - t_begin) / span);
+  const double h = b - a;
+  return {a + h * s.v, h * s.d / span, h * s.dd / (span * span)};
+}
+
+Jet CubicShift::at(double t) const {
+  if (t <= t1) return {a, 0, 0};
+  if (t >= t2) return {b, 0, 0};
+  return polynomial(t);
+}
+
+double CubicShift::third_derivative() const {
+  const double tau = t2 - t1;
+  return -12 * (b - a) / (tau * tau * tau);
+}
+
+Jet CubicShift::polynomial(double t) const {
+  const double tau = t2 - t1, u = (t - t1) / tau, h = b - a;
+  return {a + h * (3 * u * u - 2 * u * u * u), h * (6 * u - 6 * u * u) / tau,
+          h * (6 - 12 * u) / (tau * tau)};
+}
+
+}  // namespace footlab::planners::wpg

@@ -1,0 +1,32 @@
+#pragma once
+// The C^2 cubic operator F of §4.3.2 (eqs. 4.24-4.29) and the cubic ZMP shift of §4.2.1.
+namespace footlab::planners::wpg {
+
+// A value with its first and second time derivatives.
+struct Jet {
+  double v = 0, d = 0, dd = 0;
+};
+
+// The normalised profile B: [0, 1] -> [0, 1], the integral of the uniform quadratic B-spline
+// on the knots 0, 1/3, 2/3, 1. A C^2 piecewise cubic with B(0) = 0, B(1) = 1, B' = B'' = 0 at
+// both ends, monotone, and B(u) + B(1 - u) = 1. Constant outside [0, 1].
+Jet smooth_profile(double u);
+
+// F(a, b) on [t_begin, t_end]: a + (b - a) B((t - t_begin) / (t_end - t_begin)), equal to a
+// before and b after. Linear in (a, b) (4.27), between min(a, b) and max(a, b) (4.28),
+// F(a, b)(t) = F(b, a)(t_begin + t_end - t) (4.29, with [0, T] as the interval), and C^2 on R.
+struct SmoothRamp {
+  double a = 0, b = 0, t_begin = 0, t_end = 1;
+  Jet at(double t) const;
+};
+
+// The ZMP shift of §4.2.1: a third-degree polynomial from a at t1 to b at t2 with zero speed
+// at both ends (C^1 only: its second derivative jumps at t1 and t2), constant outside.
+struct CubicShift {
+  double a = 0, b = 0, t1 = 0, t2 = 1;
+  Jet at(double t) const;
+  Jet polynomial(double t) const;  // the cubic itself, at any t (for one-sided limits at t1, t2)
+  double third_derivative() const;  // of the cubic (constant)
+};
+
+}  // namespace footlab::planners::wpg

@@ -1,0 +1,26 @@
+#pragma once
+// Sampled lower-body trajectories: the state of the 7 time functions at a fixed step and the
+// 12 joint angles by the analytic inverse kinematics (§4.2: the waist carries the CoM at the
+// constant waist height, pitch and roll zero; the feet stay flat).
+#include <vector>
+
+#include "planners/robot/body.hpp"
+#include "planners/wpg/sequence.hpp"
+
+namespace footlab::planners::wpg {
+
+struct Sample {
+  double t = 0;
+  State state;
+  robot::JointVector q{};
+  bool reachable = true;  // both legs' IK succeeded
+};
+
+robot::Pose waist_pose(const robot::Robot& robot, const State& s);
+robot::Pose foot_pose(const State& s, Side side);
+
+// Samples at t_begin, t_begin + dt, ... and always the end time t_end (< 0: the duration).
+std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, double dt,
+                           double t_begin = 0, double t_end = -1);
+
+}  // namespace footlab::planners::wpg

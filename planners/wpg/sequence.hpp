@@ -1,0 +1,47 @@
+#pragma once
+// Sequences of half-steps with overlaps (§4.2.2). Half-step k starts at s_k = sum_{j<k}
+// (T - Delta_j); every time function of the sequence is
+//   f(t) = f_1(0) + sum_k [ f_k(clamp(t - s_k, 0, T)) - f_k(0) ],
+// which for two half-steps is g^1_Delta(f_1) + g^2_Delta(f_2) of eqs. (4.21)-(4.22) (up to the
+// constant f_1(0) that (4.22) leaves out by taking f_1(T) = f_2(0) = 0 as origin), and for
+// more half-steps the same operators applied pair by pair. Z is linear, so the ZMP of the sum
+// is the sum of the ZMPs (4.23).
+#include <vector>
+
+#include "planners/wpg/half_step.hpp"
+
+namespace footlab::planners::wpg {
+
+class Sequence {
+ public:
+  Sequence() = default;
+  explicit Sequence(std::vector<HalfStep> half_steps);  // raw: every overlap 0
+
+  std::size_t size() const { return steps_.size(); }
+  const HalfStep& half_step(std::size_t k) const { return steps_[k]; }
+  const std::vector<double>& overlaps() const { return overlaps_; }  // size() - 1 of them
+  // Delta_k, between half-steps k and k+1; InternalError outside [0, T].
+  void set_overlap(std::size_t k, double delta);
+  double start(std::size_t k) const { return starts_[k]; }
+  double duration() const;
+
+  State at(double t) const;
+  // Times where some half-step begins or ends: there x' may jump (x'(0), x'(T) are not zero,
+  // §4.2.1), so Z holds on each open piece between them.
+  std::vector<double> breakpoints() const;
+
+ private:
+  void update();
+  std::vector<HalfStep> steps_;
+  std::vector<double> overlaps_, starts_;
+  std::vector<State> base_;  // f_1(0) + sum_{j<k} (f_j(T) - f_j(0)), values only
+  std::vector<State> initial_;  // f_k(0), values only
+};
+
+// A walk: transitions <Q_s, (x, y, theta), Q_s'> (§5.1.1), each a downward half-step followed by
+// an upward one, each step in the current support foot's frame. The walk starts in the
+// via-point posture on `first_support` with that foot at the world origin.
+Sequence make_walk(const robot::Robot& robot, Side first_support, const std::vector<Placement>& steps,
+                   BoundarySolve solve = BoundarySolve::closed_form);
+
+}  // namespace footlab::planners::wpg

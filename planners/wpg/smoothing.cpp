@@ -1,0 +1,121 @@
+#include "planners/wpg/smoothing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planners/wpg/feasibility.hpp"
+#include "planners/wpg/sampling.hpp"
+
+namespace footlab::planners::wpg {
+
+OverlapSearch largest_acceptable_overlap(double delta_max, const std::function<bool(double)>& acceptable,
+                                         int max_evaluations, const std::function<bool()>& stop) {
+  OverlapSearch r;
+  r.delta_max = delta_max;
+  if (delta_max <= 0) return r;
+  auto stopped = [&] {
+    if (r.evaluations >= max_evaluations || (stop && stop())) return r.interrupted = true;
+    return false;
+  };
+  if (stopped()) return r;
+  ++r.evaluations;
+  if (acceptable(delta_max)) {
+    r.delta = delta_max;
+    return r;
+  }
+  double lo = 0, hi = delta_max;
+  while (!stopped()) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    ++r.evaluations;
+    (acceptable(mid) ? lo : hi) = mid;
+  }
+  // Running out of budget is the normal end of a dichotomy; only an external stop interrupts.
+  r.interrupted = stop && stop();
+  r.delta = lo;
+  return r;
+}
+
+bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end) {
+  const double dt = robot.gait.sample_dt;
+  const double vmax2 = robot.gait.max_swing_speed * robot.gait.max_swing_speed;
+  for (double t = t_begin; t <= t_end + 1e-12; t += dt) {
+    const State s = seq.at(t);
+    for (int f = 0; f < 2; ++f) {
+      if (s.foot[f][2] < -1e-12) return false;
+      if (s.foot_velocity[f].head<3>().squaredNorm() > vmax2) return false;
+    }
+  }
+  return true;
+}
+
+bool ground_contact_acceptable(const robot::Robot& robot, const Sequence& seq) {
+  // The only flight risk is a downward half-step followed by an upward one: the landing foot
+  // touches down at s_k + t2, the other lifts off at s_{k+1} + t1.
+  const double t1 = robot.gait.t1, t2 = robot.gait.t2();
+  for (std::size_t k = 0; k + 1 < seq.size(); ++k)
+    if (seq.half_step(k).kind() == HalfStepKind::downward && seq.start(k + 1) + t1 < seq.start(k) + t2 - 1e-12)
+      return false;
+  return true;
+}
+
+TrajectoryCheck kinematic_check(const robot::Robot& robot, const robot::SelfCollision& collision) {
+  return [&robot, &collision](const Sequence& seq, double t_begin, double t_end) {
+    // On the global grid of multiples of dt: the samples of the final output are the ones checked.
+    const double dt = robot.gait.sample_dt;
+    const std::vector<Sample> s = sample(robot, seq, dt, std::ceil(t_begin / dt - 1e-9) * dt, t_end);
+    return kinematic_summary(robot, collision, s, true).feasible();
+  };
+}
+
+namespace {
+// The part of the trajectory that Delta_k changes (later half-steps only shift in time).
+std::pair<double, double> window(const Sequence& seq, std::size_t k) {
+  return {seq.start(k), seq.start(k + 1) + seq.half_step(k + 1).duration()};
+}
+
+bool same_support(const Sequence& seq, std::size_t k) {
+  return seq.half_step(k).kind() == HalfStepKind::upward && seq.half_step(k + 1).kind() == HalfStepKind::downward;
+}
+}  // namespace
+
+double overlap_bound(const robot::Robot& robot, const Sequence& seq, std::size_t k, int max_evaluations) {
+  const double T = seq.half_step(k).duration();
+  if (!same_support(seq, k)) return T;
+  Sequence trial = seq;
+  const OverlapSearch s = largest_acceptable_overlap(
+      T,
+      [&](double d) {
+        trial.set_overlap(k, d);
+        const auto [a, b] = window(trial, k);
+        return swing_foot_acceptable(robot, trial, a, b);
+      },
+      max_evaluations);
+  return s.delta;
+}
+
+SmoothingResult smooth(const robot::Robot& robot, Sequence& seq, const TrajectoryCheck& check,
+                       const SmoothingOptions& options) {
+  SmoothingResult result;
+  result.raw_duration = seq.duration();
+  for (std::size_t k = 0; k + 1 < seq.size(); ++k) {
+    if (options.stop && options.stop()) break;
+    const double bound = overlap_bound(robot, seq, k);
+    Sequence trial = seq;
+    const OverlapSearch s = largest_acceptable_overlap(
+        bound,
+        [&](double d) {
+          trial.set_overlap(k, d);
+          const auto [a, b] = window(trial, k);
+          if (options.require_ground_contact && !ground_contact_acceptable(robot, trial)) return false;
+          return !check || check(trial, a, b);
+        },
+        options.max_evaluations, options.stop);
+    seq.set_overlap(k, s.delta);
+    result.searches.push_back(s);
+  }
+  result.smoothed_duration = seq.duration();
+  return result;
+}
+
+}  // namespace footlab::planners::wpg

@@ -1,0 +1,59 @@
+#pragma once
+// Smoothing a sequence of half-steps by overlaps (§4.2.2): the bounds on each overlap Delta,
+// and the anytime dichotomy that finds a large acceptable Delta under a predicate.
+#include <functional>
+#include <vector>
+
+#include "planners/robot/body.hpp"
+#include "planners/wpg/sequence.hpp"
+
+namespace footlab::planners::wpg {
+
+// Does the sequence satisfy the property on [t_begin, t_end]? (joint limits, self-collision,
+// obstacles, ...)
+using TrajectoryCheck = std::function<bool(const Sequence& seq, double t_begin, double t_end)>;
+
+struct OverlapSearch {
+  double delta = 0;       // the largest overlap found acceptable (0: the raw junction)
+  double delta_max = 0;   // the bound searched below
+  int evaluations = 0;    // predicate calls
+  bool interrupted = false;
+};
+
+// §4.2.2: try delta_max; if rejected, bisect [0, delta_max] starting at delta_max / 2, keeping
+// the largest accepted value. Anytime: `stop` (polled before every evaluation) or the
+// evaluation budget ends the search with the best value so far; 0 (the raw sequence) is
+// returned if nothing larger was accepted, so the result is never worse than the raw one.
+OverlapSearch largest_acceptable_overlap(double delta_max, const std::function<bool(double)>& acceptable,
+                                         int max_evaluations, const std::function<bool()>& stop = {});
+
+// The swing foot between two half-steps with the same support stays at or above the ground
+// and its speed at most robot.gait.max_swing_speed on [t_begin, t_end] (checked at dt).
+bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end);
+// At least one foot on the ground at all times (our addition: for Delta > 2 t1 at a
+// downward -> upward junction the lifting foot would leave before the other has landed).
+// Exact, from the landing and lift-off times.
+bool ground_contact_acceptable(const robot::Robot& robot, const Sequence& seq);
+// IK reachable, no joint-limit violation, no self-collision along [t_begin, t_end].
+TrajectoryCheck kinematic_check(const robot::Robot& robot, const robot::SelfCollision& collision);
+
+// The upper bound on Delta_k (§4.2.2): T for downward -> upward; for upward -> downward, the
+// largest Delta (by the same dichotomy) for which swing_foot_acceptable holds.
+double overlap_bound(const robot::Robot& robot, const Sequence& seq, std::size_t k, int max_evaluations = 30);
+
+struct SmoothingOptions {
+  int max_evaluations = 12;     // per overlap
+  bool require_ground_contact = true;
+  std::function<bool()> stop;   // interrupts the whole smoothing (anytime)
+};
+struct SmoothingResult {
+  std::vector<OverlapSearch> searches;
+  double raw_duration = 0, smoothed_duration = 0;
+};
+
+// Sets the overlaps one by one, left to right (§4.2.2), each the largest acceptable under
+// `check` below its bound; the window checked is the part of the trajectory the overlap changes.
+SmoothingResult smooth(const robot::Robot& robot, Sequence& seq, const TrajectoryCheck& check,
+                       const SmoothingOptions& options = {});
+
+}  // namespace footlab::planners::wpg

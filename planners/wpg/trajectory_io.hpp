@@ -1,0 +1,28 @@
+#pragma once
+// Files of the walking pattern generator (docs/formats-wpg.md): STEPS.json in, TRAJ.csv and
+// TRAJ.json out.
+#include <filesystem>
+#include <vector>
+
+#include "planners/wpg/sampling.hpp"
+#include "planners/wpg/smoothing.hpp"
+#include "support/json.hpp"
+
+namespace footlab::planners::wpg {
+
+struct StepsFile {
+  Side first_support = Side::left;
+  std::vector<Placement> steps;  // yaw in radians (the file has degrees)
+};
+StepsFile read_steps_file(const std::filesystem::path& path);
+
+// The CSV columns, in order: t, com_x, com_y, com_z, zmp_x, zmp_y, lf_x, lf_y, lf_z, lf_theta,
+// rf_x, rf_y, rf_z, rf_theta, waist_theta, q0 ... q11.
+std::vector<std::string> trajectory_columns();
+void write_trajectory_csv(const std::filesystem::path& path, const robot::Robot& robot,
+                          const std::vector<Sample>& samples);
+// TRAJ.json: z_c, g, T, t1, t2, the overlaps, durations, and the input.
+support::Json trajectory_json(const robot::Robot& robot, const StepsFile& steps, const Sequence& seq,
+                              bool smoothed, std::size_t samples, bool all_reachable);
+
+}  // namespace footlab::planners::wpg

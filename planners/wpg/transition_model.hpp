@@ -1,0 +1,46 @@
+#pragma once
+// The transition model of §5.1.1: the transitions <Q_left, (x, y, theta), Q_right> of a regular
+// grid over the box B_l whose full trajectory (downward then upward half-step, sampled) stays
+// reachable, within the joint limits and free of self-collision. The right-foot model follows
+// by the symmetry (x, -y, -theta).
+#include <vector>
+
+#include "planners/robot/body.hpp"
+#include "planners/wpg/half_step.hpp"
+#include "support/json.hpp"
+
+namespace footlab::planners::wpg {
+
+struct GridAxis {
+  double lo = 0, hi = 0;
+  int count = 1;
+  double value(int i) const { return count == 1 ? lo : lo + (hi - lo) * i / (count - 1); }
+};
+
+// Defaults: the box B_l of §5.1.1 with 15 x 8 x 5 points (theta in degrees).
+struct TransitionGrid {
+  GridAxis x{-0.35, 0.35, 15}, y{-0.37, -0.02, 8}, theta_deg{-30, 30, 5};
+  std::size_t size() const { return static_cast<std::size_t>(x.count) * y.count * theta_deg.count; }
+  Placement point(std::size_t index) const;  // x fastest, then y, then theta
+  support::Json to_json() const;
+};
+
+struct TransitionVerdict {
+  Placement step;  // yaw in radians
+  bool reachable = true;
+  double min_self_distance = 0, min_joint_margin = 0;  // minima up to the first violation
+  bool kept = false;
+};
+
+// One transition with the left foot as support, sampled at the gait's sample_dt.
+TransitionVerdict evaluate_transition(const robot::Robot& robot, const robot::SelfCollision& collision,
+                                      const Placement& step);
+
+std::vector<TransitionVerdict> evaluate_grid(const robot::Robot& robot, const TransitionGrid& grid, int jobs,
+                                             bool progress);
+
+// {"left": [[x, y, theta_deg], ...], "right": [...], "grid": ..., "robot": ..., "counts": ...}
+support::Json model_json(const robot::Robot& robot, const TransitionGrid& grid,
+                         const std::vector<TransitionVerdict>& verdicts);
+
+}  // namespace footlab::planners::wpg

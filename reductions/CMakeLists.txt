@@ -1,0 +1,1 @@
+footlab_module(reductions DEPENDS footlab_support footlab_automata footlab_cadical)

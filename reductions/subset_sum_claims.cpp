@@ -1,0 +1,107 @@
+#include "reductions/subset_sum_claims.hpp"
+
+#include <algorithm>
+#include <map>
+
+#include "automata/reach.hpp"
+#include "reductions/subset_sum_random.hpp"
+#include "reductions/subset_sum_solver.hpp"
+#include "support/csv.hpp"
+#include "support/parallel.hpp"
+#include "support/progress.hpp"
+
+namespace footlab::reductions {
+
+namespace {
+
+struct Row {
+  RandomSubsetSum generated;
+  SubsetSumAnswer oracle;
+  bool reachable = false, decoded_ok = false;
+  std::string method;
+  double seconds = 0;
+};
+
+support::ClaimResult run_thm_221(const support::ClaimContext& ctx) {
+  const std::size_t n = ctx.quick() ? 200 : 1000;
+  std::vector<Row> rows(n);
+  support::Progress progress("thm-2.2.1 instances", n, ctx.progress);
+  support::parallel_for(n, ctx.jobs, [&](std::size_t i) {
+    Row& row = rows[i];
+    row.generated = random_subset_sum(ctx.seed, i);
+    const SubsetSumInstance& in = row.generated.instance;
+    row.oracle = solve_subset_sum(in);
+    const SubsetSumReduction red = reduce_subset_sum(in);
+    automata::ReachQuery q{&red.machine, red.source, red.target};
+    const automata::ReachResult r = automata::reach(q);
+    row.reachable = r.reachable;
+    row.method = r.stats.method;
+    row.seconds = r.stats.seconds;
+    if (r.witness) {
+      const auto chosen = decode_subset(in, *r.witness);
+      row.decoded_ok = chosen && subset_total(in, *chosen) == in.target;
+    }
+    progress.advance();
+  });
+  progress.finish();
+
+  support::CsvTable table({"index", "kind", "bits", "items", "oracle", "oracle_method", "smt", "smt_method",
+                           "witness_decodes", "seconds"});
+  std::size_t agree = 0, yes = 0, no = 0, decoded = 0;
+  std::map<unsigned, std::size_t> per_bits;
+  double max_seconds = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Row& r = rows[i];
+    const bool ok = r.reachable == r.oracle.yes && (!r.reachable || r.decoded_ok);
+    agree += ok;
+    (r.oracle.yes ? yes : no) += 1;
+    decoded += r.decoded_ok;
+    per_bits[r.generated.bits] += 1;
+    max_seconds = std::max(max_seconds, r.seconds);
+    table.add_row({static_cast<long long>(i), r.generated.kind, static_cast<long long>(r.generated.bits),
+                   static_cast<long long>(r.generated.instance.items.size()), r.oracle.yes ? "yes" : "no",
+                   r.oracle.method, r.reachable ? "yes" : "no", r.method,
+                   r.reachable ? (r.decoded_ok ? "yes" : "NO") : "-", r.seconds});
+  }
+  table.write(ctx.artifact("thm-2.2.1-instances.csv"));
+
+  support::ClaimResult res;
+  res.artifacts = {"thm-2.2.1-instances.csv"};
+  res.ours = std::to_string(agree) + "/" + std::to_string(n) + " instances agree (" + std::to_string(yes) +
+             " yes, " + std::to_string(no) + " no, 8-256 bits); every yes-witness decodes to a subset summing to b";
+  res.comparisons = {
+      {"reachability of (q_p, b, 0) = SUBSET-SUM answer", "always (Fig. 2.5)",
+       std::to_string(agree) + "/" + std::to_string(n)},
+      {"yes / no instances", "both", std::to_string(yes) + " / " + std::to_string(no)},
+      {"witnesses decoding to a solution", "every yes", std::to_string(decoded) + "/" + std::to_string(yes)},
+  };
+  res.measured = {{"instances", n}, {"agree", agree}, {"yes", yes}, {"no", no}, {"decoded", decoded}, {"max_smt_seconds", max_seconds}};
+  res.details =
+      "Each instance is reduced to the machine of Fig. 2.5 (states q0..qp; from q_{i-1} to q_i a transition "
+      "(a_i, 0) and a transition (0, 0)) and the query (q0,0,0) -> (qp,b,0) is decided by engine smt (the machine "
+      "is acyclic, so the Z3 Parikh encoding decides). The independent solver uses dynamic programming (8-bit "
+      "numbers), a gcd obstruction (items all multiples of 3, b not) or meet-in-the-middle with exact big "
+      "integers. Kinds: planted subsets (yes), random targets (mostly no for large numbers), gcd-obstructed "
+      "(no, 5-12 items; Z3 needs seconds beyond that).";
+  const bool both = yes >= n / 10 && no >= n / 10;
+  if (agree == n && both) res.verdict = support::Verdict::reproduced;
+  else if (agree == n) {
+    res.verdict = support::Verdict::deviates;
+    res.reason = "one answer is under-represented";
+  } else {
+    res.verdict = support::Verdict::failed;
+    res.reason = std::to_string(n - agree) + " instances disagree";
+  }
+  return res;
+}
+
+}  // namespace
+
+std::vector<support::Claim> subset_sum_claims() {
+  return {support::Claim{"thm-2.2.1", "§2.2.1, Def. 2.2.3, Fig. 2.5, Thm 2.2.1", "SUBSET-SUM reduces to reachability",
+                         "(q_p, b, 0) is reachable from (q0, 0, 0) in the machine of Fig. 2.5 iff the SUBSET-SUM "
+                         "instance ({a_1..a_p}, b) has a solution; reachability is NP-complete",
+                         run_thm_221}};
+}
+
+}  // namespace footlab::reductions

@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planners/robot/body.hpp"
+#include "planners/robot/kinematics.hpp"
+#include "support/error.hpp"
+#include "support/files.hpp"
+#include "support/rng.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace footlab::planners::robot {
+namespace {
+
+LegAngles random_leg(const Robot& r, Side side, support::Rng& rng) {
+  LegAngles q;
+  for (int j = 0; j < kLegJoints; ++j)
+    q[j] = rng.uniform(r.limits.lower[joint_index(side, j)], r.limits.upper[joint_index(side, j)]);
+  return q;
+}
+
+Pose random_waist(support::Rng& rng) {
+  return {rot_z(rng.uniform(-3, 3)) * rot_y(rng.uniform(-0.3, 0.3)) * rot_x(rng.uniform(-0.3, 0.3)),
+          {rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.4, 0.9)}};
+}
+
+// Reachable poses: FK of random joint vectors within the limits (knee > 0, hip above ankle).
+TEST(LegKinematics, ForwardOfInverseIsIdentityOnRandomReachablePoses) {
+  const Robot& r = default_robot();
+  support::Rng rng(7);
+  int tested = 0, skipped = 0;
+  double worst = 0;
+  while (tested < 100000) {
+    const Side side = rng.coin(0.5) ? Side::left : Side::right;
+    const Pose waist = random_waist(rng);
+    LegAngles q = random_leg(r, side, rng);
+    if (std::abs(q[1]) > 1.4) continue;
+    const Pose target = foot_pose(r, side, waist, q);
+    const auto ik = leg_ik(r, side, waist, target);
+    if (!ik) {  // only the ankle-above-hip configurations are outside the solver's domain
+      const Eigen::Vector3d ankle = target.apply({0, 0, r.legs.ankle_height});
+      EXPECT_LE((target.R.transpose() * (hip_position(r, side, waist) - ankle)).z(), 0);
+      ++skipped;
+      continue;
+    }
+    worst = std::max(worst, pose_distance(foot_pose(r, side, waist, *ik), target));
+    ++tested;
+  }
+  EXPECT_LT(worst, 1e-9) << "tested " << tested << ", skipped " << skipped;
+  EXPECT_LT(skipped, tested / 5);
+}
+
+TEST(LegKinematics, RecoversTheJointAnglesOfABentKnee) {
+  const Robot& r = default_robot();
+  const Pose waist = yaw_pose(0.1, -0.2, 0.65, 0.3);
+  const LegAngles q = {0.2, 0.1, -0.5, 1.0, -0.4, -0.05};
+  const auto ik = leg_ik(r, Side::left, waist, foot_pose(r, Side::left, waist, q));
+  ASSERT_TRUE(ik);
+  for (int j = 0; j < kLegJoints; ++j) EXPECT_NEAR((*ik)[j], q[j], 1e-9) << "joint " << j;
+}
+
+TEST(LegKinematics, OutOfReachIsReported) {
+  const Robot& r = default_robot();
+  const Pose waist = yaw_pose(0, 0, 0.65, 0);
+  EXPECT_FALSE(leg_ik(r, Side::left, waist, yaw_pose(0.7, 0.1, 0, 0)));
+  EXPECT_FALSE(leg_ik(r, Side::left, waist, yaw_pose(0, 0.06, 0.6, 0)));  // ankle above the hip
+}
+
+TEST(LegKinematics, NumericBaselineAgreesWithAnalytic) {
+  const Robot& r = default_robot();
+  const Pose waist = yaw_pose(0, 0, r.gait.waist_height, 0);
+  const Pose target = yaw_pose(0.12, -0.15, 0.05, -0.2);
+  const auto analytic = leg_ik(r, Side::right, waist, target);
+  ASSERT_TRUE(analytic);
+  const auto numeric = numeric_leg_ik(r, Side::right, waist, target, {0, 0, -0.4, 0.8, -0.4, 0});
+  ASSERT_TRUE(numeric);
+  EXPECT_LT(pose_distance(foot_pose(r, Side::right, waist, *numeric), target), 1e-10);
+  for (int j = 0; j < kLegJoints; ++j) EXPECT_NEAR((*numeric)[j], (*analytic)[j], 1e-8);
+}
+
+TEST(Body, RightLimitsMirrorLeft) {
+  const Robot& r = default_robot();
+  EXPECT_DOUBLE_EQ(r.limits.lower[joint_index(Side::right, 1)], -r.limits.upper[joint_index(Side::left, 1)]);
+  EXPECT_DOUBLE_EQ(r.limits.lower[joint_index(Side::right, 3)], r.limits.lower[joint_index(Side::left, 3)]);
+}
+
+TEST(Body, SelfCollisionSeparatesTheFeetAndDetectsOverlap) {
+  const Robot& r = default_robot();
+  const SelfCollision sc(r);
+  EXPECT_EQ(sc.pairs().size(), 15u);  // 21 pairs of 7 links minus 6 adjacent ones
+  const Pose waist = yaw_pose(0, 0, r.gait.waist_height, 0);
+  auto stance = [&](double half_width) {
+    JointVector q{};
+    for (Side s : {Side::left, Side::right}) {
+      const auto leg = leg_ik(r, s, waist, yaw_pose(0, lateral_sign(s) * half_width, 0, 0));
+      EXPECT_TRUE(leg);
+      set_leg_angles(q, s, *leg);
+    }
+    return body_frames(r, waist, q);
+  };
+  const BodyFrames wide = stance(0.095), narrow = stance(0.05);
+  EXPECT_GT(sc.min_distance(wide), 0.0);
+  EXPECT_NEAR(sc.pair_distance(wide, right_foot, left_foot), 0.19 - r.foot_box.size.y(), 1e-6);
+  EXPECT_LE(sc.min_distance(narrow), 0.0);
+  // The bound prunes without changing a minimum below it.
+  EXPECT_DOUBLE_EQ(sc.min_distance(wide, 1.0), sc.min_distance(wide));
+}
+
+TEST(RobotFile, RejectsAWrongJointOrderNamingTheFileAndField) {
+  std::stringstream text;
+  text << std::ifstream(default_robot_path()).rdbuf();
+  std::string yaml = text.str();
+  yaml.replace(yaml.find("name: hip_roll"), 14, "name: hip_rool");
+  const auto path = std::filesystem::temp_directory_path() / "footlab_robot_typo.yaml";
+  support::write_file_atomic(path, yaml);
+  try {
+    load_robot(path);
+    FAIL() << "accepted a misnamed joint";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("footlab_robot_typo.yaml"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joints"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+}  // namespace footlab::planners::robot
