@@ -4,6 +4,9 @@
 #include <cmath>
 #include <list>
 
+// GCC 12 reports a false -Wmaybe-uninitialized inside CGAL's Polygon_2 algorithms when they are
+// inlined here (the polygon is fully built before its orientation is asked).
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <CGAL/Gps_circle_segment_traits_2.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Simple_cartesian.h>
