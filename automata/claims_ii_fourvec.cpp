@@ -152,12 +152,9 @@ DecisionRow decide_one(std::uint64_t seed) {
 support::ClaimResult run_decision_claim(const support::ClaimContext& ctx) {
   const std::size_t n = ctx.quick() ? 100 : 500;
   std::vector<DecisionRow> rows(n);
-  support::Progress progress("thm-2.3.2 machines", n, ctx.progress);
-  support::parallel_for(n, ctx.jobs, [&](std::size_t i) {
+  support::for_each_item(ctx, "thm-2.3.2 machines", n, [&](std::size_t i) {
     rows[i] = decide_one(support::derive_seed(ctx.seed, i));
-    progress.advance();
   });
-  progress.finish();
   support::CsvTable csv({"machine", "states", "transitions", "app_b_case", "fourvec", "bfs_4R", "witness_replayed",
                          "d_obs", "d_delta", "delta", "radius", "seconds"});
   std::size_t missed = 0, reachable = 0, beyond_box = 0, replayed = 0, errors = 0;

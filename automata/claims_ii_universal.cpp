@@ -112,12 +112,9 @@ Row run_one(std::uint64_t seed) {
 support::ClaimResult run_universal_claim(const support::ClaimContext& ctx) {
   const std::size_t n = ctx.quick() ? 300 : 2000;
   std::vector<Row> rows(n);
-  support::Progress progress("thm-2.2.2 machines", n, ctx.progress);
-  support::parallel_for(n, ctx.jobs, [&](std::size_t i) {
+  support::for_each_item(ctx, "thm-2.2.2 machines", n, [&](std::size_t i) {
     rows[i] = run_one(support::derive_seed(ctx.seed, i));
-    progress.advance();
   });
-  progress.finish();
   support::CsvTable csv({"machine", "states", "transitions", "planted", "appendix_a", "nine_queries", "failed_step",
                          "appendix_a_seconds", "queries_seconds", "queries", "witnesses", "replayed"});
   std::size_t agree = 0, universal = 0, witnesses = 0, replayed = 0, found = 0;

@@ -31,8 +31,7 @@ struct FleaRow {
 support::ClaimResult run_flea_greedy(const support::ClaimContext& ctx) {
   const std::size_t count = ctx.quick() ? 50 : 200;
   std::vector<FleaRow> rows(count);
-  support::Progress progress("flea-greedy", count, ctx.progress);
-  support::parallel_for(count, ctx.jobs, [&](std::size_t i) {
+  support::for_each_item(ctx, "flea-greedy", count, [&](std::size_t i) {
     FleaInstance inst = random_flea_instance(support::derive_seed(ctx.seed, i));
     FleaRow& row = rows[i];
     row.obstacles = inst.env.polygons.size();
@@ -53,9 +52,7 @@ support::ClaimResult run_flea_greedy(const support::ClaimContext& ctx) {
       }
       if (row.failure.empty() && row.greedy < row.lower) row.failure = "greedy below the lower bound";
     }
-    progress.advance();
   });
-  progress.finish();
 
   support::CsvTable table({"instance", "obstacles", "vertices", "l_max", "disk_path_length", "lower_bound_length",
                            "greedy_jumps", "lower_bound_jumps", "lattice_optimum_jumps", "verified"});

@@ -25,8 +25,7 @@ struct Row {
 support::ClaimResult run_thm_221(const support::ClaimContext& ctx) {
   const std::size_t n = ctx.quick() ? 200 : 1000;
   std::vector<Row> rows(n);
-  support::Progress progress("thm-2.2.1 instances", n, ctx.progress);
-  support::parallel_for(n, ctx.jobs, [&](std::size_t i) {
+  support::for_each_item(ctx, "thm-2.2.1 instances", n, [&](std::size_t i) {
     Row& row = rows[i];
     row.generated = random_subset_sum(ctx.seed, i);
     const SubsetSumInstance& in = row.generated.instance;
@@ -41,9 +40,7 @@ support::ClaimResult run_thm_221(const support::ClaimContext& ctx) {
       const auto chosen = decode_subset(in, *r.witness);
       row.decoded_ok = chosen && subset_total(in, *chosen) == in.target;
     }
-    progress.advance();
   });
-  progress.finish();
 
   support::CsvTable table({"index", "kind", "bits", "items", "oracle", "oracle_method", "smt", "smt_method",
                            "witness_decodes", "seconds"});

@@ -55,4 +55,10 @@ struct Claim {
   std::function<ClaimResult(const ClaimContext&)> run;
 };
 
+// Runs body(i) for every work item i in [0, count) on ctx.jobs threads, with a progress bar
+// named `label`. Items draw their randomness from derive_seed(ctx.seed, i) (support/rng.hpp),
+// so the results do not depend on the thread count.
+void for_each_item(const ClaimContext& ctx, const std::string& label, std::size_t count,
+                   const std::function<void(std::size_t)>& body);
+
 }  // namespace footlab::support
