@@ -4,6 +4,7 @@
 #include "automata/reach.hpp"
 #include "automata/witness_check.hpp"
 #include "tests/automata/automata_test_util.hpp"
+#include "support/text.hpp"
 
 namespace footlab::automata {
 namespace {
@@ -98,7 +99,7 @@ TEST(Reach, LatticeShortcutGivesCheckedCertificates) {
 Machine small_machine(support::Rng& rng) {
   Machine m;
   const size_t n = 1 + rng.below(4);
-  for (size_t q = 0; q < n; ++q) m.add_state("q" + std::to_string(q));
+  for (size_t q = 0; q < n; ++q) m.add_state(support::numbered("q", q));
   const size_t k = 1 + rng.below(6);
   for (size_t t = 0; t < k; ++t)
     m.add_transition(rng.below(n), rng.between(-3, 3), rng.between(-3, 3), rng.below(n));
