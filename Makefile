@@ -41,7 +41,7 @@ bench: build
 sanitize: deps
 	cmake -S . -B build-sanitize $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOOTLAB_SANITIZE=ON -DFOOTLAB_BENCH=OFF
 	cmake --build build-sanitize -j $(JOBS)
-	cd build-sanitize && LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitizers/lsan.supp ctest --output-on-failure -j $(JOBS)
+	cd build-sanitize && LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitizers/lsan.supp:print_suppressions=0 ctest --output-on-failure -j $(JOBS)
 
 clean:
 	rm -rf $(BUILD) build-sanitize
