@@ -49,6 +49,22 @@ Cnf3 formula_of(const JumpInstance& instance, const std::string& where) {
   return parse_dimacs_3cnf(instance.construction["dimacs"].get<std::string>(), where + ": construction.dimacs");
 }
 
+bool is_3sat_instance(const JumpInstance& instance) {
+  return instance.construction.is_object() && instance.construction.value("reduction", std::string()) == "3sat-jumpgrid";
+}
+
+// Zoomed windows where the path meets the first and the last sieve (or, without a path that
+// decodes, where lane 0 meets the first sieve).
+std::vector<JumpRenderInset> sieve_insets(const JumpInstance& instance, const Cnf3& formula,
+                                          const std::vector<LatticePoint>& path) {
+  constexpr std::int64_t half = 30;
+  if (const auto decoded = decode_path(instance, formula, path))
+    return {{decoded->crossings.front(), half, "path at the first sieve"},
+            {decoded->crossings.back(), half, "path at the last sieve"}};
+  const SieveLayout layout = plan_sieve_layout(formula);
+  return {{lattice_point(instance, {layout.sieves.front().time, 0}), half, "lane 0 at the first sieve"}};
+}
+
 struct SolveOptions {
   std::string instance, path, solver = "bitset";
   std::uint64_t max_cells = kDefaultMaxCells;
@@ -105,6 +121,7 @@ void run_render(const RenderOptions& o) {
     options.path = read_path_file(o.path);
     if (auto error = path_error(instance, options.path)) throw InputError(o.path, "not a valid path: " + *error);
   }
+  if (is_3sat_instance(instance)) options.insets = sieve_insets(instance, formula_of(instance, o.instance), options.path);
   render_jump_instance(instance, options, o.output);
   std::cout << "wrote " << o.output << "\n";
 }
@@ -130,7 +147,8 @@ void run_decode(const DecodeOptions& o) {
                        {"ref", *instance.ref},
                        {"decoded", decoded.has_value()}};
   if (decoded) {
-    doc["group"] = decoded->group;
+    doc["lane"] = decoded->lane;
+    doc["slots"] = decoded->slots;
     support::Json values = support::Json::array();
     for (bool v : decoded->assignment) values.push_back(v);
     doc["assignment"] = values;
@@ -142,7 +160,7 @@ void run_decode(const DecodeOptions& o) {
               << " jumps, not ref = " << *instance.ref << ": it encodes no assignment (formula unsatisfiable)\n";
     return;
   }
-  std::cout << "group " << decoded->group << ": ";
+  std::cout << "lane " << decoded->lane << " (v_i true iff lane mod p_i = 1): ";
   for (std::size_t i = 0; i < decoded->assignment.size(); ++i)
     std::cout << (i ? " " : "") << "v" << i + 1 << "=" << decoded->assignment[i];
   std::cout << (decoded->satisfies ? "  satisfies the formula\n" : "  does NOT satisfy the formula\n");

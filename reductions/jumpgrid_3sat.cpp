@@ -6,87 +6,129 @@ namespace footlab::reductions {
 
 namespace {
 
-LatticePolygon rectangle(std::int64_t xlo, std::int64_t ylo, std::int64_t xhi, std::int64_t yhi) {
-  return {{xlo, ylo}, {xhi, ylo}, {xhi, yhi}, {xlo, yhi}};
+// Fine lattice offsets from S of the reference point (t, u), given in quarter units (4t, 4u):
+// x - S.x = 2 (t + u), S.y - y = 2 (t - u).
+LatticePoint from_quarters(const LatticePoint& start, __int128 t4, __int128 u4) {
+  const __int128 dx = (t4 + u4) / 2, dy = (t4 - u4) / 2;
+  ensure((t4 + u4) % 2 == 0, "reduce_3sat_to_jumpgrid: strip vertex off the lattice");
+  const __int128 limit = __int128{1} << 62;
+  const __int128 x = start.x + dx, y = start.y - dy;
+  ensure(x > -limit && x < limit && y > -limit && y < limit, "reduce_3sat_to_jumpgrid: coordinate beyond 2^62");
+  return {std::int64_t(x), std::int64_t(y)};
 }
 
-bool group_falsifies(std::uint64_t group, const std::array<int, 3>& clause) {
-  for (int lit : clause) {
-    const bool value = (group >> (std::abs(lit) - 1)) & 1;
-    if (value == (lit > 0)) return false;
-  }
-  return true;
-}
-
-// Row of clause c (0-based), on the reference lattice: the first clause on top.
-std::int64_t clause_row(std::size_t clauses, std::size_t c) { return 4 * std::int64_t(clauses - c); }
-
-void check_size(const Cnf3& formula) {
-  if (formula.variables > kMaxLaneVariables)
-    throw InputError("formula", "the lane layout has 2^k lanes; k = " + std::to_string(formula.variables) +
-                                    " exceeds its limit of " + std::to_string(kMaxLaneVariables));
-  if (formula.clauses.empty()) throw InputError("formula", "the formula has no clauses");
+// The sieve of one clause: with sigma = u - M L (t - time) (constant along a strip), lane
+// jM + beta meets the sieve at time time + j, where its offset o is at sigma = beta L + o. Every
+// sigma in [-1, ML - 1] is blocked except the open slots; sigma = -1 is the point just before
+// block j at time + j, which closes the one diagonal step that would slip between blocks j - 1
+// and j. Each maximal run of blocked sigma is one parallelogram over the times of all blocks.
+void add_sieve(JumpInstance& instance, const SieveLayout& layout, const ClauseSieve& sieve,
+               const std::array<int, 3>& clause) {
+  const std::int64_t L = layout.lane_width, M = sieve.period, ML = M * L;
+  auto add_run = [&](std::int64_t first, std::int64_t last) {
+    // The blocks j in which a lane jM + beta of the run (beta in [first / L, last / L]) is covered.
+    const std::int64_t j_lo = -floor_div(-(sieve.lane_lo - floor_div(last, L)), M);
+    const std::int64_t j_hi = floor_div(sieve.lane_hi - floor_div(first, L), M);
+    // sigma in [first - 1/2, last + 1/2], t - time in [j_lo, j_hi], in quarter units: with even
+    // quarters on both a vertex is a lattice point (ML is even), and the strip ends exactly at the
+    // first and last block (their points lie on its closed ends, so they are blocked).
+    const __int128 s_lo = 4 * __int128(first) - 2, s_hi = 4 * __int128(last) + 2;
+    // A strip of one block ends half a step before and after it instead (no lattice time there).
+    const __int128 q_lo = 4 * __int128(j_lo) - (j_lo == j_hi ? 2 : 0), q_hi = 4 * __int128(j_hi) + (j_lo == j_hi ? 2 : 0);
+    auto vertex = [&](__int128 s4, __int128 q4) {
+      return from_quarters(instance.start, 4 * __int128(sieve.time) + q4, s4 + __int128(ML) * q4);
+    };
+    instance.polygons.push_back({vertex(s_lo, q_lo), vertex(s_hi, q_lo), vertex(s_hi, q_hi), vertex(s_lo, q_hi)});
+  };
+  std::int64_t run_start = -1;
+  for (std::int64_t beta = 0; beta < M; ++beta)
+    for (std::int64_t slot = 0; slot < kSlotCount; ++slot)
+      if (slot_open(layout, clause, slot, beta)) {
+        const std::int64_t hole = beta * L + kSlotPitch * slot;  // the slot holds hole, hole + 1
+        add_run(run_start, hole - 1);
+        run_start = hole + 2;
+      }
+  add_run(run_start, ML - 1);
 }
 
 }  // namespace
 
 JumpInstance reduce_3sat_to_jumpgrid(const Cnf3& formula) {
-  check_size(formula);
-  const std::uint64_t lanes = std::uint64_t{1} << formula.variables;
-  const std::size_t K = formula.clauses.size();
-  const std::int64_t top = clause_row(K, 0), bottom = clause_row(K, K - 1);
+  const SieveLayout layout = plan_sieve_layout(formula);
   JumpInstance instance;
-  instance.start = {0, top + 4};
-  instance.goal = {kLanePitch * std::int64_t(lanes - 1), bottom - 4};
-  // Walls: the reference point midway between two lanes is blocked on every clause row, so a
-  // monotone reference walk cannot change lanes there. Blockers: the reference point of lane g
-  // on the row of a clause g falsifies. Walls and blockers are 1 apart: disjoint.
-  for (std::uint64_t g = 0; g + 1 < lanes; ++g) {
-    const std::int64_t mid = kLanePitch * std::int64_t(g) + kLanePitch / 2;
-    instance.polygons.push_back(rectangle(mid - 1, bottom - 1, mid + 1, top + 1));
-  }
-  for (std::size_t c = 0; c < K; ++c)
-    for (std::uint64_t g = 0; g < lanes; ++g)
-      if (group_falsifies(g, formula.clauses[c])) {
-        const std::int64_t x = kLanePitch * std::int64_t(g), y = clause_row(K, c);
-        instance.polygons.push_back(rectangle(x - 1, y - 1, x + 1, y + 1));
-      }
-  // The reference lemma: G - S = (4a, -4b) gives ref = a + b.
-  instance.ref = (instance.goal.x - instance.start.x) / 4 + (instance.start.y - instance.goal.y) / 4;
+  instance.start = {0, 0};
+  // G - S = (2T, -2T) = (4a, -4b) with a = b = T/2: ref = T (the reference lemma).
+  instance.goal = {2 * layout.horizon, -2 * layout.horizon};
+  instance.ref = layout.horizon;
+  for (const ClauseSieve& sieve : layout.sieves) add_sieve(instance, layout, sieve, formula.clauses[sieve.clause]);
+  support::Json sieves = support::Json::array();
+  for (const auto& s : layout.sieves) sieves.push_back({{"clause", s.clause + 1}, {"period", s.period}, {"time", s.time}});
   instance.construction = {{"reduction", "3sat-jumpgrid"},
-                           {"layout", "lanes"},
+                           {"layout", "crt-sieves"},
                            {"variables", formula.variables},
-                           {"clauses", K},
-                           {"lane_pitch", kLanePitch},
-                           {"lane_top", top},
-                           {"lane_bottom", bottom},
+                           {"clauses", formula.clauses.size()},
+                           {"moduli", layout.moduli},
+                           {"lane_width", layout.lane_width},
+                           {"lanes", {layout.lane_lo, layout.lane_hi}},
+                           {"sieves", sieves},
                            {"dimacs", to_dimacs(formula)}};
   ensure(instance.polygons.size() == expected_polygon_count(formula), "reduce_3sat_to_jumpgrid: polygon count");
   return instance;
 }
 
 std::uint64_t expected_polygon_count(const Cnf3& formula) {
-  const std::uint64_t lanes = std::uint64_t{1} << formula.variables;
-  return lanes - 1 + formula.clauses.size() * (lanes / 8);
+  const SieveLayout layout = plan_sieve_layout(formula);
+  std::uint64_t count = 0;
+  for (const auto& clause : formula.clauses) {
+    std::uint64_t m[3];
+    for (int s = 0; s < 3; ++s) m[s] = std::uint64_t(layout.moduli[std::size_t(std::abs(clause[s]) - 1)]);
+    count += 1 + m[1] * m[2] + m[0] * m[2] + m[0] * m[1];
+  }
+  return count;
 }
 
 std::uint64_t expected_vertex_count(const Cnf3& formula) { return 4 * expected_polygon_count(formula); }
 
+std::optional<TimePosition> time_position(const JumpInstance& instance, const LatticePoint& p) {
+  const std::int64_t dx = p.x - instance.start.x, dz = instance.start.y - p.y;
+  if (dx % 4 != 0 || dz % 4 != 0) return std::nullopt;
+  return TimePosition{dx / 4 + dz / 4, dx / 4 - dz / 4};
+}
+
+LatticePoint lattice_point(const JumpInstance& instance, const TimePosition& tu) {
+  return {instance.start.x + 2 * (tu.t + tu.u), instance.start.y - 2 * (tu.t - tu.u)};
+}
+
 std::optional<DecodedPath> decode_path(const JumpInstance& instance, const Cnf3& formula,
                                        const std::vector<LatticePoint>& path) {
   if (!instance.ref || path.empty() || std::int64_t(path.size()) - 1 != *instance.ref) return std::nullopt;
-  const std::int64_t top = clause_row(formula.clauses.size(), 0);
-  const std::int64_t bottom = clause_row(formula.clauses.size(), formula.clauses.size() - 1);
-  std::optional<std::int64_t> lane_x;
+  const SieveLayout layout = plan_sieve_layout(formula);
+  std::vector<TimePosition> walk;
   for (const auto& p : path) {
-    if (p.y < bottom || p.y > top) continue;
-    if (lane_x && *lane_x != p.x) return std::nullopt;
-    lane_x = p.x;
+    const auto tu = time_position(instance, p);
+    if (!tu) return std::nullopt;
+    walk.push_back(*tu);
   }
-  if (!lane_x || *lane_x < 0 || *lane_x % kLanePitch != 0) return std::nullopt;
-  const std::uint64_t group = std::uint64_t(*lane_x / kLanePitch);
-  if (group >= (std::uint64_t{1} << formula.variables)) return std::nullopt;
-  DecodedPath decoded{group, assignment_of_group(formula.variables, group), false};
+  DecodedPath decoded;
+  decoded.slots.assign(formula.clauses.size(), -1);
+  std::optional<std::int64_t> lane;
+  for (const ClauseSieve& sieve : layout.sieves) {
+    // The walk meets the sieve where t = sieve_time(lane of u) (docs: "Why it works").
+    const std::int64_t ML = sieve.period * layout.lane_width;
+    std::size_t i = 0;
+    while (i < walk.size() && walk[i].t < sieve.time + floor_div(walk[i].u, ML)) ++i;
+    if (i == walk.size() || walk[i].t != sieve.time + floor_div(walk[i].u, ML)) return std::nullopt;
+    const std::int64_t n = lane_of(layout, walk[i].u), offset = walk[i].u - n * layout.lane_width;
+    const std::int64_t slot = offset / kSlotPitch;
+    if (offset >= kSlotWindow || offset % kSlotPitch > 1) return std::nullopt;
+    if (!slot_open(layout, formula.clauses[sieve.clause], slot, n)) return std::nullopt;
+    if (lane && *lane != n) return std::nullopt;
+    lane = n;
+    decoded.slots[sieve.clause] = slot;
+    decoded.crossings.push_back(path[i]);
+  }
+  decoded.lane = *lane;
+  decoded.assignment = assignment_of_lane(layout, *lane);
   decoded.satisfies = satisfies(formula, decoded.assignment);
   return decoded;
 }

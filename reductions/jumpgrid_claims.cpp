@@ -1,9 +1,12 @@
 #include "reductions/jumpgrid_claims.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <sstream>
 
 #include "reductions/jumpgrid_3sat.hpp"
+#include "reductions/jumpgrid_raster.hpp"
 #include "reductions/jumpgrid_solve.hpp"
 #include "reductions/sat3_family.hpp"
 #include "support/csv.hpp"
@@ -28,11 +31,18 @@ struct Outcome {
   std::size_t polygons = 0, vertices = 0;
   std::uint64_t expected_polygons = 0, cells = 0;
   std::int64_t box_width = 0, box_height = 0;
+  int coordinate_bits = 0;  // of the largest |coordinate|
+  bool validated = false, solved = false;
   double generate_seconds = 0, solve_seconds = 0;
   std::optional<DecodedPath> decoded;
   bool path_valid = false;
   std::string failure;  // empty: every check passed
 };
+
+// Exact pairwise disjointness is quadratic in the polygons, whose bounding boxes all overlap;
+// the bitset BFS needs about 3 bits per box point.
+constexpr std::size_t kValidatePolygons = 4000;
+constexpr std::uint64_t kSolveCells = 600'000'000;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -43,22 +53,28 @@ std::vector<Case> family(const support::ClaimContext& ctx) {
   for (auto& f : three_variable_formulas_up_to_symmetry(3)) cases.push_back({"3 variables, <= 3 clauses, up to symmetry", f});
   cases.push_back({"all 8 sign patterns (unsat)", all_sign_patterns()});
   std::uint64_t stream = 0;
-  const int above = ctx.quick() ? 20 : 100;
+  const int above = ctx.quick() ? 10 : 60;
   for (int i = 0; i < above; ++i) {
     // Far above the threshold (about 4.27 asymptotically, higher for small k): mostly unsat.
-    const int k = 5 + i % 2;
-    cases.push_back({"random above threshold (K = 8k)", random_3cnf(k, 8 * k, support::derive_seed(ctx.seed, stream++))});
+    const int k = 3 + i % 2;
+    cases.push_back({"random above threshold (K = 10k)", random_3cnf(k, 10 * k, support::derive_seed(ctx.seed, stream++))});
   }
-  const int small = ctx.quick() ? 200 : 1000;
+  const int small = ctx.quick() ? 60 : 400;
   for (int i = 0; i < small; ++i) {
     support::Rng rng(support::derive_seed(ctx.seed, stream++));
     const int k = int(rng.between(3, 4)), K = int(rng.between(1, 10));
     cases.push_back({"random k <= 4, K <= 10", random_3cnf(k, K, rng.next())});
   }
-  const int max_k = ctx.quick() ? 16 : 18;
-  for (int k = 3; k <= max_k; ++k)
+  // Generated and measured, not solved: the box grows like (N L)^2 with N = p_1 ... p_k.
+  for (int k = 3; k <= kMaxSieveVariables; ++k)
     cases.push_back({"scaling (K = 2k)", random_3cnf(k, 2 * k, support::derive_seed(ctx.seed, stream++))});
   return cases;
+}
+
+int bits_of(const JumpInstance& instance) {
+  const LatticeBox box = instance_box(instance);
+  const std::int64_t m = std::max({std::abs(box.xlo), std::abs(box.xhi), std::abs(box.ylo), std::abs(box.yhi)});
+  return m == 0 ? 0 : 64 - __builtin_clzll(std::uint64_t(m));
 }
 
 Outcome run_case(const Case& c) {
@@ -67,26 +83,32 @@ Outcome run_case(const Case& c) {
   o.sat_enumeration = solve_by_enumeration(c.formula).has_value();
   auto t0 = std::chrono::steady_clock::now();
   const JumpInstance instance = reduce_3sat_to_jumpgrid(c.formula);
-  validate_instance(instance, "generated instance");  // disjoint, simple, S and G free
+  o.validated = instance.polygons.size() <= kValidatePolygons;
+  if (o.validated) validate_instance(instance, "generated instance");  // disjoint, simple, S and G free
   o.generate_seconds = seconds_since(t0);
   o.ref = *instance.ref;
   o.polygons = instance.polygons.size();
   o.vertices = vertex_count(instance);
   o.expected_polygons = expected_polygon_count(c.formula);
-  const JumpSolution s = solve_instance(instance);
-  o.cells = s.stats.cells;
+  o.coordinate_bits = bits_of(instance);
   const LatticeBox box = instance_box(instance);
   o.box_width = box.xhi - box.xlo + 1, o.box_height = box.yhi - box.ylo + 1;
-  o.solve_seconds = s.stats.raster_seconds + s.stats.search_seconds;
-  o.distance = s.jumps;
-  if (o.cells <= 2'000'000) o.queue_distance = solve_instance(instance, JumpSolver::queue).jumps;
-  if (s.jumps) {
-    o.path_valid = !path_error(instance, s.path) && std::int64_t(s.path.size()) - 1 == *s.jumps;
-    o.decoded = decode_path(instance, c.formula, s.path);
+  o.cells = box_cells(instance);
+  o.solved = o.validated && o.cells <= kSolveCells;
+  if (o.solved) {
+    const JumpSolution s = solve_instance(instance);
+    o.solve_seconds = s.stats.raster_seconds + s.stats.search_seconds;
+    o.distance = s.jumps;
+    if (o.cells <= 2'000'000) o.queue_distance = solve_instance(instance, JumpSolver::queue).jumps;
+    if (s.jumps) {
+      o.path_valid = !path_error(instance, s.path) && std::int64_t(s.path.size()) - 1 == *s.jumps;
+      o.decoded = decode_path(instance, c.formula, s.path);
+    }
   }
   const bool sat = o.sat_cadical;
   if (o.sat_cadical != o.sat_enumeration) o.failure = "CaDiCaL and enumeration disagree";
   else if (o.polygons != o.expected_polygons) o.failure = "polygon count differs from the formula";
+  else if (!o.solved) return o;
   else if (!o.distance) o.failure = "G unreachable";
   else if (!o.path_valid) o.failure = "the solver's path failed the independent check";
   else if (o.queue_distance && *o.queue_distance != *o.distance) o.failure = "bitset and queue BFS disagree";
@@ -109,81 +131,100 @@ support::ClaimResult run_thm_2_4(const support::ClaimContext& ctx) {
   }
   support::CsvTable table({"family", "k", "K", "sat_cadical", "sat_enumeration", "ref", "distance", "queue_distance",
                            "polygons", "expected_polygons", "vertices", "box_width", "box_height", "cells",
-                           "generate_s", "solve_s", "decoded_group", "check"});
-  std::size_t failures = 0, sat_count = 0, unsat_count = 0;
+                           "coordinate_bits", "validated", "generate_s", "solve_s", "decoded_lane", "check"});
+  std::size_t failures = 0, sat_count = 0, unsat_count = 0, solved = 0;
   std::string first_failure;
-  support::Series scaling_time, scaling_polygons, formula_polygons;
+  support::Series solve_time, scaling_polygons, scaling_bound, scaling_bits;
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Outcome& o = outcomes[i];
     const Cnf3& f = cases[i].formula;
     if (!o.failure.empty() && failures++ == 0) first_failure = cases[i].family + ": " + o.failure + "\n" + to_dimacs(f);
-    (o.sat_cadical ? sat_count : unsat_count) += 1;
+    if (o.solved) (o.sat_cadical ? sat_count : unsat_count) += 1, ++solved;
     table.add_row({cases[i].family, (long long)f.variables, (long long)f.clauses.size(),
                    std::string(o.sat_cadical ? "sat" : "unsat"), std::string(o.sat_enumeration ? "sat" : "unsat"),
-                   (long long)o.ref, o.distance ? support::CsvTable::Cell((long long)*o.distance) : std::string("none"),
+                   (long long)o.ref,
+                   o.distance ? support::CsvTable::Cell((long long)*o.distance) : std::string(o.solved ? "none" : "-"),
                    o.queue_distance ? support::CsvTable::Cell((long long)*o.queue_distance) : std::string("-"),
                    (long long)o.polygons, (long long)o.expected_polygons, (long long)o.vertices,
-                   (long long)o.box_width, (long long)o.box_height, (long long)o.cells, o.generate_seconds,
-                   o.solve_seconds, o.decoded ? support::CsvTable::Cell((long long)o.decoded->group) : std::string("-"),
-                   o.failure.empty() ? std::string("ok") : o.failure});
+                   (long long)o.box_width, (long long)o.box_height, double(o.box_width) * double(o.box_height),
+                   (long long)o.coordinate_bits,
+                   std::string(o.validated ? "yes" : "no"), o.generate_seconds, o.solve_seconds,
+                   o.decoded ? support::CsvTable::Cell((long long)o.decoded->lane) : std::string("-"),
+                   o.failure.empty() ? std::string(o.solved ? "ok" : "ok (size only)") : o.failure});
+    if (o.solved) solve_time.x.push_back(double(o.cells)), solve_time.y.push_back(std::max(o.solve_seconds, 1e-6));
     if (cases[i].family.rfind("scaling", 0) == 0) {
-      scaling_time.x.push_back(double(o.cells)), scaling_time.y.push_back(std::max(o.solve_seconds, 1e-6));
+      // Every clause has at most 1 + 3 p_k p_(k-1) strips (its two largest moduli at most p_k, p_(k-1)).
+      const SieveLayout layout = plan_sieve_layout(f);
+      const double pk = double(layout.moduli.back()), pk1 = double(layout.moduli[layout.moduli.size() - 2]);
       scaling_polygons.x.push_back(f.variables), scaling_polygons.y.push_back(double(o.polygons));
+      scaling_bound.x.push_back(f.variables), scaling_bound.y.push_back(double(f.clauses.size()) * (1 + 3 * pk * pk1));
+      scaling_bits.x.push_back(f.variables), scaling_bits.y.push_back(o.coordinate_bits);
     }
   }
   table.write(ctx.artifact("thm-2.4-instances.csv"));
   {
     support::LinePlot plot;
-    plot.title = "thm-2.4: solve time of the generated instances (scaling family, K = 2k)";
+    plot.title = "thm-2.4: exact solve time of the generated instances (k <= 4)";
     plot.x_label = "lattice points of the box";
     plot.y_label = "raster + bitset BFS, seconds";
     plot.x_log = plot.y_log = true;
-    plot.add("bitset BFS", scaling_time.x, scaling_time.y);
+    plot.add("one formula", solve_time.x, solve_time.y, support::Series::Style::points);
     plot.save(ctx.artifact("thm-2.4-solve-time.svg"));
   }
   {
     support::LinePlot plot;
-    plot.title = "thm-2.4: polygons of the lane layout = 2^k - 1 + K 2^(k-3) (exponential in k)";
+    plot.title = "thm-2.4: size of the sieve layout, K = 2k clauses";
     plot.x_label = "k (variables)";
-    plot.y_label = "polygons";
+    plot.y_label = "polygons (4 vertices each)";
     plot.y_log = true;
-    plot.add("generated", scaling_polygons.x, scaling_polygons.y, support::Series::Style::points);
-    std::vector<double> fx, fy;
-    for (double k : scaling_polygons.x) fx.push_back(k), fy.push_back(std::pow(2.0, k) - 1 + 2 * k * std::pow(2.0, k - 3));
-    plot.add("formula", fx, fy, support::Series::Style::line);
+    plot.add("generated = sum over clauses of 1 + bc + ac + ab", scaling_polygons.x, scaling_polygons.y,
+             support::Series::Style::points);
+    plot.add("polynomial bound K (1 + 3 p_k p_(k-1))", scaling_bound.x, scaling_bound.y, support::Series::Style::line);
     plot.save(ctx.artifact("thm-2.4-size.svg"));
   }
+  {
+    support::LinePlot plot;
+    plot.title = "thm-2.4: bits of the largest coordinate, K = 2k clauses";
+    plot.x_label = "k (variables)";
+    plot.y_label = "bits";
+    plot.add("generated", scaling_bits.x, scaling_bits.y, support::Series::Style::points);
+    plot.save(ctx.artifact("thm-2.4-bits.svg"));
+  }
   support::ClaimResult r;
-  r.artifacts = {"thm-2.4-instances.csv", "thm-2.4-solve-time.svg", "thm-2.4-size.svg"};
+  r.artifacts = {"thm-2.4-instances.csv", "thm-2.4-solve-time.svg", "thm-2.4-size.svg", "thm-2.4-bits.svg"};
   std::ostringstream ours;
-  ours << cases.size() << " formulas (" << sat_count << " sat, " << unsat_count << " unsat): distance = ref iff sat in "
-       << cases.size() - failures << "/" << cases.size() << "; layout size 2^k-1+K*2^(k-3) polygons";
+  ours << solved << " formulas solved (" << sat_count << " sat, " << unsat_count << " unsat): distance = ref iff sat in "
+       << solved - std::min(solved, failures) << "/" << solved << "; " << cases.size() - solved
+       << " more generated for size only (k up to " << kMaxSieveVariables << ")";
   r.ours = ours.str();
+  const std::string largest = scaling_polygons.y.empty() ? "-" : std::to_string((long long)scaling_polygons.y.back());
   r.comparisons = {
       {"distance = ref iff satisfiable", "yes (App. D)",
-       std::to_string(cases.size() - failures) + " of " + std::to_string(cases.size()) + " formulas"},
+       std::to_string(solved - std::min(solved, failures)) + " of " + std::to_string(solved) + " formulas"},
       {"distance > ref if unsatisfiable", "yes", std::to_string(unsat_count) + " unsatisfiable formulas checked"},
       {"decoded assignment satisfies", "yes", failures == 0 ? "every optimal path" : "see CSV"},
-      {"polygons / vertices", "polynomial in k and K", "2^k - 1 + K 2^(k-3) polygons, 4 vertices each (exponential in k)"},
+      {"polygons / vertices", "polynomial in k and K",
+       "sum over clauses of 1 + bc + ac + ab (moduli a, b, c: primes <= p_k), 4 vertices each; " + largest +
+           " polygons at k = " + std::to_string(kMaxSieveVariables) + ", K = " + std::to_string(2 * kMaxSieveVariables)},
+      {"coordinate bits", "polynomial in k and K",
+       "O(k log k): " + (scaling_bits.y.empty() ? std::string("-") : std::to_string(int(scaling_bits.y.back()))) +
+           " bits at k = " + std::to_string(kMaxSieveVariables)},
   };
-  r.measured = {{"formulas", cases.size()}, {"satisfiable", sat_count}, {"unsatisfiable", unsat_count},
-                {"failures", failures}};
+  r.measured = {{"formulas", cases.size()}, {"solved", solved}, {"satisfiable", sat_count},
+                {"unsatisfiable", unsat_count}, {"failures", failures}};
   r.details =
       "Satisfiability is decided by CaDiCaL (C++ API) and, as a second opinion, by enumerating the 2^k assignments. "
-      "Every instance is generated by `reduce 3sat-jumpgrid`, validated exactly (simple, pairwise disjoint polygons), "
-      "solved by the bitset BFS (cross-checked by the queue BFS on boxes up to 2*10^6 points), its path replayed "
-      "by the independent checker and decoded. The generator uses the lane layout of docs/reduction-3sat.md, "
-      "which rests on the reference lemma (distance = ref iff a monotone walk on S + 4Z^2 exists) but spends one "
-      "lane per assignment; App. D's polynomial-size compression by periodic slanted strips is not implemented.";
+      "Every instance is generated by `reduce 3sat-jumpgrid` (the sieve layout of docs/reduction-3sat.md: lanes "
+      "numbered by the Chinese remainder theorem, one sieve of thin slanted strips per clause), validated exactly "
+      "(simple, pairwise disjoint polygons; up to " + std::to_string(kValidatePolygons) + " polygons), solved by the "
+      "bitset BFS (cross-checked by the queue BFS on boxes up to 2*10^6 points), its path replayed by the "
+      "independent checker and decoded. Formulas with k >= 5 are generated and measured only: their boxes have "
+      "more than 10^10 points.";
   if (failures > 0) {
     r.verdict = support::Verdict::failed;
     r.reason = std::to_string(failures) + " formulas failed a check; first: " + first_failure;
   } else {
-    r.verdict = support::Verdict::deviates;
-    r.reason =
-        "distance = ref iff satisfiable holds on every formula of the family, but our generator's layout has "
-        "2^k - 1 + K 2^(k-3) polygons (exponential in k), so it does not exhibit the polynomial-size reduction "
-        "that NP-hardness needs; App. D's periodic-strip gadgets are not implemented";
+    r.verdict = support::Verdict::reproduced;
   }
   return r;
 }

@@ -24,25 +24,18 @@ void draw_lattice(support::Scene& scene, const JumpInstance& instance, std::int6
       scene.point(to_point(p), obstacles.blocked(p) ? blocked_style : free_style);
     }
 }
-// For instances of `reduce 3sat-jumpgrid` (lane layout): names of the gadgets, clause rows and
-// assignment groups, so that a large instance reads as a schematic.
-void label_lane_layout(support::Scene& scene, const JumpInstance& instance) {
+// For instances of `reduce 3sat-jumpgrid`: the roles of the regions of the sieve layout.
+void label_sieve_layout(support::Scene& scene, const JumpInstance& instance) {
   const support::Json& c = instance.construction;
-  if (!c.is_object() || c.value("layout", std::string()) != "lanes") return;
-  const auto clauses = c.value("clauses", std::int64_t{0}), variables = c.value("variables", std::int64_t{0});
-  const auto pitch = c.value("lane_pitch", std::int64_t{8}), top = c.value("lane_top", std::int64_t{0});
+  if (!c.is_object() || c.value("layout", std::string()) != "crt-sieves") return;
   Style text;
   text.stroke = Color{0.15, 0.15, 0.15, 1};
-  const double left = double(instance.start.x) - 2.8;
-  if (clauses <= 40)
-    for (std::int64_t i = 0; i < clauses; ++i)
-      scene.label({left, double(top - 4 * i) - 0.3}, std::string("C") + std::to_string(i + 1), text, 10);
-  const std::int64_t lanes = std::int64_t{1} << variables;
-  if (lanes <= 32)
-    for (std::int64_t g = 0; g < lanes; ++g)
-      scene.label({double(pitch * g) + 0.3, double(top) + 1.6}, std::string("g") + std::to_string(g), text, 10);
-  scene.label({double(instance.start.x) + 3, double(instance.start.y) + 0.6}, "splitter: free row", text, 11);
-  scene.label({double(instance.goal.x) - 12, double(instance.goal.y) - 1.6}, "merger: free row", text, 11);
+  const double s = double(instance.goal.x - instance.start.x);  // side of the S-G square
+  const double x0 = double(instance.start.x), y0 = double(instance.start.y);
+  scene.label({x0 + 0.08 * s, y0 - 0.2 * s}, "splitter (free)", text, 11);
+  scene.label({x0 + 0.62 * s, y0 - 0.85 * s}, "merger (free)", text, 11);
+  const std::size_t sieves = c.contains("sieves") ? c["sieves"].size() : 0;
+  scene.label({x0 + 0.53 * s, y0 - 0.45 * s}, std::to_string(sieves) + " clause sieves", text, 11);
 }
 
 }  // namespace
@@ -74,15 +67,17 @@ void render_jump_instance(const JumpInstance& instance, const JumpRenderOptions&
   scene.point(to_point(instance.goal), goal_style);
   scene.label({double(instance.start.x) + 0.6, double(instance.start.y) + 0.6}, "S", Style{}, 13);
   scene.label({double(instance.goal.x) + 0.6, double(instance.goal.y) + 0.6}, "G", Style{}, 13);
-  label_lane_layout(scene, instance);
+  label_sieve_layout(scene, instance);
   scene.set_view({double(box.xlo) - 3, double(box.ylo) - 3}, {double(box.xhi) + 3, double(box.yhi) + 3});
   if (!lattice) {
-    // Zoomed windows at lattice resolution around S and G.
-    constexpr std::int64_t half = 10;
-    for (const LatticePoint& c : {instance.start, instance.goal}) {
-      draw_lattice(scene, instance, c.x - half, c.y - half, c.x + half, c.y + half);
-      scene.add_inset({double(c.x - half), double(c.y - half)}, {double(c.x + half), double(c.y + half)},
-                      c == instance.start ? "near S" : "near G");
+    // Zoomed windows at lattice resolution (default: around S and G).
+    std::vector<JumpRenderInset> insets = options.insets;
+    if (insets.empty()) insets = {{instance.start, 10, "near S"}, {instance.goal, 10, "near G"}};
+    for (const JumpRenderInset& inset : insets) {
+      const LatticePoint& c = inset.center;
+      draw_lattice(scene, instance, c.x - inset.half, c.y - inset.half, c.x + inset.half, c.y + inset.half);
+      scene.add_inset({double(c.x - inset.half), double(c.y - inset.half)},
+                      {double(c.x + inset.half), double(c.y + inset.half)}, inset.label);
     }
   }
   scene.set_title(options.title);
