@@ -6,6 +6,7 @@
 #include "experiments/cli_reduce.hpp"
 #include "experiments/commands.hpp"
 #include "reductions/jumpgrid_3sat.hpp"
+#include "reductions/jumpgrid_3sat_render.hpp"
 #include "reductions/jumpgrid_random.hpp"
 #include "reductions/jumpgrid_render.hpp"
 #include "reductions/jumpgrid_solve.hpp"
@@ -57,7 +58,7 @@ bool is_3sat_instance(const JumpInstance& instance) {
 // decodes, where lane 0 meets the first sieve).
 std::vector<JumpRenderInset> sieve_insets(const JumpInstance& instance, const Cnf3& formula,
                                           const std::vector<LatticePoint>& path) {
-  constexpr std::int64_t half = 30;
+  constexpr std::int64_t half = 20;
   if (const auto decoded = decode_path(instance, formula, path))
     return {{decoded->crossings.front(), half, "path at the first sieve"},
             {decoded->crossings.back(), half, "path at the last sieve"}};
@@ -110,6 +111,7 @@ void run_solve(const SolveOptions& o) {
 struct RenderOptions {
   std::string instance, path, output, title;
   int width = 900;
+  bool sieves = false;
 };
 
 void run_render(const RenderOptions& o) {
@@ -121,8 +123,14 @@ void run_render(const RenderOptions& o) {
     options.path = read_path_file(o.path);
     if (auto error = path_error(instance, options.path)) throw InputError(o.path, "not a valid path: " + *error);
   }
-  if (is_3sat_instance(instance)) options.insets = sieve_insets(instance, formula_of(instance, o.instance), options.path);
-  render_jump_instance(instance, options, o.output);
+  if (o.sieves) {
+    if (!is_3sat_instance(instance))
+      throw InputError(o.instance, "--sieves draws instances made by `footlab reduce 3sat-jumpgrid` only");
+    render_sieve_view(instance, formula_of(instance, o.instance), options.path, {1, o.title, o.width}, o.output);
+  } else {
+    if (is_3sat_instance(instance)) options.insets = sieve_insets(instance, formula_of(instance, o.instance), options.path);
+    render_jump_instance(instance, options, o.output);
+  }
   std::cout << "wrote " << o.output << "\n";
 }
 
@@ -223,6 +231,8 @@ void add_jumpgrid_commands(CLI::App& root) {
   render->add_option("-o,--output", render_opts->output, "Figure to write (.svg or .png)")->required();
   render->add_option("--title", render_opts->title, "Figure title");
   render->add_option("--width", render_opts->width, "Width in pixels")->capture_default_str();
+  render->add_flag("--sieves", render_opts->sieves,
+                   "3-SAT instances: the reference lattice around the path's lane (time t = X + Z across, u = X - Z up)");
   render->callback([render_opts] { run_render(*render_opts); });
 
   auto decode_opts = std::make_shared<DecodeOptions>();

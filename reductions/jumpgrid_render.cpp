@@ -59,7 +59,8 @@ void render_jump_instance(const JumpInstance& instance, const JumpRenderOptions&
     Style path_style{Color{0.05, 0.45, 0.15, 1}, std::nullopt, 1.6};
     scene.polyline(line, path_style);
     Style landing{Color{0.05, 0.45, 0.15, 1}, Color{0.05, 0.45, 0.15, 1}, 0.5, 2.0};
-    for (const auto& p : line) scene.point(p, landing);
+    if (line.size() <= 400)  // a long path reads better as a line alone
+      for (const auto& p : line) scene.point(p, landing);
   }
   Style start_style{Color{0.1, 0.3, 0.9, 1}, Color{0.1, 0.3, 0.9, 1}, 1, 4.5};
   Style goal_style{Color{0.9, 0.5, 0.0, 1}, Color{0.9, 0.5, 0.0, 1}, 1, 4.5};

@@ -68,6 +68,19 @@ TEST(JumpgridCli, ReduceSolveDecode) {
   const auto render = run_cli("jumpgrid render " + instance.string() + " --path " + path.string() + " -o " + svg.string());
   ASSERT_EQ(render.exit_code, 0) << render.err;
   EXPECT_GT(std::filesystem::file_size(svg), 1000u);
+  std::filesystem::remove(svg);
+  const auto sieves = run_cli("jumpgrid render " + instance.string() + " --path " + path.string() + " --sieves -o " + svg.string());
+  ASSERT_EQ(sieves.exit_code, 0) << sieves.err;
+  EXPECT_GT(std::filesystem::file_size(svg), 1000u);
+}
+
+TEST(JumpgridCli, SieveViewNeedsAReductionInstance) {
+  const auto instance = temp_file("plain.json", R"({"start": [0, 0], "goal": [4, 0], "polygons": []})");
+  const auto out = std::filesystem::temp_directory_path() / "footlab-jumpgrid-never.svg";
+  const auto r = run_cli("jumpgrid render " + instance.string() + " --sieves -o " + out.string());
+  EXPECT_TRUE(testing::is_one_line_input_error(r)) << r.err;
+  EXPECT_NE(r.err.find(instance.string()), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace
