@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "reductions/jumpgrid_3sat.hpp"
@@ -53,13 +54,13 @@ std::vector<Case> family(const support::ClaimContext& ctx) {
   for (auto& f : three_variable_formulas_up_to_symmetry(3)) cases.push_back({"3 variables, <= 3 clauses, up to symmetry", f});
   cases.push_back({"all 8 sign patterns (unsat)", all_sign_patterns()});
   std::uint64_t stream = 0;
-  const int above = ctx.quick() ? 10 : 60;
+  const int above = ctx.quick() ? 20 : 60;
   for (int i = 0; i < above; ++i) {
     // Far above the threshold (about 4.27 asymptotically, higher for small k): mostly unsat.
     const int k = 3 + i % 2;
     cases.push_back({"random above threshold (K = 10k)", random_3cnf(k, 10 * k, support::derive_seed(ctx.seed, stream++))});
   }
-  const int small = ctx.quick() ? 60 : 400;
+  const int small = ctx.quick() ? 100 : 400;
   for (int i = 0; i < small; ++i) {
     support::Rng rng(support::derive_seed(ctx.seed, stream++));
     const int k = int(rng.between(3, 4)), K = int(rng.between(1, 10));
@@ -118,6 +119,39 @@ Outcome run_case(const Case& c) {
   return o;
 }
 
+// One row per family and k: how many formulas, their sizes and solve times.
+void write_size_summary(const std::vector<Case>& cases, const std::vector<Outcome>& outcomes,
+                        const std::filesystem::path& out) {
+  struct Group {
+    std::size_t formulas = 0, sat = 0, solved = 0, polygons_min = SIZE_MAX, polygons_max = 0, vertices_max = 0;
+    double cells_max = 0, solve_total = 0, solve_max = 0;
+    int bits_max = 0;
+  };
+  std::map<std::pair<std::string, int>, Group> groups;
+  std::vector<std::pair<std::string, int>> order;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto key = std::make_pair(cases[i].family, cases[i].formula.variables);
+    if (!groups.count(key)) order.push_back(key);
+    Group& g = groups[key];
+    const Outcome& o = outcomes[i];
+    ++g.formulas, g.sat += o.sat_cadical, g.solved += o.solved;
+    g.polygons_min = std::min(g.polygons_min, o.polygons), g.polygons_max = std::max(g.polygons_max, o.polygons);
+    g.vertices_max = std::max(g.vertices_max, o.vertices);
+    g.cells_max = std::max(g.cells_max, double(o.box_width) * double(o.box_height));
+    g.solve_total += o.solve_seconds, g.solve_max = std::max(g.solve_max, o.solve_seconds);
+    g.bits_max = std::max(g.bits_max, o.coordinate_bits);
+  }
+  support::CsvTable table({"family", "k", "formulas", "sat", "solved", "polygons_min", "polygons_max", "vertices_max",
+                           "box_points_max", "coordinate_bits_max", "solve_s_mean", "solve_s_max"});
+  for (const auto& key : order) {
+    const Group& g = groups[key];
+    table.add_row({key.first, (long long)key.second, (long long)g.formulas, (long long)g.sat, (long long)g.solved,
+                   (long long)g.polygons_min, (long long)g.polygons_max, (long long)g.vertices_max, g.cells_max,
+                   (long long)g.bits_max, g.solved ? g.solve_total / double(g.solved) : 0.0, g.solve_max});
+  }
+  table.write(out);
+}
+
 support::ClaimResult run_thm_2_4(const support::ClaimContext& ctx) {
   const std::vector<Case> cases = family(ctx);
   std::vector<Outcome> outcomes(cases.size());
@@ -162,6 +196,7 @@ support::ClaimResult run_thm_2_4(const support::ClaimContext& ctx) {
     }
   }
   table.write(ctx.artifact("thm-2.4-instances.csv"));
+  write_size_summary(cases, outcomes, ctx.artifact("thm-2.4-sizes.csv"));
   {
     support::LinePlot plot;
     plot.title = "thm-2.4: exact solve time of the generated instances (k <= 4)";
@@ -191,7 +226,8 @@ support::ClaimResult run_thm_2_4(const support::ClaimContext& ctx) {
     plot.save(ctx.artifact("thm-2.4-bits.svg"));
   }
   support::ClaimResult r;
-  r.artifacts = {"thm-2.4-instances.csv", "thm-2.4-solve-time.svg", "thm-2.4-size.svg", "thm-2.4-bits.svg"};
+  r.artifacts = {"thm-2.4-sizes.csv", "thm-2.4-solve-time.svg", "thm-2.4-size.svg", "thm-2.4-bits.svg",
+                 "thm-2.4-instances.csv"};
   std::ostringstream ours;
   ours << solved << " formulas solved (" << sat_count << " sat, " << unsat_count << " unsat): distance = ref iff sat in "
        << solved - std::min(solved, failures) << "/" << solved << "; " << cases.size() - solved
