@@ -70,6 +70,12 @@ Json leg_json(const bounds::LegBound& b, const Parameters& p) {
   return j;
 }
 
+// The model the answer was computed with, echoed into every JSON answer.
+void add_model(Json& j, bounds::Variant v, const Parameters& p) {
+  j["variant"] = bounds::to_string(v);
+  j["parameters"] = p.to_json();
+}
+
 void print_leg_text(const bounds::LegBound& b) {
   if (!b.valid) {
     std::cout << "no bound: assumption " << bounds::to_string(b.failed) << " fails: " << bounds::describe(b.failed) << "\n";
@@ -96,8 +102,7 @@ void run_leg(const LegOptions& o) {
   Json j = leg_json(b, p);
   j["dL"] = o.dL;
   j["dtheta"] = o.dtheta;
-  j["variant"] = bounds::to_string(v);
-  j["parameters"] = p.to_json();
+  add_model(j, v, p);
   print_json(j);
 }
 
@@ -129,8 +134,7 @@ void run_hausdorff(const HausdorffOptions& o) {
   j["dx"] = o.dx;
   j["dy"] = o.dy;
   j["dtheta"] = o.dtheta;
-  j["variant"] = bounds::to_string(v);
-  j["parameters"] = p.to_json();
+  add_model(j, v, p);
   print_json(j);
 }
 

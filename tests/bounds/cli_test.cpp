@@ -1,48 +1,28 @@
 // The `footlab bounds` commands: answers and the handling of bad input (exit 2, one line).
-#include <sys/wait.h>
-
-#include <algorithm>
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "bounds/leg_bound.hpp"
+#include "tests/cli_runner.hpp"
 
 namespace footlab::bounds {
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout and stderr
-};
-
-CliRun run(const std::string& args) {
-  CliRun r;
-  const std::string command = std::string(FOOTLAB_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using testing::CliResult;
+using testing::run_cli;
 
 void expect_input_error(const std::string& args, const std::string& fragment) {
-  const CliRun r = run(args);
-  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.out;
-  EXPECT_EQ(r.out.rfind("footlab: error: ", 0), 0u) << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
-  EXPECT_NE(r.out.find(fragment), std::string::npos) << r.out;
+  const CliResult r = run_cli(args);
+  EXPECT_TRUE(testing::is_one_line_input_error(r)) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(fragment), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 TEST(BoundsCli, LegJson) {
-  const CliRun r = run("bounds leg --dL 0.15 --dtheta 0.2 --json");
-  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const CliResult r = run_cli("bounds leg --dL 0.15 --dtheta 0.2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["bound"].get<double>(), leg_bound(Parameters{}, Variant::proof, 0.15, 0.2).bound, 1e-15);
   EXPECT_EQ(j["terms"].size(), 5u);
@@ -51,8 +31,8 @@ TEST(BoundsCli, LegJson) {
 }
 
 TEST(BoundsCli, LegOutsideTheAssumptions) {
-  const CliRun r = run("bounds leg --dL 0.25 --dtheta 0 --json");
-  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const CliResult r = run_cli("bounds leg --dL 0.25 --dtheta 0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j["valid"].get<bool>());
   EXPECT_TRUE(j["bound"].is_null());
@@ -60,11 +40,11 @@ TEST(BoundsCli, LegOutsideTheAssumptions) {
 }
 
 TEST(BoundsCli, HausdorffAndTable) {
-  const CliRun h = run("bounds hausdorff --dx 0.03 --dy 0.04 --dtheta 0.1 --param lambda_max=2.5 --json");
-  ASSERT_EQ(h.exit_code, 0) << h.out;
+  const CliResult h = run_cli("bounds hausdorff --dx 0.03 --dy 0.04 --dtheta 0.1 --param lambda_max=2.5 --json");
+  ASSERT_EQ(h.exit_code, 0) << h.err;
   EXPECT_GT(nlohmann::json::parse(h.out)["bound"].get<double>(), 0.05);
-  const CliRun t = run("bounds table --points 1000 --margins 0.5 --param lambda_max=2.9 --convention full --json");
-  ASSERT_EQ(t.exit_code, 0) << t.out;
+  const CliResult t = run_cli("bounds table --points 1000 --margins 0.5 --param lambda_max=2.9 --convention full --json");
+  ASSERT_EQ(t.exit_code, 0) << t.err;
   const auto j = nlohmann::json::parse(t.out);
   EXPECT_EQ(j["rows"].size(), 1u);
   EXPECT_EQ(j["margins"].size(), 1u);

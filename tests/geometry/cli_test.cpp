@@ -1,28 +1,15 @@
 // The CLI verbs end to end: flea plan (text, --json, --svg), phi random + convert, and errors.
-#include <sys/wait.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "support/json.hpp"
+#include "tests/cli_runner.hpp"
 
 namespace {
-struct CliRun {
-  int code;
-  std::string out;
-};
-CliRun run(const std::string& args) {
-  std::string cmd = std::string(FOOTLAB_CLI) + " " + args + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
-  int status = pclose(pipe);
-  return {WEXITSTATUS(status), out};
-}
+using footlab::testing::CliResult;
+using footlab::testing::run_cli;
 std::filesystem::path temp(const std::string& name) {
   auto dir = std::filesystem::temp_directory_path() / "footlab_geometry_cli";
   std::filesystem::create_directories(dir);
@@ -35,8 +22,8 @@ TEST(Cli, FleaPlanPrintsVerifiedJson) {
   auto env = temp("square.json");
   write(env, R"({"start": [0, 0], "goal": [6, 0], "polygons": [[[2, -1], [4, -1], [4, 1], [2, 1]]]})");
   auto svg = temp("square.svg");
-  CliRun r = run("flea plan " + env.string() + " --lmax 1 --json --svg " + svg.string());
-  ASSERT_EQ(r.code, 0) << r.out;
+  CliResult r = run_cli("flea plan " + env.string() + " --lmax 1 --json --svg " + svg.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = footlab::support::parse_json(r.out, "stdout");
   EXPECT_TRUE(j["verified"].get<bool>());
   EXPECT_EQ(j["jumps"].front(), footlab::support::Json::array({0.0, 0.0}));
@@ -47,20 +34,24 @@ TEST(Cli, FleaPlanPrintsVerifiedJson) {
 TEST(Cli, MalformedEnvironmentExitsWithTwoNamingTheField) {
   auto env = temp("overlap.json");
   write(env, R"({"start": [0, 0], "goal": [9, 0], "polygons": [[[2, 2], [3, 2], [3, 3]], [[2.5, 2.2], [4, 2.2], [4, 4]]]})");
-  CliRun r = run("flea plan " + env.string() + " --lmax 1");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("footlab: error: " + env.string() + ": polygons[1]"), std::string::npos) << r.out;
-  CliRun bad_lmax = run("flea plan " + env.string() + " --lmax 0");
-  EXPECT_EQ(bad_lmax.code, 2);
+  CliResult r = run_cli("flea plan " + env.string() + " --lmax 1");
+  EXPECT_TRUE(footlab::testing::is_one_line_input_error(r)) << r.err;
+  EXPECT_EQ(r.err.rfind("footlab: error: " + env.string() + ": polygons[1]", 0), 0u) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  auto good = temp("good.json");
+  write(good, R"({"start": [0, 0], "goal": [6, 0], "polygons": []})");
+  CliResult bad_lmax = run_cli("flea plan " + good.string() + " --lmax 0");
+  EXPECT_TRUE(footlab::testing::is_one_line_input_error(bad_lmax)) << bad_lmax.err;
+  EXPECT_NE(bad_lmax.err.find("--lmax"), std::string::npos) << bad_lmax.err;
 }
 
 TEST(Cli, PhiRandomAndConvertRoundTrip) {
   for (std::string kind : {"steps", "path"}) {
     auto env = temp(kind + "_env.json"), file = temp(kind + ".json");
-    CliRun g = run("phi random --kind " + kind + " --seed 5 --env-out " + env.string() + " --out " + file.string());
-    ASSERT_EQ(g.code, 0) << g.out;
-    CliRun c = run("phi convert " + file.string() + " --env " + env.string() + " --json");
-    ASSERT_EQ(c.code, 0) << c.out;
+    CliResult g = run_cli("phi random --kind " + kind + " --seed 5 --env-out " + env.string() + " --out " + file.string());
+    ASSERT_EQ(g.exit_code, 0) << g.err;
+    CliResult c = run_cli("phi convert " + file.string() + " --env " + env.string() + " --json");
+    ASSERT_EQ(c.exit_code, 0) << c.err;
     auto j = footlab::support::parse_json(c.out, "stdout");
     EXPECT_TRUE(j["verified"].get<bool>());
     EXPECT_EQ(j["direction"], kind == "steps" ? "steps_to_path" : "path_to_steps");
