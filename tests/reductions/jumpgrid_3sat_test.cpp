@@ -83,14 +83,23 @@ TEST(Jumpgrid3Sat, PolygonCountFormula) {
 // Every reference point of a lane at the time it meets a sieve is blocked except the open slots
 // of that lane; one step before and after, the lane's slot window is free. Checked with the exact
 // point-in-polygon test on every lane the sieves cover, independently of how the strips are made.
+// A generated instance and the exact blocked-point test at reference coordinates (t, u):
+// the point S + (2 (t + u), -2 (t - u)).
+struct SieveWorld {
+  explicit SieveWorld(const std::string& dimacs)
+      : f(parse_dimacs_3cnf(dimacs, "f")), i(reduce_3sat_to_jumpgrid(f)), layout(plan_sieve_layout(f)), obstacles(i) {}
+  bool blocked(std::int64_t t, std::int64_t u) const {
+    return obstacles.blocked({i.start.x + 2 * (t + u), i.start.y - 2 * (t - u)});
+  }
+  const Cnf3 f;
+  const JumpInstance i;
+  const SieveLayout layout;
+  const ObstacleIndex obstacles;
+};
+
 TEST(Jumpgrid3Sat, SievesBlockExactlyTheClosedSlots) {
-  const Cnf3 f = parse_dimacs_3cnf("p cnf 4 3\n1 -2 3 0\n-1 2 4 0\n2 -3 -4 0\n", "f");
-  const JumpInstance i = reduce_3sat_to_jumpgrid(f);
-  const SieveLayout layout = plan_sieve_layout(f);
-  const ObstacleIndex obstacles(i);
-  auto point = [&](std::int64_t t, std::int64_t u) {
-    return LatticePoint{i.start.x + 2 * (t + u), i.start.y - 2 * (t - u)};
-  };
+  const SieveWorld w("p cnf 4 3\n1 -2 3 0\n-1 2 4 0\n2 -3 -4 0\n");
+  const SieveLayout& layout = w.layout;
   const std::int64_t L = layout.lane_width;
   for (const ClauseSieve& sieve : layout.sieves)
     for (std::int64_t n = sieve.lane_lo; n <= sieve.lane_hi; ++n) {
@@ -99,10 +108,10 @@ TEST(Jumpgrid3Sat, SievesBlockExactlyTheClosedSlots) {
         const std::int64_t u = n * L + o;
         if ((t - u) % 2 != 0) continue;  // not a reference point at that time
         const bool open = o < kSlotWindow && o % kSlotPitch <= 1 &&
-                          slot_open(layout, f.clauses[sieve.clause], o / kSlotPitch, n);
-        ASSERT_EQ(obstacles.blocked(point(t, u)), !open) << "lane " << n << " offset " << o;
+                          slot_open(layout, w.f.clauses[sieve.clause], o / kSlotPitch, n);
+        ASSERT_EQ(w.blocked(t, u), !open) << "lane " << n << " offset " << o;
         if (o < kSlotWindow) {
-          for (std::int64_t dt : {-1, 1}) ASSERT_FALSE(obstacles.blocked(point(t + dt, u + 1)));
+          for (std::int64_t dt : {-1, 1}) ASSERT_FALSE(w.blocked(t + dt, u + 1));
         }
       }
     }
@@ -111,23 +120,18 @@ TEST(Jumpgrid3Sat, SievesBlockExactlyTheClosedSlots) {
 // No step of a reference walk jumps over a sieve: from a point one step before the sieve
 // (g = t - sieve_time(lane of u) = -1) to one after it (g = +1) the landing point is blocked.
 TEST(Jumpgrid3Sat, NoStepSlipsThroughASieve) {
-  const Cnf3 f = parse_dimacs_3cnf("p cnf 4 4\n1 -2 3 0\n-1 2 4 0\n2 -3 -4 0\n1 2 3 0\n", "f");
-  const JumpInstance i = reduce_3sat_to_jumpgrid(f);
-  const SieveLayout layout = plan_sieve_layout(f);
-  const ObstacleIndex obstacles(i);
-  auto point = [&](std::int64_t t, std::int64_t u) {
-    return LatticePoint{i.start.x + 2 * (t + u), i.start.y - 2 * (t - u)};
-  };
+  const SieveWorld w("p cnf 4 4\n1 -2 3 0\n-1 2 4 0\n2 -3 -4 0\n1 2 3 0\n");
+  const SieveLayout& layout = w.layout;
   std::size_t guarded = 0;
   for (const ClauseSieve& sieve : layout.sieves) {
     auto g = [&](std::int64_t t, std::int64_t u) { return t - sieve_time(sieve, lane_of(layout, u)); };
     for (std::int64_t u = sieve.lane_lo * layout.lane_width; u < (sieve.lane_hi + 1) * layout.lane_width; ++u) {
       const std::int64_t t = sieve_time(sieve, lane_of(layout, u)) - 1;
-      if ((t - u) % 2 != 0 || obstacles.blocked(point(t, u))) continue;
+      if ((t - u) % 2 != 0 || w.blocked(t, u)) continue;
       for (std::int64_t du : {-1, 1})
         if (g(t + 1, u + du) > 0) {
           ++guarded;
-          ASSERT_TRUE(obstacles.blocked(point(t + 1, u + du))) << "u = " << u << ", t = " << t;
+          ASSERT_TRUE(w.blocked(t + 1, u + du)) << "u = " << u << ", t = " << t;
         }
     }
   }
