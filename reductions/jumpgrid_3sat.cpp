@@ -11,9 +11,9 @@ namespace {
 LatticePoint from_quarters(const LatticePoint& start, __int128 t4, __int128 u4) {
   const __int128 dx = (t4 + u4) / 2, dy = (t4 - u4) / 2;
   ensure((t4 + u4) % 2 == 0, "reduce_3sat_to_jumpgrid: strip vertex off the lattice");
-  const __int128 limit = __int128{1} << 62;
+  const __int128 limit = kCoordinateLimit;
   const __int128 x = start.x + dx, y = start.y - dy;
-  ensure(x > -limit && x < limit && y > -limit && y < limit, "reduce_3sat_to_jumpgrid: coordinate beyond 2^62");
+  ensure(x > -limit && x < limit && y > -limit && y < limit, "reduce_3sat_to_jumpgrid: coordinate beyond 2^63 - 1");
   return {std::int64_t(x), std::int64_t(y)};
 }
 

@@ -111,7 +111,7 @@ SieveLayout plan_sieve_layout(const Cnf3& formula) {
   if (formula.clauses.empty()) throw InputError("formula", "the formula has no clauses");
   if (formula.variables > kMaxSieveVariables)
     throw InputError("formula", "k = " + std::to_string(formula.variables) + " variables: the sieve layout needs " +
-                                    "coordinates beyond +-2^62 above k = " + std::to_string(kMaxSieveVariables));
+                                    "coordinates beyond 64 bits above k = " + std::to_string(kMaxSieveVariables));
   SieveLayout layout;
   layout.moduli = first_primes(formula.variables);
   layout.lanes = std::accumulate(layout.moduli.begin(), layout.moduli.end(), std::int64_t{1}, std::multiplies<>());

@@ -28,7 +28,7 @@ inline constexpr std::int64_t kSlotCount = 3;
 inline constexpr std::int64_t kSlotPitch = 4;       // slot s holds offsets 4s and 4s + 1
 inline constexpr std::int64_t kSlotWindow = 10;     // offsets 0 .. 9 hold the slots
 inline constexpr std::int64_t kLevellingTime = 8;   // time to go from any slot to any slot
-inline constexpr int kMaxSieveVariables = 9;        // beyond, coordinates leave +-2^62
+inline constexpr int kMaxSieveVariables = 9;        // beyond, coordinates leave the 64-bit range
 
 struct ClauseSieve {
   std::size_t clause = 0;       // index in the formula

@@ -26,9 +26,32 @@ bool boxes_meet(const Box& a, const Box& b) {
 }
 }  // namespace
 
+namespace {
+using u128 = unsigned __int128;
+
+// p * q for |p|, |q| < 2^64 as a sign and an exact magnitude (< 2^128).
+struct SignedProduct {
+  int sign;
+  u128 magnitude;
+};
+SignedProduct product(i128 p, i128 q) {
+  const int sign = ((p > 0) - (p < 0)) * ((q > 0) - (q < 0));
+  const u128 mp = u128(p < 0 ? -p : p), mq = u128(q < 0 ? -q : q);
+  return {sign, mp * mq};
+}
+
+// Sign of l - r.
+int compare(const SignedProduct& l, const SignedProduct& r) {
+  if (l.sign != r.sign) return l.sign > r.sign ? 1 : -1;
+  if (l.magnitude == r.magnitude) return 0;
+  const int larger = l.magnitude > r.magnitude ? 1 : -1;
+  return l.sign >= 0 ? larger : -larger;
+}
+}  // namespace
+
 int orientation(const LatticePoint& a, const LatticePoint& b, const LatticePoint& c) {
-  const i128 det = i128(b.x - a.x) * i128(c.y - a.y) - i128(b.y - a.y) * i128(c.x - a.x);
-  return (det > 0) - (det < 0);
+  // (b - a) x (c - a); each difference of two coordinates has |d| < 2^64.
+  return compare(product(i128(b.x) - a.x, i128(c.y) - a.y), product(i128(b.y) - a.y, i128(c.x) - a.x));
 }
 
 bool on_segment(const LatticePoint& p, const LatticePoint& a, const LatticePoint& b) {
@@ -83,13 +106,11 @@ bool is_simple_polygon(const LatticePolygon& polygon) {
       if (segments_intersect(a, b, c, d)) return false;
     }
   }
-  // A simple closed curve of collinear vertices would have been caught above; require area.
-  i128 twice_area = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const LatticePoint &a = polygon[i], &b = polygon[(i + 1) % n];
-    twice_area += i128(a.x) * i128(b.y) - i128(b.x) * i128(a.y);
-  }
-  return twice_area != 0;
+  // A closed curve of collinear vertices would overlap itself and fail above; require a turn,
+  // so the polygon has area.
+  for (std::size_t i = 0; i < n; ++i)
+    if (orientation(polygon[i], polygon[(i + 1) % n], polygon[(i + 2) % n]) != 0) return true;
+  return false;
 }
 
 bool closed_polygons_disjoint(const LatticePolygon& a, const LatticePolygon& b) {

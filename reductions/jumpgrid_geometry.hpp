@@ -1,8 +1,10 @@
 #pragma once
 // Exact integer predicates for the jump-grid instances of §2.4: lattice points, simple
 // polygons, closed point-in-polygon, and pairwise disjointness with no shared point. Every
-// coordinate lies in (-2^62, 2^62), so differences fit 63 bits and every orientation
-// determinant fits a signed 128-bit integer: no rounding anywhere.
+// coordinate is a 64-bit integer with |c| < 2^63 - 1 (one unit left for the solver's margin);
+// a difference has at most 64 bits of magnitude, so each product of an orientation determinant
+// is exact in unsigned 128 bits and the determinant's sign is decided by comparing them:
+// no rounding anywhere.
 #include <cstdint>
 #include <vector>
 
@@ -15,8 +17,8 @@ struct LatticePoint {
 
 using LatticePolygon = std::vector<LatticePoint>;
 
-// Coordinates must satisfy |c| < kCoordinateLimit (= 2^62).
-inline constexpr std::int64_t kCoordinateLimit = std::int64_t{1} << 62;
+// Coordinates must satisfy |c| < kCoordinateLimit (= 2^63 - 1).
+inline constexpr std::int64_t kCoordinateLimit = INT64_MAX;
 
 // Sign of the cross product (b - a) x (c - a): +1 counter-clockwise, -1 clockwise, 0 collinear.
 int orientation(const LatticePoint& a, const LatticePoint& b, const LatticePoint& c);

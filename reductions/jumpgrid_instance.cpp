@@ -11,10 +11,10 @@ namespace {
 
 std::int64_t read_coordinate(const support::JsonField& field) {
   if (field.json().is_number_float())
-    field.fail("expected an integer coordinate in (-2^62, 2^62), found a non-integer or out-of-range number");
+    field.fail("expected a 64-bit integer coordinate, found a non-integer or out-of-range number");
   const std::int64_t v = field.as_int64();
   if (v <= -kCoordinateLimit || v >= kCoordinateLimit)
-    field.fail("coordinate " + std::to_string(v) + " is outside (-2^62, 2^62), the range of the exact predicates");
+    field.fail("coordinate " + std::to_string(v) + " is outside (-(2^63 - 1), 2^63 - 1): the solver needs one unit of margin");
   return v;
 }
 

@@ -84,9 +84,10 @@ EnlargedBox enlarged_box(const JumpInstance& instance) {
 
 std::uint64_t box_cells(const JumpInstance& instance) {
   const EnlargedBox box = enlarged_box(instance);
-  const i128 cells = box.width * box.height;  // < 2^126
-  return cells > i128(std::numeric_limits<std::uint64_t>::max()) ? std::numeric_limits<std::uint64_t>::max()
-                                                                   : std::uint64_t(cells);
+  // Each side is below 2^65; saturate instead of forming a product beyond 2^64.
+  const i128 saturated = std::numeric_limits<std::uint64_t>::max();
+  if (box.width > saturated / box.height) return std::uint64_t(saturated);
+  return std::uint64_t(box.width * box.height);
 }
 
 JumpGrid rasterise(const JumpInstance& instance, const std::string& where, std::uint64_t max_cells) {

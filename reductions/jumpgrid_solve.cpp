@@ -193,8 +193,8 @@ std::optional<std::string> path_error(const JumpInstance& instance, const std::v
   for (std::size_t i = 0; i < path.size(); ++i) {
     if (obstacles.blocked(path[i])) return "point " + std::to_string(i) + " is blocked";
     if (i == 0) continue;
-    const std::int64_t dx = path[i].x - path[i - 1].x, dy = path[i].y - path[i - 1].y;
-    const std::int64_t length = std::llabs(dx) + std::llabs(dy);
+    const __int128 dx = __int128(path[i].x) - path[i - 1].x, dy = __int128(path[i].y) - path[i - 1].y;
+    const __int128 length = (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy);
     if ((dx != 0 && dy != 0) || length < 1 || length > 4)
       return "step " + std::to_string(i) + " is not a jump of 1..4 along an axis";
   }

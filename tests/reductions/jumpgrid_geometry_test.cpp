@@ -3,6 +3,7 @@
 
 #include "reductions/jumpgrid_instance.hpp"
 #include "reductions/jumpgrid_raster.hpp"
+#include "support/bigint.hpp"
 #include "support/error.hpp"
 #include "support/rng.hpp"
 
@@ -69,14 +70,39 @@ TEST(JumpGeometry, StartOrGoalBlockedRejected) {
 
 TEST(JumpGeometry, CoordinatesOutsideTheExactRangeRejected) {
   support::Json doc = instance_json({square(0, 0, 2)});
-  doc["goal"] = support::Json::array({std::int64_t{1} << 62, 0});
+  doc["goal"] = support::Json::array({INT64_MAX, 0});
+  EXPECT_THROW(parse_jump_instance(doc, "t.json"), InputError);
+  doc["goal"] = support::Json::array({0, -INT64_MAX});
   EXPECT_THROW(parse_jump_instance(doc, "t.json"), InputError);
   doc["goal"] = support::Json::parse("[1e30, 0]");
   EXPECT_THROW(parse_jump_instance(doc, "t.json"), InputError);
   doc["goal"] = support::Json::parse("[18446744073709551615, 0]");
   EXPECT_THROW(parse_jump_instance(doc, "t.json"), InputError);
-  doc["goal"] = support::Json::array({(std::int64_t{1} << 62) - 1, 0});
+  doc["goal"] = support::Json::array({INT64_MAX - 1, -(INT64_MAX - 1)});
   EXPECT_NO_THROW(parse_jump_instance(doc, "t.json"));
+}
+
+// Orientation at the ends of the 64-bit range, where (b - a) x (c - a) needs 129 bits, against
+// GMP.
+TEST(JumpGeometry, OrientationIsExactOverTheWholeRange) {
+  support::Rng rng(17);
+  const std::int64_t edge = INT64_MAX - 1;
+  auto coordinate = [&] {
+    const std::uint64_t pick = rng.between(0, 3);
+    const std::int64_t near = std::int64_t(rng.between(0, 5));
+    return pick == 0 ? edge - near : pick == 1 ? -edge + near : std::int64_t(rng.next());
+  };
+  for (int trial = 0; trial < 20000; ++trial) {
+    LatticePoint a{coordinate(), coordinate()}, b{coordinate(), coordinate()}, c{coordinate(), coordinate()};
+    if (trial % 3 == 0) c = {b.x, b.y - 1};  // nearly collinear with huge legs
+    using support::BigInt;
+    const BigInt det = (BigInt(b.x) - a.x) * (BigInt(c.y) - a.y) - (BigInt(b.y) - a.y) * (BigInt(c.x) - a.x);
+    ASSERT_EQ(orientation(a, b, c), sgn(det)) << trial;
+  }
+  const LatticePoint lo{-edge, -edge}, hi{edge, edge};
+  EXPECT_EQ(orientation(lo, hi, {edge, edge - 1}), -1);
+  EXPECT_EQ(orientation(lo, hi, {edge - 1, edge}), 1);
+  EXPECT_EQ(orientation(lo, hi, {0, 0}), 0);
 }
 
 TEST(JumpGeometry, UnknownFieldRejected) {
