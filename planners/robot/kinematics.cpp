@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <Eigen/LU>
+
+#include "planners/robot/polynomial_atan2.hpp"
+#include "support/error.hpp"
 
 namespace footlab::planners::robot {
 
@@ -50,31 +54,112 @@ Pose foot_pose(const Robot& robot, Side side, const Pose& waist, const LegAngles
   return leg_frames(robot, side, waist, q).foot;
 }
 
+YawPose YawPose::at(double x, double y, double z, double yaw) {
+  return {{x, y, z}, yaw, std::cos(yaw), std::sin(yaw)};
+}
+
+Pose YawPose::pose() const {
+  Pose pose{Eigen::Matrix3d::Identity(), p};
+  pose.R.topLeftCorner<2, 2>() << cos_yaw, -sin_yaw, sin_yaw, cos_yaw;
+  return pose;
+}
+
+namespace {
+
 // Derivation (docs/wpg.md): with r the hip seen from the ankle in the foot frame,
 // r = Rx(-q5) Ry(-q4) (-a sin q3, 0, a cos q3 + b); hence the knee from |r|, the ankle roll
-// from (r_y, r_z), the ankle pitch from the angle of r in the foot's sagittal plane, and the
-// hip's Rz(q0) Rx(q1) Ry(q2) = R_w^T R_f Rx(q5)^T Ry(q3 + q4)^T.
+// from (r_y, r_z), and the ankle pitch q4 = alpha - beta, alpha the angle of (a cos q3 + b,
+// -a sin q3) and beta that of (r_yz, r_x), r_yz = sqrt(r_y^2 + r_z^2), in the foot's sagittal
+// plane: one atan2 of the angle difference, q4 in (-pi, pi]. Every angle is a polynomial_atan2
+// (the knee's too, q3 = atan2(sin q3, cos q3) rather than acos), within 2 doubles of std::atan2.
+// Unreachable when |cos q3| > 1 or r_z <= 0 (the angles are then meaningless).
+struct KneeAndAnkle {
+  double cos_knee, knee, ankle_pitch, ankle_roll;
+};
+
+inline KneeAndAnkle knee_and_ankle(double a, double b, double r_x, double r_y, double r_z) {
+  const double cos_knee = (r_x * r_x + r_y * r_y + r_z * r_z - a * a - b * b) * (0.5 / (a * b));
+  const double c = std::min(std::max(cos_knee, -1.0), 1.0);
+  const double sin_knee = std::sqrt((1 - c) * (1 + c));  // q3 in [0, pi]
+  const double r_yz = std::sqrt(r_y * r_y + r_z * r_z);
+  const double u = a * c + b, v = -a * sin_knee;
+  return {cos_knee, polynomial_atan2(sin_knee, c), polynomial_atan2(v * r_yz - u * r_x, u * r_yz + v * r_x),
+          polynomial_atan2(r_y, r_z)};
+}
+
+bool reachable(double cos_knee, double r_z) { return cos_knee >= -1.0 && cos_knee <= 1.0 && r_z > 0; }
+
+// x - 2 pi n in [-pi, pi].
+double wrap_angle(double x) {
+  constexpr double pi = std::numbers::pi;
+  return std::abs(x) <= pi ? x : std::remainder(x, 2 * pi);
+}
+
+}  // namespace
+
+// The hip's Rz(q0) Rx(q1) Ry(q2) = R_w^T R_f Rx(q5)^T Ry(q3 + q4)^T (docs/wpg.md).
 std::optional<LegAngles> leg_ik(const Robot& robot, Side side, const Pose& waist, const Pose& foot) {
   const double a = robot.legs.thigh_length, b = robot.legs.shin_length;
   const Eigen::Vector3d ankle = foot.p + robot.legs.ankle_height * foot.R.col(2);
   const Eigen::Vector3d r = foot.R.transpose() * (hip_position(robot, side, waist) - ankle);
-  const double cos_knee = (r.squaredNorm() - a * a - b * b) / (2 * a * b);
-  if (!(cos_knee <= 1.0 && cos_knee >= -1.0) || !(r.z() > 0)) return std::nullopt;
-  const double r_yz = std::sqrt(r.y() * r.y() + r.z() * r.z());
-  const double sin_knee = std::sqrt(1 - cos_knee * cos_knee);  // q3 in [0, pi]
+  const KneeAndAnkle k = knee_and_ankle(a, b, r.x(), r.y(), r.z());
+  if (!reachable(k.cos_knee, r.z())) return std::nullopt;
   LegAngles q{};
-  q[3] = std::acos(cos_knee);
-  q[5] = std::atan2(r.y(), r.z());
-  q[4] = std::atan2(-a * sin_knee, a * cos_knee + b) - std::atan2(r.x(), r_yz);
+  q[3] = k.knee, q[4] = k.ankle_pitch, q[5] = k.ankle_roll;
   // hip = R_w^T R_f Rx(-q5) Ry(-(q3 + q4)), with cos q5 = r_z / r_yz and sin q5 = r_y / r_yz.
+  const double r_yz = std::sqrt(r.y() * r.y() + r.z() * r.z());
   const double c5 = r.z() / r_yz, s5 = r.y() / r_yz, phi = q[3] + q[4];
   const double cp = std::cos(phi), sp = std::sin(phi);
   Eigen::Matrix3d ankle_inv;  // Rx(-q5) * Ry(-phi)
   ankle_inv << cp, 0, -sp, s5 * sp, c5, s5 * cp, c5 * sp, -s5, c5 * cp;
   const Eigen::Matrix3d hip = waist.R.transpose() * foot.R * ankle_inv;
-  q[0] = std::atan2(-hip(0, 1), hip(1, 1));
-  q[1] = std::atan2(hip(2, 1), std::sqrt(hip(0, 1) * hip(0, 1) + hip(1, 1) * hip(1, 1)));
-  q[2] = std::atan2(-hip(2, 0), hip(2, 2));
+  q[0] = polynomial_atan2(-hip(0, 1), hip(1, 1));
+  q[1] = polynomial_atan2(hip(2, 1), std::sqrt(hip(0, 1) * hip(0, 1) + hip(1, 1) * hip(1, 1)));
+  q[2] = polynomial_atan2(-hip(2, 0), hip(2, 2));
+  return q;
+}
+
+// With R_w^T R_f = Rz(psi), psi = yaw_f - yaw_w, the hip rotation of leg_ik is Rz(psi) Rx(-q5)
+// Ry(-phi), phi = q3 + q4: its column 1 is (-sin psi cos q5, cos psi cos q5, -sin q5) and its row
+// 2 is (cos q5 sin phi, -sin q5, cos q5 cos phi), and cos q5 > 0 (r_z > 0). So q0 = psi,
+// q1 = -q5, q2 = -phi. Computed in blocks, stage by stage over arrays: the stage of the three
+// atan2 has no calls and no branches, so that the compiler vectorises it across poses.
+void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
+                 std::span<std::optional<LegAngles>> out) {
+  if (waists.size() != out.size() || feet.size() != out.size()) throw InternalError("flat_leg_ik: sizes differ");
+  const LegGeometry& L = robot.legs;
+  const double a = L.thigh_length, b = L.shin_length, d_y = lateral_sign(side) * L.hip_offset_y;
+  constexpr std::size_t kBlock = 64;
+  std::array<double, kBlock> rx, ry, rz, cos_knee, knee, pitch, roll;
+  for (std::size_t begin = 0; begin < out.size(); begin += kBlock) {
+    const std::size_t m = std::min(kBlock, out.size() - begin);
+    const YawPose *w = waists.data() + begin, *f = feet.data() + begin;
+    for (std::size_t i = 0; i < m; ++i) {
+      // hip - ankle in the world: hip = p_w + Rz(yaw_w) (0, +-d_y, -d_z), ankle = p_f + (0, 0, h_a).
+      const double dx = w[i].p.x() - w[i].sin_yaw * d_y - f[i].p.x();
+      const double dy = w[i].p.y() + w[i].cos_yaw * d_y - f[i].p.y();
+      rx[i] = f[i].cos_yaw * dx + f[i].sin_yaw * dy;
+      ry[i] = f[i].cos_yaw * dy - f[i].sin_yaw * dx;
+      rz[i] = w[i].p.z() - L.hip_offset_z - f[i].p.z() - L.ankle_height;
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      const KneeAndAnkle k = knee_and_ankle(a, b, rx[i], ry[i], rz[i]);
+      cos_knee[i] = k.cos_knee, knee[i] = k.knee, pitch[i] = k.ankle_pitch, roll[i] = k.ankle_roll;
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      if (!reachable(cos_knee[i], rz[i])) {
+        out[begin + i].reset();
+        continue;
+      }
+      out[begin + i] = LegAngles{wrap_angle(f[i].yaw - w[i].yaw), -roll[i], wrap_angle(-(knee[i] + pitch[i])),
+                                 knee[i], pitch[i], roll[i]};
+    }
+  }
+}
+
+std::optional<LegAngles> flat_leg_ik(const Robot& robot, Side side, const YawPose& waist, const YawPose& foot) {
+  std::optional<LegAngles> q;
+  flat_leg_ik(robot, side, {&waist, 1}, {&foot, 1}, {&q, 1});
   return q;
 }
 

@@ -5,6 +5,7 @@
 // positive knee angle bends the knee forward.
 #include <array>
 #include <optional>
+#include <span>
 
 #include <Eigen/Core>
 
@@ -41,6 +42,24 @@ Pose foot_pose(const Robot& robot, Side side, const Pose& waist, const LegAngles
 // waist at `waist` (knee bent forward, |hip roll| < 90°), or nullopt when the ankle is out of
 // the leg's reach or above the hip. Joint limits are not checked here (see JL in §3.1).
 std::optional<LegAngles> leg_ik(const Robot& robot, Side side, const Pose& waist, const Pose& foot);
+
+// A horizontal pose given by its position, yaw, and the yaw's cosine and sine (the waist and
+// the flat feet of §4.2; the caller may reuse cos and sin while the yaw does not change).
+struct YawPose {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  double yaw = 0, cos_yaw = 1, sin_yaw = 0;
+  static YawPose at(double x, double y, double z, double yaw);
+  Pose pose() const;
+};
+
+// leg_ik for the pattern generator's case (§4.2): waist pitch and roll zero, foot flat. The
+// hip rotation is then Rz(yaw_f - yaw_w) Rx(-q5) Ry(-(q3 + q4)), so that q0 = yaw_f - yaw_w,
+// q1 = -q5 and q2 = -(q3 + q4) (wrapped to [-pi, pi]) without the hip's three atan2. Equal to
+// leg_ik of the same poses up to rounding.
+std::optional<LegAngles> flat_leg_ik(const Robot& robot, Side side, const YawPose& waist, const YawPose& foot);
+// The same for many poses (the samples of a trajectory): out[i] for waists[i] and feet[i].
+void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
+                 std::span<std::optional<LegAngles>> out);
 
 // Baseline for the benchmark: Newton-Raphson on FK with a finite-difference Jacobian, from
 // `start`; nullopt when it does not converge to `tolerance` within `max_iterations`.

@@ -15,7 +15,8 @@ Jet particular(const CubicShift& p, double t, double w2, int phase) {
   if (phase == 0) return {p.a, 0, 0};
   if (phase == 2) return {p.b, 0, 0};
   const Jet j = p.polynomial(t);
-  return {j.v + j.dd / w2, j.d + p.third_derivative() / w2, j.dd};
+  const double inv_w2 = 1 / w2;
+  return {j.v + j.dd * inv_w2, j.d + p.third_derivative() * inv_w2, j.dd};
 }
 }  // namespace
 

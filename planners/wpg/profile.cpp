@@ -21,17 +21,11 @@ Jet smooth_profile(double u) {
   return j;
 }
 
-Jet SmoothRamp::at(double t) const {
-  const double span = t_end - t_begin;
-  const Jet s = smooth_profile((t - t_begin) / span);
+Jet SmoothRamp::inside(double t) const {
+  const double inv_span = 1 / (t_end - t_begin);
+  const Jet s = smooth_profile((t - t_begin) * inv_span);
   const double h = b - a;
-  return {a + h * s.v, h * s.d / span, h * s.dd / (span * span)};
-}
-
-Jet CubicShift::at(double t) const {
-  if (t <= t1) return {a, 0, 0};
-  if (t >= t2) return {b, 0, 0};
-  return polynomial(t);
+  return {a + h * s.v, h * s.d * inv_span, h * s.dd * (inv_span * inv_span)};
 }
 
 double CubicShift::third_derivative() const {
@@ -40,9 +34,9 @@ double CubicShift::third_derivative() const {
 }
 
 Jet CubicShift::polynomial(double t) const {
-  const double tau = t2 - t1, u = (t - t1) / tau, h = b - a;
-  return {a + h * (3 * u * u - 2 * u * u * u), h * (6 * u - 6 * u * u) / tau,
-          h * (6 - 12 * u) / (tau * tau)};
+  const double inv_tau = 1 / (t2 - t1), u = (t - t1) * inv_tau, h = b - a;
+  return {a + h * (3 * u * u - 2 * u * u * u), h * (6 * u - 6 * u * u) * inv_tau,
+          h * (6 - 12 * u) * (inv_tau * inv_tau)};
 }
 
 }  // namespace footlab::planners::wpg

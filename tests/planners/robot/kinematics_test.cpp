@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace footlab::planners::robot {
 namespace {
@@ -51,6 +52,45 @@ TEST(LegKinematics, ForwardOfInverseIsIdentityOnRandomReachablePoses) {
   }
   EXPECT_LT(worst, 1e-9) << "tested " << tested << ", skipped " << skipped;
   EXPECT_LT(skipped, tested / 5);
+}
+
+// The pattern generator's case (§4.2): horizontal waist, flat foot, in the sampled batch form.
+TEST(LegKinematics, FlatIkInvertsForwardOnRandomFlatPosesAndAgreesWithTheGeneralIk) {
+  const Robot& r = default_robot();
+  support::Rng rng(8);
+  const std::size_t n = 100000;
+  std::vector<YawPose> waists, feet;
+  std::vector<Side> sides;
+  while (waists.size() < n) {
+    const Side side = rng.coin(0.5) ? Side::left : Side::right;
+    // Yaws over several turns: q0 is wrapped to [-pi, pi].
+    const YawPose waist = YawPose::at(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(0.45, 0.75), rng.uniform(-9, 9));
+    const double foot_yaw = waist.yaw + rng.uniform(-0.8, 0.8);
+    const YawPose foot = YawPose::at(waist.p.x() + rng.uniform(-0.35, 0.35), waist.p.y() + rng.uniform(-0.35, 0.35),
+                                     rng.uniform(0, 0.2), foot_yaw);
+    waists.push_back(waist), feet.push_back(foot), sides.push_back(side);
+  }
+  int reachable = 0;
+  double worst_fk = 0, worst_agreement = 0;
+  for (Side side : {Side::left, Side::right}) {
+    std::vector<YawPose> w, f;
+    for (std::size_t i = 0; i < n; ++i)
+      if (sides[i] == side) w.push_back(waists[i]), f.push_back(feet[i]);
+    std::vector<std::optional<LegAngles>> q(w.size());
+    flat_leg_ik(r, side, w, f, q);
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      const auto general = leg_ik(r, side, w[i].pose(), f[i].pose());
+      ASSERT_EQ(q[i].has_value(), general.has_value()) << "pose " << i;
+      if (!q[i]) continue;
+      ++reachable;
+      worst_fk = std::max(worst_fk, pose_distance(foot_pose(r, side, w[i].pose(), *q[i]), f[i].pose()));
+      for (int j = 0; j < kLegJoints; ++j) worst_agreement = std::max(worst_agreement, std::abs((*q[i])[j] - (*general)[j]));
+      EXPECT_EQ(*flat_leg_ik(r, side, w[i], f[i]), *q[i]);  // one pose or many: the same angles
+    }
+  }
+  EXPECT_LT(worst_fk, 1e-9);
+  EXPECT_LT(worst_agreement, 1e-12);
+  EXPECT_GT(reachable, static_cast<int>(n) / 2);
 }
 
 TEST(LegKinematics, RecoversTheJointAnglesOfABentKnee) {
