@@ -12,7 +12,7 @@ namespace footlab::reductions {
 // One free ring around the bounding box is enough: clamping a path into the enlarged box maps
 // every jump to a jump (or to no move) between free points.
 inline constexpr std::int64_t kJumpGridMargin = 1;
-// Default refusal threshold: 2^33 points need about 3.8 GB for the bitset solver.
+// Default refusal threshold: 2^33 points need about 3.2 GB for the bitset solver (3 bits per point).
 inline constexpr std::uint64_t kDefaultMaxCells = std::uint64_t{1} << 33;
 
 struct JumpGrid {

@@ -1,11 +1,15 @@
 #pragma once
-// Minimum number of jumps (§2.4): an exact BFS on the rasterised box. The bitset solver keeps
-// 2 bits per point (0 = unvisited, else 1 + BFS layer mod 3), which give visited, the frontier
-// and, since the jump graph is undirected, a backward pass: a neighbour one layer closer to
-// the start is exactly one whose code is the previous layer's. The frontier is a list of words;
-// it expands 64 points per word operation with shifts. Per point: those 2 bits, a copy of the
-// obstacle bit and half a bit of frontier stamp and padding (4 bits), plus the grid's 1 bit.
-// The queue solver is the plain reference (4-byte distance per point).
+// Minimum number of jumps (§2.4): an exact BFS on the rasterised box. The bitset solver cuts
+// the box into blocks of 8 x 8 points, one 64-bit word each, and keeps 2 bits per point: 0 =
+// not reached, else the BFS layer mod 3 (blocked points are marked taken from the start, from
+// the grid's bitmap, which stays the only copy of the obstacles). The codes give visited and,
+// since the jump graph is undirected, a backward pass: a neighbour one layer closer to the start
+// is exactly one whose code is the previous layer's. The frontier is a sorted list of the blocks
+// that gained points, with those points; a layer updates each block next to it once, 64 points
+// per word operation with shifts. Memory: 2 bits per point (blocks padded to 8 x 8, plus a ring
+// of ghost blocks), the grid's 1 bit, and the front lists (16-byte entries, at most 15 per block
+// of the largest front; docs/formats-jumpgrid.md, "Limits"). The queue solver is the plain reference (4-byte
+// distance per point).
 #include <cstdint>
 #include <optional>
 #include <vector>
