@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 
 #include "planners/robot/polynomial_atan2.hpp"
+#include "planners/robot/polynomial_sincos.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::robot {
@@ -55,7 +56,8 @@ Pose foot_pose(const Robot& robot, Side side, const Pose& waist, const LegAngles
 }
 
 YawPose YawPose::at(double x, double y, double z, double yaw) {
-  return {{x, y, z}, yaw, std::cos(yaw), std::sin(yaw)};
+  const SinCos sc = polynomial_sincos(yaw);  // the same bits as set_cos_sin
+  return {{x, y, z}, yaw, sc.cos, sc.sin};
 }
 
 Pose YawPose::pose() const {
@@ -124,9 +126,11 @@ std::optional<LegAngles> leg_ik(const Robot& robot, Side side, const Pose& waist
 // 2 is (cos q5 sin phi, -sin q5, cos q5 cos phi), and cos q5 > 0 (r_z > 0). So q0 = psi,
 // q1 = -q5, q2 = -phi. Computed in blocks, stage by stage over arrays: the stage of the three
 // atan2 has no calls and no branches, so that the compiler vectorises it across poses.
-void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
-                 std::span<std::optional<LegAngles>> out) {
-  if (waists.size() != out.size() || feet.size() != out.size()) throw InternalError("flat_leg_ik: sizes differ");
+namespace {
+
+[[gnu::always_inline]] inline void flat_leg_ik_blocks(const Robot& robot, Side side, std::span<const YawPose> waists,
+                                                      std::span<const YawPose> feet,
+                                                      std::span<std::optional<LegAngles>> out) {
   const LegGeometry& L = robot.legs;
   const double a = L.thigh_length, b = L.shin_length, d_y = lateral_sign(side) * L.hip_offset_y;
   constexpr std::size_t kBlock = 64;
@@ -155,6 +159,53 @@ void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists,
                                  knee[i], pitch[i], roll[i]};
     }
   }
+}
+
+// In blocks too: the yaws gathered, their polynomial_sincos vectorised, cos and sin put back.
+[[gnu::always_inline]] inline void cos_sin_blocks(std::span<YawPose> poses) {
+  constexpr std::size_t kBlock = 64;
+  std::array<double, kBlock> yaw, c, s;
+  for (std::size_t begin = 0; begin < poses.size(); begin += kBlock) {
+    const std::size_t m = std::min(kBlock, poses.size() - begin);
+    YawPose* p = poses.data() + begin;
+    for (std::size_t i = 0; i < m; ++i) yaw[i] = p[i].yaw;
+    for (std::size_t i = 0; i < m; ++i) {
+      const SinCos sc = polynomial_sincos(yaw[i]);
+      c[i] = sc.cos, s[i] = sc.sin;
+    }
+    for (std::size_t i = 0; i < m; ++i) p[i].cos_yaw = c[i], p[i].sin_yaw = s[i];
+  }
+}
+
+// The same code compiled twice, for the x86-64 baseline (SSE2: 2 poses per instruction) and for
+// AVX2 (4 poses), chosen at run time. The same operations in the same order (no FMA: AVX2 does
+// not enable it, and kinematics.cpp is compiled with -ffp-contract=off), hence the same bits
+// (tests/planners/robot/kinematics_test.cpp runs both).
+void flat_leg_ik_baseline(const Robot& robot, Side side, std::span<const YawPose> waists,
+                          std::span<const YawPose> feet, std::span<std::optional<LegAngles>> out) {
+  flat_leg_ik_blocks(robot, side, waists, feet, out);
+}
+[[gnu::target("avx2")]] void flat_leg_ik_avx2(const Robot& robot, Side side, std::span<const YawPose> waists,
+                                               std::span<const YawPose> feet, std::span<std::optional<LegAngles>> out) {
+  flat_leg_ik_blocks(robot, side, waists, feet, out);
+}
+void cos_sin_baseline(std::span<YawPose> poses) { cos_sin_blocks(poses); }
+[[gnu::target("avx2")]] void cos_sin_avx2(std::span<YawPose> poses) { cos_sin_blocks(poses); }
+
+}  // namespace
+
+void set_cos_sin(std::span<YawPose> poses, Isa isa) {
+  if (isa == Isa::best && has_avx2()) cos_sin_avx2(poses);
+  else cos_sin_baseline(poses);
+}
+
+bool has_avx2() { return __builtin_cpu_supports("avx2"); }
+
+void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
+                 std::span<std::optional<LegAngles>> out, Isa isa) {
+  if (waists.size() != out.size() || feet.size() != out.size()) throw InternalError("flat_leg_ik: sizes differ");
+  if (isa == Isa::best && has_avx2()) flat_leg_ik_avx2(robot, side, waists, feet, out);
+  else flat_leg_ik_baseline(robot, side, waists, feet, out);
 }
 
 std::optional<LegAngles> flat_leg_ik(const Robot& robot, Side side, const YawPose& waist, const YawPose& foot) {

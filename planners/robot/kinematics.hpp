@@ -44,7 +44,7 @@ Pose foot_pose(const Robot& robot, Side side, const Pose& waist, const LegAngles
 std::optional<LegAngles> leg_ik(const Robot& robot, Side side, const Pose& waist, const Pose& foot);
 
 // A horizontal pose given by its position, yaw, and the yaw's cosine and sine (the waist and
-// the flat feet of §4.2; the caller may reuse cos and sin while the yaw does not change).
+// the flat feet of §4.2), the latter by polynomial_sincos (within 2 doubles of std::cos, sin).
 struct YawPose {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
   double yaw = 0, cos_yaw = 1, sin_yaw = 0;
@@ -57,9 +57,16 @@ struct YawPose {
 // q1 = -q5 and q2 = -(q3 + q4) (wrapped to [-pi, pi]) without the hip's three atan2. Equal to
 // leg_ik of the same poses up to rounding.
 std::optional<LegAngles> flat_leg_ik(const Robot& robot, Side side, const YawPose& waist, const YawPose& foot);
-// The same for many poses (the samples of a trajectory): out[i] for waists[i] and feet[i].
+// The same for many poses (the samples of a trajectory): out[i] for waists[i] and feet[i],
+// vectorised across poses with the best instruction set of the CPU (AVX2 where it has it) or
+// with the x86-64 baseline (SSE2); both give the same bits.
+enum class Isa { best, baseline };
 void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
-                 std::span<std::optional<LegAngles>> out);
+                 std::span<std::optional<LegAngles>> out, Isa isa = Isa::best);
+bool has_avx2();  // does the CPU have AVX2 (Isa::best then uses it)?
+// cos_yaw and sin_yaw of every pose from its yaw (polynomial_sincos, as YawPose::at), vectorised
+// across poses like flat_leg_ik.
+void set_cos_sin(std::span<YawPose> poses, Isa isa = Isa::best);
 
 // Baseline for the benchmark: Newton-Raphson on FK with a finite-difference Jacobian, from
 // `start`; nullopt when it does not converge to `tolerance` within `max_iterations`.

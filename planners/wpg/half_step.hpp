@@ -33,6 +33,13 @@ struct State {
 
   State& operator+=(const State& o);
   State& operator-=(const State& o);
+  // *this += a - b, component by component (the same bits as `State d = a; d -= b; *this += d;`).
+  void add_difference(const State& a, const State& b) {
+    com += a.com - b.com, com_velocity += a.com_velocity - b.com_velocity;
+    com_acceleration += a.com_acceleration - b.com_acceleration;
+    zmp += a.zmp - b.zmp, waist_yaw += a.waist_yaw - b.waist_yaw;
+    for (int i = 0; i < 2; ++i) foot[i] += a.foot[i] - b.foot[i], foot_velocity[i] += a.foot_velocity[i] - b.foot_velocity[i];
+  }
   State values_only() const;  // derivatives set to zero (a function held constant)
 };
 

@@ -11,19 +11,18 @@ double Pendulum::omega() const { return std::sqrt(g / z_c); }
 namespace {
 // Particular solution r = p + p''/w^2 of the phase containing t (p'''' = 0 for a cubic), with
 // r' = p' + p'''/w^2 and r'' = p''.
-Jet particular(const CubicShift& p, double t, double w2, int phase) {
+Jet particular(const CubicShift& p, double t, double inv_w2, int phase) {
   if (phase == 0) return {p.a, 0, 0};
   if (phase == 2) return {p.b, 0, 0};
   const Jet j = p.polynomial(t);
-  const double inv_w2 = 1 / w2;
   return {j.v + j.dd * inv_w2, j.d + p.third_derivative() * inv_w2, j.dd};
 }
 }  // namespace
 
 ComAxis::ComAxis(Pendulum pendulum, CubicShift zmp, double T, double v0)
-    : pendulum_(pendulum), zmp_(zmp), T_(T), v0_(v0), omega_(pendulum.omega()) {
+    : pendulum_(pendulum), zmp_(zmp), T_(T), v0_(v0), omega_(pendulum.omega()), inv_w2_(1 / (omega_ * omega_)) {
   ensure(0 < zmp.t1 && zmp.t1 < zmp.t2 && zmp.t2 < T, "ComAxis: phases must satisfy 0 < t1 < t2 < T");
-  const double w = omega_, w2 = w * w;
+  const double w = omega_;
   phase_start_ = {0, zmp.t1, zmp.t2};
   h_[0] = 0;
   hd_[0] = v0 / w;
@@ -34,7 +33,7 @@ ComAxis::ComAxis(Pendulum pendulum, CubicShift zmp, double T, double v0)
     const double hd = h_[i - 1] * sh + hd_[i - 1] * c;
     // x and x' are continuous: the homogeneous part absorbs the jumps of r and r'.
     const double t = phase_start_[i];
-    const Jet before = particular(zmp, t, w2, i - 1), after = particular(zmp, t, w2, i);
+    const Jet before = particular(zmp, t, inv_w2_, i - 1), after = particular(zmp, t, inv_w2_, i);
     h_[i] = h - (after.v - before.v);
     hd_[i] = hd - (after.d - before.d) / w;
   }
@@ -53,7 +52,7 @@ Jet ComAxis::com(double t, const Hyperbolic& hy) const {
   const double w = omega_, c = hy.cosh, sh = hy.sinh;
   const double h = h_[phase] * c + hd_[phase] * sh;
   const double hd = w * (h_[phase] * sh + hd_[phase] * c);
-  const Jet r = particular(zmp_, t, w * w, phase);
+  const Jet r = particular(zmp_, t, inv_w2_, phase);
   return {r.v + h, r.d + hd, r.dd + w * w * h};
 }
 

@@ -45,7 +45,7 @@ class ComAxis {
  private:
   Pendulum pendulum_;
   CubicShift zmp_;
-  double T_, v0_, omega_;
+  double T_, v0_, omega_, inv_w2_;  // inv_w2_ = 1 / w^2, once for all samples
   // Homogeneous part x - r at the start of phase i: h and h'/w.
   std::array<double, 3> phase_start_{}, h_{}, hd_{};
 };

@@ -22,19 +22,19 @@ Jet smooth_profile(double u) {
 }
 
 Jet SmoothRamp::inside(double t) const {
-  const double inv_span = 1 / (t_end - t_begin);
   const Jet s = smooth_profile((t - t_begin) * inv_span);
   const double h = b - a;
   return {a + h * s.v, h * s.d * inv_span, h * s.dd * (inv_span * inv_span)};
 }
 
-double CubicShift::third_derivative() const {
+CubicShift::CubicShift(double a_, double b_, double t1_, double t2_)
+    : a(a_), b(b_), t1(t1_), t2(t2_), inv_tau(1 / (t2_ - t1_)) {
   const double tau = t2 - t1;
-  return -12 * (b - a) / (tau * tau * tau);
+  third_ = -12 * (b - a) / (tau * tau * tau);
 }
 
 Jet CubicShift::polynomial(double t) const {
-  const double inv_tau = 1 / (t2 - t1), u = (t - t1) * inv_tau, h = b - a;
+  const double u = (t - t1) * inv_tau, h = b - a;
   return {a + h * (3 * u * u - 2 * u * u * u), h * (6 * u - 6 * u * u) * inv_tau,
           h * (6 - 12 * u) * (inv_tau * inv_tau)};
 }

@@ -17,25 +17,36 @@ Jet smooth_profile(double u);
 // F(a, b)(t) = F(b, a)(t_begin + t_end - t) (4.29, with [0, T] as the interval), and C^2 on R.
 struct SmoothRamp {
   double a = 0, b = 0, t_begin = 0, t_end = 1;
+  SmoothRamp() = default;
+  SmoothRamp(double a_, double b_, double begin, double end)
+      : a(a_), b(b_), t_begin(begin), t_end(end), inv_span(1 / (end - begin)) {}
   Jet at(double t) const {  // inline: most samples fall before or after the ramp
     if (t <= t_begin) return {a, 0, 0};
     if (t >= t_end) return {b, 0, 0};
     return inside(t);
   }
   Jet inside(double t) const;  // t_begin < t < t_end
+
+ private:
+  double inv_span = 1;  // 1 / (t_end - t_begin), once for all samples
 };
 
 // The ZMP shift of §4.2.1: a third-degree polynomial from a at t1 to b at t2 with zero speed
 // at both ends (C^1 only: its second derivative jumps at t1 and t2), constant outside.
 struct CubicShift {
   double a = 0, b = 0, t1 = 0, t2 = 1;
+  CubicShift() = default;
+  CubicShift(double a_, double b_, double t1_, double t2_);
   Jet at(double t) const {
     if (t <= t1) return {a, 0, 0};
     if (t >= t2) return {b, 0, 0};
     return polynomial(t);
   }
   Jet polynomial(double t) const;  // the cubic itself, at any t (for one-sided limits at t1, t2)
-  double third_derivative() const;  // of the cubic (constant)
+  double third_derivative() const { return third_; }  // of the cubic (constant)
+
+ private:
+  double inv_tau = 1, third_ = 0;  // 1 / (t2 - t1) and the third derivative, once for all samples
 };
 
 }  // namespace footlab::planners::wpg

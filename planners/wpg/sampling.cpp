@@ -25,29 +25,24 @@ std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, doubl
       if (t_end - out.back().t < 1e-9 * dt) break;
       t = t_end;
     }
-    Sample& s = out.emplace_back();
-    s.t = t;
-    s.state = seq.at(t);
+    out.emplace_back(t, seq.at(t));  // the state built in place (Sample{t, state})
   }
-  // The waist and feet poses of every sample, then the IK of each leg over all samples at once.
-  // Yaws stay constant over long stretches (the support foot; the swing foot before and after
-  // its yaw ramp; the waist during an upward half-step, eq. 4.15): cos and sin of a yaw are
-  // recomputed only when it changes.
-  auto yaw_poses = [&](auto position_and_yaw) {
-    std::vector<robot::YawPose> poses(out.size());
-    for (std::size_t i = 0; i < out.size(); ++i) {
-      const Eigen::Vector4d p = position_and_yaw(out[i].state);
-      if (i > 0 && p[3] == poses[i - 1].yaw) poses[i] = poses[i - 1], poses[i].p = p.head<3>();
-      else poses[i] = robot::YawPose::at(p[0], p[1], p[2], p[3]);
-    }
-    return poses;
-  };
-  const std::vector<robot::YawPose> waists = yaw_poses([&](const State& s) {
-    return Eigen::Vector4d(s.com.x(), s.com.y(), robot.gait.waist_height, s.waist_yaw);
-  });
+  // The waist and feet poses of every sample (cos and sin of their yaws vectorised across
+  // samples), then the IK of each leg over all samples at once.
+  std::vector<robot::YawPose> waists(out.size()), feet(out.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    waists[i].p = {out[i].state.com.x(), out[i].state.com.y(), robot.gait.waist_height};
+    waists[i].yaw = out[i].state.waist_yaw;
+  }
+  robot::set_cos_sin(waists);
   std::vector<std::optional<robot::LegAngles>> legs(out.size());
   for (Side side : {Side::right, Side::left}) {
-    const std::vector<robot::YawPose> feet = yaw_poses([&](const State& s) { return s.foot[static_cast<int>(side)]; });
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const Eigen::Vector4d& f = out[i].state.foot[static_cast<int>(side)];
+      feet[i].p = f.head<3>();
+      feet[i].yaw = f[3];
+    }
+    robot::set_cos_sin(feet);
     robot::flat_leg_ik(robot, side, waists, feet, legs);
     for (std::size_t i = 0; i < out.size(); ++i) {
       if (legs[i]) robot::set_leg_angles(out[i].q, side, *legs[i]);

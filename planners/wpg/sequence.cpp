@@ -42,9 +42,7 @@ State Sequence::at(double t) const {
   for (std::size_t k = first; k < steps_.size() && starts_[k] <= t; ++k) {
     const double T = steps_[k].duration();
     const double local = std::min(t - starts_[k], T);
-    State term = local >= T ? steps_[k].at(T).values_only() : steps_[k].at(local);
-    term -= initial_[k];
-    s += term;
+    s.add_difference(local >= T ? steps_[k].at(T).values_only() : steps_[k].at(local), initial_[k]);
   }
   return s;
 }

@@ -76,8 +76,11 @@ TEST(LegKinematics, FlatIkInvertsForwardOnRandomFlatPosesAndAgreesWithTheGeneral
     std::vector<YawPose> w, f;
     for (std::size_t i = 0; i < n; ++i)
       if (sides[i] == side) w.push_back(waists[i]), f.push_back(feet[i]);
-    std::vector<std::optional<LegAngles>> q(w.size());
+    std::vector<std::optional<LegAngles>> q(w.size()), baseline(w.size());
     flat_leg_ik(r, side, w, f, q);
+    // The AVX2 code (where the CPU has it) and the x86-64 baseline code: the same bits.
+    flat_leg_ik(r, side, w, f, baseline, Isa::baseline);
+    EXPECT_EQ(q, baseline) << (has_avx2() ? "AVX2" : "no AVX2: baseline twice");
     for (std::size_t i = 0; i < w.size(); ++i) {
       const auto general = leg_ik(r, side, w[i].pose(), f[i].pose());
       ASSERT_EQ(q[i].has_value(), general.has_value()) << "pose " << i;
