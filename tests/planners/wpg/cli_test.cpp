@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -8,16 +7,15 @@
 #include "planners/wpg/trajectory_io.hpp"
 #include "support/files.hpp"
 #include "support/json.hpp"
+#include "tests/cli_runner.hpp"
 
 namespace footlab::planners::wpg {
 namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args) {
-  const int status = std::system((std::string(FOOTLAB_CLI) + " " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+using testing::run_cli;
+using testing::is_one_line_input_error;
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / "footlab_wpg_cli_test";
@@ -28,7 +26,8 @@ fs::path scratch(const std::string& name) {
 TEST(Cli, SequenceWritesTheCsvColumnsAndTrajJson) {
   const fs::path steps = scratch("STEPS.json"), csv = scratch("TRAJ.csv");
   support::write_file_atomic(steps, R"({"first_support": "left", "steps": [[0.2, -0.19, 0], [0.2, 0.19, 10]]})");
-  ASSERT_EQ(run("wpg sequence " + steps.string() + " --smooth -o " + csv.string()), 0);
+  const auto r = run_cli("wpg sequence " + steps.string() + " --smooth -o " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ifstream in(csv);
   std::string header;
   std::getline(in, header);
@@ -46,11 +45,20 @@ TEST(Cli, SequenceWritesTheCsvColumnsAndTrajJson) {
 }
 
 TEST(Cli, StepAndBadInput) {
-  EXPECT_EQ(run("wpg step --step 0.2,-0.19,10 --json"), 0);
-  EXPECT_EQ(run("wpg step --step 0.2,-0.19"), 2);
-  const fs::path bad = scratch("BAD.json");
+  const auto step = run_cli("wpg step --step 0.2,-0.19,10 --json");
+  ASSERT_EQ(step.exit_code, 0) << step.err;
+  const support::Json answer = support::Json::parse(step.out);
+  EXPECT_TRUE(answer.contains("f_sigma")) << step.out;
+  const auto short_step = run_cli("wpg step --step 0.2,-0.19");
+  EXPECT_TRUE(is_one_line_input_error(short_step)) << short_step.err;
+  EXPECT_NE(short_step.err.find("--step"), std::string::npos) << short_step.err;
+  const fs::path bad = scratch("BAD.json"), out = scratch("X.csv");
   support::write_file_atomic(bad, R"({"first_support": "middle", "steps": [[0.2, -0.19, 0]]})");
-  EXPECT_EQ(run("wpg sequence " + bad.string() + " -o " + scratch("X.csv").string()), 2);
+  fs::remove(out);
+  const auto sequence = run_cli("wpg sequence " + bad.string() + " -o " + out.string());
+  EXPECT_TRUE(is_one_line_input_error(sequence)) << sequence.err;
+  EXPECT_NE(sequence.err.find("first_support"), std::string::npos) << sequence.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 }  // namespace
