@@ -1,20 +1,17 @@
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 
 #include "planners/robot/polynomial_atan2.hpp"
+#include "tests/planners/robot/ulp_distance.hpp"
 #include "support/rng.hpp"
 
 namespace footlab::planners::robot {
 namespace {
 
-// How many representable doubles lie between a and b (same sign assumed).
-std::int64_t steps_between(double a, double b) {
-  return std::llabs(std::bit_cast<std::int64_t>(a) - std::bit_cast<std::int64_t>(b));
-}
+using testing::steps_between;
 
 TEST(PolynomialAtan2, WithinTwoDoublesOfTheLibraryOnRandomArguments) {
   support::Rng rng(11);

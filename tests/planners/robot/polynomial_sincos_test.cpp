@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -8,15 +7,13 @@
 
 #include "planners/robot/kinematics.hpp"
 #include "planners/robot/polynomial_sincos.hpp"
+#include "tests/planners/robot/ulp_distance.hpp"
 #include "support/rng.hpp"
 
 namespace footlab::planners::robot {
 namespace {
 
-// How many representable doubles lie between a and b (same sign assumed).
-std::int64_t steps_between(double a, double b) {
-  return std::llabs(std::bit_cast<std::int64_t>(a) - std::bit_cast<std::int64_t>(b));
-}
+using testing::steps_between;
 
 TEST(PolynomialSincos, WithinTwoDoublesOfTheLibraryOnRandomArguments) {
   support::Rng rng(12);
