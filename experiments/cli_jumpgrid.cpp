@@ -50,6 +50,16 @@ Cnf3 formula_of(const JumpInstance& instance, const std::string& where) {
   return parse_dimacs_3cnf(instance.construction["dimacs"].get<std::string>(), where + ": construction.dimacs");
 }
 
+// The box's lattice points; beyond 2^64 - 1 (large formulas) as text, not a saturated number.
+std::string box_size_text(const JumpInstance& instance) {
+  const std::uint64_t cells = box_cells(instance);
+  return cells == UINT64_MAX ? std::string("more than 2^64") : std::to_string(cells);
+}
+support::Json box_cells_json(const JumpInstance& instance) {
+  const std::uint64_t cells = box_cells(instance);
+  return cells == UINT64_MAX ? support::Json("more than 2^64") : support::Json(cells);
+}
+
 bool is_3sat_instance(const JumpInstance& instance) {
   return instance.construction.is_object() && instance.construction.value("reduction", std::string()) == "3sat-jumpgrid";
 }
@@ -186,10 +196,10 @@ void run_reduce(const ReduceOptions& o) {
   support::Json doc = {{"formula", o.formula},        {"instance", o.output},
                        {"variables", formula.variables}, {"clauses", formula.clauses.size()},
                        {"polygons", instance.polygons.size()}, {"vertices", vertex_count(instance)},
-                       {"ref", *instance.ref},        {"box_cells", box_cells(instance)}};
+                       {"ref", *instance.ref},        {"box_cells", box_cells_json(instance)}};
   if (o.json) return print_json(doc);
   std::cout << "wrote " << o.output << ": " << instance.polygons.size() << " polygons, " << vertex_count(instance)
-            << " vertices, ref " << *instance.ref << ", box of " << box_cells(instance) << " points\n";
+            << " vertices, ref " << *instance.ref << ", box of " << box_size_text(instance) << " points\n";
 }
 
 struct RandomOptions {

@@ -94,7 +94,9 @@ JumpGrid rasterise(const JumpInstance& instance, const std::string& where, std::
   const EnlargedBox box = enlarged_box(instance);
   const std::uint64_t cells = box_cells(instance);
   if (cells > max_cells)
-    throw InputError(where, "the instance's box (bounding box enlarged by 1) has " + std::to_string(cells) +
+    throw InputError(where, "the instance's box (bounding box enlarged by 1) has " +
+                                (cells == std::numeric_limits<std::uint64_t>::max() ? std::string("more than 2^64")
+                                                                                   : std::to_string(cells)) +
                                 " lattice points, more than the solver's limit of " + std::to_string(max_cells));
   JumpGrid grid;
   grid.x0 = std::int64_t(box.xlo), grid.y0 = std::int64_t(box.ylo);

@@ -74,6 +74,18 @@ TEST(JumpgridCli, ReduceSolveDecode) {
   EXPECT_GT(std::filesystem::file_size(svg), 1000u);
 }
 
+// k = 8: a polynomial number of strips, but a box beyond 2^64 points, reported as such.
+TEST(JumpgridCli, HugeReductionBoxIsReportedAndRefusedBySolve) {
+  const auto cnf = temp_file("k8.cnf", "p cnf 8 2\n1 -4 8 0\n-2 5 7 0\n");
+  const auto instance = std::filesystem::temp_directory_path() / ("footlab-jumpgrid-" + std::to_string(::getpid()) + "-k8.json");
+  const auto reduce = run_cli("reduce 3sat-jumpgrid " + cnf.string() + " -o " + instance.string() + " --json");
+  ASSERT_EQ(reduce.exit_code, 0) << reduce.err;
+  EXPECT_EQ(support::Json::parse(reduce.out)["box_cells"], "more than 2^64");
+  const auto solve = run_cli("jumpgrid solve " + instance.string());
+  EXPECT_TRUE(testing::is_one_line_input_error(solve)) << solve.err;
+  EXPECT_NE(solve.err.find("more than 2^64 lattice points"), std::string::npos) << solve.err;
+}
+
 TEST(JumpgridCli, SieveViewNeedsAReductionInstance) {
   const auto instance = temp_file("plain.json", R"({"start": [0, 0], "goal": [4, 0], "polygons": []})");
   const auto out = std::filesystem::temp_directory_path() / "footlab-jumpgrid-never.svg";
