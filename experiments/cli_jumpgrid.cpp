@@ -50,14 +50,10 @@ Cnf3 formula_of(const JumpInstance& instance, const std::string& where) {
   return parse_dimacs_3cnf(instance.construction["dimacs"].get<std::string>(), where + ": construction.dimacs");
 }
 
-// The box's lattice points; beyond 2^64 - 1 (large formulas) as text, not a saturated number.
-std::string box_size_text(const JumpInstance& instance) {
-  const std::uint64_t cells = box_cells(instance);
-  return cells == UINT64_MAX ? std::string("more than 2^64") : std::to_string(cells);
-}
+// The box's lattice points as a JSON number, or the text of box_cells_text beyond 2^64.
 support::Json box_cells_json(const JumpInstance& instance) {
   const std::uint64_t cells = box_cells(instance);
-  return cells == UINT64_MAX ? support::Json("more than 2^64") : support::Json(cells);
+  return cells == UINT64_MAX ? support::Json(box_cells_text(instance)) : support::Json(cells);
 }
 
 bool is_3sat_instance(const JumpInstance& instance) {
@@ -199,7 +195,7 @@ void run_reduce(const ReduceOptions& o) {
                        {"ref", *instance.ref},        {"box_cells", box_cells_json(instance)}};
   if (o.json) return print_json(doc);
   std::cout << "wrote " << o.output << ": " << instance.polygons.size() << " polygons, " << vertex_count(instance)
-            << " vertices, ref " << *instance.ref << ", box of " << box_size_text(instance) << " points\n";
+            << " vertices, ref " << *instance.ref << ", box of " << box_cells_text(instance) << " points\n";
 }
 
 struct RandomOptions {
@@ -216,7 +212,7 @@ void run_random(const RandomOptions& o) {
   support::Json doc = jump_instance_to_json(instance);
   support::write_file_atomic(o.output, doc.dump() + "\n");
   std::cout << "wrote " << o.output << ": " << instance.polygons.size() << " polygons, box of "
-            << box_cells(instance) << " points (seed " << o.seed << ")\n";
+            << box_cells_text(instance) << " points (seed " << o.seed << ")\n";
 }
 
 }  // namespace

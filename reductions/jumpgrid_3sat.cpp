@@ -10,10 +10,10 @@ namespace {
 // x - S.x = 2 (t + u), S.y - y = 2 (t - u).
 LatticePoint from_quarters(const LatticePoint& start, __int128 t4, __int128 u4) {
   const __int128 dx = (t4 + u4) / 2, dy = (t4 - u4) / 2;
-  ensure((t4 + u4) % 2 == 0, "reduce_3sat_to_jumpgrid: strip vertex off the lattice");
+  ensure((t4 + u4) % 2 == 0, "from_quarters: point off the lattice");
   const __int128 limit = kCoordinateLimit;
   const __int128 x = start.x + dx, y = start.y - dy;
-  ensure(x > -limit && x < limit && y > -limit && y < limit, "reduce_3sat_to_jumpgrid: coordinate beyond 2^63 - 1");
+  ensure(x > -limit && x < limit && y > -limit && y < limit, "from_quarters: coordinate beyond 2^63 - 1");
   return {std::int64_t(x), std::int64_t(y)};
 }
 
@@ -77,11 +77,11 @@ JumpInstance reduce_3sat_to_jumpgrid(const Cnf3& formula) {
 }
 
 std::uint64_t expected_polygon_count(const Cnf3& formula) {
-  const SieveLayout layout = plan_sieve_layout(formula);
+  const std::vector<std::int64_t> moduli = sieve_moduli(formula.variables);
   std::uint64_t count = 0;
   for (const auto& clause : formula.clauses) {
     std::uint64_t m[3];
-    for (int s = 0; s < 3; ++s) m[s] = std::uint64_t(layout.moduli[std::size_t(std::abs(clause[s]) - 1)]);
+    for (int s = 0; s < 3; ++s) m[s] = std::uint64_t(moduli[std::size_t(std::abs(clause[s]) - 1)]);
     count += 1 + m[1] * m[2] + m[0] * m[2] + m[0] * m[1];
   }
   return count;
@@ -96,7 +96,7 @@ std::optional<TimePosition> time_position(const JumpInstance& instance, const La
 }
 
 LatticePoint lattice_point(const JumpInstance& instance, const TimePosition& tu) {
-  return {instance.start.x + 2 * (tu.t + tu.u), instance.start.y - 2 * (tu.t - tu.u)};
+  return from_quarters(instance.start, 4 * __int128(tu.t), 4 * __int128(tu.u));
 }
 
 std::optional<DecodedPath> decode_path(const JumpInstance& instance, const Cnf3& formula,

@@ -11,13 +11,6 @@ namespace footlab::reductions {
 
 namespace {
 
-std::vector<std::int64_t> first_primes(int count) {
-  std::vector<std::int64_t> primes;
-  for (std::int64_t p = 2; int(primes.size()) < count; ++p)
-    if (std::none_of(primes.begin(), primes.end(), [p](std::int64_t q) { return p % q == 0; })) primes.push_back(p);
-  return primes;
-}
-
 std::int64_t modulus_of(const SieveLayout& layout, int literal) { return layout.moduli[std::size_t(std::abs(literal) - 1)]; }
 
 std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
@@ -44,7 +37,8 @@ std::int64_t slot_reach(std::int64_t lane, std::int64_t width) {
 
 struct Timing {
   std::vector<std::int64_t> times;
-  std::int64_t horizon = 0, min_interval = 0, max_interval = 0;
+  std::int64_t horizon = 0;
+  std::int64_t max_interval = 0;  // the longest time a lane has between consecutive sieves
 };
 
 // Sieve times for lane width L over lanes [lo, hi], assignment lanes [a_lo, a_hi].
@@ -55,15 +49,12 @@ Timing time_sieves(const std::vector<std::int64_t>& periods, std::int64_t width,
   std::int64_t first = 0;
   for (std::int64_t n : {a_lo, a_hi}) first = std::max(first, slot_reach(n, width) - floor_div(n, periods[0]) + 1);
   timing.times.push_back(first);
-  timing.min_interval = INT64_MAX;
   for (std::size_t c = 1; c < periods.size(); ++c) {
     // Lane n has time_c - time_{c-1} + f(n) between the two sieves, f as above.
     const Range f = floor_difference_bounds(periods[c - 1], periods[c], lo, hi);
     timing.times.push_back(timing.times.back() + kLevellingTime - f.lo);
-    timing.min_interval = std::min(timing.min_interval, kLevellingTime);
     timing.max_interval = std::max(timing.max_interval, kLevellingTime + f.hi - f.lo);
   }
-  if (periods.size() == 1) timing.min_interval = timing.max_interval = 0;
   std::int64_t horizon = 0;
   for (std::int64_t n : {a_lo, a_hi})
     horizon = std::max(horizon, timing.times.back() + floor_div(n, periods.back()) + slot_reach(n, width) + 1);
@@ -78,6 +69,15 @@ std::int64_t floor_div(std::int64_t a, std::int64_t b) {
   return (a % b != 0 && a < 0) ? q - 1 : q;
 }
 
+std::int64_t residue(std::int64_t a, std::int64_t m) { return ((a % m) + m) % m; }
+
+std::vector<std::int64_t> sieve_moduli(int variables) {
+  std::vector<std::int64_t> primes;
+  for (std::int64_t p = 2; int(primes.size()) < variables; ++p)
+    if (std::none_of(primes.begin(), primes.end(), [p](std::int64_t q) { return p % q == 0; })) primes.push_back(p);
+  return primes;
+}
+
 std::int64_t sieve_time(const ClauseSieve& sieve, std::int64_t lane) { return sieve.time + floor_div(lane, sieve.period); }
 
 std::int64_t lane_of(const SieveLayout& layout, std::int64_t u) { return floor_div(u, layout.lane_width); }
@@ -85,13 +85,13 @@ std::int64_t lane_of(const SieveLayout& layout, std::int64_t u) { return floor_d
 bool slot_open(const SieveLayout& layout, const std::array<int, 3>& clause, std::int64_t slot, std::int64_t lane) {
   const int literal = clause[std::size_t(slot)];
   const std::int64_t m = modulus_of(layout, literal);
-  const std::int64_t residue = ((lane % m) + m) % m;
-  return literal > 0 ? residue == 1 : residue == 0;
+  const std::int64_t r = residue(lane, m);
+  return literal > 0 ? r == 1 : r == 0;
 }
 
 Assignment assignment_of_lane(const SieveLayout& layout, std::int64_t lane) {
   Assignment a;
-  for (std::int64_t m : layout.moduli) a.push_back(((lane % m) + m) % m == 1);
+  for (std::int64_t m : layout.moduli) a.push_back(residue(lane, m) == 1);
   return a;
 }
 
@@ -100,11 +100,11 @@ std::int64_t lane_of_assignment(const SieveLayout& layout, const Assignment& a) 
   std::int64_t lane = 0, step = 1;
   for (std::size_t i = 0; i < layout.moduli.size(); ++i) {
     const std::int64_t m = layout.moduli[i], want = a[i] ? 1 : 0;
-    while (((lane % m) + m) % m != want) lane += step;
+    while (residue(lane, m) != want) lane += step;
     step *= m;
   }
   const std::int64_t lo = -(layout.lanes / 2);
-  return lo + ((lane - lo) % layout.lanes + layout.lanes) % layout.lanes;
+  return lo + residue(lane - lo, layout.lanes);
 }
 
 SieveLayout plan_sieve_layout(const Cnf3& formula) {
@@ -113,7 +113,7 @@ SieveLayout plan_sieve_layout(const Cnf3& formula) {
     throw InputError("formula", "k = " + std::to_string(formula.variables) + " variables: the sieve layout needs " +
                                     "coordinates beyond 64 bits above k = " + std::to_string(kMaxSieveVariables));
   SieveLayout layout;
-  layout.moduli = first_primes(formula.variables);
+  layout.moduli = sieve_moduli(formula.variables);
   layout.lanes = std::accumulate(layout.moduli.begin(), layout.moduli.end(), std::int64_t{1}, std::multiplies<>());
   for (std::size_t c = 0; c < formula.clauses.size(); ++c) {
     std::int64_t period = 1;
@@ -146,7 +146,6 @@ SieveLayout plan_sieve_layout(const Cnf3& formula) {
     layout.lane_width = width;
     layout.lane_lo = lo, layout.lane_hi = hi;
     layout.horizon = timing.horizon;
-    layout.min_interval = timing.min_interval, layout.max_interval = timing.max_interval;
     for (std::size_t c = 0; c < layout.sieves.size(); ++c) {
       ClauseSieve& sieve = layout.sieves[c];
       sieve.time = timing.times[c];

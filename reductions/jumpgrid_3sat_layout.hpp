@@ -44,8 +44,6 @@ struct SieveLayout {
   std::int64_t lane_lo = 0, lane_hi = 0;  // lanes any sieve may cover: |u| <= T/2 + 1
   std::int64_t horizon = 0;          // T: S at (t, u) = (0, 0), G at (T, 0); ref = T
   std::vector<ClauseSieve> sieves;   // in time order (clauses sorted by period)
-  // Bounds on the time a walker has between consecutive sieves, over all lanes.
-  std::int64_t min_interval = 0, max_interval = 0;
 };
 
 // The layout for a formula; InputError if it has no clause or too many variables.
@@ -53,6 +51,11 @@ SieveLayout plan_sieve_layout(const Cnf3& formula);
 
 // floor(a / b) for b > 0.
 std::int64_t floor_div(std::int64_t a, std::int64_t b);
+// a mod m in [0, m), for m > 0.
+std::int64_t residue(std::int64_t a, std::int64_t m);
+
+// The modulus of each variable: the first k primes (m_i of v_{i+1}).
+std::vector<std::int64_t> sieve_moduli(int variables);
 
 // Time at which lane n meets sieve s, and the lane of position u.
 std::int64_t sieve_time(const ClauseSieve& sieve, std::int64_t lane);

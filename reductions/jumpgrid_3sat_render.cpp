@@ -18,7 +18,7 @@ std::string lane_text(const SieveLayout& layout, std::int64_t lane) {
   for (std::size_t i = 0; i < layout.moduli.size(); ++i) {
     const std::int64_t m = layout.moduli[i];
     if (i) residues += ", ", moduli += ", ";
-    residues += std::to_string(((lane % m) + m) % m);
+    residues += std::to_string(residue(lane, m));
     moduli += std::to_string(m);
   }
   std::string text = "lane ";

@@ -188,8 +188,8 @@ support::ClaimResult run_thm_2_4(const support::ClaimContext& ctx) {
     if (o.solved) solve_time.x.push_back(double(o.cells)), solve_time.y.push_back(std::max(o.solve_seconds, 1e-6));
     if (cases[i].family.rfind("scaling", 0) == 0) {
       // Every clause has at most 1 + 3 p_k p_(k-1) strips (its two largest moduli at most p_k, p_(k-1)).
-      const SieveLayout layout = plan_sieve_layout(f);
-      const double pk = double(layout.moduli.back()), pk1 = double(layout.moduli[layout.moduli.size() - 2]);
+      const std::vector<std::int64_t> moduli = sieve_moduli(f.variables);
+      const double pk = double(moduli.back()), pk1 = double(moduli[moduli.size() - 2]);
       scaling_polygons.x.push_back(f.variables), scaling_polygons.y.push_back(double(o.polygons));
       scaling_bound.x.push_back(f.variables), scaling_bound.y.push_back(double(f.clauses.size()) * (1 + 3 * pk * pk1));
       scaling_bits.x.push_back(f.variables), scaling_bits.y.push_back(o.coordinate_bits);

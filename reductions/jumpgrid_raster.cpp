@@ -90,13 +90,16 @@ std::uint64_t box_cells(const JumpInstance& instance) {
   return std::uint64_t(box.width * box.height);
 }
 
+std::string box_cells_text(const JumpInstance& instance) {
+  const std::uint64_t cells = box_cells(instance);
+  return cells == std::numeric_limits<std::uint64_t>::max() ? std::string("more than 2^64") : std::to_string(cells);
+}
+
 JumpGrid rasterise(const JumpInstance& instance, const std::string& where, std::uint64_t max_cells) {
   const EnlargedBox box = enlarged_box(instance);
   const std::uint64_t cells = box_cells(instance);
   if (cells > max_cells)
-    throw InputError(where, "the instance's box (bounding box enlarged by 1) has " +
-                                (cells == std::numeric_limits<std::uint64_t>::max() ? std::string("more than 2^64")
-                                                                                   : std::to_string(cells)) +
+    throw InputError(where, "the instance's box (bounding box enlarged by 1) has " + box_cells_text(instance) +
                                 " lattice points, more than the solver's limit of " + std::to_string(max_cells));
   JumpGrid grid;
   grid.x0 = std::int64_t(box.xlo), grid.y0 = std::int64_t(box.ylo);

@@ -3,6 +3,7 @@
 // words (§2.4). The box is the instance's bounding box enlarged by kJumpGridMargin: a shortest
 // path never needs to leave it (docs/formats-jumpgrid.md, "Why the box suffices").
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "reductions/jumpgrid_instance.hpp"
@@ -39,5 +40,7 @@ JumpGrid rasterise(const JumpInstance& instance, const std::string& where = "ins
 
 // The number of lattice points of the enlarged box (may exceed 2^64: saturates).
 std::uint64_t box_cells(const JumpInstance& instance);
+// The same as text: the number, or "more than 2^64" where box_cells saturates.
+std::string box_cells_text(const JumpInstance& instance);
 
 }  // namespace footlab::reductions
