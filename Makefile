@@ -1,6 +1,7 @@
 # footlab: thin wrappers over scripts/install-deps.sh, CMake and CTest.
 #   make run    install dependencies, build, run `footlab reproduce --scale quick`
 #   make test   install dependencies, build, run the whole test suite through CTest
+#   make reproduce-full  the same at the thesis's scale (`--scale full`, report in report-full/)
 #   make bench  build and run the Google Benchmark binaries (JSON results in build/bench-results/)
 #   make sanitize  build with ASan+UBSan in build-sanitize/ and run the test suite there
 BUILD ?= build
@@ -11,7 +12,7 @@ REPORT ?= report
 # ccache keys on paths relative to the checkout, so that clones share the cache.
 export CCACHE_BASEDIR := $(CURDIR)
 
-.PHONY: deps configure build run test bench sanitize clean
+.PHONY: deps configure build run reproduce-full test bench sanitize clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -26,6 +27,9 @@ build: configure
 
 run: build
 	$(BUILD)/footlab reproduce --scale quick --out $(REPORT) --jobs $(JOBS)
+
+reproduce-full: build
+	$(BUILD)/footlab reproduce --scale full --out $(REPORT)-full --jobs $(JOBS)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

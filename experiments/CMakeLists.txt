@@ -11,3 +11,5 @@ target_link_libraries(footlab_experiments PUBLIC ${module_libraries} CLI11::CLI1
 add_executable(footlab main.cpp)
 target_compile_options(footlab PRIVATE -Wall -Wextra)
 target_link_libraries(footlab PRIVATE footlab_experiments)
+# build/footlab, the path that the README, the Makefile and the tour use.
+set_target_properties(footlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

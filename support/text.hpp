@@ -13,4 +13,10 @@ inline std::string numbered(const char* prefix, std::size_t i) {
   return name;
 }
 
+// A measured quantity for a reader: rounded to `digits` significant figures (3 by default),
+// never in exponent form between 10^-3 and 10^15, where integer digits are kept whole
+// (0.002073468 -> "0.00207", 15.002455 -> "15.0", 2986.66 -> "2987", 4.2e-7 -> "4.20e-7").
+// CSV files and claims.json keep full precision (format_number in support/csv.hpp).
+std::string format_measured(double value, int digits = 3);
+
 }  // namespace footlab::support

@@ -9,6 +9,7 @@ footlab_test_suite(geometry DEPENDS footlab_geometry)
 footlab_test_suite(planners/robot DEPENDS footlab_planners_robot)
 footlab_test_suite(planners/wpg DEPENDS footlab_planners_wpg)
 
-# Every command of the README's tour runs.
-add_test(NAME readme_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:footlab>)
+# Every command of the README's tour runs, with the binary where the README says it is
+# (<build folder>/footlab).
+add_test(NAME readme_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(readme_examples PROPERTIES TIMEOUT 600)

@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # Runs every `build/footlab ...` command of README.md, in a scratch folder laid out like the
-# repository (build/footlab, examples/), and fails on the first that does not exit with 0.
+# repository (build/ is the build folder itself, examples/ a copy), and fails on the first that
+# does not exit with 0. Usage: readme_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
 source_dir=$1
-binary=$2
+build_dir=$2
+if [ ! -x "$build_dir/footlab" ]; then
+  echo "the README runs build/footlab, but $build_dir/footlab is not an executable" >&2
+  exit 1
+fi
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
-mkdir -p "$scratch/build" "$scratch/experiments" "$scratch/planners"
-ln -s "$binary" "$scratch/build/footlab"
+mkdir -p "$scratch/experiments" "$scratch/planners"
+ln -s "$(cd "$build_dir" && pwd)" "$scratch/build"
 cp -r "$source_dir/examples" "$scratch/examples"
 cp -r "$source_dir/experiments/configs" "$scratch/experiments/configs"
 cp -r "$source_dir/planners/robot" "$scratch/planners/robot"
