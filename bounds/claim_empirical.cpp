@@ -8,6 +8,7 @@
 #include "bounds/empirical.hpp"
 #include "support/csv.hpp"
 #include "support/figure.hpp"
+#include "support/text.hpp"
 
 namespace footlab::bounds {
 
@@ -132,7 +133,7 @@ support::ClaimResult run_empirical(const support::ClaimContext& ctx) {
   r.comparisons = {
       {"samples with displacement > bound (proof variant)", "0 (Theorem 4.3.1)", std::to_string(proof_violations)},
       {"samples with displacement > bound (printed statement)", "0 (Theorem 4.3.1)", std::to_string(printed_violations)},
-      {"largest displacement / bound (proof variant)", "<= 1", std::to_string(max_ratio_proof)},
+      {"largest displacement / bound (proof variant)", "<= 1", support::format_measured(max_ratio_proof)},
       {"cylinder points beyond the spheres' maximum", "0 (Lemma 4.3.1)", std::to_string(lemma_violations)},
   };
   std::string details =

@@ -1,11 +1,13 @@
 // The HTML report of `footlab reproduce`: one self-contained XHTML file (inline CSS, figures
 // as data URIs), a summary table claim x thesis x ours x verdict, then a section per claim.
+#include <charconv>
 #include <ctime>
 #include <fstream>
 #include <sstream>
 
 #include "experiments/reproduce.hpp"
 #include "support/files.hpp"
+#include "support/text.hpp"
 
 namespace footlab::experiments {
 
@@ -53,6 +55,19 @@ std::string verdict_badge(support::Verdict v) {
   return "<span class=\"verdict " + name + "\">" + name + "</span>";
 }
 
+// One cell of a CSV preview. The file keeps every digit; the table shows a decimal number to 4
+// significant figures (unless the file's text is shorter), with the file's text on hover.
+std::string table_cell(const std::string& text) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  const auto parsed = std::from_chars(text.data(), end, value);
+  const bool decimal = text.find_first_of(".eE") != std::string::npos;
+  if (text.empty() || parsed.ec != std::errc() || parsed.ptr != end || !decimal) return "<td>" + escape(text) + "</td>";
+  const std::string shown = support::format_measured(value, 4);
+  if (shown.size() >= text.size()) return "<td>" + escape(text) + "</td>";  // already short: as written
+  return "<td title=\"" + escape(text) + "\">" + escape(shown) + "</td>";
+}
+
 // A CSV artifact shown as a table: its first rows, with a link to the whole file.
 std::string csv_preview(const std::filesystem::path& file, const std::string& link, size_t max_rows = 15) {
   std::ifstream in(file);
@@ -68,7 +83,8 @@ std::string csv_preview(const std::filesystem::path& file, const std::string& li
     std::string cell;
     bool quoted = false;
     auto emit = [&] {
-      html += row == 0 ? "<th>" + escape(cell) + "</th>" : "<td>" + escape(cell) + "</td>";
+      if (row == 0) html += "<th>" + escape(cell) + "</th>";
+      else html += table_cell(cell);
       cell.clear();
     };
     for (char c : l) {

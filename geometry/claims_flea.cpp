@@ -15,6 +15,7 @@
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
 #include "support/rng.hpp"
+#include "support/text.hpp"
 
 namespace footlab::geometry {
 
@@ -116,9 +117,9 @@ support::ClaimResult run_flea_greedy(const support::ClaimContext& ctx) {
   result.comparisons = {
       {"plans verified (jumps <= l_max, free landings, weakly free disk path)", "all (method is sound)",
        std::to_string(solved - std::min(solved, failures)) + "/" + std::to_string(solved)},
-      {"greedy jumps / lattice-optimal jumps (mean)", "close to optimal in practice", std::to_string(mean)},
+      {"greedy jumps / lattice-optimal jumps (mean)", "close to optimal in practice", support::format_measured(mean)},
       {"greedy jumps / lattice-optimal jumps (max)", "no bound proven (open question)",
-       std::to_string(ratios.empty() ? 0.0 : ratios.back())},
+       support::format_measured(ratios.empty() ? 0.0 : ratios.back())},
       {"instances where greedy = ⌈L*/l_max⌉ (provably optimal)", "—",
        std::to_string(greedy_at_lower) + "/" + std::to_string(solved)},
   };

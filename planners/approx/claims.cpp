@@ -16,6 +16,7 @@
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
 #include "support/rng.hpp"
+#include "support/text.hpp"
 
 namespace footlab::planners::approx {
 
@@ -233,8 +234,8 @@ ClaimResult run_swept_cube(const ClaimContext& ctx) {
   t.write(ctx.artifact("swept-cube.csv"));
   r.artifacts = {"swept-cube.csv", "swept-cube.svg", "swept-cube.obj"};
   r.comparisons = {
-      {"time per query of the approximation (thread CPU time)", "4 µs (§5.1.2, 2010 machine)", std::to_string(ns_compiled) + " ns"},
-      {"speed-up over direct evaluation", "2,000x (§5.1.2: distance to the robot's leg polyhedra)", std::to_string(ratio) + "x (direct: " + std::to_string(ns_direct) +
+      {"time per query of the approximation (thread CPU time)", "4 µs (§5.1.2, 2010 machine)", support::format_measured(ns_compiled) + " ns"},
+      {"speed-up over direct evaluation", "2,000x (§5.1.2: distance to the robot's leg polyhedra)", support::format_measured(ratio) + "x (direct: " + support::format_measured(ns_direct) +
                                                         " ns for " + std::to_string(direct.poses.size()) + " exact cube distances)"},
       {"misclassified share of B0", "not stated (figure only)", percent(acc.misclassified()) + " on " +
                                                                     std::to_string(test_points) + " test points"}};
@@ -246,7 +247,7 @@ ClaimResult run_swept_cube(const ClaimContext& ctx) {
                 {"ns_per_query_direct", ns_direct},
                 {"speed_ratio", ratio},
                 {"accuracy", acc.to_json()}};
-  r.ours = std::to_string(static_cast<long>(ns_compiled)) + " ns per query, " + std::to_string(static_cast<long>(ratio)) +
+  r.ours = support::format_measured(ns_compiled) + " ns per query, " + support::format_measured(ratio) +
            "x faster than direct evaluation, " + percent(acc.misclassified()) + " misclassified";
   r.details =
       "The swept cube is our reading of Fig. 3.3 (docs/approx.md): a cube of side 0.4 along 201 poses of an arc "
@@ -258,8 +259,8 @@ ClaimResult run_swept_cube(const ClaimContext& ctx) {
   const bool fast = ratio >= 2000, accurate = acc.misclassified() < 0.01;
   r.verdict = fast && accurate ? Verdict::reproduced : Verdict::deviates;
   if (!fast)
-    r.reason = "speed-up " + std::to_string(static_cast<long>(ratio)) + "x, not 2,000x: a query takes " +
-               std::to_string(ns_compiled) + " ns (thesis: 4 µs), but our direct evaluation (201 closed-form cube "
+    r.reason = "speed-up " + support::format_measured(ratio) + "x, not 2,000x: a query takes " +
+               support::format_measured(ns_compiled) + " ns (thesis: 4 µs), but our direct evaluation (201 closed-form cube "
                "distances) is far cheaper than the thesis's polyhedral leg distances. ";
   if (!accurate) r.reason += "misclassified share " + percent(acc.misclassified()) + " is not below 1%.";
   return r;
