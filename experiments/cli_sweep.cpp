@@ -1,5 +1,6 @@
 // footlab sweep CONFIG.yaml [--out DIR] [--resume] [--shard i/n] [--jobs N]
 // footlab sweep merge DIR... --out DIR
+#include <cstdlib>
 #include <iostream>
 
 #include "experiments/catalog.hpp"
@@ -16,7 +17,7 @@ struct SweepFlags {
   std::string config;
   std::string out;
   bool resume = false;
-  std::string shard = "1/1";
+  std::string shard;  // empty: the Slurm array task's shard, else 1/1
   int jobs = support::hardware_jobs();
   bool quiet = false;
   std::vector<std::string> merge_dirs;
@@ -30,7 +31,9 @@ void add_sweep_command(CLI::App& root) {
   cmd->add_option("config", flags->config, "Sweep config (YAML); see experiments/configs/");
   cmd->add_option("--out", flags->out, "Output folder (default: the config's name without .yaml)");
   cmd->add_flag("--resume", flags->resume, "Skip the runs already in OUT/runs.jsonl");
-  cmd->add_option("--shard", flags->shard, "Run the i-th of n disjoint parts (1 <= i <= n)")->capture_default_str();
+  cmd->add_option("--shard", flags->shard,
+                  "Run the i-th of n disjoint parts (1 <= i <= n); default: the Slurm job array task's part "
+                  "(SLURM_ARRAY_TASK_ID of SLURM_ARRAY_TASK_COUNT), else 1/1");
   cmd->add_option("--jobs", flags->jobs, "Worker threads")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_flag("--quiet", flags->quiet, "No progress on the terminal");
 
@@ -51,7 +54,9 @@ void add_sweep_command(CLI::App& root) {
     SweepOptions options;
     options.out = flags->out.empty() ? std::filesystem::path(flags->config).stem() : std::filesystem::path(flags->out);
     options.resume = flags->resume;
-    std::tie(options.shard_index, options.shard_count) = parse_shard(flags->shard);
+    std::string shard = flags->shard;
+    if (shard.empty()) shard = slurm_array_shard([](const char* name) { return std::getenv(name); });
+    std::tie(options.shard_index, options.shard_count) = parse_shard(shard.empty() ? "1/1" : shard);
     options.jobs = flags->jobs;
     options.progress = !flags->quiet;
     const support::Experiment* experiment = nullptr;

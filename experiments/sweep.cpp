@@ -7,6 +7,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <mutex>
 #include <set>
@@ -148,6 +149,30 @@ std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   }
   if (!ok) throw InputError("--shard", "expected i/n with 1 <= i <= n, found '" + text + "'");
   return {static_cast<std::size_t>(i - 1), static_cast<std::size_t>(n)};
+}
+
+std::string slurm_array_shard(const std::function<const char*(const char*)>& getenv) {
+  const char* id_text = getenv("SLURM_ARRAY_TASK_ID");
+  if (!id_text) return "";
+  auto number = [&](const char* name, long long fallback) {
+    const char* text = getenv(name);
+    if (!text) {
+      if (fallback < 0) throw InputError(name, "not set, but SLURM_ARRAY_TASK_ID is");
+      return fallback;
+    }
+    long long v = 0;
+    const auto r = std::from_chars(text, text + std::strlen(text), v);
+    if (r.ec != std::errc() || *r.ptr != '\0' || v < 0) throw InputError(name, "expected a non-negative integer, found '" + std::string(text) + "'");
+    return v;
+  };
+  const long long id = number("SLURM_ARRAY_TASK_ID", -1), count = number("SLURM_ARRAY_TASK_COUNT", -1);
+  const long long min = number("SLURM_ARRAY_TASK_MIN", 0), step = number("SLURM_ARRAY_TASK_STEP", 1);
+  if (step < 1) throw InputError("SLURM_ARRAY_TASK_STEP", "expected a step of at least 1");
+  const long long index = (id - min) / step;
+  if (id < min || (id - min) % step != 0 || index >= count)
+    throw InputError("SLURM_ARRAY_TASK_ID", std::to_string(id) + " is not one of the " + std::to_string(count) +
+                                                " tasks from " + std::to_string(min) + " by " + std::to_string(step));
+  return std::to_string(index + 1) + "/" + std::to_string(count);
 }
 
 std::vector<Json> read_runs(const std::filesystem::path& dir) {

@@ -5,6 +5,7 @@
 // experiment, parameters and seed); --shard i/n runs a disjoint part; merge joins shards.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,5 +60,10 @@ void write_summary(const std::vector<support::Json>& runs, const std::filesystem
 
 // "i/n" with 1 <= i <= n -> (i - 1, n); InputError naming --shard otherwise.
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text);
+
+// The shard of a Slurm job array task, "i/n", from SLURM_ARRAY_TASK_ID, _MIN, _STEP and _COUNT
+// as `getenv` reads them (--array=1-8 and --array=0-14:2 both number the tasks 1..n); empty when
+// the variables are not set, InputError naming the variable when they are inconsistent.
+std::string slurm_array_shard(const std::function<const char*(const char*)>& getenv);
 
 }  // namespace footlab::experiments

@@ -166,3 +166,23 @@ TEST(Sweep, ShardsAreDisjointAndMergeToTheWhole) {
   EXPECT_THROW(parse_shard("a/b"), InputError);
   fs::remove_all(dir);
 }
+
+TEST(Sweep, SlurmArrayTasksNumberTheShards) {
+  auto env = [](std::map<std::string, std::string> vars) {
+    return [vars](const char* name) -> const char* {
+      auto it = vars.find(name);
+      return it == vars.end() ? nullptr : it->second.c_str();
+    };
+  };
+  EXPECT_EQ(slurm_array_shard(env({})), "");
+  EXPECT_EQ(slurm_array_shard(env({{"SLURM_ARRAY_TASK_ID", "1"}, {"SLURM_ARRAY_TASK_MIN", "1"}, {"SLURM_ARRAY_TASK_COUNT", "8"}})), "1/8");
+  EXPECT_EQ(slurm_array_shard(env({{"SLURM_ARRAY_TASK_ID", "8"}, {"SLURM_ARRAY_TASK_MIN", "1"}, {"SLURM_ARRAY_TASK_COUNT", "8"}})), "8/8");
+  EXPECT_EQ(slurm_array_shard(env({{"SLURM_ARRAY_TASK_ID", "0"}, {"SLURM_ARRAY_TASK_COUNT", "3"}})), "1/3");
+  EXPECT_EQ(slurm_array_shard(env({{"SLURM_ARRAY_TASK_ID", "14"}, {"SLURM_ARRAY_TASK_MIN", "0"}, {"SLURM_ARRAY_TASK_STEP", "2"},
+                                   {"SLURM_ARRAY_TASK_COUNT", "8"}})),
+            "8/8");
+  EXPECT_THROW(slurm_array_shard(env({{"SLURM_ARRAY_TASK_ID", "3"}})), InputError);  // no count
+  EXPECT_THROW(slurm_array_shard(env({{"SLURM_ARRAY_TASK_ID", "9"}, {"SLURM_ARRAY_TASK_MIN", "1"}, {"SLURM_ARRAY_TASK_COUNT", "8"}})),
+               InputError);
+  EXPECT_THROW(slurm_array_shard(env({{"SLURM_ARRAY_TASK_ID", "x"}, {"SLURM_ARRAY_TASK_COUNT", "8"}})), InputError);
+}
