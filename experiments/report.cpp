@@ -71,7 +71,7 @@ std::string table_cell(const std::string& text) {
 // A CSV artifact shown as a table: its first rows, with a link to the whole file.
 std::string csv_preview(const std::filesystem::path& file, const std::string& link, size_t max_rows = 15) {
   std::ifstream in(file);
-  std::string line, html = "<table class=\"csv\">";
+  std::string line, html = "<div class=\"scroll\"><table class=\"csv\">";
   size_t row = 0, total = 0;
   std::vector<std::string> lines;
   while (std::getline(in, line)) {
@@ -96,7 +96,7 @@ std::string csv_preview(const std::filesystem::path& file, const std::string& li
     html += "</tr>";
     ++row;
   }
-  html += "</table>";
+  html += "</table></div>";
   html += "<p class=\"small\"><a href=\"" + escape(link) + "\">" + escape(link) + "</a> (" +
           std::to_string(total > 0 ? total - 1 : 0) + " rows" + (total > max_rows + 1 ? ", first " + std::to_string(max_rows) + " shown" : "") + ")</p>";
   return html;
@@ -144,7 +144,9 @@ table.csv td, table.csv th { font-size: 0.8em; font-family: monospace; }
 .reproduced { background: #d8f5d8; color: #185c18; }
 .deviates { background: #fbefc9; color: #6b5200; }
 .failed { background: #f8d4d4; color: #7a1313; }
-figure { display: inline-block; margin: 0.5em; } figure img { max-width: 100%; border: 1px solid #eee; }
+figure { display: inline-block; margin: 0.5em; max-width: 100%; } figure img { max-width: 100%; height: auto; border: 1px solid #eee; }
+.scroll { overflow-x: auto; max-width: 100%; }
+td { overflow-wrap: anywhere; }
 .small { font-size: 0.8em; color: #555; }
 )";
 
@@ -162,7 +164,7 @@ std::string render_report_html(const ReproduceSummary& summary, const ReproduceO
        std::to_string(summary.count(support::Verdict::deviates)) + " deviate, " +
        std::to_string(summary.count(support::Verdict::failed)) + " failed. Machine-readable: " +
        "<a href=\"claims.json\">claims.json</a>.</p>";
-  h += "<table><tr><th>claim</th><th>thesis</th><th>the thesis states</th><th>ours</th><th>verdict</th><th>time</th></tr>";
+  h += "<div class=\"scroll\"><table><tr><th>claim</th><th>thesis</th><th>the thesis states</th><th>ours</th><th>verdict</th><th>time</th></tr>";
   for (const auto& r : summary.records) {
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%.1f s", r.seconds);
@@ -170,7 +172,7 @@ std::string render_report_html(const ReproduceSummary& summary, const ReproduceO
          escape(r.claim.reference) + "</td><td>" + escape(r.claim.thesis) + "</td><td>" + escape(r.result.ours) +
          "</td><td>" + verdict_badge(r.result.verdict) + "</td><td>" + seconds + "</td></tr>";
   }
-  h += "</table>";
+  h += "</table></div>";
   for (const auto& r : summary.records) {
     h += "<h2 id=\"" + escape(r.claim.id) + "\">" + escape(r.claim.id) + ": " + escape(r.claim.title) + "</h2>";
     h += "<p><b>Thesis</b> (" + escape(r.claim.reference) + "): " + escape(r.claim.thesis) + "</p>";
@@ -178,10 +180,10 @@ std::string render_report_html(const ReproduceSummary& summary, const ReproduceO
          (r.result.reason.empty() ? "" : " " + escape(r.result.reason)) + "</p>";
     if (!r.result.ours.empty()) h += "<p><b>Ours</b>: " + escape(r.result.ours) + "</p>";
     if (!r.result.comparisons.empty()) {
-      h += "<table><tr><th>quantity</th><th>thesis</th><th>ours</th></tr>";
+      h += "<div class=\"scroll\"><table><tr><th>quantity</th><th>thesis</th><th>ours</th></tr>";
       for (const auto& c : r.result.comparisons)
         h += "<tr><td>" + escape(c.quantity) + "</td><td>" + escape(c.thesis) + "</td><td>" + escape(c.ours) + "</td></tr>";
-      h += "</table>";
+      h += "</table></div>";
     }
     h += paragraphs(r.result.details);
     for (const auto& a : r.result.artifacts) h += artifact_html(options.out, r.claim.id, a);

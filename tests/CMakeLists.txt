@@ -13,3 +13,7 @@ footlab_test_suite(planners/wpg DEPENDS footlab_planners_wpg)
 # (<build folder>/footlab).
 add_test(NAME readme_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(readme_examples PROPERTIES TIMEOUT 600)
+
+# The report in a real browser (headless Chromium): images, links, no overflow at 800 px.
+add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(report_in_browser PROPERTIES TIMEOUT 600)
