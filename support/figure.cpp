@@ -346,7 +346,10 @@ void BarChart::save(const std::filesystem::path& path) const {
       lo = std::min(lo, v), hi = std::max(hi, v);
     }
   normalise_range(lo, hi, y_log);
-  if (!y_log) hi += (hi - lo) * 0.05;
+  // Headroom above the tallest bar; on a log axis bars rise from the axis' bottom, so it sits
+  // below the smallest value too, or a bar of the smallest value would have no height.
+  if (y_log) lo /= 3, hi *= 1.5;
+  else hi += (hi - lo) * 0.05;
   Axis ay{.lo = lo, .hi = hi, .log = y_log, .pixel_lo = height - f.bottom, .pixel_hi = f.top};
   Axis ax{.lo = 0, .hi = 1, .pixel_lo = f.left, .pixel_hi = width - f.right};
   render_to_file(path, width, height, [&](cairo_t* cr) {
