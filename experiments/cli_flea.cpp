@@ -77,19 +77,11 @@ support::Json steps_json(const geometry::StepPlan& plan) {
 void run_phi_convert(const std::string& file, const std::string& env_path, bool json, const std::string& svg) {
   using namespace geometry;
   Environment env = read_environment(env_path);
-  support::Json doc = support::read_json_file(file);
-  support::JsonField root(doc, file);
-  root.expect_object();
-  ModelSpec spec = model_from_json(root["model"]);
-  const SteppingModel& model = spec.model;
+  const PhiFile input = read_phi_file(file);
+  const SteppingModel& model = input.spec.model;
   const char* definition = model.interior ? "Def. 6.5.1" : "Def. 6.2.2";
-  if (root.has("stances")) {
-    root.expect_keys({"model", "stances", "witnesses", "seed"});
-    StepPlan plan;
-    auto st = root["stances"];
-    for (size_t i = 0; i < st.expect_array(2); ++i) plan.stances.push_back(stance_from_json(st[i]));
-    if (auto w = root.find("witnesses"))
-      for (size_t i = 0; i < w->expect_array(); ++i) plan.witnesses.push_back(config_from_json((*w)[i]));
+  if (input.steps) {
+    const StepPlan& plan = *input.steps;
     if (auto why = check_step_plan(env, model, plan); !why.empty())
       throw InputError(file + ": stances", "not a collision-free sequence of feasible steps (" +
                                                std::string(definition) + "): " + why);
@@ -107,15 +99,8 @@ void run_phi_convert(const std::string& file, const std::string& env_path, bool 
                 << " configurations, certified weakly collision-free\n";
     return;
   }
-  root.expect_keys({"model", "path", "start", "goal", "seed"});
-  PhiPath given;
-  auto p = root["path"];
-  std::vector<PhiConfig> configs;
-  for (size_t i = 0; i < p.expect_array(1); ++i) configs.push_back(config_from_json(p[i]));
-  if (!model.interior)
-    for (size_t i = 0; i < configs.size(); ++i)
-      if (configs[i].delta != 0) p[i][3].fail("Thm 6.2.1 (interior false) uses Φ without homothety: δ must be 0");
-  Stance start = stance_from_json(root["start"]), goal = stance_from_json(root["goal"]);
+  const std::vector<PhiConfig>& configs = input.path;
+  const Stance &start = input.start, &goal = input.goal;
   auto cert = certify_phi_path(env, model.params, configs);
   if (!cert.failure.empty())
     throw InputError(file + ": path", "could not certify the path weakly collision-free: " + cert.failure);

@@ -24,19 +24,6 @@ support::Json points_json(const std::vector<LatticePoint>& path) {
   return out;
 }
 
-// The "path" of a file written by `jumpgrid solve --path` (or any {"path": [[x, y], ...]}).
-std::vector<LatticePoint> read_path_file(const std::string& file) {
-  const support::Json doc = support::read_json_file(file);
-  const support::JsonField path = support::JsonField(doc, file)["path"];
-  std::vector<LatticePoint> points;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const support::JsonField p = path[i];
-    if (p.expect_array(2) != 2) p.fail("expected a point [x, y]");
-    points.push_back({p[0].as_int64(), p[1].as_int64()});
-  }
-  return points;
-}
-
 JumpSolver parse_solver(const std::string& name) {
   if (name == "bitset") return JumpSolver::bitset;
   if (name == "queue") return JumpSolver::queue;
@@ -126,7 +113,7 @@ void run_render(const RenderOptions& o) {
   options.title = o.title;
   options.width = o.width;
   if (!o.path.empty()) {
-    options.path = read_path_file(o.path);
+    options.path = read_jump_path(o.path);
     if (auto error = path_error(instance, options.path)) throw InputError(o.path, "not a valid path: " + *error);
   }
   if (o.sieves) {
@@ -150,7 +137,7 @@ void run_decode(const DecodeOptions& o) {
   const Cnf3 formula = formula_of(instance, o.instance);
   std::vector<LatticePoint> path;
   if (!o.path.empty()) {
-    path = read_path_file(o.path);
+    path = read_jump_path(o.path);
     if (auto error = path_error(instance, path)) throw InputError(o.path, "not a valid path: " + *error);
   } else {
     path = solve_instance(instance).path;

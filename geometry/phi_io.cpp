@@ -61,4 +61,31 @@ PhiConfig config_from_json(const support::JsonField& field) {
 
 support::Json config_to_json(const PhiConfig& c) { return support::Json::array({c.c.x, c.c.y, c.theta, c.delta}); }
 
+PhiFile read_phi_file(const std::filesystem::path& path) {
+  const support::Json doc = support::read_json_file(path);
+  const support::JsonField root(doc, path.string());
+  root.expect_object();
+  PhiFile file;
+  file.spec = model_from_json(root["model"]);
+  if (root.has("stances")) {
+    root.expect_keys({"model", "stances", "witnesses", "seed"});
+    StepPlan plan;
+    const auto st = root["stances"];
+    for (size_t i = 0; i < st.expect_array(2); ++i) plan.stances.push_back(stance_from_json(st[i]));
+    if (auto w = root.find("witnesses"))
+      for (size_t i = 0; i < w->expect_array(); ++i) plan.witnesses.push_back(config_from_json((*w)[i]));
+    file.steps = std::move(plan);
+    return file;
+  }
+  root.expect_keys({"model", "path", "start", "goal", "seed"});
+  const auto p = root["path"];
+  for (size_t i = 0; i < p.expect_array(1); ++i) file.path.push_back(config_from_json(p[i]));
+  if (!file.spec.model.interior)
+    for (size_t i = 0; i < file.path.size(); ++i)
+      if (file.path[i].delta != 0) p[i][3].fail("Thm 6.2.1 (interior false) uses Φ without homothety: δ must be 0");
+  file.start = stance_from_json(root["start"]);
+  file.goal = stance_from_json(root["goal"]);
+  return file;
+}
+
 }  // namespace footlab::geometry

@@ -57,6 +57,18 @@ JumpInstance read_jump_instance(const std::filesystem::path& path) {
   return parse_jump_instance(support::read_json_file(path), path.string());
 }
 
+std::vector<LatticePoint> read_jump_path(const std::filesystem::path& file) {
+  const support::Json doc = support::read_json_file(file);
+  const support::JsonField path = support::JsonField(doc, file.string())["path"];
+  std::vector<LatticePoint> points;
+  for (std::size_t i = 0; i < path.expect_array(); ++i) {
+    const support::JsonField p = path[i];
+    if (p.expect_array(2) != 2) p.fail("expected a point [x, y]");
+    points.push_back({p[0].as_int64(), p[1].as_int64()});
+  }
+  return points;
+}
+
 support::Json jump_instance_to_json(const JumpInstance& instance) {
   support::Json polygons = support::Json::array();
   for (const auto& polygon : instance.polygons) {

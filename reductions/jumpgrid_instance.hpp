@@ -24,6 +24,8 @@ struct JumpInstance {
 // Parses and validates (validate_instance) a JSON instance; `where` names its origin.
 JumpInstance parse_jump_instance(const support::Json& document, const std::string& where);
 JumpInstance read_jump_instance(const std::filesystem::path& path);
+// The "path" of a file written by `jumpgrid solve --path` (or any {"path": [[x, y], ...]}).
+std::vector<LatticePoint> read_jump_path(const std::filesystem::path& path);
 
 support::Json jump_instance_to_json(const JumpInstance& instance);
 
