@@ -3,6 +3,7 @@
 #   make test   install dependencies, build, run the whole test suite through CTest
 #   make reproduce-full  the same at the thesis's scale (`--scale full`, report in report-full/)
 #   make bench  build and run the Google Benchmark binaries (JSON results in build/bench-results/)
+#   make fuzz   build the libFuzzer targets with clang in build-fuzz/ and run each FUZZ_SECONDS (60)
 #   make sanitize  build with ASan+UBSan in build-sanitize/ and run the test suite there
 BUILD ?= build
 JOBS ?= $(shell nproc)
@@ -12,7 +13,7 @@ REPORT ?= report
 # ccache keys on paths relative to the checkout, so that clones share the cache.
 export CCACHE_BASEDIR := $(CURDIR)
 
-.PHONY: deps configure build run reproduce-full test bench sanitize clean
+.PHONY: deps configure build run reproduce-full test bench fuzz sanitize clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -42,10 +43,16 @@ bench: build
 	  "$$b" --benchmark_out=$(BUILD)/bench-results/$$(basename $$b).json --benchmark_out_format=json || exit 1; \
 	done
 
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	CC=clang CXX=clang++ cmake -S . -B build-fuzz $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOOTLAB_FUZZ=ON -DFOOTLAB_BENCH=OFF
+	cmake --build build-fuzz -j $(JOBS) --target fuzz-all
+	bash scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS)
+
 sanitize: deps
 	cmake -S . -B build-sanitize $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOOTLAB_SANITIZE=ON -DFOOTLAB_BENCH=OFF
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitizers/lsan.supp:print_suppressions=0 ctest --output-on-failure -j $(JOBS)
 
 clean:
-	rm -rf $(BUILD) build-sanitize
+	rm -rf $(BUILD) build-sanitize build-fuzz

@@ -17,3 +17,6 @@ set_tests_properties(readme_examples PROPERTIES TIMEOUT 600)
 # The report in a real browser (headless Chromium): images, links, no overflow at 800 px.
 add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(report_in_browser PROPERTIES TIMEOUT 600)
+
+# One fuzz target per input format; CTest replays each corpus (fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

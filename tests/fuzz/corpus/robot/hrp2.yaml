@@ -1,0 +1,57 @@
+# HRP-2-like lower body and the gait parameters of the half-step walking pattern generator.
+# Units: metres, degrees, kilograms, seconds. Every value carries its provenance in a comment:
+#   published  - a documented HRP-2 figure (source named)
+#   assumed    - our choice, of HRP-2's order of magnitude; not a measured HRP-2 value
+name: HRP-2-like lower body
+
+legs:
+  hip_offset_y: 0.06      # waist origin -> hip joint centre, lateral. assumed (HRP-2 model order, 6 cm)
+  hip_offset_z: 0.0       # waist origin -> hip joint centre, vertical. assumed
+  thigh_length: 0.30      # hip -> knee. published (Kaneko et al. 2004, HRP-2: 300 mm)
+  shin_length: 0.30       # knee -> ankle. published (Kaneko et al. 2004, HRP-2: 300 mm)
+  ankle_height: 0.105     # ankle joint -> sole. assumed (HRP-2 model order, 10.5 cm)
+  foot_length: 0.24       # sole size. assumed (HRP-2 order: 24 cm x 14 cm)
+  foot_width: 0.14        # assumed
+
+# Joint order of one leg (q0..q5 right leg, q6..q11 left leg): hip yaw, hip roll, hip pitch,
+# knee pitch, ankle pitch, ankle roll. Limits of the LEFT leg in degrees; the right leg's are
+# mirrored (roll and yaw negated and swapped). All limits: assumed (of the order of the OpenHRP
+# HRP-2 model's; not checked against the real robot).
+joints:
+  - {name: hip_yaw,     lower: -30,  upper: 45}
+  - {name: hip_roll,    lower: -20,  upper: 35}
+  - {name: hip_pitch,   lower: -125, upper: 42}
+  - {name: knee,        lower: -2,   upper: 150}
+  - {name: ankle_pitch, lower: -75,  upper: 42}
+  - {name: ankle_roll,  lower: -35,  upper: 20}
+
+# Point masses for the multibody ZMP. HRP-2 weighs 58 kg (published, Kaneko et al. 2004); the
+# split below is assumed. "com" is the centre of mass in the link's frame (waist frame for the
+# waist; frame at the link's proximal joint, z down the link, for thigh and shin; sole frame for
+# the foot).
+masses:
+  waist: {mass: 36.0, com: [0.0, 0.0, 0.30]}   # waist + lumped upper body. assumed
+  thigh: {mass: 5.5,  com: [0.0, 0.0, -0.12]}  # assumed
+  shin:  {mass: 2.5,  com: [0.0, 0.0, -0.12]}  # assumed
+  foot:  {mass: 1.5,  com: [0.01, 0.0, 0.05]}  # assumed
+
+# Collision shapes (all assumed). Capsules run along the link from `from` to `to` (distances
+# down the link from its proximal joint); boxes are centred at `centre` in the link's frame.
+collision:
+  waist: {box: [0.20, 0.26, 0.16], centre: [0.0, 0.0, 0.12]}
+  thigh: {capsule_radius: 0.045, from: 0.09, to: 0.26}
+  shin:  {capsule_radius: 0.040, from: 0.05, to: 0.25}
+  foot:  {box: [0.24, 0.14, 0.06], centre: [0.01, 0.0, 0.03]}
+
+# Gait parameters of the half-step generator (Ch. 4.2). All assumed unless stated.
+gait:
+  waist_height: 0.6487    # waist origin above the ground. assumed (HRP-2 half-sitting order)
+  z_c: 0.80               # CoM height of the linear inverted pendulum. assumed (HRP-2: ~0.8 m)
+  g: 9.81                 # m/s^2
+  T: 1.0                  # half-step duration. assumed
+  t1: 0.35                # end of the first phase. assumed; t2 = T - t1 (§4.2.1)
+  via_y: 0.19             # |SF_y(T)|: lateral foot distance at the via-point postures. assumed
+  via_z: 0.20             # SF_z(T): swing foot height at the via-point postures. assumed
+  lift_fraction: 0.25     # share of the swing during which the foot moves only vertically. assumed
+  max_swing_speed: 1.5    # bound on the swing foot speed under smoothing (m/s). assumed
+  sample_dt: 0.005        # sampling step of trajectories (5 ms, §5.1.1 "discretized")

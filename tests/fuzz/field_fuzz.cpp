@@ -1,0 +1,8 @@
+// Flea-planning environments (docs/formats-geometry.md).
+#include "geometry/environment.hpp"
+#include "tests/fuzz/fuzz_input.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return footlab::fuzz::read_as_file(data, size, ".json",
+                                     [](const std::filesystem::path& path) { footlab::geometry::read_environment(path); });
+}

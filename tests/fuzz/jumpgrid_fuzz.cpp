@@ -1,0 +1,8 @@
+// Jump-grid instances (docs/formats-jumpgrid.md).
+#include "reductions/jumpgrid_instance.hpp"
+#include "tests/fuzz/fuzz_input.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return footlab::fuzz::read_as_file(data, size, ".json",
+                                     [](const std::filesystem::path& path) { footlab::reductions::read_jump_instance(path); });
+}

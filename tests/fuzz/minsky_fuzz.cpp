@@ -1,0 +1,8 @@
+// Minsky programs (docs/formats-automata-ii.md).
+#include "automata/minsky.hpp"
+#include "tests/fuzz/fuzz_input.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return footlab::fuzz::read_as_file(data, size, ".json",
+                                     [](const std::filesystem::path& path) { footlab::automata::read_minsky(path); });
+}
