@@ -68,3 +68,13 @@ if(yaml-cpp_FOUND AND NOT TARGET yaml-cpp::yaml-cpp)
 endif()
 include(GoogleTest)
 footlab_pkg_config(LIBXML2 libxml-2.0 libxml2-dev)
+
+# Optional: OpenMPI (libopenmpi-dev, openmpi-bin) distributes sweeps over the ranks of mpirun.
+# footlab uses MPI's C interface from C++: no C++ bindings (MPI_CXX_SKIP_MPICXX).
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI QUIET COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  message(STATUS "footlab: MPI found (${MPI_CXX_LIBRARIES}): sweeps run under mpirun")
+else()
+  message(STATUS "footlab: MPI not found: `mpirun footlab sweep` will be refused (install libopenmpi-dev)")
+endif()

@@ -7,6 +7,11 @@ add_library(footlab_experiments STATIC ${experiment_sources})
 target_include_directories(footlab_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(footlab_experiments PRIVATE -Wall -Wextra)
 target_link_libraries(footlab_experiments PUBLIC ${module_libraries} CLI11::CLI11)
+# MPI is optional: without it, `mpirun ... footlab sweep` is refused with one line.
+if(MPI_CXX_FOUND)
+  target_link_libraries(footlab_experiments PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(footlab_experiments PRIVATE FOOTLAB_HAVE_MPI)
+endif()
 
 add_executable(footlab main.cpp)
 target_compile_options(footlab PRIVATE -Wall -Wextra)

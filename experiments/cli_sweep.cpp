@@ -1,4 +1,4 @@
-// footlab sweep CONFIG.yaml [--out DIR] [--resume] [--shard i/n] [--jobs N]
+// footlab sweep CONFIG.yaml [--out DIR] [--resume] [--shard i/n] [--jobs N]; under mpirun, over the ranks
 // footlab sweep merge DIR... --out DIR
 #include <cstdlib>
 #include <iostream>
@@ -7,6 +7,7 @@
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/sweep.hpp"
+#include "experiments/sweep_mpi.hpp"
 #include "support/error.hpp"
 #include "support/parallel.hpp"
 
@@ -62,7 +63,10 @@ void add_sweep_command(CLI::App& root) {
     const support::Experiment* experiment = nullptr;
     for (const auto& e : experiments)
       if (e.name == plan.experiment) experiment = &e;
-    const SweepOutcome outcome = run_sweep(plan, *experiment, options);
+    bool is_root = true;
+    const SweepOutcome outcome =
+        launched_by_mpi() ? run_sweep_mpi(plan, *experiment, options, is_root) : run_sweep(plan, *experiment, options);
+    if (!is_root) return;
     std::cout << "footlab sweep: " << outcome.ran << " runs done, " << outcome.skipped << " already there, of "
               << outcome.planned << " in this shard; " << (options.out / "runs.jsonl").string() << ", "
               << (options.out / "summary.csv").string() << "\n";

@@ -198,28 +198,6 @@ std::vector<Json> read_runs(const std::filesystem::path& dir) {
 
 namespace {
 
-// Appends whole lines to runs.jsonl, each flushed to disk before the next run is reported.
-class RunLog {
- public:
-  explicit RunLog(const std::filesystem::path& path) : path_(path) {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd_ < 0) throw InputError(path.string(), "cannot open for appending");
-  }
-  ~RunLog() { ::close(fd_); }
-  void append(const Json& record) {
-    const std::string line = record.dump() + "\n";
-    std::lock_guard lock(mutex_);
-    if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
-      throw InputError(path_.string(), "cannot append a run");
-    ::fsync(fd_);
-  }
-
- private:
-  std::filesystem::path path_;
-  int fd_;
-  std::mutex mutex_;
-};
-
 // Drops a torn last line left by a killed sweep, so that appending starts on a fresh line.
 void repair_torn_tail(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) return;
@@ -231,7 +209,7 @@ void repair_torn_tail(const std::filesystem::path& path) {
 
 }  // namespace
 
-SweepOutcome run_sweep(const SweepPlan& plan, const support::Experiment& experiment, const SweepOptions& options) {
+SweepLog::SweepLog(const SweepPlan& plan, const SweepOptions& options) : plan_(plan), out_(options.out) {
   support::make_directories(options.out);
   const auto log_path = options.out / "runs.jsonl";
   std::set<std::string> done;
@@ -242,36 +220,56 @@ SweepOutcome run_sweep(const SweepPlan& plan, const support::Experiment& experim
     for (const auto& r : read_runs(options.out))
       if (r.contains("key")) done.insert(r["key"].get<std::string>());
   }
-  std::vector<const SweepPlan::Run*> todo;
-  SweepOutcome outcome;
   for (const auto& run : plan.runs) {
     if (run.index % options.shard_count != options.shard_index) continue;
-    ++outcome.planned;
+    ++outcome_.planned;
     if (done.count(run.key))
-      ++outcome.skipped;
+      ++outcome_.skipped;
     else
-      todo.push_back(&run);
+      todo_.push_back(&run);
   }
-  RunLog log(log_path);
+  fd_ = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  if (fd_ < 0) throw InputError(log_path.string(), "cannot open for appending");
+}
+
+SweepLog::~SweepLog() { ::close(fd_); }
+
+void SweepLog::record(const SweepPlan::Run& run, const Json& metrics, double seconds) {
+  const Json record = {{"index", run.index}, {"key", run.key},       {"experiment", plan_.experiment},
+                       {"params", run.params}, {"seed", run.seed},   {"metrics", metrics},
+                       {"seconds", seconds}};
+  const std::string line = record.dump() + "\n";
+  std::lock_guard lock(mutex_);
+  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
+    throw InputError((out_ / "runs.jsonl").string(), "cannot append a run");
+  ::fsync(fd_);
+  ++outcome_.ran;
+}
+
+SweepOutcome SweepLog::finish() {
+  write_summary(read_runs(out_), out_ / "summary.csv");
+  return outcome_;
+}
+
+Json run_one(const support::Experiment& experiment, const SweepPlan::Run& run, double& seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Json metrics = experiment.run(JsonField(run.params, "run " + std::to_string(run.index) + " params"), run.seed);
+  seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return metrics;
+}
+
+SweepOutcome run_sweep(const SweepPlan& plan, const support::Experiment& experiment, const SweepOptions& options) {
+  SweepLog log(plan, options);
+  const auto& todo = log.todo();
   support::Progress progress("sweep " + plan.experiment, todo.size(), options.progress);
   support::parallel_for(todo.size(), options.jobs, [&](size_t i) {
-    const SweepPlan::Run& run = *todo[i];
-    const auto t0 = std::chrono::steady_clock::now();
-    const Json metrics = experiment.run(JsonField(run.params, "run " + std::to_string(run.index) + " params"), run.seed);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    log.append({{"index", run.index},
-                {"key", run.key},
-                {"experiment", plan.experiment},
-                {"params", run.params},
-                {"seed", run.seed},
-                {"metrics", metrics},
-                {"seconds", seconds}});
+    double seconds = 0;
+    const Json metrics = run_one(experiment, *todo[i], seconds);
+    log.record(*todo[i], metrics, seconds);
     progress.advance();
   });
   progress.finish();
-  outcome.ran = todo.size();
-  write_summary(read_runs(options.out), options.out / "summary.csv");
-  return outcome;
+  return log.finish();
 }
 
 std::size_t merge_sweeps(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,32 @@ struct SweepOptions {
 struct SweepOutcome {
   std::size_t planned = 0, skipped = 0, ran = 0;
 };
+
+// The bookkeeping of one sweep: the runs of the selected shard still to do (the finished ones
+// in out/runs.jsonl skipped under resume; InputError when it exists and resume is off), and the
+// log each result is appended to, one line flushed and fsync'd per run (thread-safe).
+class SweepLog {
+ public:
+  SweepLog(const SweepPlan& plan, const SweepOptions& options);
+  ~SweepLog();
+  SweepLog(const SweepLog&) = delete;
+  SweepLog& operator=(const SweepLog&) = delete;
+
+  const std::vector<const SweepPlan::Run*>& todo() const { return todo_; }
+  void record(const SweepPlan::Run& run, const support::Json& metrics, double seconds);
+  SweepOutcome finish();  // writes out/summary.csv
+
+ private:
+  const SweepPlan& plan_;
+  std::filesystem::path out_;
+  std::vector<const SweepPlan::Run*> todo_;
+  SweepOutcome outcome_;
+  int fd_ = -1;
+  std::mutex mutex_;
+};
+
+// One run of the experiment: its metrics, and its wall time in `seconds`.
+support::Json run_one(const support::Experiment& experiment, const SweepPlan::Run& run, double& seconds);
 
 // Runs the plan's runs of the selected shard; writes out/runs.jsonl (appending) and, at the
 // end, out/summary.csv. InputError when out/runs.jsonl exists and resume is off.

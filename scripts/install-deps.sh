@@ -10,6 +10,7 @@ PACKAGES=(
   coinor-libipopt-dev libompl-dev libfcl-dev libz3-dev libcadical-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libcairo2-dev libmuparser-dev
   libnanoflann-dev libgtest-dev libbenchmark-dev libxml2-dev
+  libopenmpi-dev openmpi-bin
   chromium fonts-dejavu-core
 )
 

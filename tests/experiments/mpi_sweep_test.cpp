@@ -1,0 +1,78 @@
+// A sweep under `mpirun --oversubscribe -np 3` (rank 0 hands out the runs, ranks 1-2 compute)
+// gives the same runs and a byte-identical summary as a one-process sweep, and resumes a
+// half-finished log.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+
+#include "experiments/sweep.hpp"
+#include "support/files.hpp"
+#include "tests/cli_runner.hpp"
+
+namespace fs = std::filesystem;
+using footlab::support::Json;
+
+namespace {
+
+const char* kConfig =
+    "experiment: bounds.covering\nseeds: 2\ngrid:\n  lambda_max: [2.0943951023931957, 2.617993877991494]\n"
+    "  points: [1000, 100000, 10000000]\n  variant: [proof, printed]\n";
+
+fs::path fresh(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("footlab-mpi-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+int mpirun(int ranks, const std::string& arguments) {
+  // CI runs as root; OpenMPI refuses that unless told twice.
+  const std::string command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " +
+                              std::to_string(ranks) + " " + FOOTLAB_CLI + " " + arguments + " >/dev/null 2>&1 </dev/null";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::map<std::string, Json> metrics_by_key(const fs::path& dir) {
+  std::map<std::string, Json> out;
+  for (const auto& r : footlab::experiments::read_runs(dir)) out[r["key"]] = r["metrics"];
+  return out;
+}
+
+}  // namespace
+
+TEST(MpiSweep, ThreeRanksGiveTheOneProcessResult) {
+  const fs::path dir = fresh("three");
+  footlab::support::write_file_atomic(dir / "config.yaml", kConfig);
+  const std::string config = (dir / "config.yaml").string();
+  const auto serial = footlab::testing::run_cli("sweep " + config + " --out " + (dir / "serial").string() + " --quiet");
+  ASSERT_EQ(serial.exit_code, 0) << serial.err;
+  ASSERT_EQ(mpirun(3, "sweep " + config + " --out " + (dir / "mpi").string() + " --quiet"), 0);
+  EXPECT_EQ(metrics_by_key(dir / "mpi").size(), 24u);
+  EXPECT_EQ(metrics_by_key(dir / "mpi"), metrics_by_key(dir / "serial"));
+  EXPECT_EQ(footlab::support::read_file(dir / "mpi" / "summary.csv"), footlab::support::read_file(dir / "serial" / "summary.csv"));
+  fs::remove_all(dir);
+}
+
+TEST(MpiSweep, ResumesAHalfFinishedLogAndRefusesToOverwrite) {
+  const fs::path dir = fresh("resume");
+  footlab::support::write_file_atomic(dir / "config.yaml", kConfig);
+  const std::string config = (dir / "config.yaml").string();
+  ASSERT_EQ(footlab::testing::run_cli("sweep " + config + " --out " + (dir / "serial").string() + " --quiet").exit_code, 0);
+  // Half of the serial log, as a killed job would leave it, with a torn last line.
+  const std::string log = footlab::support::read_file(dir / "serial" / "runs.jsonl");
+  std::size_t cut = 0;
+  for (int lines = 0; lines < 12; ++lines) cut = log.find('\n', cut) + 1;
+  fs::create_directories(dir / "mpi");
+  footlab::support::write_file_atomic(dir / "mpi" / "runs.jsonl", log.substr(0, cut) + log.substr(cut, 20));
+  EXPECT_EQ(mpirun(3, "sweep " + config + " --out " + (dir / "mpi").string() + " --quiet"), 2);  // no --resume
+  ASSERT_EQ(mpirun(3, "sweep " + config + " --out " + (dir / "mpi").string() + " --quiet --resume"), 0);
+  EXPECT_EQ(footlab::experiments::read_runs(dir / "mpi").size(), 24u);
+  EXPECT_EQ(metrics_by_key(dir / "mpi"), metrics_by_key(dir / "serial"));
+  EXPECT_EQ(footlab::support::read_file(dir / "mpi" / "summary.csv"), footlab::support::read_file(dir / "serial" / "summary.csv"));
+  ASSERT_EQ(mpirun(1, "sweep " + config + " --out " + (dir / "one").string() + " --quiet"), 0);  // one rank: the plain sweep
+  EXPECT_EQ(footlab::support::read_file(dir / "one" / "summary.csv"), footlab::support::read_file(dir / "serial" / "summary.csv"));
+  fs::remove_all(dir);
+}
