@@ -38,7 +38,13 @@ namespace {
 class FormulaParser {
  public:
   FormulaParser(const std::string& text, const std::string& where) : s_(text), where_(where) {}
+  // Formulas are parsed, evaluated and freed recursively: their text is bounded, and so is the
+  // nesting of '!' and '(' (a conjunction chain of the longest text is a few thousand deep at most).
+  static constexpr std::size_t kMaxLength = 4096, kMaxNesting = 64;
   GuardFormula parse() {
+    if (s_.size() > kMaxLength)
+      throw InputError(where_, "guard formula of " + std::to_string(s_.size()) + " characters, more than " +
+                                   std::to_string(kMaxLength));
     GuardFormula f = conjunction();
     skip();
     if (i_ != s_.size()) fail("unexpected '" + s_.substr(i_) + "'");
@@ -83,8 +89,12 @@ class FormulaParser {
   GuardFormula unary() {
     if (eat("x!=0")) return negate(atom(GuardFormula::Kind::x_zero));
     if (eat("y!=0")) return negate(atom(GuardFormula::Kind::y_zero));
-    if (eat("!")) return negate(unary());
+    if (eat("!")) {
+      const Nesting nested(*this);
+      return negate(unary());
+    }
     if (eat("(")) {
+      const Nesting nested(*this);
       GuardFormula f = conjunction();
       if (!eat(")")) fail("missing ')'");
       return f;
@@ -100,9 +110,16 @@ class FormulaParser {
     f.kind = k;
     return f;
   }
+  struct Nesting {
+    explicit Nesting(FormulaParser& p) : parser(p) {
+      if (++parser.depth_ > kMaxNesting) parser.fail("nested deeper than " + std::to_string(kMaxNesting) + " levels");
+    }
+    ~Nesting() { --parser.depth_; }
+    FormulaParser& parser;
+  };
   const std::string& s_;
   const std::string& where_;
-  std::size_t i_ = 0;
+  std::size_t i_ = 0, depth_ = 0;
 };
 }  // namespace
 

@@ -208,7 +208,9 @@ void add_automata_ii_commands(CLI::App& root) {
   CLI::App* run = cm->add_subcommand("run", "Run a guarded machine (or a Minsky program) step by step");
   run->add_option("machine", r->machine, "Guarded machine JSON, or Minsky program JSON")->required();
   run->add_option("--from", r->from, "Start configuration q,x,y (label,x,y for a program)")->required();
-  run->add_option("--steps", r->steps, "Largest number of steps")->capture_default_str();
+  run->add_option("--steps", r->steps, "Largest number of steps (the whole trace is kept: at most 10^6)")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1000000}))
+      ->capture_default_str();
   run->add_flag("--json", r->json, "Print the trace as JSON");
   run->callback([r] { run_run(*r); });
 }

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -45,7 +46,9 @@ Json coerce(const JsonField& value, const Json& default_value) {
   const Json& v = value.json();
   if (default_value.is_number_float()) return value.as_double();
   if (default_value.is_number_integer()) {
-    if (v.is_number_float() && std::floor(v.get<double>()) == v.get<double>()) return static_cast<long long>(v.get<double>());
+    // YAML may write 1e6 for an integer; whole numbers within 64 bits are taken as integers.
+    const double d = v.is_number_float() ? v.get<double>() : 0.5;
+    if (std::floor(d) == d && std::fabs(d) < 9.2e18) return static_cast<long long>(d);
     return value.as_int64();
   }
   if (default_value.is_boolean()) return value.as_bool();
@@ -123,7 +126,14 @@ SweepPlan plan_sweep(const std::filesystem::path& config, const std::vector<supp
     }
   }
 
-  // Cartesian product, the last grid key varying fastest, then seeds.
+  // Cartesian product, the last grid key varying fastest, then seeds; at most kMaxRuns runs.
+  constexpr std::size_t kMaxRuns = 1'000'000;
+  std::size_t count = seeds.size();
+  for (const auto& axis : axes) {
+    if (count > kMaxRuns / axis.size()) throw InputError(root["grid"].where(), "the grid times the seeds has more than 1,000,000 runs");
+    count *= axis.size();
+  }
+  if (count > kMaxRuns) throw InputError(config.string(), "the grid times the seeds has more than 1,000,000 runs");
   std::vector<size_t> at(axes.size(), 0);
   for (;;) {
     Json params = base;
@@ -185,13 +195,23 @@ std::vector<Json> read_runs(const std::filesystem::path& dir) {
   while (std::getline(in, line)) {
     ++number;
     if (line.empty()) continue;
+    Json record;
     try {
-      runs.push_back(Json::parse(line));
+      record = Json::parse(line);
     } catch (const Json::parse_error&) {
       // Only the last line can be torn (a kill during the write); anything else is corruption.
       if (!in.eof() && in.peek() != EOF)
         throw InputError(path.string() + ": line " + std::to_string(number), "not a JSON run record");
+      continue;
     }
+    const bool well_formed = record.is_object() && record.contains("key") && record["key"].is_string() &&
+                             record.contains("index") && record["index"].is_number_unsigned() &&
+                             record.contains("params") && record["params"].is_object() &&
+                             record.contains("metrics") && record["metrics"].is_object();
+    if (!well_formed)
+      throw InputError(path.string() + ": line " + std::to_string(number),
+                       "not a run record (an object with a string key, an index, params and metrics)");
+    runs.push_back(std::move(record));
   }
   return runs;
 }
@@ -240,9 +260,13 @@ void SweepLog::record(const SweepPlan::Run& run, const Json& metrics, double sec
                        {"seconds", seconds}};
   const std::string line = record.dump() + "\n";
   std::lock_guard lock(mutex_);
-  if (::write(fd_, line.data(), line.size()) != static_cast<ssize_t>(line.size()))
-    throw InputError((out_ / "runs.jsonl").string(), "cannot append a run");
-  ::fsync(fd_);
+  for (std::size_t done = 0; done < line.size();) {
+    const ssize_t n = ::write(fd_, line.data() + done, line.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw InputError((out_ / "runs.jsonl").string(), std::string("cannot append a run: ") + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd_) != 0) throw InputError((out_ / "runs.jsonl").string(), std::string("cannot flush a run: ") + std::strerror(errno));
   ++outcome_.ran;
 }
 

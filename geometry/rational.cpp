@@ -33,8 +33,11 @@ bool parse_decimal(const std::string& text, Rational& out) {
       exp_negative = exp_text[0] == '-';
       exp_text = exp_text.substr(1);
     }
-    if (!all_digits(exp_text) || exp_text.size() > 6) return false;
+    // Exponents up to 1000: a coordinate of 10^999999 would be 415 kB of digits, and exact
+    // predicates on thousands of them would not finish.
+    if (!all_digits(exp_text) || exp_text.size() > 4) return false;
     exponent = std::stol(exp_text) * (exp_negative ? -1 : 1);
+    if (std::labs(exponent) > 1000) return false;
   }
   std::string int_part = s, frac_part;
   if (auto dot = s.find('.'); dot != std::string::npos) {

@@ -186,3 +186,21 @@ TEST(Sweep, SlurmArrayTasksNumberTheShards) {
                InputError);
   EXPECT_THROW(slurm_array_shard(env({{"SLURM_ARRAY_TASK_ID", "x"}, {"SLURM_ARRAY_TASK_COUNT", "8"}})), InputError);
 }
+
+TEST(Sweep, HugeGridsAndMalformedLogsAreBadInput) {
+  const fs::path dir = fresh("limits");
+  const auto experiment = slow_experiment(0);
+  std::string grid = "experiment: test.slow\nseeds: 100\ngrid:\n  a: [";
+  for (int i = 0; i < 200; ++i) grid += (i ? ", " : "") + std::to_string(i);
+  grid += "]\n  mode: [";
+  for (int i = 0; i < 100; ++i) grid += (i ? ", " : "") + std::string("m") + std::to_string(i);
+  grid += "]\n";
+  EXPECT_THROW(plan_sweep(write_config(dir, grid), {experiment}), InputError);  // 2,000,000 runs
+  EXPECT_THROW(plan_sweep(write_config(dir, "experiment: test.slow\nparams:\n  a: 1e300\n"), {experiment}), InputError);
+  EXPECT_EQ(plan_sweep(write_config(dir, "experiment: test.slow\nparams:\n  a: 1e3\n"), {experiment}).runs[0].params["a"], 1000);
+  support::write_file_atomic(dir / "runs.jsonl", "{\"key\": 5, \"index\": 0, \"params\": {}, \"metrics\": {}}\n{}\n");
+  EXPECT_THROW(read_runs(dir), InputError);
+  support::write_file_atomic(dir / "runs.jsonl", "[1, 2]\n{}\n");
+  EXPECT_THROW(read_runs(dir), InputError);
+  fs::remove_all(dir);
+}
