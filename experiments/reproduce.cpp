@@ -60,6 +60,9 @@ support::ClaimResult run_one(const support::Claim& claim, const support::ClaimCo
 
 ReproduceSummary reproduce(const std::vector<support::Claim>& claims, const ReproduceOptions& options) {
   support::make_directories(options.out);
+  // The previous report goes first: a run killed half-way must not leave a report that points at
+  // claim folders it has already replaced.
+  for (const char* name : {"claims.json", "index.html"}) std::filesystem::remove(options.out / name);
   ReproduceSummary summary;
   const auto start = std::chrono::steady_clock::now();
   for (size_t i = 0; i < claims.size(); ++i) {
