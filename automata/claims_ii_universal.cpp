@@ -52,12 +52,6 @@ bool universal_by_queries(const Machine& m, StateId q0, std::uint64_t& queries) 
   return true;
 }
 
-BigInt huge(support::Rng& rng) {
-  BigInt v = 0;
-  for (int i = 0; i < 4; ++i) v = v * BigInt("18446744073709551616") + BigInt(std::to_string(rng.next()));
-  return rng.coin(0.5) ? BigInt(-v) : v;
-}
-
 struct Row {
   std::size_t states = 0, transitions = 0;
   Obstruction obstruction = Obstruction::none;
@@ -70,14 +64,8 @@ struct Row {
 };
 
 Row run_one(std::uint64_t seed) {
-  support::Rng rng(seed);
-  RandomUturnSpec spec;
-  spec.states = 3 + rng.below(5);
-  spec.transitions = 3 + rng.below(8);
-  spec.max_weight = 1 + static_cast<std::int64_t>(rng.below(3));
-  const std::uint64_t pick = rng.below(8);
-  spec.obstruction = pick < 4 ? Obstruction::none : static_cast<Obstruction>(pick - 3);
-  const RandomUturnMachine rm = random_uturn_machine(spec, rng);
+  const UniversalTrial trial = universal_trial(seed);
+  const RandomUturnMachine& rm = trial.random;
   const Machine& m = rm.machine;
   Row row;
   row.states = m.state_count();
@@ -95,8 +83,7 @@ Row run_one(std::uint64_t seed) {
   row.reference_seconds = seconds_since(t0);
   if (r.universal) {
     UturnPaths uturn(m, rm.involution);
-    for (int k = 0; k < 2; ++k) {
-      const Configuration target{static_cast<StateId>(rng.below(m.state_count())), huge(rng), huge(rng)};
+    for (const Configuration& target : trial.targets) {
       ++row.witnesses;
       try {
         const Witness w = universal_witness(m, r, uturn, target);

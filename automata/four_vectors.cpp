@@ -57,6 +57,8 @@ std::pair<BigInt, BigInt> displacement(const Machine& m, const Path& p) {
 }
 
 // The App. C loops at every state h for transition t1 = (q, d, q'): displacement +2d and -2d.
+// App. B follows these loops step by step (d_Delta is the extent of an explicit walk), so the
+// U-turn paths are expanded here, within the limit of UturnPaths::explicit_at.
 std::vector<std::array<Path, 2>> app_c_loops(const Machine& m, UturnPaths& U, TransitionId t1) {
   const Transition& tr = m.transition(t1);
   const StateId q = tr.from, qp = tr.to;
@@ -66,9 +68,9 @@ std::vector<std::array<Path, 2>> app_c_loops(const Machine& m, UturnPaths& U, Tr
   Path E = walk_to_root(m, to_q, qp, q);  // B
   const Path B = E;
   E.push_back(t1);
-  append(E, U.at(qp));
+  append(E, U.explicit_at(qp));
   append(E, involute(B, image));
-  append(E, U.at(inv[q]));
+  append(E, U.explicit_at(inv[q]));
   std::vector<std::array<Path, 2>> out(m.state_count());
   for (StateId h = 0; h < m.state_count(); ++h) {
     const Path A = walk_to_root(m, to_q, h, q);
@@ -77,13 +79,13 @@ std::vector<std::array<Path, 2>> app_c_loops(const Machine& m, UturnPaths& U, Tr
     P.push_back(t1);
     append(P, E);
     append(P, R);  // F = R U(h) A^T R^T U(h^T)
-    append(P, U.at(h));
+    append(P, U.explicit_at(h));
     append(P, involute(A, image));
     append(P, involute(R, image));
-    append(P, U.at(inv[h]));
-    Path N = U.at(h);
+    append(P, U.explicit_at(inv[h]));
+    Path N = U.explicit_at(h);
     append(N, involute(P, image));
-    append(N, U.at(inv[h]));
+    append(N, U.explicit_at(inv[h]));
     out[h] = {std::move(P), std::move(N)};
   }
   return out;

@@ -324,7 +324,8 @@ support::Json universal_result_to_json(const Machine& m, const UniversalResult& 
 }
 
 namespace {
-// The closed walks at q0 of the proof of Appendix A, built from the U-turn paths.
+// The closed walks at q0 of the proof of Appendix A, built from the U-turn paths and kept
+// compressed (automata/witness.hpp): a U-turn path may have more transitions than memory.
 class Generators {
  public:
   Generators(const Machine& m, const UniversalResult& r, UturnPaths& uturn) : m_(m), r_(r), uturn_(uturn) {
@@ -347,25 +348,26 @@ class Generators {
     return p;
   }
   // D_t = M t N U(q0) M^T U(q^T) t U(q') N^T U(q0^T): displacement 2 d_t (step 3).
-  Path doubled(TransitionId t) {
+  Witness doubled(TransitionId t) {
     const Transition& tr = m_.transition(t);
     const Involution& inv = uturn_.involution();
-    const Path M = path_to(tr.from), N = path_from(tr.to);
-    Path d = M;
-    d.push_back(t);
-    append(d, N);
-    append(d, uturn_.at(r_.source));
-    append(d, involute(M, uturn_.image()));
-    append(d, uturn_.at(inv[tr.from]));
-    d.push_back(t);
-    append(d, uturn_.at(tr.to));
-    append(d, involute(N, uturn_.image()));
-    append(d, uturn_.at(inv[r_.source]));
+    Path first = path_to(tr.from);
+    const Path M = first, N = path_from(tr.to);
+    first.push_back(t);
+    append(first, N);
+    Witness d = witness_of_walk(std::move(first));                 // M t N
+    append(d, uturn_.at(r_.source));                                // U(q0)
+    append(d, witness_of_walk(involute(M, uturn_.image())));        // M^T
+    append(d, uturn_.at(inv[tr.from]));                             // U(q^T)
+    append(d, witness_of_walk({t}));                                // t
+    append(d, uturn_.at(tr.to));                                    // U(q')
+    append(d, witness_of_walk(involute(N, uturn_.image())));        // N^T
+    append(d, uturn_.at(inv[r_.source]));                           // U(q0^T)
     return d;
   }
   // U(q0) C^T U(q0^T): the closed walk of displacement -d(C).
-  Path negated(const Path& cycle) {
-    Path n = uturn_.at(r_.source);
+  Witness negated(const Witness& cycle) {
+    Witness n = uturn_.at(r_.source);
     append(n, involute(cycle, uturn_.image()));
     append(n, uturn_.at(uturn_.involution()[r_.source]));
     return n;
@@ -383,12 +385,12 @@ Witness universal_witness(const Machine& m, const UniversalResult& r, UturnPaths
   ensure(r.universal, "universal_witness: the machine is not universal from its source");
   Generators gen(m, r, uturn);
   const Tree reach_all = bfs(m, m.outgoing(), r.source, true, nullptr);
-  Witness w;
+  Path to_target;
   for (StateId at = target.state; at != r.source; at = m.transition(reach_all.parent[at]).from)
-    w.walk.push_back(reach_all.parent[at]);
-  std::reverse(w.walk.begin(), w.walk.end());
+    to_target.push_back(reach_all.parent[at]);
+  std::reverse(to_target.begin(), to_target.end());
   BigInt X = target.x, Y = target.y;
-  for (TransitionId t : w.walk) X -= m.transition(t).dx, Y -= m.transition(t).dy;
+  for (TransitionId t : to_target) X -= m.transition(t).dx, Y -= m.transition(t).dy;
   // Generators of the group of closed-walk displacements at q0, in sheared coordinates
   // (x, y - a x): G1 = O - k sum c_t D_t -> (1, 0), G2 = O' - l sum e_t D_t -> (b, 1).
   const BigInt k = (r.x.odd_weight - 1) / 2;
@@ -401,16 +403,17 @@ Witness universal_witness(const Machine& m, const UniversalResult& r, UturnPaths
   std::map<TransitionId, BigInt> doubled;
   for (const auto& [t, c] : r.x.bezout) doubled[t] -= alpha * k * c;
   for (const auto& [t, e] : r.y.bezout) doubled[t] -= beta * l * e;
-  auto insert = [&](const Path& cycle, const BigInt& count) {
+  // The closed walks at q0, each repeated |count| times (negated first when count < 0),
+  // concatenated, then the walk q0 -> target.
+  Witness w;
+  auto add = [&](const Witness& cycle, const BigInt& count) {
     if (sgn(count) == 0) return;
-    if (sgn(count) > 0)
-      w.cycles.push_back(CycleInsertion{0, cycle, count});
-    else
-      w.cycles.push_back(CycleInsertion{0, gen.negated(cycle), -count});
+    append(w, sgn(count) > 0 ? repeat(cycle, count) : repeat(gen.negated(cycle), -count));
   };
-  insert(r.x.odd_cycle, alpha);
-  insert(r.y.odd_cycle, beta);
-  for (const auto& [t, count] : doubled) insert(gen.doubled(t), count);
+  add(witness_of_walk(r.x.odd_cycle), alpha);
+  add(witness_of_walk(r.y.odd_cycle), beta);
+  for (const auto& [t, count] : doubled) add(gen.doubled(t), count);
+  append(w, witness_of_walk(std::move(to_target)));
   const WitnessCheck check = check_witness(m, Configuration{r.source, 0, 0}, target, w);
   ensure(check.ok, "universal_witness: the witness does not replay: " + check.failure);
   return w;

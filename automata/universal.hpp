@@ -10,9 +10,10 @@
 // checks them (automata/uturn.hpp); condition 3 is assumed, and only the witness construction
 // needs the U-turn paths (asked to the engine, automata/uturn.hpp UturnPaths).
 //
-// A "true" answer yields, for any target, a compressed witness (automata/witness.hpp): a walk
-// q0 -> target state plus closed walks at q0 repeated by big-integer counts, built from the
-// generators of the proof (see universal_witness), which check_witness replays symbolically.
+// A "true" answer yields, for any target, a compressed witness (automata/witness.hpp): closed
+// walks at q0 repeated by big-integer counts, then a walk q0 -> target state, built from the
+// generators of the proof (see universal_witness) without ever expanding a U-turn path, and
+// replayed symbolically by check_witness.
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,8 +49,9 @@ UniversalResult decide_universal(const Machine& machine, StateId q0);
 support::Json universal_result_to_json(const Machine& machine, const UniversalResult& result);
 
 // Precondition: result.universal. A witness from (q0, 0, 0) to `target` (any state, any
-// integers): at most 2 + (number of Bezout terms) cycle insertions at position 0, whatever the
-// size of the target's counters.
+// integers): at most 2 + (number of Bezout terms) repeated closed walks, each made of at most
+// four U-turn paths (compressed) and tree paths, so its size is polynomial in the machine and
+// in the bits of the target, and its counts are linear in those bits.
 Witness universal_witness(const Machine& machine, const UniversalResult& result, UturnPaths& uturn,
                           const Configuration& target);
 

@@ -289,39 +289,31 @@ Path involute(const Path& path, const std::vector<TransitionId>& image) {
 
 void append(Path& to, const Path& from) { to.insert(to.end(), from.begin(), from.end()); }
 
-Path expand_witness(const Witness& w, std::uint64_t max_length, const std::string& what) {
-  if (w.expanded_length() > BigInt(static_cast<unsigned long>(max_length)))
-    throw InputError(what, "the path has " + w.expanded_length().get_str() + " transitions, more than " +
-                               std::to_string(max_length) + " that an explicit walk may hold");
-  Path out;
-  std::size_t next_cycle = 0;
-  for (std::size_t p = 0; p <= w.walk.size(); ++p) {
-    for (; next_cycle < w.cycles.size() && w.cycles[next_cycle].position == p; ++next_cycle) {
-      const CycleInsertion& c = w.cycles[next_cycle];
-      for (unsigned long r = 0; r < c.repetitions.get_ui(); ++r) append(out, c.cycle);
-    }
-    if (p < w.walk.size()) out.push_back(w.walk[p]);
-  }
-  return out;
-}
-
 UturnPaths::UturnPaths(const Machine& m, Involution inv) : machine_(&m), involution_(std::move(inv)) {
   InvolutionCheck check = check_involution(m, involution_);
   if (!check.ok) throw InputError("uturn", check.reason);
   image_ = std::move(check.image);
   cache_.resize(m.state_count());
+  explicit_.resize(m.state_count());
 }
 
-const Path& UturnPaths::at(StateId q) {
+const Witness& UturnPaths::at(StateId q) {
   if (cache_[q]) return *cache_[q];
-  if (involution_[q] == q) return cache_[q].emplace();
+  const StateId p = involution_[q];
+  if (p == q) return cache_[q].emplace();
+  if (cache_[p]) return cache_[q].emplace(involute(*cache_[p], image_));  // (q^T)^T = q
   ++queries_;
-  ReachQuery query{machine_, Configuration{q, 0, 0}, Configuration{involution_[q], 0, 0}};
+  ReachQuery query{machine_, Configuration{q, 0, 0}, Configuration{p, 0, 0}};
   ReachResult r = reach(query);
   if (!r.reachable)
-    throw InputError("uturn", "condition 3 of Def. 2.2.4 fails: " + machine_->state_name(involution_[q]) +
+    throw InputError("uturn", "condition 3 of Def. 2.2.4 fails: " + machine_->state_name(p) +
                                   " is not reachable from " + machine_->state_name(q) + " with displacement (0, 0)");
-  return cache_[q].emplace(expand_witness(*r.witness, 1'000'000, "uturn path of " + machine_->state_name(q)));
+  return cache_[q].emplace(std::move(*r.witness));
+}
+
+const Path& UturnPaths::explicit_at(StateId q, std::uint64_t max_length) {
+  if (!explicit_[q]) explicit_[q] = expand(at(q), max_length, "uturn path of " + machine_->state_name(q));
+  return *explicit_[q];
 }
 
 UturnReport check_uturn(const Machine& m, const std::optional<Involution>& given) {
@@ -357,9 +349,7 @@ UturnReport check_uturn(const Machine& m, const std::optional<Involution>& given
     }
     // (q^T)^T = q: the U-turn of q^T is the image of the one of q, so one query per pair.
     if (inv[q] < q && report.witnesses[inv[q]]) {
-      Witness w = *report.witnesses[inv[q]];
-      w.walk = involute(w.walk, check.image);
-      for (auto& c : w.cycles) c.cycle = involute(c.cycle, check.image);
+      Witness w = involute(*report.witnesses[inv[q]], check.image);
       const Configuration from{q, 0, 0}, to{inv[q], 0, 0};
       ensure(check_witness(m, from, to, w).ok, "check_uturn: the involuted U-turn path does not replay");
       report.witnesses[q] = std::move(w);

@@ -76,20 +76,22 @@ Involution read_involution(const Machine& machine, const std::filesystem::path& 
 std::optional<Involution> machine_involution(const Machine& machine, const std::string& where);
 support::Json involution_to_json(const Machine& machine, const Involution& involution);
 
-// The image of a walk under the involution: q -> q' with (x, y) becomes q^T -> q'^T with (-x, -y).
+// The image of an explicit walk under the involution: q -> q' with (x, y) becomes q^T -> q'^T
+// with (-x, -y). (Compressed witnesses: involute in automata/witness.hpp.)
 Path involute(const Path& path, const std::vector<TransitionId>& image);
 void append(Path& to, const Path& from);
-// Expands a compressed witness into an explicit walk; InputError naming `what` if the walk
-// would have more than `max_length` transitions.
-Path expand_witness(const Witness& witness, std::uint64_t max_length, const std::string& what);
 
-// The paths of condition 3, asked lazily (one smt query per state, cached). The empty walk
-// when q^T = q. A state whose U-turn is unreachable is an InputError: the machine was said to
-// have the U-turn property and it does not.
+// The paths of condition 3, asked lazily (one smt query per pair {q, q^T}, cached; the path of
+// q^T is the image of the path of q), kept compressed: a U-turn path may need more transitions
+// than any memory holds. The empty walk when q^T = q. A state whose U-turn is unreachable is
+// an InputError: the machine was said to have the U-turn property and it does not.
 class UturnPaths {
  public:
   UturnPaths(const Machine& machine, Involution involution);
-  const Path& at(StateId q);
+  const Witness& at(StateId q);
+  // The explicit walk of at(q), for constructions that must follow it step by step (App. C);
+  // InputError naming the state if it has more than `max_length` transitions.
+  const Path& explicit_at(StateId q, std::uint64_t max_length = 1'000'000);
   bool has(StateId q) const { return cache_[q].has_value(); }
   const Involution& involution() const { return involution_; }
   const std::vector<TransitionId>& image() const { return image_; }
@@ -99,7 +101,8 @@ class UturnPaths {
   const Machine* machine_;
   Involution involution_;
   std::vector<TransitionId> image_;
-  std::vector<std::optional<Path>> cache_;
+  std::vector<std::optional<Witness>> cache_;
+  std::vector<std::optional<Path>> explicit_;
   std::uint64_t queries_ = 0;
 };
 

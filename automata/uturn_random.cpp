@@ -123,4 +123,29 @@ RandomUturnMachine random_uturn_machine(const RandomUturnSpec& spec, support::Rn
   return Builder(spec, rng).build();
 }
 
+namespace {
+BigInt huge(support::Rng& rng) {
+  BigInt v = 0;
+  for (int i = 0; i < 4; ++i) v = v * BigInt("18446744073709551616") + BigInt(std::to_string(rng.next()));
+  return rng.coin(0.5) ? BigInt(-v) : v;
+}
+}  // namespace
+
+UniversalTrial universal_trial(std::uint64_t seed) {
+  support::Rng rng(seed);
+  RandomUturnSpec spec;
+  spec.states = 3 + rng.below(5);
+  spec.transitions = 3 + rng.below(8);
+  spec.max_weight = 1 + static_cast<std::int64_t>(rng.below(3));
+  const std::uint64_t pick = rng.below(8);
+  spec.obstruction = pick < 4 ? Obstruction::none : static_cast<Obstruction>(pick - 3);
+  UniversalTrial trial{random_uturn_machine(spec, rng), {}};
+  for (Configuration& target : trial.targets) {
+    target.state = rng.below(trial.random.machine.state_count());
+    target.x = huge(rng);
+    target.y = huge(rng);
+  }
+  return trial;
+}
+
 }  // namespace footlab::automata

@@ -10,6 +10,7 @@
 //   gcd_x           every dx a multiple of g (3 or 5);
 //   second_counter  dy = c dx mod m (m in {2, 3}): every displacement satisfies y = c x mod m;
 //   unreachable     an extra self-paired state with transitions out of it only.
+#include <array>
 #include <cstdint>
 #include <string>
 
@@ -37,5 +38,14 @@ struct RandomUturnMachine {
 };
 
 RandomUturnMachine random_uturn_machine(const RandomUturnSpec& spec, support::Rng& rng);
+
+// One item of the claim thm-2.2.2, drawn from `seed`: a small machine (3-7 states, 3-10 random
+// transitions with their images, weights up to 1-3, an obstruction planted in half of them)
+// and two targets at random states with counters of up to 256 bits, either sign.
+struct UniversalTrial {
+  RandomUturnMachine random;
+  std::array<Configuration, 2> targets;
+};
+UniversalTrial universal_trial(std::uint64_t seed);
 
 }  // namespace footlab::automata

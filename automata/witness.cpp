@@ -3,12 +3,61 @@
 #include <map>
 #include <tuple>
 
+#include "support/error.hpp"
+
 namespace footlab::automata {
 
 BigInt Witness::expanded_length() const {
   BigInt length = static_cast<unsigned long>(walk.size());
   for (const CycleInsertion& c : cycles) length += c.repetitions * static_cast<unsigned long>(c.cycle.size());
   return length;
+}
+
+Witness witness_of_walk(std::vector<TransitionId> walk) { return Witness{std::move(walk), {}}; }
+
+void append(Witness& first, const Witness& second) {
+  const std::size_t shift = first.walk.size();
+  first.walk.insert(first.walk.end(), second.walk.begin(), second.walk.end());
+  for (const CycleInsertion& c : second.cycles)
+    first.cycles.push_back(CycleInsertion{c.position + shift, c.cycle, c.repetitions});
+}
+
+Witness involute(const Witness& w, const std::vector<TransitionId>& image) {
+  auto map = [&](const std::vector<TransitionId>& path) {
+    std::vector<TransitionId> out;
+    out.reserve(path.size());
+    for (TransitionId t : path) out.push_back(image.at(t));
+    return out;
+  };
+  Witness out{map(w.walk), {}};
+  for (const CycleInsertion& c : w.cycles) out.cycles.push_back(CycleInsertion{c.position, map(c.cycle), c.repetitions});
+  return out;
+}
+
+Witness repeat(const Witness& closed, const BigInt& k) {
+  ensure(k >= 1, "repeat: a repetition count below 1");
+  Witness out{closed.walk, {}};
+  if (k > 1 && !closed.walk.empty()) out.cycles.push_back(CycleInsertion{0, closed.walk, k - 1});
+  for (const CycleInsertion& c : closed.cycles) out.cycles.push_back(CycleInsertion{c.position, c.cycle, c.repetitions * k});
+  return out;
+}
+
+std::vector<TransitionId> expand(const Witness& w, std::uint64_t max_length, const std::string& what) {
+  const BigInt length = w.expanded_length();
+  if (length > BigInt(static_cast<unsigned long>(max_length)))
+    throw InputError(what, "the path has " + length.get_str() + " transitions, more than the " +
+                               std::to_string(max_length) + " that an explicit walk may hold");
+  std::vector<TransitionId> out;
+  out.reserve(length.get_ui());
+  std::size_t next_cycle = 0;
+  for (std::size_t p = 0; p <= w.walk.size(); ++p) {
+    for (; next_cycle < w.cycles.size() && w.cycles[next_cycle].position == p; ++next_cycle) {
+      const CycleInsertion& c = w.cycles[next_cycle];
+      for (unsigned long r = 0; r < c.repetitions.get_ui(); ++r) out.insert(out.end(), c.cycle.begin(), c.cycle.end());
+    }
+    if (p < w.walk.size()) out.push_back(w.walk[p]);
+  }
+  return out;
 }
 
 namespace {
@@ -43,6 +92,8 @@ std::vector<TransitionId> transitions_from_json(const Machine& m, const std::map
   return ids;
 }
 }  // namespace
+
+support::Json walk_to_json(const Machine& m, const std::vector<TransitionId>& walk) { return transitions_to_json(m, walk); }
 
 support::Json witness_to_json(const Machine& m, const Witness& w) {
   support::Json cycles = support::Json::array();

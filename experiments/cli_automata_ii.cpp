@@ -21,6 +21,7 @@ using namespace automata;
 struct UturnOptions {
   std::string machine, involution;
   bool json = false;
+  ExplicitOption explicit_walk;
 };
 
 std::optional<Involution> given_involution(const Machine& m, const std::string& machine_file,
@@ -32,17 +33,32 @@ std::optional<Involution> given_involution(const Machine& m, const std::string& 
 void run_uturn(const UturnOptions& o) {
   const Machine m = read_machine(o.machine);
   const UturnReport r = check_uturn(m, given_involution(m, o.machine, o.involution));
-  if (o.json) return print_json(uturn_report_to_json(m, r));
+  support::Json doc = uturn_report_to_json(m, r);
+  if (o.explicit_walk.on) {
+    support::Json walks = support::Json::object();
+    for (StateId q = 0; q < r.witnesses.size(); ++q)
+      if (r.witnesses[q]) walks[m.state_name(q)] = o.explicit_walk.walk(m, *r.witnesses[q]);
+    doc["uturn_explicit_paths"] = std::move(walks);
+  }
+  if (o.json) return print_json(doc);
   std::cout << (r.uturn ? "U-turn property holds" : "no U-turn property") << ": " << r.reason << "\n";
   if (r.searched)
     std::cout << "involution search: " << r.search.nodes << " assignments, " << r.search.signature_classes
               << " signature classes, " << r.search.seconds << " s\n";
   if (r.involution) std::cout << "involution: " << involution_to_json(m, *r.involution).dump() << "\n";
+  for (StateId q = 0; q < r.witnesses.size(); ++q) {
+    if (!r.witnesses[q]) continue;
+    const Witness& w = *r.witnesses[q];
+    std::cout << "U-turn path of " << m.state_name(q) << ": walk of " << w.walk.size() << " transitions, "
+              << w.cycles.size() << " counted cycles, expanded length " << w.expanded_length().get_str() << "\n";
+    if (o.explicit_walk.on) std::cout << "  explicit: " << doc["uturn_explicit_paths"][m.state_name(q)].dump() << "\n";
+  }
 }
 
 struct UniversalOptions {
   std::string machine, from, involution, witness, output;
   bool json = false;
+  ExplicitOption explicit_walk;
 };
 
 Configuration parse_target(const Machine& m, StateId q0, const std::string& text) {
@@ -83,6 +99,7 @@ void run_universal(const UniversalOptions& o) {
     doc["witness"] = witness_to_json(m, w);
     doc["witness_expanded_length"] = w.expanded_length().get_str();
     doc["witness_replayed"] = true;
+    if (o.explicit_walk.on) doc["explicit_walk"] = o.explicit_walk.walk(m, w);
     if (!o.output.empty()) support::write_file_atomic(o.output, witness_to_json(m, w).dump(1) + "\n");
   }
   if (o.json) return print_json(doc);
@@ -93,6 +110,7 @@ void run_universal(const UniversalOptions& o) {
               << doc["witness"]["walk"].size() << " transitions, " << doc["witness"]["cycles"].size()
               << " counted cycles, expanded length " << doc["witness_expanded_length"].get<std::string>()
               << " (replayed)" << (o.output.empty() ? "" : ", written to " + o.output) << "\n";
+  if (doc.contains("explicit_walk")) std::cout << "explicit walk: " << doc["explicit_walk"].dump() << "\n";
 }
 
 struct FromMinskyOptions {
@@ -154,6 +172,16 @@ void run_run(const RunOptions& o) {
 }
 }  // namespace
 
+void ExplicitOption::add_to(CLI::App& command) {
+  command.add_flag("--explicit", on, "Also print the expanded walk of every witness (they are compressed otherwise)");
+  command.add_option("--explicit-limit", limit, "With --explicit: the most transitions an expanded walk may have")
+      ->capture_default_str();
+}
+
+support::Json ExplicitOption::walk(const Machine& m, const Witness& w) const {
+  return walk_to_json(m, expand(w, limit, "--explicit-limit"));
+}
+
 void run_reach_fourvec(const std::string& machine, const std::string& from, const std::string& to, bool json) {
   const Machine m = read_machine(machine);
   const Configuration s = parse_configuration(m, from, "--from"), t = parse_configuration(m, to, "--to");
@@ -185,6 +213,7 @@ void add_automata_ii_commands(CLI::App& root) {
   uturn->add_option("machine", u->machine, "Machine JSON")->required();
   uturn->add_option("--involution", u->involution, "JSON {state: image}; default: the file's \"uturn\" key, else a search");
   uturn->add_flag("--json", u->json, "Print the answer as JSON");
+  u->explicit_walk.add_to(*uturn);
   uturn->callback([u] { run_uturn(*u); });
 
   auto v = std::make_shared<UniversalOptions>();
@@ -195,6 +224,7 @@ void add_automata_ii_commands(CLI::App& root) {
   universal->add_option("--witness", v->witness, "A target x,y (at q0) or q,x,y: print a compressed witness");
   universal->add_option("-o,--output", v->output, "With --witness: also write the witness JSON here");
   universal->add_flag("--json", v->json, "Print the answer as JSON");
+  v->explicit_walk.add_to(*universal);
   universal->callback([v] { run_universal(*v); });
 
   auto f = std::make_shared<FromMinskyOptions>();
