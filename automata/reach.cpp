@@ -22,11 +22,14 @@ ReachResult reach(const ReachQuery& query) {
   const Machine& m = *query.machine;
   ensure(query.source.state < m.state_count() && query.target.state < m.state_count(), "reach: unknown state");
   const auto start = std::chrono::steady_clock::now();
-  ReachResult result = query.engine == Engine::smt ? reach_smt(m, query.source, query.target)
-                                                   : reach_bfs(m, query.source, query.target, query.box,
-                                                               query.max_configurations);
+  ensure(query.engine == Engine::smt || (query.budget == 0 && query.time_limit == 0),
+         "reach: a budget or time limit for an engine other than smt");
+  ReachResult result = query.engine == Engine::smt
+                           ? reach_smt(m, query.source, query.target, SmtLimits{query.budget, query.time_limit})
+                           : reach_bfs(m, query.source, query.target, query.box, query.max_configurations);
   result.stats.engine = query.engine;
   ensure(result.reachable == result.witness.has_value(), "reach: witness present iff reachable");
+  ensure(!result.unknown || (!result.reachable && !result.certificate), "reach: an unknown answer with a certificate");
   if (result.certificate) {
     ensure(!result.reachable, "reach: a certificate of unreachability on a reachable answer");
     const CertificateCheck check = check_unreachability(m, query.source, query.target, *result.certificate);
@@ -40,10 +43,15 @@ ReachResult reach(const ReachQuery& query) {
   return result;
 }
 
+std::string answer_text(const ReachResult& r) {
+  return r.unknown ? "unknown" : r.reachable ? "reachable" : "unreachable";
+}
+
 support::Json reach_result_to_json(const Machine& m, const ReachQuery& q, const ReachResult& r) {
   support::Json stats = {{"solver_rounds", r.stats.solver_rounds}, {"cuts", r.stats.cuts},
-                         {"configurations", r.stats.configurations}};
-  support::Json doc = {{"reachable", r.reachable},
+                         {"configurations", r.stats.configurations}, {"resources", r.stats.resources}};
+  support::Json doc = {{"answer", answer_text(r)},
+                       {"reachable", r.unknown ? support::Json(nullptr) : support::Json(r.reachable)},
                        {"engine", to_string(r.stats.engine)},
                        {"from", configuration_to_json(m, q.source)},
                        {"to", configuration_to_json(m, q.target)},
@@ -53,6 +61,9 @@ support::Json reach_result_to_json(const Machine& m, const ReachQuery& q, const 
                        {"seconds", r.stats.seconds},
                        {"stats", stats}};
   if (q.engine == Engine::bfs) doc["box"] = q.box;
+  if (q.budget > 0) doc["budget"] = q.budget;
+  if (q.time_limit > 0) doc["time_limit"] = q.time_limit;
+  if (r.unknown) doc["unknown_reason"] = r.unknown_reason;
   return doc;
 }
 

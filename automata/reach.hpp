@@ -16,6 +16,8 @@
 //    otherwise an existential Presburger formula over the Parikh image of the machine's paths,
 //    decided by Z3 (automata/reach_smt.hpp). A Z3 "unreachable" is certified by Z3's unsat of
 //    the encoding (Z3 emits no proof that we check; see docs/automata.md).
+//    The smt engine can be limited (ReachQuery::budget, ::time_limit): when the limit is hit
+//    the answer is "unknown" (ReachResult::unknown), never "unreachable".
 //  - bfs (baseline): breadth-first search over the configurations with |x - x0|, |y - y0| <= R
 //    (automata/reach_bfs.hpp). "Unreachable" from bfs means: not reachable inside the box.
 #include <cstdint>
@@ -40,6 +42,12 @@ struct ReachQuery {
   // configurations stored (exceeding it is an InputError naming "--box").
   std::int64_t box = 1000;
   std::uint64_t max_configurations = 50'000'000;
+  // smt only, 0 = no limit. `budget`: Z3's deterministic resource units (rlimit), summed over
+  // the rounds of the cut loop: the same budget gives the same answer on every run and every
+  // machine. `time_limit`: wall-clock seconds, enforced by a watchdog thread that interrupts
+  // Z3 and is joined before reach() returns (not reproducible across runs, by nature).
+  std::uint64_t budget = 0;
+  double time_limit = 0;
 };
 
 struct ReachStats {
@@ -53,10 +61,15 @@ struct ReachStats {
   std::uint64_t cuts = 0;
   // bfs: configurations stored.
   std::uint64_t configurations = 0;
+  // smt: Z3 resource units (rlimit) spent by the Parikh encoding's checks.
+  std::uint64_t resources = 0;
 };
 
 struct ReachResult {
   bool reachable = false;
+  // The limit of the query ran out first: neither reachable nor unreachable was established.
+  bool unknown = false;
+  std::string unknown_reason;
   std::optional<Witness> witness;  // present iff reachable, already replayed
   // An unreachable answer of the lattice shortcut carries a modular-potential certificate,
   // checked by check_unreachability before reach() returns; Z3's unsat answers carry none.
@@ -66,7 +79,10 @@ struct ReachResult {
 
 ReachResult reach(const ReachQuery& query);
 
-// {"reachable", "engine", "witness" (or null), "seconds", "stats", ...}.
+// "reachable", "unreachable" or "unknown".
+std::string answer_text(const ReachResult& result);
+
+// {"answer", "reachable" (null when unknown), "engine", "witness" (or null), "seconds", "stats", ...}.
 support::Json reach_result_to_json(const Machine& machine, const ReachQuery& query, const ReachResult& result);
 
 }  // namespace footlab::automata

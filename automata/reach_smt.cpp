@@ -1,7 +1,11 @@
 #include "automata/reach_smt.hpp"
 
+#include <chrono>
+#include <condition_variable>
 #include <deque>
 #include <functional>
+#include <mutex>
+#include <thread>
 
 #include <z3++.h>
 
@@ -65,9 +69,55 @@ std::vector<std::vector<StateId>> unreached_components(const Machine& m, const s
   return components;
 }
 
+// The wall-clock limit: a thread that sleeps until the deadline or until the query ends,
+// whichever comes first, and interrupts Z3's context at the deadline. The destructor wakes and
+// joins it, so no thread outlives the query; declared after the context, it is destroyed first.
+class Watchdog {
+ public:
+  Watchdog(z3::context& ctx, double seconds) {
+    if (seconds <= 0) return;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    thread_ = std::thread([this, &ctx, deadline] {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (!wake_.wait_until(lock, deadline, [this] { return done_; })) {
+        fired_ = true;
+        ctx.interrupt();
+      }
+    });
+  }
+  ~Watchdog() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  bool fired() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return fired_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false, fired_ = false;
+  std::thread thread_;
+};
+
+// Z3's resource counter of the context (statistic "rlimit count"), cumulative over checks.
+std::uint64_t resources_spent(const z3::solver& solver) {
+  const z3::stats stats = solver.statistics();
+  for (unsigned i = 0; i < stats.size(); ++i)
+    if (stats.key(i) == "rlimit count")
+      return stats.is_uint(i) ? stats.uint_value(i) : static_cast<std::uint64_t>(stats.double_value(i));
+  return 0;
+}
+
 }  // namespace
 
-ReachResult reach_smt(const Machine& m, const Configuration& source, const Configuration& target) {
+ReachResult reach_smt(const Machine& m, const Configuration& source, const Configuration& target,
+                      const SmtLimits& limits) {
   if (auto shortcut = reach_by_lattice(m, source, target)) {
     ReachResult result;
     result.stats.method = "lattice";
@@ -111,18 +161,48 @@ ReachResult reach_smt(const Machine& m, const Configuration& source, const Confi
   const auto out = m.outgoing();
   ReachResult result;
   result.stats.method = "z3";
+  Watchdog watchdog(ctx, limits.time_limit);
+  auto unknown = [&](std::string why) {
+    result.unknown = true;
+    result.unknown_reason = std::move(why);
+    return result;
+  };
+  auto limit_reason = [&]() -> std::string {
+    if (watchdog.fired()) return "time limit of " + std::to_string(limits.time_limit) + " s reached";
+    if (limits.budget > 0 && result.stats.resources >= limits.budget)
+      return "budget of " + std::to_string(limits.budget) + " rlimit units exhausted";
+    return "";
+  };
+  const std::uint64_t start = resources_spent(solver);
   for (;;) {
+    if (std::string why = limit_reason(); !why.empty()) return unknown(why);
     ++result.stats.solver_rounds;
-    const z3::check_result answer = solver.check();
-    if (answer == z3::unsat) return result;
-    ensure(answer == z3::sat, "reach_smt: Z3 answered unknown (" + solver.reason_unknown() + ")");
-    const z3::model model = solver.get_model();
+    if (limits.budget > 0) {
+      z3::params p(ctx);
+      p.set("rlimit", static_cast<unsigned>(std::min<std::uint64_t>(limits.budget - result.stats.resources, UINT32_MAX)));
+      solver.set(p);
+    }
+    z3::check_result answer = z3::unknown;
     std::vector<BigInt> counts(n);
-    for (TransitionId t = 0; t < n; ++t) {
-      const z3::expr v = model.eval(count[static_cast<unsigned>(t)], true);
-      std::string text;
-      ensure(v.is_numeral(text), "reach_smt: non-numeral count in Z3's model");
-      counts[t] = BigInt(text);
+    try {
+      answer = solver.check();
+      result.stats.resources = resources_spent(solver) - start;
+      if (answer == z3::unsat) return result;
+      if (answer == z3::unknown) {
+        const std::string why = limit_reason();
+        return unknown(why.empty() ? "Z3 answered unknown (" + solver.reason_unknown() + ")" : why);
+      }
+      const z3::model model = solver.get_model();
+      for (TransitionId t = 0; t < n; ++t) {
+        const z3::expr v = model.eval(count[static_cast<unsigned>(t)], true);
+        std::string text;
+        ensure(v.is_numeral(text), "reach_smt: non-numeral count in Z3's model");
+        counts[t] = BigInt(text);
+      }
+    } catch (const z3::exception& e) {
+      // An interruption may surface as an exception of the API call in progress.
+      if (watchdog.fired()) return unknown(limit_reason());
+      throw InternalError(std::string("reach_smt: Z3: ") + e.msg());
     }
     const std::vector<char> reached = reached_from(m, source.state, out, counts);
     const auto components = unreached_components(m, reached, counts);

@@ -13,10 +13,24 @@
 // which every genuine path satisfies (K does not contain the source), and solve again. Each
 // round excludes the model found, the number of components is finite, so the loop ends with a
 // connected model (reachable, Euler's theorem gives the path) or unsat (unreachable).
+//
+// Limits (0 = none): `budget` in Z3's resource units (the solver parameter rlimit, counted by
+// the context across all rounds, deterministic), `time_limit` in wall-clock seconds (a thread
+// of ours interrupts the context at the deadline and is joined before we return; Z3's own
+// timeout parameter is not used). When a limit runs out, or Z3 answers unknown for any other
+// reason, the result is unknown with the reason, never unreachable.
+#include <cstdint>
+
 #include "automata/reach.hpp"
 
 namespace footlab::automata {
 
-ReachResult reach_smt(const Machine& machine, const Configuration& source, const Configuration& target);
+struct SmtLimits {
+  std::uint64_t budget = 0;
+  double time_limit = 0;
+};
+
+ReachResult reach_smt(const Machine& machine, const Configuration& source, const Configuration& target,
+                      const SmtLimits& limits = {});
 
 }  // namespace footlab::automata

@@ -15,15 +15,40 @@ namespace footlab::experiments {
 
 namespace {
 
+// --budget and --time-limit of the smt engine (automata/reach.hpp).
+struct SmtLimitOptions {
+  std::uint64_t budget = 0;
+  double time_limit = 0;
+  void add_to(CLI::App& command) {
+    command.add_option("--budget", budget, "smt: Z3 resource units (rlimit, deterministic); exhausted -> unknown; 0 = none")
+        ->capture_default_str();
+    command.add_option("--time-limit", time_limit, "smt: wall-clock seconds; reached -> unknown; 0 = none")
+        ->capture_default_str();
+  }
+  void apply(automata::ReachQuery& q) const {
+    if (time_limit < 0) throw InputError("--time-limit", "must be >= 0 seconds");
+    if (q.engine != automata::Engine::smt && (budget > 0 || time_limit > 0))
+      throw InputError(budget > 0 ? "--budget" : "--time-limit", "only the smt engine takes a limit");
+    q.budget = budget;
+    q.time_limit = time_limit;
+  }
+};
+
 struct ReachOptions {
   std::string machine, from, to, engine = "smt";
   std::int64_t box = 1000;
   bool json = false;
+  SmtLimitOptions limits;
+  ExplicitOption explicit_walk;
 };
 
 void run_reach(const ReachOptions& o) {
   // --engine fourvec: Thm 2.3.2 / App. B, with the machine's finite guards (experiments/cli_automata_ii.cpp).
-  if (o.engine == "fourvec") return run_reach_fourvec(o.machine, o.from, o.to, o.json);
+  if (o.engine == "fourvec") {
+    if (o.limits.budget > 0 || o.limits.time_limit > 0)
+      throw InputError(o.limits.budget > 0 ? "--budget" : "--time-limit", "only the smt engine takes a limit");
+    return run_reach_fourvec(o.machine, o.from, o.to, o.json);
+  }
   const automata::Machine m = automata::read_machine(o.machine);
   automata::ReachQuery q;
   q.machine = &m;
@@ -31,14 +56,18 @@ void run_reach(const ReachOptions& o) {
   q.target = automata::parse_configuration(m, o.to, "--to");
   q.engine = automata::parse_engine(o.engine, "--engine");
   q.box = o.box;
+  o.limits.apply(q);
   const automata::ReachResult r = automata::reach(q);
-  if (o.json) return print_json(automata::reach_result_to_json(m, q, r));
-  std::cout << (r.reachable ? "reachable" : "unreachable") << " (engine " << o.engine
-            << (q.engine == automata::Engine::bfs ? ", box " + std::to_string(o.box) : std::string()) << ", "
-            << r.stats.seconds << " s)\n";
+  support::Json doc = automata::reach_result_to_json(m, q, r);
+  if (o.explicit_walk.on && r.witness) doc["explicit_walk"] = o.explicit_walk.walk(m, *r.witness);
+  if (o.json) return print_json(doc);
+  std::cout << automata::answer_text(r) << " (engine " << o.engine
+            << (q.engine == automata::Engine::bfs ? ", box " + std::to_string(o.box) : std::string())
+            << (r.unknown ? ", " + r.unknown_reason : std::string()) << ", " << r.stats.seconds << " s)\n";
   if (r.witness)
     std::cout << "witness: walk of " << r.witness->walk.size() << " transitions, " << r.witness->cycles.size()
               << " counted cycles, expanded length " << r.witness->expanded_length().get_str() << " (replayed)\n";
+  if (doc.contains("explicit_walk")) std::cout << "explicit walk: " << doc["explicit_walk"].dump() << "\n";
 }
 
 struct CheckOptions {
@@ -84,6 +113,7 @@ void run_from_steps(const FromStepsOptions& o) {
 struct SubsetSumOptions {
   std::string items, target, output;
   bool json = false, solve = false;
+  SmtLimitOptions limits;
 };
 
 std::vector<support::BigInt> parse_bigint_list(const std::string& text, const std::string& flag) {
@@ -112,8 +142,12 @@ void run_subset_sum(const SubsetSumOptions& o) {
   if (o.output.empty() && o.json) doc["machine"] = automata::machine_to_json(r.machine);
   if (o.solve) {
     automata::ReachQuery q{&r.machine, r.source, r.target};
+    o.limits.apply(q);
     const automata::ReachResult res = automata::reach(q);
-    doc["reachable"] = res.reachable;
+    doc["answer"] = automata::answer_text(res);
+    doc["reachable"] = res.unknown ? support::Json(nullptr) : support::Json(res.reachable);
+    if (res.unknown) doc["unknown_reason"] = res.unknown_reason;
+    doc["resources"] = res.stats.resources;
     doc["seconds"] = res.stats.seconds;
     doc["subset"] = nullptr;
     if (res.witness) {
@@ -131,7 +165,11 @@ void run_subset_sum(const SubsetSumOptions& o) {
             << automata::format_configuration(r.machine, r.target) << ")";
   if (!o.output.empty()) std::cout << ", machine in " << o.output;
   std::cout << "\n";
-  if (o.solve) std::cout << (doc["reachable"].get<bool>() ? "reachable, subset " + doc["subset"].dump() : "unreachable") << "\n";
+  if (o.solve)
+    std::cout << (doc["answer"] == "reachable" ? "reachable, subset " + doc["subset"].dump()
+                  : doc["answer"] == "unknown"  ? "unknown: " + doc["unknown_reason"].get<std::string>()
+                                                : std::string("unreachable"))
+              << "\n";
   if (o.output.empty() && !o.json) print_json(automata::machine_to_json(r.machine));
 }
 
@@ -149,6 +187,8 @@ void add_automata_commands(CLI::App& root) {
   reach->add_option("--engine", reach_opts->engine, "smt (exact), bfs (box baseline) or fourvec (finite guards, App. B)")->capture_default_str();
   reach->add_option("--box", reach_opts->box, "bfs: half-width R of the box around the source")->capture_default_str();
   reach->add_flag("--json", reach_opts->json, "Print the answer as JSON");
+  reach_opts->limits.add_to(*reach);
+  reach_opts->explicit_walk.add_to(*reach);
   reach->callback([reach_opts] { run_reach(*reach_opts); });
 
   auto check_opts = std::make_shared<CheckOptions>();
@@ -175,6 +215,7 @@ void add_automata_commands(CLI::App& root) {
   ss->add_option("-o,--output", ss_opts->output, "Machine JSON to write");
   ss->add_flag("--solve", ss_opts->solve, "Also decide the query (engine smt) and decode the subset");
   ss->add_flag("--json", ss_opts->json, "Print the query as JSON");
+  ss_opts->limits.add_to(*ss);
   ss->callback([ss_opts] { run_subset_sum(*ss_opts); });
 }
 

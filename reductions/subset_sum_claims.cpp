@@ -14,10 +14,16 @@ namespace footlab::reductions {
 
 namespace {
 
+// Z3's resource units (rlimit) per query, about 13 s on a 2.1 GHz core: far above what the
+// instances of the family need, and a bound on the claim's time if one of them turns hard.
+// An exhausted budget is counted as unknown, never as a "no".
+constexpr std::uint64_t kBudget = 20'000'000;
+
 struct Row {
   RandomSubsetSum generated;
   SubsetSumAnswer oracle;
-  bool reachable = false, decoded_ok = false;
+  bool reachable = false, unknown = false, decoded_ok = false;
+  std::uint64_t resources = 0;
   std::string method;
   double seconds = 0;
 };
@@ -32,8 +38,11 @@ support::ClaimResult run_thm_221(const support::ClaimContext& ctx) {
     row.oracle = solve_subset_sum(in);
     const SubsetSumReduction red = reduce_subset_sum(in);
     automata::ReachQuery q{&red.machine, red.source, red.target};
+    q.budget = kBudget;
     const automata::ReachResult r = automata::reach(q);
     row.reachable = r.reachable;
+    row.unknown = r.unknown;
+    row.resources = r.stats.resources;
     row.method = r.stats.method;
     row.seconds = r.stats.seconds;
     if (r.witness) {
@@ -43,51 +52,62 @@ support::ClaimResult run_thm_221(const support::ClaimContext& ctx) {
   });
 
   support::CsvTable table({"index", "kind", "bits", "items", "oracle", "oracle_method", "smt", "smt_method",
-                           "witness_decodes", "seconds"});
-  std::size_t agree = 0, yes = 0, no = 0, decoded = 0;
+                           "witness_decodes", "seconds", "z3_resources"});
+  std::size_t agree = 0, yes = 0, no = 0, decoded = 0, unknown = 0;
+  std::uint64_t max_resources = 0;
   std::map<unsigned, std::size_t> per_bits;
   double max_seconds = 0;
   for (std::size_t i = 0; i < n; ++i) {
     const Row& r = rows[i];
-    const bool ok = r.reachable == r.oracle.yes && (!r.reachable || r.decoded_ok);
+    const bool ok = !r.unknown && r.reachable == r.oracle.yes && (!r.reachable || r.decoded_ok);
     agree += ok;
+    unknown += r.unknown;
+    max_resources = std::max(max_resources, r.resources);
     (r.oracle.yes ? yes : no) += 1;
     decoded += r.decoded_ok;
     per_bits[r.generated.bits] += 1;
     max_seconds = std::max(max_seconds, r.seconds);
     table.add_row({static_cast<long long>(i), r.generated.kind, static_cast<long long>(r.generated.bits),
                    static_cast<long long>(r.generated.instance.items.size()), r.oracle.yes ? "yes" : "no",
-                   r.oracle.method, r.reachable ? "yes" : "no", r.method,
-                   r.reachable ? (r.decoded_ok ? "yes" : "NO") : "-", r.seconds});
+                   r.oracle.method, r.unknown ? "unknown" : r.reachable ? "yes" : "no", r.method,
+                   r.reachable ? (r.decoded_ok ? "yes" : "NO") : "-", r.seconds,
+                   static_cast<long long>(r.resources)});
   }
   table.write(ctx.artifact("thm-2.2.1-instances.csv"));
 
   support::ClaimResult res;
   res.artifacts = {"thm-2.2.1-instances.csv"};
   res.ours = std::to_string(agree) + "/" + std::to_string(n) + " instances agree (" + std::to_string(yes) +
-             " yes, " + std::to_string(no) + " no, 8-256 bits); every yes-witness decodes to a subset summing to b";
+             " yes, " + std::to_string(no) + " no, 8-256 bits, " + std::to_string(unknown) + " unknown); every yes-witness decodes to a subset summing to b";
   res.comparisons = {
       {"reachability of (q_p, b, 0) = SUBSET-SUM answer", "always (Fig. 2.5)",
        std::to_string(agree) + "/" + std::to_string(n)},
       {"yes / no instances", "both", std::to_string(yes) + " / " + std::to_string(no)},
       {"witnesses decoding to a solution", "every yes", std::to_string(decoded) + "/" + std::to_string(yes)},
+      {"unknown (Z3 budget of " + std::to_string(kBudget) + " rlimit units exhausted)", "-", std::to_string(unknown)},
   };
-  res.measured = {{"instances", n}, {"agree", agree}, {"yes", yes}, {"no", no}, {"decoded", decoded}, {"max_smt_seconds", max_seconds}};
+  res.measured = {{"instances", n}, {"agree", agree}, {"yes", yes}, {"no", no}, {"decoded", decoded}, {"max_smt_seconds", max_seconds},
+                  {"unknown", unknown}, {"budget", kBudget}, {"max_z3_resources", max_resources}};
   res.details =
       "Each instance is reduced to the machine of Fig. 2.5 (states q0..qp; from q_{i-1} to q_i a transition "
       "(a_i, 0) and a transition (0, 0)) and the query (q0,0,0) -> (qp,b,0) is decided by engine smt (the machine "
       "is acyclic, so the Z3 Parikh encoding decides). The independent solver uses dynamic programming (8-bit "
       "numbers), a gcd obstruction (items all multiples of 3, b not) or meet-in-the-middle with exact big "
       "integers. Kinds: planted subsets (yes), random targets (mostly no for large numbers), gcd-obstructed "
-      "(no, 5-12 items; Z3 needs seconds beyond that).";
+      "(no, 5-12 items; Z3 needs seconds beyond that). Every query has a budget of Z3 resource units (rlimit, "
+      "deterministic): an exhausted budget is counted as unknown, apart from the agreeing answers.";
   const bool both = yes >= n / 10 && no >= n / 10;
   if (agree == n && both) res.verdict = support::Verdict::reproduced;
   else if (agree == n) {
     res.verdict = support::Verdict::deviates;
     res.reason = "one answer is under-represented";
+  } else if (agree + unknown == n) {
+    res.verdict = support::Verdict::deviates;
+    res.reason = std::to_string(unknown) + " instances exhausted the Z3 budget (unknown)";
   } else {
     res.verdict = support::Verdict::failed;
-    res.reason = std::to_string(n - agree) + " instances disagree";
+    res.reason = std::to_string(n - agree - unknown) + " instances disagree" +
+                 (unknown ? ", " + std::to_string(unknown) + " unknown" : "");
   }
   return res;
 }
