@@ -166,9 +166,9 @@ support::ClaimResult run_universal_claim(const support::ClaimContext& ctx) {
 support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
   std::vector<std::size_t> sizes = {1000, 3000, 10000, 30000, 100000};
   if (!ctx.quick()) sizes.insert(sizes.end(), {300000, 1000000});
-  support::CsvTable csv({"transitions", "states", "conditions_1_2_seconds", "appendix_a_seconds", "total_seconds",
-                         "nanoseconds_per_transition", "universal"});
-  std::vector<double> xs, ys, per;
+  support::CsvTable csv({"transitions", "states", "layout_seconds", "conditions_1_2_seconds", "appendix_a_seconds",
+                         "total_seconds", "nanoseconds_per_transition", "scan_seconds", "ratio_to_scan", "universal"});
+  std::vector<double> xs, ys, per, ratio;
   support::Progress progress("app-a-linear sizes", sizes.size(), ctx.progress);
   for (std::size_t k = 0; k < sizes.size(); ++k) {
     support::Rng rng(support::derive_seed(ctx.seed, k));
@@ -177,24 +177,35 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
     spec.transitions = sizes[k] / 2 - spec.states - spec.states / 2;
     spec.max_weight = 1'000'000;
     const RandomUturnMachine rm = random_uturn_machine(spec, rng);
-    double best_check = 1e300, best_decide = 1e300;
+    // Best of repetitions (thread CPU time), at least ~3 million transitions' worth per size.
+    const int repetitions = static_cast<int>(std::max<std::size_t>(5, 3'000'000 / sizes[k]));
+    double best_layout = 1e300, best_check = 1e300, best_decide = 1e300, best_scan = 1e300;
     bool universal = false;
-    for (int rep = 0; rep < 5; ++rep) {
+    long parity = 0;
+    for (int rep = 0; rep < repetitions; ++rep) {
       double t0 = thread_seconds();
-      const InvolutionCheck c = check_involution(rm.machine, rm.involution);
+      parity += scan_weights(rm.machine);
+      best_scan = std::min(best_scan, thread_seconds() - t0);
+      t0 = thread_seconds();
+      const FlatMachine flat(rm.machine);
+      best_layout = std::min(best_layout, thread_seconds() - t0);
+      t0 = thread_seconds();
+      const InvolutionCheck c = check_involution(flat, rm.involution);
       best_check = std::min(best_check, thread_seconds() - t0);
       ensure(c.ok, "app-a-linear: conditions 1-2 fail on a generated machine");
       t0 = thread_seconds();
-      universal = decide_universal(rm.machine, 0).universal;
+      universal = decide_universal(flat, 0).universal;
       best_decide = std::min(best_decide, thread_seconds() - t0);
     }
-    const double total = best_check + best_decide;
+    ensure(parity >= 0, "app-a-linear: scan");
+    const double total = best_layout + best_check + best_decide;
     const double m = static_cast<double>(rm.machine.transition_count());
     xs.push_back(m);
     ys.push_back(total);
     per.push_back(total / m * 1e9);
-    csv.add_row({static_cast<long long>(m), static_cast<long long>(rm.machine.state_count()), best_check, best_decide,
-                 total, total / m * 1e9, universal ? "true" : "false"});
+    ratio.push_back(total / best_scan);
+    csv.add_row({static_cast<long long>(m), static_cast<long long>(rm.machine.state_count()), best_layout, best_check,
+                 best_decide, total, total / m * 1e9, best_scan, total / best_scan, universal ? "true" : "false"});
     progress.advance();
   }
   progress.finish();
@@ -218,20 +229,30 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
   plot.save(ctx.artifact("linear-time.svg"));
   support::ClaimResult res;
   res.artifacts = {"linear-time.csv", "linear-time.svg"};
-  res.measured = {{"sizes", xs}, {"seconds", ys}, {"ns_per_transition", per}, {"slope", slope}, {"spread", spread}};
+  const double max_ratio = *std::max_element(ratio.begin(), ratio.end());
+  const double min_ratio = *std::min_element(ratio.begin(), ratio.end());
+  res.measured = {{"sizes", xs},           {"seconds", ys},         {"ns_per_transition", per}, {"slope", slope},
+                  {"spread", spread},      {"ratio_to_scan", ratio}, {"max_ratio_to_scan", max_ratio}};
   res.ours = "slope " + support::format_number(std::round(slope * 100) / 100) + ", per-transition time within a factor " +
              support::format_number(std::round(spread * 100) / 100) + " from " + std::to_string(sizes.front()) + " to " +
-             std::to_string(sizes.back()) + " transitions";
+             std::to_string(sizes.back()) + " transitions, " + support::format_number(std::round(min_ratio * 10) / 10) +
+             "-" + support::format_number(std::round(max_ratio * 10) / 10) + "x one scan of the input";
   res.comparisons = {{"complexity", "O(|(Q,T)|_B) (Thm 2.2.2)", "log-log slope " + support::format_number(slope)},
-                     {"time per transition, max / min", "constant (target: within 2x)", support::format_number(spread)},
+                     {"time per transition, max / min", "constant (target: within 1.5x)", support::format_number(spread)},
+                     {"time / one scan of the input (largest ratio)", "O(1) (target: within 20x)",
+                      support::format_number(max_ratio)},
                      {"time at the largest size", "10^6 transitions < 2 s (target)",
                       support::format_number(ys.back()) + " s at " + std::to_string(static_cast<long long>(xs.back()))}};
-  const bool ok = spread <= 2 && (ctx.quick() || ys.back() < 2);
+  const bool ok = spread <= 1.5 && max_ratio <= 20 && (ctx.quick() || ys.back() < 2);
   res.verdict = ok ? support::Verdict::reproduced : support::Verdict::deviates;
-  if (!ok) res.reason = "time per transition varies by " + support::format_number(spread) + "x over the range";
+  if (!ok)
+    res.reason = "time per transition varies by " + support::format_number(spread) + "x over the range (target 1.5x), " +
+                 "up to " + support::format_number(max_ratio) + "x one scan of the input (target 20x)";
   res.details = "Random U-turn machines with weights up to 10^6, one tenth as many states as transitions. Timed: the "
-                "exact check of conditions 1-2 of Def. 2.2.4 (hash index of the transitions) and the four steps of "
-                "Appendix A; thread CPU time, best of 5 runs.";
+                "flat layout of the machine (compressed sparse rows, automata/flat_machine.hpp), the exact check of "
+                "conditions 1-2 of Def. 2.2.4 (a sorted merge per state) and the four steps of Appendix A; thread CPU "
+                "time, best of at least 5 runs. Baseline: one scan reading the parity of both weights of every "
+                "transition, timed the same way in the same loop.";
   return res;
 }
 }  // namespace

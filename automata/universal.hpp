@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "automata/flat_machine.hpp"
 #include "automata/uturn.hpp"
 
 namespace footlab::automata {
@@ -46,6 +47,8 @@ struct UniversalResult {
 };
 
 UniversalResult decide_universal(const Machine& machine, StateId q0);
+// The same on a machine already laid out flat (automata/flat_machine.hpp).
+UniversalResult decide_universal(const FlatMachine& machine, StateId q0);
 support::Json universal_result_to_json(const Machine& machine, const UniversalResult& result);
 
 // Precondition: result.universal. A witness from (q0, 0, 0) to `target` (any state, any

@@ -105,7 +105,90 @@ std::optional<TransitionId> TransitionIndex::find_negated(StateId from, Transiti
   return find(from, -tr.dx, -tr.dy, to);
 }
 
-InvolutionCheck check_involution(const Machine& m, const Involution& inv) {
+namespace {
+std::string no_image_reason(const Machine& m, const Involution& inv, TransitionId t) {
+  const Transition& tr = m.transition(t);
+  return "condition 2 of Def. 2.2.4 fails: transition (" + m.state_name(tr.from) + ", " + tr.dx.get_str() + ", " +
+         tr.dy.get_str() + ", " + m.state_name(tr.to) + ") has no image (" + m.state_name(inv[tr.from]) + ", " +
+         BigInt(-tr.dx).get_str() + ", " + BigInt(-tr.dy).get_str() + ", " + m.state_name(inv[tr.to]) + ")";
+}
+
+// Condition 2 with big weights: every image looked up in the hash index.
+bool images_by_index(const Machine& m, const Involution& inv, InvolutionCheck& out) {
+  const TransitionIndex index(m);
+  for (TransitionId t = 0; t < m.transition_count(); ++t) {
+    const Transition& tr = m.transition(t);
+    auto u = index.find_negated(inv[tr.from], t, inv[tr.to]);
+    if (!u) {
+      out.reason = no_image_reason(m, inv, t);
+      return false;
+    }
+    out.image[t] = *u;
+  }
+  return true;
+}
+
+// Condition 2 with machine-integer weights, state by state on the flat layout: the image
+// (q'^T, -x, -y) of every edge of q must be an edge (target, x, y) of q^T. No hashing: a state
+// of degree d <= kDirect is matched by a direct scan of the (contiguous) edges of q^T, at most
+// kDirect comparisons per edge; a larger one by sorting both lists and merging, O(d log d).
+// Among repeated tuples the first transition is the image, as with the index.
+bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionCheck& out) {
+  constexpr std::uint32_t kDirect = 32;
+  struct Key {
+    std::uint32_t to;
+    std::int64_t dx, dy;
+    std::uint32_t edge;
+  };
+  auto before = [](const Key& a, const Key& b) {  // the tuple only
+    return a.to != b.to ? a.to < b.to : a.dx != b.dx ? a.dx < b.dx : a.dy < b.dy;
+  };
+  auto before_or_first = [&](const Key& a, const Key& b) {  // ties: the first transition first
+    return before(a, b) || (!before(b, a) && a.edge < b.edge);
+  };
+  std::vector<Key> images, edges;
+  for (StateId q = 0; q < f.states; ++q) {
+    const StateId p = inv[q];
+    const std::uint32_t q0 = f.out_begin[q], q1 = f.out_begin[q + 1], p0 = f.out_begin[p], p1 = f.out_begin[p + 1];
+    if (q1 - q0 <= kDirect && p1 - p0 <= kDirect) {
+      for (std::uint32_t e = q0; e < q1; ++e) {
+        const std::uint32_t to = static_cast<std::uint32_t>(inv[f.to[e]]);
+        const std::int64_t dx = -f.dx[e], dy = -f.dy[e];
+        std::uint32_t u = p0;
+        while (u < p1 && !(f.to[u] == to && f.dx[u] == dx && f.dy[u] == dy)) ++u;
+        if (u == p1) {
+          out.reason = no_image_reason(*f.machine, inv, f.id[e]);
+          return false;
+        }
+        out.image[f.id[e]] = f.id[u];
+      }
+      continue;
+    }
+    images.clear();
+    edges.clear();
+    for (std::uint32_t e = q0; e < q1; ++e)
+      images.push_back(Key{static_cast<std::uint32_t>(inv[f.to[e]]), -f.dx[e], -f.dy[e], e});
+    for (std::uint32_t e = p0; e < p1; ++e) edges.push_back(Key{f.to[e], f.dx[e], f.dy[e], e});
+    std::sort(images.begin(), images.end(), before);
+    std::sort(edges.begin(), edges.end(), before_or_first);
+    std::size_t j = 0;
+    for (const Key& image : images) {
+      while (j < edges.size() && before(edges[j], image)) ++j;
+      if (j == edges.size() || before(image, edges[j])) {
+        out.reason = no_image_reason(*f.machine, inv, f.id[image.edge]);
+        return false;
+      }
+      out.image[f.id[image.edge]] = f.id[edges[j].edge];
+    }
+  }
+  return true;
+}
+}  // namespace
+
+InvolutionCheck check_involution(const Machine& m, const Involution& inv) { return check_involution(FlatMachine(m), inv); }
+
+InvolutionCheck check_involution(const FlatMachine& f, const Involution& inv) {
+  const Machine& m = *f.machine;
   InvolutionCheck out;
   if (inv.size() != m.state_count()) {
     out.reason = "the involution has " + std::to_string(inv.size()) + " images for " +
@@ -118,22 +201,9 @@ InvolutionCheck check_involution(const Machine& m, const Involution& inv) {
       return out;
     }
   }
-  const TransitionIndex index(m);
   out.image.resize(m.transition_count());
-  for (TransitionId t = 0; t < m.transition_count(); ++t) {
-    const Transition& tr = m.transition(t);
-    auto u = index.find_negated(inv[tr.from], t, inv[tr.to]);
-    if (!u) {
-      out.reason = "condition 2 of Def. 2.2.4 fails: transition (" + m.state_name(tr.from) + ", " + tr.dx.get_str() +
-                   ", " + tr.dy.get_str() + ", " + m.state_name(tr.to) + ") has no image (" +
-                   m.state_name(inv[tr.from]) + ", " + BigInt(-tr.dx).get_str() + ", " + BigInt(-tr.dy).get_str() +
-                   ", " + m.state_name(inv[tr.to]) + ")";
-      out.image.clear();
-      return out;
-    }
-    out.image[t] = *u;
-  }
-  out.ok = true;
+  out.ok = f.small ? images_by_merge(f, inv, out) : images_by_index(m, inv, out);
+  if (!out.ok) out.image.clear();
   return out;
 }
 

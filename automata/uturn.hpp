@@ -3,7 +3,7 @@
 //   1. (q^T)^T = q,
 //   2. (q, x, y, q') in T  implies  (q^T, -x, -y, q'^T) in T,
 //   3. q ->*_(0,0) q^T for every state q.
-// Conditions 1 and 2 are checked exactly in linear time (a hash index of the transitions).
+// Conditions 1 and 2 are checked exactly, state by state on the flat layout.
 // Condition 3 is a reachability question per state, asked to the Automata I engine (smt).
 // Without a given involution, search_involution looks for one satisfying 1 and 2 (see
 // docs/automata-ii.md: signature pruning, then backtracking with propagation; exponential in
@@ -15,6 +15,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "automata/flat_machine.hpp"
 #include "automata/machine.hpp"
 #include "automata/witness.hpp"
 
@@ -57,7 +58,10 @@ struct InvolutionCheck {
   std::string reason;  // the first violated condition, naming states / the transition
   std::vector<TransitionId> image;
 };
+// Machine-integer weights: a sorted merge per state on the flat layout (no hashing); big
+// weights: the hash index above.
 InvolutionCheck check_involution(const Machine& machine, const Involution& involution);
+InvolutionCheck check_involution(const FlatMachine& machine, const Involution& involution);
 
 struct InvolutionSearch {
   std::optional<Involution> involution;  // satisfies conditions 1 and 2
