@@ -209,8 +209,6 @@ Coordinate sheared_coordinate(const Machine& m, const SmallWeights& small, const
 }
 }  // namespace
 
-}  // namespace
-
 UniversalResult decide_universal(const Machine& m, StateId q0) {
   const auto start = std::chrono::steady_clock::now();
   UniversalResult r;

@@ -1,14 +1,20 @@
 // Universal reachability (Thm 2.2.2, App. A): time per transition against machine size, beside
-// two baselines measured in the same binary:
+// baselines measured in the same binary:
 //   - Scan: one pass reading every transition's two big integers (the floor of any algorithm
 //     that looks at its input); compare the `transitions_per_s` counters of both.
+//   - AppendixABaseline: the implementation before the flat layout (bench/automata/
+//     app_a_baseline.cpp); BM_FlatVsBaseline times both and the scan in every iteration and
+//     reports `speedup` = baseline / flat and `ratio_to_scan` = flat / scan.
 //   - NineQueries: the 9 reachability queries of §2.2 with the smt engine, at small sizes;
 //     its counter `appendix_a_ms` is App. A on the same machine, `ratio` = queries / App. A.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <map>
 
+#include "automata/flat_machine.hpp"
 #include "automata/reach.hpp"
+#include "bench/automata/app_a_baseline.hpp"
 #include "automata/universal.hpp"
 #include "automata/uturn_random.hpp"
 
@@ -27,27 +33,70 @@ const RandomUturnMachine& machine_of_size(std::size_t n) {
   return cache.emplace(n, random_uturn_machine(spec, rng)).first->second;
 }
 
+// Thread CPU time: on a loaded machine, wall-clock time counts the other processes too.
+double thread_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double scan_seconds(const Machine& m) {
-  const auto t0 = std::chrono::steady_clock::now();
-  long parity = 0;
-  for (const Transition& t : m.transitions()) parity += mpz_odd_p(t.dx.get_mpz_t()) + mpz_odd_p(t.dy.get_mpz_t());
-  benchmark::DoNotOptimize(parity);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double t0 = thread_seconds();
+  benchmark::DoNotOptimize(scan_weights(m));
+  return thread_seconds() - t0;
+}
+
+// What app-a-linear times: the flat layout, conditions 1-2 and steps 1-4.
+bool appendix_a(const RandomUturnMachine& rm) {
+  const FlatMachine flat(rm.machine);
+  return check_involution(flat, rm.involution).ok && decide_universal(flat, 0).universal;
+}
+bool appendix_a_baseline(const RandomUturnMachine& rm) {
+  return baseline::check_involution(rm.machine, rm.involution) && baseline::decide_universal(rm.machine, 0).universal;
+}
+
+template <class F>
+double seconds_of(F&& f) {
+  const double t0 = thread_seconds();
+  benchmark::DoNotOptimize(f());
+  return thread_seconds() - t0;
 }
 
 void BM_AppendixA(benchmark::State& state) {
   const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
-  for (auto _ : state) {
-    const InvolutionCheck c = check_involution(rm.machine, rm.involution);
-    const UniversalResult r = decide_universal(rm.machine, 0);
-    benchmark::DoNotOptimize(c.ok);
-    benchmark::DoNotOptimize(r.universal);
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(appendix_a(rm));
   const double n = static_cast<double>(rm.machine.transition_count());
   state.counters["transitions"] = n;
   state.counters["transitions_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_AppendixA)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+
+void BM_AppendixABaseline(benchmark::State& state) {
+  const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(appendix_a_baseline(rm));
+  state.counters["transitions_per_s"] =
+      benchmark::Counter(static_cast<double>(rm.machine.transition_count()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_AppendixABaseline)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+
+// Flat, baseline and scan on the same machine in every iteration: the ratios are taken from
+// the same moments of a possibly loaded machine.
+void BM_FlatVsBaseline(benchmark::State& state) {
+  const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
+  double flat = 0, old = 0, scan = 0;
+  for (auto _ : state) {
+    flat += seconds_of([&] { return appendix_a(rm); });
+    old += seconds_of([&] { return appendix_a_baseline(rm); });
+    scan += scan_seconds(rm.machine);
+  }
+  const double n = static_cast<double>(rm.machine.transition_count()) * static_cast<double>(state.iterations());
+  state.counters["flat_ns_per_transition"] = flat / n * 1e9;
+  state.counters["baseline_ns_per_transition"] = old / n * 1e9;
+  state.counters["scan_ns_per_transition"] = scan / n * 1e9;
+  state.counters["speedup"] = old / flat;
+  state.counters["ratio_to_scan"] = flat / scan;
+}
+BENCHMARK(BM_FlatVsBaseline)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
 
 void BM_Scan(benchmark::State& state) {
   const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
