@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 
 #include "support/error.hpp"
 
@@ -15,23 +16,71 @@ bool fits_62_bits(const BigInt& v) {
 }
 }  // namespace
 
+namespace {
+// Stable least-significant-digit radix sort of `records` by a state id below `states`, in
+// digits of at most 11 bits: every scatter writes to at most 2048 places at a time, whose
+// cache lines stay resident, where a one-pass counting sort by state would write to one place
+// per state (a cache miss per record once the machine outgrows the caches).
+template <class Record, class Key>
+void sort_by_state(std::vector<Record>& records, std::size_t states, Key key) {
+  unsigned bits = 1;
+  while ((std::size_t(1) << bits) < states) ++bits;
+  const unsigned passes = (bits + 10) / 11, digit = (bits + passes - 1) / passes;
+  const std::uint32_t mask = (std::uint32_t(1) << digit) - 1;
+  std::vector<Record> buffer(records.size());
+  std::vector<std::uint32_t> next(std::size_t(1) << digit);
+  for (unsigned pass = 0, shift = 0; pass < passes; ++pass, shift += digit) {
+    std::fill(next.begin(), next.end(), 0);
+    for (const Record& r : records) ++next[(key(r) >> shift) & mask];
+    std::uint32_t sum = 0;
+    for (std::uint32_t& c : next) sum += std::exchange(c, sum);
+    for (const Record& r : records) buffer[next[(key(r) >> shift) & mask]++] = r;
+    records.swap(buffer);
+  }
+}
+
+struct OutRecord {
+  std::uint32_t from, to, id;
+  std::uint8_t parity;
+  std::int64_t dx, dy;
+};
+struct InRecord {
+  std::uint32_t to, from;
+};
+}  // namespace
+
 FlatMachine::FlatMachine(const Machine& m) : machine(&m), states(m.state_count()) {
   const auto& ts = m.transitions();
   const std::size_t n = ts.size();
   ensure(n < std::numeric_limits<std::uint32_t>::max() && states < (std::size_t(1) << 30),
          "FlatMachine: more than 2^32 transitions or 2^30 states");
-  // Pass 1 counts the degrees (and whether every weight fits), pass 2 places the edges.
+  // One pass over the machine (the only one that follows GMP's limb pointers), in transition
+  // order; then the edges sorted by source (and, for the reverse adjacency, by target).
+  std::vector<OutRecord> out(n);
+  std::vector<InRecord> in(n);
   out_begin.assign(states + 1, 0);
   in_begin.assign(states + 1, 0);
-  for (const Transition& t : ts) {
-    ++out_begin[t.from + 1];
-    ++in_begin[t.to + 1];
-    small = small && fits_62_bits(t.dx) && fits_62_bits(t.dy);
+  for (std::size_t t = 0; t < n; ++t) {
+    const Transition& tr = ts[t];
+    const mpz_srcptr x = tr.dx.get_mpz_t(), y = tr.dy.get_mpz_t();
+    OutRecord& r = out[t];
+    r.from = static_cast<std::uint32_t>(tr.from);
+    r.to = static_cast<std::uint32_t>(tr.to);
+    r.id = static_cast<std::uint32_t>(t);
+    r.parity = static_cast<std::uint8_t>(mpz_odd_p(x) | (mpz_odd_p(y) << 1));
+    small = small && fits_62_bits(tr.dx) && fits_62_bits(tr.dy);
+    r.dx = small ? mpz_get_si(x) : 0;
+    r.dy = small ? mpz_get_si(y) : 0;
+    in[t] = InRecord{r.to, r.from};
+    ++out_begin[tr.from + 1];
+    ++in_begin[tr.to + 1];
   }
   for (std::size_t q = 0; q < states; ++q) {
     out_begin[q + 1] += out_begin[q];
     in_begin[q + 1] += in_begin[q];
   }
+  sort_by_state(out, states, [](const OutRecord& r) { return r.from; });
+  sort_by_state(in, states, [](const InRecord& r) { return r.to; });
   to.resize(n);
   id.resize(n);
   parity.resize(n);
@@ -40,20 +89,17 @@ FlatMachine::FlatMachine(const Machine& m) : machine(&m), states(m.state_count()
     dx.resize(n);
     dy.resize(n);
   }
-  std::vector<std::uint32_t> out_fill(out_begin.begin(), out_begin.end() - 1);
-  std::vector<std::uint32_t> in_fill(in_begin.begin(), in_begin.end() - 1);
-  for (std::size_t t = 0; t < n; ++t) {
-    const Transition& tr = ts[t];
-    const std::uint32_t e = out_fill[tr.from]++;
-    to[e] = static_cast<std::uint32_t>(tr.to);
-    id[e] = static_cast<std::uint32_t>(t);
-    parity[e] = static_cast<std::uint8_t>(mpz_odd_p(tr.dx.get_mpz_t()) | (mpz_odd_p(tr.dy.get_mpz_t()) << 1));
-    if (small) {
-      dx[e] = tr.dx.get_si();
-      dy[e] = tr.dy.get_si();
-    }
-    in_from[in_fill[tr.to]++] = static_cast<std::uint32_t>(tr.from);
+  for (std::size_t e = 0; e < n; ++e) {
+    to[e] = out[e].to;
+    id[e] = out[e].id;
+    parity[e] = out[e].parity;
+    in_from[e] = in[e].from;
   }
+  if (small)
+    for (std::size_t e = 0; e < n; ++e) {
+      dx[e] = out[e].dx;
+      dy[e] = out[e].dy;
+    }
 }
 
 StateId FlatMachine::from(std::uint32_t edge) const {

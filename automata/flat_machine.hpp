@@ -2,8 +2,9 @@
 // A machine laid out for the linear-time passes of App. A (Thm 2.2.2) and of conditions 1-2 of
 // Def. 2.2.4: the transitions grouped by source state in compressed sparse rows, with flat
 // arrays of targets, weights and parities in that order (a breadth-first search reads its
-// edges contiguously), and the reverse adjacency. Built in two passes over the machine (count,
-// then place), with no hashing and no allocation per transition.
+// edges contiguously), and the reverse adjacency. Built in one pass over the machine and a
+// radix sort by state (digits of <= 11 bits, so that its scatters stay in the caches), with no
+// hashing and no allocation per transition.
 #include <cstdint>
 #include <vector>
 

@@ -86,19 +86,23 @@ struct Coordinate {
 // must be (q1^even, q2^odd).)
 std::vector<std::uint32_t> doubled_search(const FlatMachine& f, StateId q0, const Coordinate& w, bool stop_at_odd) {
   std::vector<std::uint32_t> parent(2 * f.states, kUnseen), queue;
+  std::vector<std::uint64_t> seen((2 * f.states + 63) / 64, 0);  // a bit per vertex: stays in the caches
   queue.reserve(2 * f.states);
-  parent[2 * q0] = kRoot;
-  queue.push_back(static_cast<std::uint32_t>(2 * q0));
-  const std::uint32_t odd_root = static_cast<std::uint32_t>(2 * q0 + 1);
+  const std::uint32_t root = static_cast<std::uint32_t>(2 * q0), odd_root = root + 1;
+  parent[root] = kRoot;
+  seen[root / 64] |= std::uint64_t(1) << (root % 64);
+  queue.push_back(root);
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::uint32_t v = queue[head], q = v >> 1, side = v & 1u;
     for (std::uint32_t e = f.out_begin[q], end = f.out_begin[q + 1]; e < end; ++e) {
       const std::uint32_t u = 2 * f.to[e] + (side ^ w.odd(e));
-      if (parent[u] != kUnseen) continue;
+      const std::uint64_t bit = std::uint64_t(1) << (u % 64);
+      if (seen[u / 64] & bit) continue;
+      seen[u / 64] |= bit;
       parent[u] = e;
       queue.push_back(u);
     }
-    if (stop_at_odd && parent[odd_root] != kUnseen) break;
+    if (stop_at_odd && (seen[odd_root / 64] >> (odd_root % 64) & 1)) break;
   }
   return parent;
 }

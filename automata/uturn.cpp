@@ -160,7 +160,7 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
           out.reason = no_image_reason(*f.machine, inv, f.id[e]);
           return false;
         }
-        out.image[f.id[e]] = f.id[u];
+        out.edge_image[e] = u;
       }
       continue;
     }
@@ -178,14 +178,26 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
         out.reason = no_image_reason(*f.machine, inv, f.id[image.edge]);
         return false;
       }
-      out.image[f.id[image.edge]] = f.id[edges[j].edge];
+      out.edge_image[image.edge] = edges[j].edge;
     }
   }
   return true;
 }
 }  // namespace
 
-InvolutionCheck check_involution(const Machine& m, const Involution& inv) { return check_involution(FlatMachine(m), inv); }
+InvolutionCheck check_involution(const Machine& m, const Involution& inv) {
+  const FlatMachine flat(m);
+  InvolutionCheck check = check_involution(flat, inv);
+  image_by_transition(flat, check);
+  return check;
+}
+
+void image_by_transition(const FlatMachine& f, InvolutionCheck& check) {
+  if (!check.ok || check.edge_image.empty()) return;
+  check.image.resize(f.edges());
+  for (std::uint32_t e = 0; e < f.edges(); ++e) check.image[f.id[e]] = f.id[check.edge_image[e]];
+  check.edge_image.clear();
+}
 
 InvolutionCheck check_involution(const FlatMachine& f, const Involution& inv) {
   const Machine& m = *f.machine;
@@ -201,9 +213,14 @@ InvolutionCheck check_involution(const FlatMachine& f, const Involution& inv) {
       return out;
     }
   }
-  out.image.resize(m.transition_count());
-  out.ok = f.small ? images_by_merge(f, inv, out) : images_by_index(m, inv, out);
-  if (!out.ok) out.image.clear();
+  if (f.small) {
+    out.edge_image.resize(f.edges());
+    out.ok = images_by_merge(f, inv, out);
+  } else {
+    out.image.resize(m.transition_count());
+    out.ok = images_by_index(m, inv, out);
+  }
+  if (!out.ok) out.image.clear(), out.edge_image.clear();
   return out;
 }
 

@@ -57,11 +57,16 @@ struct InvolutionCheck {
   bool ok = false;
   std::string reason;  // the first violated condition, naming states / the transition
   std::vector<TransitionId> image;
+  // From the FlatMachine overload with machine-integer weights: the image by edge of the flat
+  // layout (written in edge order; `image` is then empty, image_by_transition converts).
+  std::vector<std::uint32_t> edge_image;
 };
 // Machine-integer weights: a sorted merge per state on the flat layout (no hashing); big
 // weights: the hash index above.
 InvolutionCheck check_involution(const Machine& machine, const Involution& involution);
 InvolutionCheck check_involution(const FlatMachine& machine, const Involution& involution);
+// Fills check.image from check.edge_image (no-op when image is already there).
+void image_by_transition(const FlatMachine& machine, InvolutionCheck& check);
 
 struct InvolutionSearch {
   std::optional<Involution> involution;  // satisfies conditions 1 and 2
