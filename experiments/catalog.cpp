@@ -34,6 +34,7 @@ std::vector<support::Claim> all_claims() {
 std::vector<support::Experiment> all_experiments() {
   std::vector<support::Experiment> experiments;
   append(experiments, bounds::experiments());
+  append(experiments, reductions::subset_sum_experiments());
   return experiments;
 }
 

@@ -9,6 +9,7 @@
 #include "support/csv.hpp"
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
+#include "support/rng.hpp"
 
 namespace footlab::reductions {
 
@@ -119,6 +120,53 @@ std::vector<support::Claim> subset_sum_claims() {
                          "(q_p, b, 0) is reachable from (q0, 0, 0) in the machine of Fig. 2.5 iff the SUBSET-SUM "
                          "instance ({a_1..a_p}, b) has a solution; reachability is NP-complete",
                          run_thm_221}};
+}
+
+std::vector<support::Experiment> subset_sum_experiments() {
+  support::Experiment reach;
+  reach.name = "subset-sum.reach";
+  reach.description =
+      "A random SUBSET-SUM instance reduced to the machine of Fig. 2.5 and decided by the smt engine within a budget "
+      "of Z3 resource units and a time limit; an exhausted limit is the answer unknown";
+  reach.defaults = {{"items", 16}, {"bits", 256}, {"target", "random"}, {"budget", 5000000}, {"time_limit", 0.0}};
+  reach.run = [](const support::JsonField& params, std::uint64_t seed) {
+    const std::int64_t items = params["items"].as_int64(), bits = params["bits"].as_int64();
+    if (items < 1 || items > 200) params["items"].fail("must be in 1..200");
+    if (bits < 1 || bits > 4096) params["bits"].fail("must be in 1..4096");
+    const std::string target = params["target"].as_string();
+    if (target != "random" && target != "planted") params["target"].fail("expected random or planted");
+    const std::int64_t budget = params["budget"].as_int64();
+    if (budget < 0) params["budget"].fail("must be >= 0 (0: no budget)");
+    const double time_limit = params["time_limit"].as_double();
+    if (time_limit < 0) params["time_limit"].fail("must be >= 0 seconds (0: no limit)");
+    support::Rng rng(seed);
+    auto random_number = [&] {  // uniform in [0, 2^bits)
+      BigInt v = 0;
+      for (std::int64_t done = 0; done < bits; done += 32) v = (v << 32) + static_cast<unsigned long>(rng.next() >> 32);
+      return BigInt(v % (BigInt(1) << static_cast<unsigned long>(bits)));
+    };
+    SubsetSumInstance in;
+    BigInt total = 0, planted = 0;
+    for (std::int64_t i = 0; i < items; ++i) {
+      in.items.push_back(random_number());
+      total += in.items.back();
+      if (rng.coin(0.5)) planted += in.items.back();
+    }
+    in.target = target == "planted" ? planted : BigInt(random_number() % (total + 1));
+    const SubsetSumReduction red = reduce_subset_sum(in);
+    automata::ReachQuery q{&red.machine, red.source, red.target};
+    q.budget = static_cast<std::uint64_t>(budget);
+    q.time_limit = time_limit;
+    const automata::ReachResult r = automata::reach(q);
+    support::Json metrics = {{"answer", automata::answer_text(r)},
+                             {"unknown", r.unknown ? 1 : 0},
+                             {"resources", r.stats.resources},
+                             {"seconds", r.stats.seconds}};
+    metrics["agrees"] = nullptr;
+    if (!r.unknown && items <= 36) metrics["agrees"] = solve_subset_sum(in).yes == r.reachable ? 1 : 0;
+    return metrics;
+  };
+  return {reach};
 }
 
 }  // namespace footlab::reductions

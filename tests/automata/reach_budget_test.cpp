@@ -109,5 +109,34 @@ TEST(ReachBudgetCli, UnknownIsPrintedAsSuch) {
   EXPECT_NE(r.err.find("--budget"), std::string::npos) << r.err;
 }
 
+// The sweep experiment subset-sum.reach counts an exhausted budget as unknown, run by run.
+TEST(ReachBudgetCli, SweepCountsUnknownRuns) {
+  const std::string config = testing::temp_file("ss.yaml", "experiment: subset-sum.reach\nseeds: 2\n"
+                                                           "grid:\n  items: [3, 24]\n"
+                                                           "params:\n  bits: 256\n  budget: 100000\n");
+  const std::string out = testing::temp_file("ss-out", "") + "-dir";
+  const auto r = footlab::testing::run_cli("sweep " + config + " --out " + out + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string runs = footlab::testing::slurp(out + "/runs.jsonl");
+  std::size_t unknown = 0, decided = 0, lines = 0;
+  for (std::size_t at = 0, end; (end = runs.find('\n', at)) != std::string::npos; at = end + 1, ++lines) {
+    const support::Json run = support::parse_json(runs.substr(at, end - at), "runs.jsonl");
+    const support::Json& m = run["metrics"];
+    const std::int64_t items = run["params"]["items"].get<std::int64_t>();
+    if (m["answer"] == "unknown") {
+      ++unknown;
+      EXPECT_EQ(items, 24) << runs;
+      EXPECT_EQ(m["unknown"], 1);
+      EXPECT_TRUE(m["agrees"].is_null());
+    } else {
+      ++decided;
+      EXPECT_EQ(m["agrees"], 1) << runs;
+    }
+  }
+  EXPECT_EQ(lines, 4u);
+  EXPECT_EQ(unknown, 2u);
+  EXPECT_EQ(decided, 2u);
+}
+
 }  // namespace
 }  // namespace footlab::automata
