@@ -30,6 +30,9 @@ ReachResult reach(const ReachQuery& query) {
   result.stats.engine = query.engine;
   ensure(result.reachable == result.witness.has_value(), "reach: witness present iff reachable");
   ensure(!result.unknown || (!result.reachable && !result.certificate), "reach: an unknown answer with a certificate");
+  // Without a limit the engine must decide: callers that set none never see unknown.
+  ensure(!result.unknown || query.budget > 0 || query.time_limit > 0,
+         "reach: Z3 answered unknown without a limit (" + result.unknown_reason + ")");
   if (result.certificate) {
     ensure(!result.reachable, "reach: a certificate of unreachability on a reachable answer");
     const CertificateCheck check = check_unreachability(m, query.source, query.target, *result.certificate);

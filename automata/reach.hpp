@@ -67,7 +67,8 @@ struct ReachStats {
 
 struct ReachResult {
   bool reachable = false;
-  // The limit of the query ran out first: neither reachable nor unreachable was established.
+  // The limit of the query ran out first (or Z3 gave up under a limit): neither reachable nor
+  // unreachable was established. Never set for a query without a limit (an InternalError then).
   bool unknown = false;
   std::string unknown_reason;
   std::optional<Witness> witness;  // present iff reachable, already replayed
