@@ -105,7 +105,102 @@ std::optional<TransitionId> TransitionIndex::find_negated(StateId from, Transiti
   return find(from, -tr.dx, -tr.dy, to);
 }
 
+namespace {
+std::string no_image_reason(const Machine& m, const Involution& inv, TransitionId t) {
+  const Transition& tr = m.transition(t);
+  return "condition 2 of Def. 2.2.4 fails: transition (" + m.state_name(tr.from) + ", " + tr.dx.get_str() + ", " +
+         tr.dy.get_str() + ", " + m.state_name(tr.to) + ") has no image (" + m.state_name(inv[tr.from]) + ", " +
+         BigInt(-tr.dx).get_str() + ", " + BigInt(-tr.dy).get_str() + ", " + m.state_name(inv[tr.to]) + ")";
+}
+
+// Condition 2 with big weights: every image looked up in the hash index.
+bool images_by_index(const Machine& m, const Involution& inv, InvolutionCheck& out) {
+  const TransitionIndex index(m);
+  for (TransitionId t = 0; t < m.transition_count(); ++t) {
+    const Transition& tr = m.transition(t);
+    auto u = index.find_negated(inv[tr.from], t, inv[tr.to]);
+    if (!u) {
+      out.reason = no_image_reason(m, inv, t);
+      return false;
+    }
+    out.image[t] = *u;
+  }
+  return true;
+}
+
+// Condition 2 with machine-integer weights, state by state on the flat layout: the image
+// (q'^T, -x, -y) of every edge of q must be an edge (target, x, y) of q^T. No hashing: a state
+// of degree d <= kDirect is matched by a direct scan of the (contiguous) edges of q^T, at most
+// kDirect comparisons per edge; a larger one by sorting both lists and merging, O(d log d).
+// Among repeated tuples the first transition is the image, as with the index.
+bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionCheck& out) {
+  constexpr std::uint32_t kDirect = 32;
+  struct Key {
+    std::uint32_t to;
+    std::int64_t dx, dy;
+    std::uint32_t edge;
+  };
+  auto before = [](const Key& a, const Key& b) {  // the tuple only
+    return a.to != b.to ? a.to < b.to : a.dx != b.dx ? a.dx < b.dx : a.dy < b.dy;
+  };
+  auto before_or_first = [&](const Key& a, const Key& b) {  // ties: the first transition first
+    return before(a, b) || (!before(b, a) && a.edge < b.edge);
+  };
+  std::vector<Key> images, edges;
+  for (StateId q = 0; q < f.states; ++q) {
+    const StateId p = inv[q];
+    const std::uint32_t q0 = f.out_begin[q], q1 = f.out_begin[q + 1], p0 = f.out_begin[p], p1 = f.out_begin[p + 1];
+    if (q1 - q0 <= kDirect && p1 - p0 <= kDirect) {
+      for (std::uint32_t e = q0; e < q1; ++e) {
+        const std::uint32_t to = static_cast<std::uint32_t>(inv[f.to[e]]);
+        const std::int64_t dx = -f.dx[e], dy = -f.dy[e];
+        std::uint32_t u = p0;
+        while (u < p1 && !(f.to[u] == to && f.dx[u] == dx && f.dy[u] == dy)) ++u;
+        if (u == p1) {
+          out.reason = no_image_reason(*f.machine, inv, f.id[e]);
+          return false;
+        }
+        out.edge_image[e] = u;
+      }
+      continue;
+    }
+    images.clear();
+    edges.clear();
+    for (std::uint32_t e = q0; e < q1; ++e)
+      images.push_back(Key{static_cast<std::uint32_t>(inv[f.to[e]]), -f.dx[e], -f.dy[e], e});
+    for (std::uint32_t e = p0; e < p1; ++e) edges.push_back(Key{f.to[e], f.dx[e], f.dy[e], e});
+    std::sort(images.begin(), images.end(), before);
+    std::sort(edges.begin(), edges.end(), before_or_first);
+    std::size_t j = 0;
+    for (const Key& image : images) {
+      while (j < edges.size() && before(edges[j], image)) ++j;
+      if (j == edges.size() || before(image, edges[j])) {
+        out.reason = no_image_reason(*f.machine, inv, f.id[image.edge]);
+        return false;
+      }
+      out.edge_image[image.edge] = edges[j].edge;
+    }
+  }
+  return true;
+}
+}  // namespace
+
 InvolutionCheck check_involution(const Machine& m, const Involution& inv) {
+  const FlatMachine flat(m);
+  InvolutionCheck check = check_involution(flat, inv);
+  image_by_transition(flat, check);
+  return check;
+}
+
+void image_by_transition(const FlatMachine& f, InvolutionCheck& check) {
+  if (!check.ok || check.edge_image.empty()) return;
+  check.image.resize(f.edges());
+  for (std::uint32_t e = 0; e < f.edges(); ++e) check.image[f.id[e]] = f.id[check.edge_image[e]];
+  check.edge_image.clear();
+}
+
+InvolutionCheck check_involution(const FlatMachine& f, const Involution& inv) {
+  const Machine& m = *f.machine;
   InvolutionCheck out;
   if (inv.size() != m.state_count()) {
     out.reason = "the involution has " + std::to_string(inv.size()) + " images for " +
@@ -118,22 +213,14 @@ InvolutionCheck check_involution(const Machine& m, const Involution& inv) {
       return out;
     }
   }
-  const TransitionIndex index(m);
-  out.image.resize(m.transition_count());
-  for (TransitionId t = 0; t < m.transition_count(); ++t) {
-    const Transition& tr = m.transition(t);
-    auto u = index.find_negated(inv[tr.from], t, inv[tr.to]);
-    if (!u) {
-      out.reason = "condition 2 of Def. 2.2.4 fails: transition (" + m.state_name(tr.from) + ", " + tr.dx.get_str() +
-                   ", " + tr.dy.get_str() + ", " + m.state_name(tr.to) + ") has no image (" +
-                   m.state_name(inv[tr.from]) + ", " + BigInt(-tr.dx).get_str() + ", " + BigInt(-tr.dy).get_str() +
-                   ", " + m.state_name(inv[tr.to]) + ")";
-      out.image.clear();
-      return out;
-    }
-    out.image[t] = *u;
+  if (f.small) {
+    out.edge_image.resize(f.edges());
+    out.ok = images_by_merge(f, inv, out);
+  } else {
+    out.image.resize(m.transition_count());
+    out.ok = images_by_index(m, inv, out);
   }
-  out.ok = true;
+  if (!out.ok) out.image.clear(), out.edge_image.clear();
   return out;
 }
 
@@ -289,39 +376,31 @@ Path involute(const Path& path, const std::vector<TransitionId>& image) {
 
 void append(Path& to, const Path& from) { to.insert(to.end(), from.begin(), from.end()); }
 
-Path expand_witness(const Witness& w, std::uint64_t max_length, const std::string& what) {
-  if (w.expanded_length() > BigInt(static_cast<unsigned long>(max_length)))
-    throw InputError(what, "the path has " + w.expanded_length().get_str() + " transitions, more than " +
-                               std::to_string(max_length) + " that an explicit walk may hold");
-  Path out;
-  std::size_t next_cycle = 0;
-  for (std::size_t p = 0; p <= w.walk.size(); ++p) {
-    for (; next_cycle < w.cycles.size() && w.cycles[next_cycle].position == p; ++next_cycle) {
-      const CycleInsertion& c = w.cycles[next_cycle];
-      for (unsigned long r = 0; r < c.repetitions.get_ui(); ++r) append(out, c.cycle);
-    }
-    if (p < w.walk.size()) out.push_back(w.walk[p]);
-  }
-  return out;
-}
-
 UturnPaths::UturnPaths(const Machine& m, Involution inv) : machine_(&m), involution_(std::move(inv)) {
   InvolutionCheck check = check_involution(m, involution_);
   if (!check.ok) throw InputError("uturn", check.reason);
   image_ = std::move(check.image);
   cache_.resize(m.state_count());
+  explicit_.resize(m.state_count());
 }
 
-const Path& UturnPaths::at(StateId q) {
+const Witness& UturnPaths::at(StateId q) {
   if (cache_[q]) return *cache_[q];
-  if (involution_[q] == q) return cache_[q].emplace();
+  const StateId p = involution_[q];
+  if (p == q) return cache_[q].emplace();
+  if (cache_[p]) return cache_[q].emplace(involute(*cache_[p], image_));  // (q^T)^T = q
   ++queries_;
-  ReachQuery query{machine_, Configuration{q, 0, 0}, Configuration{involution_[q], 0, 0}};
+  ReachQuery query{machine_, Configuration{q, 0, 0}, Configuration{p, 0, 0}};
   ReachResult r = reach(query);
   if (!r.reachable)
-    throw InputError("uturn", "condition 3 of Def. 2.2.4 fails: " + machine_->state_name(involution_[q]) +
+    throw InputError("uturn", "condition 3 of Def. 2.2.4 fails: " + machine_->state_name(p) +
                                   " is not reachable from " + machine_->state_name(q) + " with displacement (0, 0)");
-  return cache_[q].emplace(expand_witness(*r.witness, 1'000'000, "uturn path of " + machine_->state_name(q)));
+  return cache_[q].emplace(std::move(*r.witness));
+}
+
+const Path& UturnPaths::explicit_at(StateId q, std::uint64_t max_length) {
+  if (!explicit_[q]) explicit_[q] = expand(at(q), max_length, "uturn path of " + machine_->state_name(q));
+  return *explicit_[q];
 }
 
 UturnReport check_uturn(const Machine& m, const std::optional<Involution>& given) {
@@ -357,9 +436,7 @@ UturnReport check_uturn(const Machine& m, const std::optional<Involution>& given
     }
     // (q^T)^T = q: the U-turn of q^T is the image of the one of q, so one query per pair.
     if (inv[q] < q && report.witnesses[inv[q]]) {
-      Witness w = *report.witnesses[inv[q]];
-      w.walk = involute(w.walk, check.image);
-      for (auto& c : w.cycles) c.cycle = involute(c.cycle, check.image);
+      Witness w = involute(*report.witnesses[inv[q]], check.image);
       const Configuration from{q, 0, 0}, to{inv[q], 0, 0};
       ensure(check_witness(m, from, to, w).ok, "check_uturn: the involuted U-turn path does not replay");
       report.witnesses[q] = std::move(w);

@@ -3,7 +3,7 @@
 //   1. (q^T)^T = q,
 //   2. (q, x, y, q') in T  implies  (q^T, -x, -y, q'^T) in T,
 //   3. q ->*_(0,0) q^T for every state q.
-// Conditions 1 and 2 are checked exactly in linear time (a hash index of the transitions).
+// Conditions 1 and 2 are checked exactly, state by state on the flat layout.
 // Condition 3 is a reachability question per state, asked to the Automata I engine (smt).
 // Without a given involution, search_involution looks for one satisfying 1 and 2 (see
 // docs/automata-ii.md: signature pruning, then backtracking with propagation; exponential in
@@ -15,6 +15,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "automata/flat_machine.hpp"
 #include "automata/machine.hpp"
 #include "automata/witness.hpp"
 
@@ -56,8 +57,16 @@ struct InvolutionCheck {
   bool ok = false;
   std::string reason;  // the first violated condition, naming states / the transition
   std::vector<TransitionId> image;
+  // From the FlatMachine overload with machine-integer weights: the image by edge of the flat
+  // layout (written in edge order; `image` is then empty, image_by_transition converts).
+  std::vector<std::uint32_t> edge_image;
 };
+// Machine-integer weights: a sorted merge per state on the flat layout (no hashing); big
+// weights: the hash index above.
 InvolutionCheck check_involution(const Machine& machine, const Involution& involution);
+InvolutionCheck check_involution(const FlatMachine& machine, const Involution& involution);
+// Fills check.image from check.edge_image (no-op when image is already there).
+void image_by_transition(const FlatMachine& machine, InvolutionCheck& check);
 
 struct InvolutionSearch {
   std::optional<Involution> involution;  // satisfies conditions 1 and 2
@@ -76,20 +85,22 @@ Involution read_involution(const Machine& machine, const std::filesystem::path& 
 std::optional<Involution> machine_involution(const Machine& machine, const std::string& where);
 support::Json involution_to_json(const Machine& machine, const Involution& involution);
 
-// The image of a walk under the involution: q -> q' with (x, y) becomes q^T -> q'^T with (-x, -y).
+// The image of an explicit walk under the involution: q -> q' with (x, y) becomes q^T -> q'^T
+// with (-x, -y). (Compressed witnesses: involute in automata/witness.hpp.)
 Path involute(const Path& path, const std::vector<TransitionId>& image);
 void append(Path& to, const Path& from);
-// Expands a compressed witness into an explicit walk; InputError naming `what` if the walk
-// would have more than `max_length` transitions.
-Path expand_witness(const Witness& witness, std::uint64_t max_length, const std::string& what);
 
-// The paths of condition 3, asked lazily (one smt query per state, cached). The empty walk
-// when q^T = q. A state whose U-turn is unreachable is an InputError: the machine was said to
-// have the U-turn property and it does not.
+// The paths of condition 3, asked lazily (one smt query per pair {q, q^T}, cached; the path of
+// q^T is the image of the path of q), kept compressed: a U-turn path may need more transitions
+// than any memory holds. The empty walk when q^T = q. A state whose U-turn is unreachable is
+// an InputError: the machine was said to have the U-turn property and it does not.
 class UturnPaths {
  public:
   UturnPaths(const Machine& machine, Involution involution);
-  const Path& at(StateId q);
+  const Witness& at(StateId q);
+  // The explicit walk of at(q), for constructions that must follow it step by step (App. C);
+  // InputError naming the state if it has more than `max_length` transitions.
+  const Path& explicit_at(StateId q, std::uint64_t max_length = 1'000'000);
   bool has(StateId q) const { return cache_[q].has_value(); }
   const Involution& involution() const { return involution_; }
   const std::vector<TransitionId>& image() const { return image_; }
@@ -99,7 +110,8 @@ class UturnPaths {
   const Machine* machine_;
   Involution involution_;
   std::vector<TransitionId> image_;
-  std::vector<std::optional<Path>> cache_;
+  std::vector<std::optional<Witness>> cache_;
+  std::vector<std::optional<Path>> explicit_;
   std::uint64_t queries_ = 0;
 };
 
