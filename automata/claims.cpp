@@ -9,6 +9,7 @@
 #include "support/figure.hpp"
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
+#include "support/text.hpp"
 
 namespace footlab::automata {
 
@@ -136,14 +137,14 @@ support::ClaimResult run_reach_scaling(const support::ClaimContext& ctx) {
   const double median_ratio = median(ratios);
   support::ClaimResult res;
   res.artifacts = {"reach-scaling.svg", "reach-scaling.csv", "reach-scaling-vs-bfs.csv"};
-  res.ours = "median " + support::format_number(median200) + " s at |Q| = 200; " + std::to_string(correct) + "/" +
-             std::to_string(n) + " answers as constructed; smt " + support::format_number(median_ratio) +
+  res.ours = "median " + support::format_measured(median200) + " s at |Q| = 200; " + std::to_string(correct) + "/" +
+             std::to_string(n) + " answers as constructed; smt " + support::format_measured(median_ratio) +
              "x faster than bfs at distance >= 10^4";
   res.comparisons = {
       {"median time of engine smt at |Q| = 200", "< 1 s (issue target; the thesis has no timing)",
-       support::format_number(median200) + " s"},
+       support::format_measured(median200) + " s"},
       {"answers equal to the construction", "all", std::to_string(correct) + "/" + std::to_string(n)},
-      {"bfs / smt time, targets >= 10^4 away", ">= 100x (issue target)", support::format_number(median_ratio) + "x"},
+      {"bfs / smt time, targets >= 10^4 away", ">= 100x (issue target)", support::format_measured(median_ratio) + "x"},
       {"smt and bfs agree (far targets)", "all", std::to_string(far_agree) + "/" + std::to_string(far)},
   };
   res.measured = {{"median_seconds_q200", median200}, {"correct", correct}, {"instances", n},

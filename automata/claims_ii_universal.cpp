@@ -17,6 +17,7 @@
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
 #include "support/rng.hpp"
+#include "support/text.hpp"
 
 namespace footlab::automata {
 
@@ -142,7 +143,7 @@ support::ClaimResult run_universal_claim(const support::ClaimContext& ctx) {
        std::to_string(agree) + "/" + std::to_string(n) + " equal"},
       {"universal / not universal", "-", std::to_string(universal) + " / " + std::to_string(n - universal)},
       {"witnesses for random targets (|x|,|y| ~ 2^256)", "exist", std::to_string(replayed) + "/" + std::to_string(witnesses) + " replay"},
-      {"time: App. A vs queries (total)", "linear vs NP", support::format_number(ours) + " s vs " + support::format_number(reference) + " s"},
+      {"time: App. A vs queries (total)", "linear vs NP", support::format_measured(ours) + " s vs " + support::format_measured(reference) + " s"},
       {"involution search (conditions 1-2)", "-", std::to_string(found) + "/" + std::to_string(n) + " found"}};
   const bool balanced = universal * 5 >= n && (n - universal) * 5 >= n;
   if (agree == n && replayed == witnesses && found == n) {
@@ -233,21 +234,21 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
   const double min_ratio = *std::min_element(ratio.begin(), ratio.end());
   res.measured = {{"sizes", xs},           {"seconds", ys},         {"ns_per_transition", per}, {"slope", slope},
                   {"spread", spread},      {"ratio_to_scan", ratio}, {"max_ratio_to_scan", max_ratio}};
-  res.ours = "slope " + support::format_number(std::round(slope * 100) / 100) + ", per-transition time within a factor " +
-             support::format_number(std::round(spread * 100) / 100) + " from " + std::to_string(sizes.front()) + " to " +
-             std::to_string(sizes.back()) + " transitions, " + support::format_number(std::round(min_ratio * 10) / 10) +
-             "-" + support::format_number(std::round(max_ratio * 10) / 10) + "x one scan of the input";
-  res.comparisons = {{"complexity", "O(|(Q,T)|_B) (Thm 2.2.2)", "log-log slope " + support::format_number(slope)},
-                     {"time per transition, max / min", "constant (target: within 1.5x)", support::format_number(spread)},
+  res.ours = "slope " + support::format_measured(slope) + ", per-transition time within a factor " +
+             support::format_measured(spread) + " from " + std::to_string(sizes.front()) + " to " +
+             std::to_string(sizes.back()) + " transitions, " + support::format_measured(min_ratio) +
+             "-" + support::format_measured(max_ratio) + "x one scan of the input";
+  res.comparisons = {{"complexity", "O(|(Q,T)|_B) (Thm 2.2.2)", "log-log slope " + support::format_measured(slope)},
+                     {"time per transition, max / min", "constant (target: within 1.5x)", support::format_measured(spread)},
                      {"time / one scan of the input (largest ratio)", "O(1) (target: within 20x)",
-                      support::format_number(max_ratio)},
+                      support::format_measured(max_ratio)},
                      {"time at the largest size", "10^6 transitions < 2 s (target)",
-                      support::format_number(ys.back()) + " s at " + std::to_string(static_cast<long long>(xs.back()))}};
+                      support::format_measured(ys.back()) + " s at " + std::to_string(static_cast<long long>(xs.back()))}};
   const bool ok = spread <= 1.5 && max_ratio <= 20 && (ctx.quick() || ys.back() < 2);
   res.verdict = ok ? support::Verdict::reproduced : support::Verdict::deviates;
   if (!ok)
-    res.reason = "time per transition varies by " + support::format_number(spread) + "x over the range (target 1.5x), " +
-                 "up to " + support::format_number(max_ratio) + "x one scan of the input (target 20x)";
+    res.reason = "time per transition varies by " + support::format_measured(spread) + "x over the range (target 1.5x), " +
+                 "up to " + support::format_measured(max_ratio) + "x one scan of the input (target 20x)";
   res.details = "Random U-turn machines with weights up to 10^6, one tenth as many states as transitions. Timed: the "
                 "flat layout of the machine (compressed sparse rows, automata/flat_machine.hpp), the exact check of "
                 "conditions 1-2 of Def. 2.2.4 (a sorted merge per state) and the four steps of Appendix A; thread CPU "
