@@ -44,14 +44,25 @@ collision:
   foot:  {box: [0.24, 0.14, 0.06], centre: [0.01, 0.0, 0.03]}
 
 # Gait parameters of the half-step generator (Ch. 4.2). All assumed unless stated.
+# Timing, with the pendulum's time constant 1/w = sqrt(z_c/g) = 0.286 s in view: a half-step is
+# [0, t1] still, [t1, t2] the ZMP shift (the whole CoM motion, at rest at both ends), [t2, T]
+# the swing (upward; the time reverse downward), t2 = T - t1. The ZMP of a rest-to-rest shift
+# of duration tau must leave [a, b] by (b - a) * 0.53 for tau = 3.5/w = 1.0 s (0.35 for 1.2 s,
+# 0.87 for 0.8 s, planners/wpg/lipm.hpp): with feet 0.19-0.22 m apart that is 5-6 cm beyond
+# the support foot's centre, inside the 7 cm half-width of the sole with the 1 cm margin below;
+# a shorter shift puts the ZMP off the sole. The swing (t1 = 0.5 s) keeps the raw swing foot
+# below 1.5 m/s for steps of 0.2 m. Costs of other choices: docs/wpg.md ("The gait").
 gait:
-  waist_height: 0.6487    # waist origin above the ground. assumed (HRP-2 half-sitting order)
+  waist_height: 0.62      # waist origin above the ground. assumed (HRP-2 half-sitting order; lowered
+                          # from 0.6487: at rest the feet land with the CoM above the other foot)
   z_c: 0.80               # CoM height of the linear inverted pendulum. assumed (HRP-2: ~0.8 m)
   g: 9.81                 # m/s^2
-  T: 1.0                  # half-step duration. assumed
-  t1: 0.35                # end of the first phase. assumed; t2 = T - t1 (§4.2.1)
+  T: 2.4                  # half-step duration. assumed (see above)
+  t1: 0.6                 # end of the first phase; t2 = T - t1 (§4.2.1). assumed (see above)
   via_y: 0.19             # |SF_y(T)|: lateral foot distance at the via-point postures. assumed
   via_z: 0.20             # SF_z(T): swing foot height at the via-point postures. assumed
-  lift_fraction: 0.25     # share of the swing during which the foot moves only vertically. assumed
+  h_clear: 0.05           # the swing foot moves horizontally only this high or higher. assumed
+  min_zmp_shift_gap: 0.3  # least time between two ZMP shifts under smoothing (Fig. 5.7). assumed
+  zmp_margin: 0.01        # the ZMP stays this far inside the support polygon. assumed
   max_swing_speed: 1.5    # bound on the swing foot speed under smoothing (m/s). assumed
   sample_dt: 0.005        # sampling step of trajectories (5 ms, §5.1.1 "discretized")

@@ -15,6 +15,8 @@ namespace footlab::planners::robot {
 const std::array<const char*, kLegJoints> kLegJointNames = {
     "hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"};
 
+double GaitParameters::omega() const { return std::sqrt(g / z_c); }
+
 std::string to_string(Side s) { return s == Side::left ? "left" : "right"; }
 
 namespace {
@@ -106,7 +108,7 @@ Robot load_robot(const std::filesystem::path& path) {
 
   const JsonField gait = root["gait"];
   gait.expect_keys({"waist_height", "z_c", "g", "T", "t1", "via_y", "via_z", "lift_fraction",
-                    "max_swing_speed", "sample_dt"});
+                    "max_swing_speed", "sample_dt", "h_clear", "min_zmp_shift_gap", "zmp_margin"});
   GaitParameters& G = r.gait;
   G.waist_height = positive(gait["waist_height"]);
   G.z_c = positive(gait["z_c"]);
@@ -116,8 +118,23 @@ Robot load_robot(const std::filesystem::path& path) {
   if (!(2 * G.t1 < G.T)) gait["t1"].fail("must be below T/2 (t1 < t2 = T - t1)");
   G.via_y = positive(gait["via_y"]);
   G.via_z = positive(gait["via_z"]);
-  G.lift_fraction = gait["lift_fraction"].as_double();
-  if (!(G.lift_fraction >= 0 && G.lift_fraction < 1)) gait["lift_fraction"].fail("must lie in [0, 1)");
+  if (gait.has("lift_fraction")) {
+    G.lift_fraction = gait["lift_fraction"].as_double();
+    if (!(G.lift_fraction >= 0 && G.lift_fraction < 1)) gait["lift_fraction"].fail("must lie in [0, 1)");
+  }
+  if (gait.has("h_clear")) {
+    G.h_clear = positive(gait["h_clear"]);
+    if (!(G.h_clear < G.via_z)) gait["h_clear"].fail("must be below via_z (the swing foot's height at the via point)");
+  }
+  if (gait.has("min_zmp_shift_gap")) {
+    G.min_shift_gap = gait["min_zmp_shift_gap"].as_double();
+    if (!(G.min_shift_gap >= 0 && G.min_shift_gap <= 2 * G.t1))
+      gait["min_zmp_shift_gap"].fail("must lie in [0, 2 t1] (the single support of an unsmoothed step lasts 2 t1)");
+  }
+  if (gait.has("zmp_margin")) {
+    G.zmp_margin = gait["zmp_margin"].as_double();
+    if (!(G.zmp_margin >= 0)) gait["zmp_margin"].fail("must not be negative");
+  }
   G.max_swing_speed = positive(gait["max_swing_speed"]);
   G.sample_dt = positive(gait["sample_dt"]);
   const double reach = r.legs.thigh_length + r.legs.shin_length;
@@ -142,7 +159,8 @@ support::Json Robot::to_json() const {
            {{"waist_height", gait.waist_height}, {"z_c", gait.z_c}, {"g", gait.g}, {"T", gait.T},
             {"t1", gait.t1}, {"t2", gait.t2()}, {"via_y", gait.via_y}, {"via_z", gait.via_z},
             {"lift_fraction", gait.lift_fraction}, {"max_swing_speed", gait.max_swing_speed},
-            {"sample_dt", gait.sample_dt}}}};
+            {"sample_dt", gait.sample_dt}, {"h_clear", gait.h_clear}, {"min_zmp_shift_gap", gait.min_shift_gap},
+            {"zmp_margin", gait.zmp_margin}, {"time_constant", 1 / gait.omega()}}}};
 }
 
 }  // namespace footlab::planners::robot

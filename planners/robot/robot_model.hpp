@@ -50,8 +50,14 @@ struct GaitParameters {
   double waist_height = 0, z_c = 0, g = 0;
   double T = 0, t1 = 0;  // t2 = T - t1
   double via_y = 0, via_z = 0;
+  // Least share of a swing during which the foot moves only vertically (optional in the file,
+  // default 0): the foot also stays vertical until it is h_clear above the floor.
   double lift_fraction = 0, max_swing_speed = 0, sample_dt = 0;
+  double h_clear = 0.05;        // the swing foot moves horizontally only at least this high (m)
+  double min_shift_gap = 0.3;   // least time between two ZMP shifts under smoothing (s, Fig. 5.7)
+  double zmp_margin = 0.01;     // the ZMP stays this far inside the support polygon (m)
   double t2() const { return T - t1; }
+  double omega() const;         // sqrt(g / z_c): 1 / the pendulum's time constant
 };
 
 struct Robot {

@@ -1,5 +1,6 @@
 #include "planners/wpg/half_step.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace footlab::planners::wpg {
@@ -38,8 +39,12 @@ const char* to_string(HalfStepKind kind) { return kind == HalfStepKind::upward ?
 namespace {
 
 ComAxis solve_axis(const Pendulum& p, const CubicShift& z, double T, BoundarySolve solve) {
-  return solve == BoundarySolve::closed_form ? ComAxis::closed_form(p, z, T)
-                                             : ComAxis::dichotomy(p, z, T);
+  switch (solve) {
+    case BoundarySolve::closed_form: return ComAxis::closed_form(p, z, T);
+    case BoundarySolve::dichotomy: return ComAxis::dichotomy(p, z, T);
+    case BoundarySolve::at_rest: break;
+  }
+  return ComAxis::at_rest(p, z, T);
 }
 
 // ZMP and CoM go from the midpoint of the feet to the support foot's centre (upward, eqs.
@@ -64,21 +69,24 @@ HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, P
   cos_yaw_ = std::cos(support_pose.yaw);
   sin_yaw_ = std::sin(support_pose.yaw);
   const double via_y = robot::lateral_sign(robot::other(support)) * G.via_y;
-  // The swing foot moves while the other is the only support: [t1, T] upward, [0, t2]
-  // downward. It leaves and lands vertically: the horizontal motion leaves out a share
-  // `lift_fraction` of that interval at the ground end (assumed; §4.2.1 only says "vertically").
-  const double lift = G.lift_fraction * G.t2();
+  // The swing foot moves only while the other foot is the only support, after the ZMP shift
+  // of an upward half-step ([t2, T]) and before that of a downward one ([0, t1]): the ZMP is
+  // then at the support foot's centre. It leaves and lands vertically (§4.2.1): its horizontal
+  // motion and turn wait until it is h_clear high (and at least a share lift_fraction of the
+  // swing), and end when it comes back down to h_clear (F's symmetry B(u) + B(1 - u) = 1).
+  const double swing = kind == HalfStepKind::upward ? T_ - G.t2() : G.t1;
+  const double lift = swing * std::max(G.lift_fraction, inverse_smooth_profile(G.h_clear / G.via_z));
   if (kind == HalfStepKind::upward) {
-    swing_z_ = {0, G.via_z, G.t1, T_};
-    swing_x_ = {ground.x, 0, G.t1 + lift, T_};  // (4.24)
-    swing_y_ = {ground.y, via_y, G.t1 + lift, T_};  // (4.25)
-    swing_yaw_ = {ground.yaw, 0, G.t1 + lift, T_};  // (4.26)
+    swing_z_ = {0, G.via_z, G.t2(), T_};
+    swing_x_ = {ground.x, 0, G.t2() + lift, T_};  // (4.24)
+    swing_y_ = {ground.y, via_y, G.t2() + lift, T_};  // (4.25)
+    swing_yaw_ = {ground.yaw, 0, G.t2() + lift, T_};  // (4.26)
     waist_yaw_ = {0, 0, 0, T_};  // (4.15): the support foot's orientation throughout
   } else {
-    swing_z_ = {G.via_z, 0, 0, G.t2()};
-    swing_x_ = {0, ground.x, 0, G.t2() - lift};
-    swing_y_ = {via_y, ground.y, 0, G.t2() - lift};
-    swing_yaw_ = {0, ground.yaw, 0, G.t2() - lift};
+    swing_z_ = {G.via_z, 0, 0, G.t1};
+    swing_x_ = {0, ground.x, 0, G.t1 - lift};
+    swing_y_ = {via_y, ground.y, 0, G.t1 - lift};
+    swing_yaw_ = {0, ground.yaw, 0, G.t1 - lift};
     // From the support foot's orientation to the landed foot's (§4.2.1); over [0, T] (assumed).
     waist_yaw_ = {0, ground.yaw, 0, T_};
   }

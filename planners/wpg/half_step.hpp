@@ -46,15 +46,17 @@ struct State {
 enum class HalfStepKind { upward, downward };
 const char* to_string(HalfStepKind kind);
 
-// How the boundary condition x(T) = p(T) is met (§4.2.1).
-enum class BoundarySolve { closed_form, dichotomy };
+// How the boundary condition x(T) = p(T) is met (§4.2.1). closed_form and dichotomy are the
+// thesis's form (cubic ZMP shift, x'(0) and x'(T) not zero but "neglected"); at_rest (the
+// default) starts and ends every half-step with the CoM at rest, exactly (lipm.hpp).
+enum class BoundarySolve { closed_form, dichotomy, at_rest };
 
 class HalfStep {
  public:
   // `support_pose`: the support foot in the world; `ground`: the swing foot's ground placement
   // in the support foot's frame.
   HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, Placement support_pose,
-           Placement ground, BoundarySolve solve = BoundarySolve::closed_form);
+           Placement ground, BoundarySolve solve = BoundarySolve::at_rest);
 
   HalfStepKind kind() const { return kind_; }
   Side support() const { return support_; }
@@ -66,6 +68,13 @@ class HalfStep {
 
   // The world-frame state at t in [0, T].
   State at(double t) const;
+  // The swing foot leaves the ground at lift_off() (upward) or touches it at landing()
+  // (downward); it moves horizontally only on [horizontal_begin(), horizontal_end()], where it
+  // is at least h_clear above the floor.
+  double swing_begin() const { return swing_z_.t_begin; }
+  double swing_end() const { return swing_z_.t_end; }
+  double horizontal_begin() const { return swing_x_.t_begin; }
+  double horizontal_end() const { return swing_x_.t_end; }
 
  private:
   HalfStepKind kind_;

@@ -1,5 +1,8 @@
 #include "planners/wpg/profile.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace footlab::planners::wpg {
 
 Jet smooth_profile(double u) {
@@ -19,6 +22,24 @@ Jet smooth_profile(double u) {
   j.d *= 3;   // d/du = 3 d/dv
   j.dd *= 9;
   return j;
+}
+
+double inverse_smooth_profile(double c) {
+  if (c <= 0) return 0;
+  if (c >= 1) return 1;
+  // Outer pieces: B = (3u)^3/6 for u <= 1/3, and B(u) = 1 - B(1 - u).
+  if (c <= 1.0 / 6) return std::cbrt(6 * c) / 3;
+  if (c >= 5.0 / 6) return 1 - std::cbrt(6 * (1 - c)) / 3;
+  // Middle piece: B' >= 3/2 there, so Newton from u = 1/2 converges in a few steps; the
+  // bracket [1/3, 2/3] keeps it inside.
+  double u = 0.5;
+  for (int i = 0; i < 30; ++i) {
+    const Jet b = smooth_profile(u);
+    const double next = std::clamp(u - (b.v - c) / b.d, 1.0 / 3, 2.0 / 3);
+    if (next == u) break;
+    u = next;
+  }
+  return u;
 }
 
 Jet SmoothRamp::inside(double t) const {

@@ -11,6 +11,8 @@ struct Jet {
 // on the knots 0, 1/3, 2/3, 1. A C^2 piecewise cubic with B(0) = 0, B(1) = 1, B' = B'' = 0 at
 // both ends, monotone, and B(u) + B(1 - u) = 1. Constant outside [0, 1].
 Jet smooth_profile(double u);
+// The u in [0, 1] with B(u) = c, for c in [0, 1] (B is increasing).
+double inverse_smooth_profile(double c);
 
 // F(a, b) on [t_begin, t_end]: a + (b - a) B((t - t_begin) / (t_end - t_begin)), equal to a
 // before and b after. Linear in (a, b) (4.27), between min(a, b) and max(a, b) (4.28),

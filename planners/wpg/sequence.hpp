@@ -26,8 +26,9 @@ class Sequence {
   double duration() const;
 
   State at(double t) const;
-  // Times where some half-step begins or ends: there x' may jump (x'(0), x'(T) are not zero,
-  // §4.2.1), so Z holds on each open piece between them.
+  // Times where some half-step begins or ends. In the thesis's form x' jumps there (x'(0),
+  // x'(T) are not zero, §4.2.1), so Z holds only on each open piece between them; at rest the
+  // sequence is C^2 across them.
   std::vector<double> breakpoints() const;
 
  private:
@@ -42,6 +43,6 @@ class Sequence {
 // an upward one, each step in the current support foot's frame. The walk starts in the
 // via-point posture on `first_support` with that foot at the world origin.
 Sequence make_walk(const robot::Robot& robot, Side first_support, const std::vector<Placement>& steps,
-                   BoundarySolve solve = BoundarySolve::closed_form);
+                   BoundarySolve solve = BoundarySolve::at_rest);
 
 }  // namespace footlab::planners::wpg

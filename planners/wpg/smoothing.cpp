@@ -5,6 +5,7 @@
 
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/sampling.hpp"
+#include "planners/wpg/support_polygon.hpp"
 
 namespace footlab::planners::wpg {
 
@@ -39,24 +40,32 @@ OverlapSearch largest_acceptable_overlap(double delta_max, const std::function<b
 bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end) {
   const double dt = robot.gait.sample_dt;
   const double vmax2 = robot.gait.max_swing_speed * robot.gait.max_swing_speed;
+  const double radius = std::hypot(robot.legs.foot_length, robot.legs.foot_width) / 2;
   for (double t = t_begin; t <= t_end + 1e-12; t += dt) {
     const State s = seq.at(t);
     for (int f = 0; f < 2; ++f) {
       if (s.foot[f][2] < -1e-12) return false;
       if (s.foot_velocity[f].head<3>().squaredNorm() > vmax2) return false;
+      // Horizontal motion of the sole's farthest point (the turn included) below h_clear.
+      const double sliding = s.foot_velocity[f].head<2>().norm() + radius * std::abs(s.foot_velocity[f][3]);
+      if (sliding > 1e-9 && s.foot[f][2] < robot.gait.h_clear - 1e-12) return false;
     }
   }
   return true;
 }
 
-bool ground_contact_acceptable(const robot::Robot& robot, const Sequence& seq) {
+bool ground_contact_acceptable(const robot::Robot&, const Sequence& seq) {
   // The only flight risk is a downward half-step followed by an upward one: the landing foot
-  // touches down at s_k + t2, the other lifts off at s_{k+1} + t1.
-  const double t1 = robot.gait.t1, t2 = robot.gait.t2();
+  // touches down at s_k + (end of its swing), the other lifts off at s_{k+1} + (start of its).
   for (std::size_t k = 0; k + 1 < seq.size(); ++k)
-    if (seq.half_step(k).kind() == HalfStepKind::downward && seq.start(k + 1) + t1 < seq.start(k) + t2 - 1e-12)
+    if (seq.half_step(k).kind() == HalfStepKind::downward &&
+        seq.start(k + 1) + seq.half_step(k + 1).swing_begin() < seq.start(k) + seq.half_step(k).swing_end() - 1e-12)
       return false;
   return true;
+}
+
+bool zmp_support_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end) {
+  return min_zmp_support_margin(robot, seq, t_begin, t_end).min_margin >= robot.gait.zmp_margin;
 }
 
 TrajectoryCheck kinematic_check(const robot::Robot& robot, const robot::SelfCollision& collision) {
@@ -82,9 +91,11 @@ bool same_support(const Sequence& seq, std::size_t k) {
 double overlap_bound(const robot::Robot& robot, const Sequence& seq, std::size_t k, int max_evaluations) {
   const double T = seq.half_step(k).duration();
   if (!same_support(seq, k)) return T;
+  // The upward shift ends at s_k + t2, the downward one starts at s_k + T - Delta + t1.
+  const double gap_bound = T - (robot.gait.t2() - robot.gait.t1) - robot.gait.min_shift_gap;
   Sequence trial = seq;
   const OverlapSearch s = largest_acceptable_overlap(
-      T,
+      std::clamp(gap_bound, 0.0, T),
       [&](double d) {
         trial.set_overlap(k, d);
         const auto [a, b] = window(trial, k);
@@ -108,6 +119,7 @@ SmoothingResult smooth(const robot::Robot& robot, Sequence& seq, const Trajector
           trial.set_overlap(k, d);
           const auto [a, b] = window(trial, k);
           if (options.require_ground_contact && !ground_contact_acceptable(robot, trial)) return false;
+          if (options.require_zmp_support && !zmp_support_acceptable(robot, trial, a, b)) return false;
           return !check || check(trial, a, b);
         },
         options.max_evaluations, options.stop);

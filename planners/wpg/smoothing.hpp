@@ -27,23 +27,29 @@ struct OverlapSearch {
 OverlapSearch largest_acceptable_overlap(double delta_max, const std::function<bool(double)>& acceptable,
                                          int max_evaluations, const std::function<bool()>& stop = {});
 
-// The swing foot between two half-steps with the same support stays at or above the ground
-// and its speed at most robot.gait.max_swing_speed on [t_begin, t_end] (checked at dt).
+// The swing foot between two half-steps with the same support stays at or above the ground,
+// its speed at most robot.gait.max_swing_speed, and it moves horizontally (or turns) only when
+// at least robot.gait.h_clear above the floor, on [t_begin, t_end] (checked at dt).
 bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end);
-// At least one foot on the ground at all times (our addition: for Delta > 2 t1 at a
-// downward -> upward junction the lifting foot would leave before the other has landed).
-// Exact, from the landing and lift-off times.
+// At least one foot on the ground at all times (a foot may lift only after the other has
+// landed). Exact, from the landing and lift-off times.
 bool ground_contact_acceptable(const robot::Robot& robot, const Sequence& seq);
+// The ZMP at least robot.gait.zmp_margin inside the support polygon on [t_begin, t_end]
+// (support_polygon.hpp; on the global dt grid).
+bool zmp_support_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end);
 // IK reachable, no joint-limit violation, no self-collision along [t_begin, t_end].
 TrajectoryCheck kinematic_check(const robot::Robot& robot, const robot::SelfCollision& collision);
 
 // The upper bound on Delta_k (§4.2.2): T for downward -> upward; for upward -> downward, the
-// largest Delta (by the same dichotomy) for which swing_foot_acceptable holds.
+// largest Delta (by the same dichotomy) below T - (t2 - t1) - min_shift_gap - the two ZMP shifts
+// at least min_shift_gap apart, Fig. 5.7, which also keeps the ZMP on the support foot until
+// the swing foot has landed - for which swing_foot_acceptable holds.
 double overlap_bound(const robot::Robot& robot, const Sequence& seq, std::size_t k, int max_evaluations = 30);
 
 struct SmoothingOptions {
   int max_evaluations = 12;     // per overlap
   bool require_ground_contact = true;
+  bool require_zmp_support = true;  // the ZMP inside the support polygon (zmp_support_acceptable)
   std::function<bool()> stop;   // interrupts the whole smoothing (anytime)
 };
 struct SmoothingResult {

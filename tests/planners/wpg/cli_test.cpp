@@ -40,7 +40,7 @@ TEST(Cli, SequenceWritesTheCsvColumnsAndTrajJson) {
   const support::Json traj = support::read_json_file(scratch("TRAJ.json"));
   for (const char* key : {"z_c", "g", "T", "t1", "t2", "overlaps"}) EXPECT_TRUE(traj.contains(key)) << key;
   EXPECT_EQ(traj["overlaps"].size(), 3u);
-  EXPECT_LT(traj["duration_s"].get<double>(), 4.0);
+  EXPECT_LT(traj["duration_s"].get<double>(), 0.8 * 4 * robot::default_robot().gait.T);  // smoothed: faster than raw
   EXPECT_EQ(rows, traj["samples"].get<int>());
 }
 

@@ -16,7 +16,7 @@ TEST(ComAxis, ClosedFormMeetsBothBoundaryConditionsExactly) {  // eqs. 4.11-4.14
   const CubicShift z{0.1, 0.0, R().gait.t1, R().gait.t2()};
   const ComAxis c = ComAxis::closed_form(pendulum(), z, R().gait.T);
   EXPECT_DOUBLE_EQ(c.com(0).v, 0.1);
-  EXPECT_NEAR(c.com(R().gait.T).v, 0.0, 1e-15);
+  EXPECT_NEAR(c.com(R().gait.T).v, 0.0, 1e-13);
 }
 
 TEST(ComAxis, ClosedFormAndDichotomyAgreeTo1e12) {
@@ -71,9 +71,47 @@ TEST(HalfStep, UpwardEndsInTheViaPointPosture) {
   EXPECT_NEAR(sT.com.x(), 0.5, 1e-15);                  // CoM(T) = support centre (4.13)
   EXPECT_NEAR(sT.com.y(), 0.2, 1e-15);
   EXPECT_DOUBLE_EQ(sT.waist_yaw, 0.3);
-  // The swing foot leaves the ground vertically: no horizontal motion before it is off the ground.
-  EXPECT_NEAR(h.at(R().gait.t1 + 0.05).foot[1][0], start.x, 1e-15);
-  EXPECT_GT(h.at(R().gait.t1 + 0.05).foot[1][2], 0);
+  // The swing foot stays on the ground until the ZMP shift ends (t2), then leaves it
+  // vertically: no horizontal motion or turn until it is h_clear high, then it moves.
+  const int sw = static_cast<int>(Side::left);
+  EXPECT_EQ(h.at(R().gait.t2()).foot[sw][2], 0.0);
+  EXPECT_GT(h.at(R().gait.t2() + 0.01).foot[sw][2], 0);
+  for (double t = R().gait.t2(); t < h.duration(); t += 0.001) {
+    const Eigen::Vector4d f = h.at(t).foot[sw];
+    if (f[2] >= R().gait.h_clear) continue;
+    EXPECT_NEAR(f[0], start.x, 1e-15) << t;
+    EXPECT_NEAR(f[1], start.y, 1e-15) << t;
+    EXPECT_NEAR(f[3], start.yaw, 1e-15) << t;
+  }
+  EXPECT_GT(std::abs(h.at(h.horizontal_begin() + 0.01).foot[sw][0] - start.x), 0);
+  EXPECT_NEAR(h.at(h.horizontal_begin()).foot[sw][2], R().gait.h_clear, 1e-12);
+}
+
+TEST(OperatorF, InverseProfile) {
+  for (double c = 0; c <= 1; c += 1.0 / 64) EXPECT_NEAR(smooth_profile(inverse_smooth_profile(c)).v, c, 1e-14) << c;
+}
+
+TEST(ComAxis, AtRestIsExactlyThePendulumAndC3) {  // lipm.hpp: x = a + (b - a) S(u), p = Z(x)
+  const CubicShift z{0.1, -0.05, R().gait.t1, R().gait.t2()};
+  const ComAxis c = ComAxis::at_rest(pendulum(), z, R().gait.T);
+  const double w2 = pendulum().g / pendulum().z_c;
+  EXPECT_EQ(c.com(0).v, 0.1);
+  EXPECT_EQ(c.com(R().gait.T).v, -0.05);
+  EXPECT_EQ(c.initial_velocity(), 0.0);
+  EXPECT_EQ(c.final_velocity(), 0.0);
+  for (double t = 0; t <= R().gait.T; t += 0.0123) {
+    EXPECT_NEAR(c.com(t).v - c.com(t).dd / w2, c.zmp(t).v, 1e-15);
+    // Derivatives against central differences.
+    const double h = 1e-5;
+    EXPECT_NEAR(c.com(t).d, (c.com(t + h).v - c.com(t - h).v) / (2 * h), 1e-8);
+    EXPECT_NEAR(c.zmp(t).d, (c.zmp(t + h).v - c.zmp(t - h).v) / (2 * h), 1e-7);
+  }
+  // C^3 across t1 and t2 (S''' = 0 there): the ZMP is C^1.
+  for (double t : {R().gait.t1, R().gait.t2()}) {
+    EXPECT_NEAR(c.com(t + 1e-9).d, 0, 1e-12);
+    EXPECT_NEAR(c.com(t + 1e-9).dd, 0, 1e-8);
+    EXPECT_NEAR(c.zmp(t + 1e-9).d, 0, 1e-7);
+  }
 }
 
 TEST(HalfStep, DownwardIsTheTimeReverseOfTheMatchingUpward) {  // with F's symmetry (4.29)

@@ -43,6 +43,20 @@ TEST(Sequence, ZmpIdentity_4_23_HoldsOnRandomSmoothedWalks) {
   for (int i = 0; i < 4; ++i) {
     Sequence seq = make_walk(R(), Side::right, random_steps(rng, Side::right, 3));
     randomise_overlaps(rng, seq);
+    // At rest: the central stencil holds everywhere, junctions included.
+    const ZmpIdentityCheck c = check_zmp_identity(seq, p, 0.0002, false);
+    EXPECT_LT(c.max_analytic_error, 1e-12);
+    EXPECT_LT(c.max_fd_error, 1e-6);
+    EXPECT_LT(c.max_velocity_jump, 1e-7);  // x'' times the 2e-9 s it straddles
+  }
+}
+
+TEST(Sequence, ThesisFormZmpIdentityHoldsOnlyBetweenItsVelocityJumps) {
+  support::Rng rng(5);
+  const Pendulum p{R().gait.z_c, R().gait.g};
+  for (int i = 0; i < 4; ++i) {
+    Sequence seq = make_walk(R(), Side::right, random_steps(rng, Side::right, 3), BoundarySolve::closed_form);
+    randomise_overlaps(rng, seq);
     const ZmpIdentityCheck c = check_zmp_identity(seq, p, 0.0002);
     EXPECT_LT(c.max_analytic_error, 1e-12);
     EXPECT_LT(c.max_fd_error, 1e-6);

@@ -37,14 +37,21 @@ TEST(Bounds, DownwardToUpwardIsT_UpwardToDownwardKeepsTheSwingFootUp) {
   const Sequence seq = make_walk(R(), Side::left, {{0.2, -0.19, 0}, {0.2, 0.19, 0}});
   EXPECT_DOUBLE_EQ(overlap_bound(R(), seq, 0), R().gait.T);
   const double b = overlap_bound(R(), seq, 1);
+  const double gap_bound = 2 * R().gait.t1 - R().gait.min_shift_gap;  // Fig. 5.7
   EXPECT_GT(b, 0.0);
-  EXPECT_LT(b, R().gait.T);
+  EXPECT_LE(b, gap_bound);
   Sequence at = seq, beyond = seq;
   at.set_overlap(1, b);
   beyond.set_overlap(1, std::min(R().gait.T, b + 0.05));
   const double end = seq.duration();
   EXPECT_TRUE(swing_foot_acceptable(R(), at, 0, end));
-  EXPECT_FALSE(swing_foot_acceptable(R(), beyond, 0, end));
+  // Beyond the bound: either the ZMP shifts come closer than min_shift_gap, or the swing foot
+  // moves below h_clear (too fast is not possible here).
+  EXPECT_TRUE(b + 0.05 > gap_bound || !swing_foot_acceptable(R(), beyond, 0, end));
+  // Far beyond: the foot comes down while still moving.
+  Sequence far = seq;
+  far.set_overlap(1, 0.95 * R().gait.T);
+  EXPECT_FALSE(swing_foot_acceptable(R(), far, 0, end));
 }
 
 TEST(Smoothing, ShortensAndStaysFeasible) {
