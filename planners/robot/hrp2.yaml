@@ -60,9 +60,11 @@ gait:
   T: 2.4                  # half-step duration. assumed (see above)
   t1: 0.6                 # end of the first phase; t2 = T - t1 (§4.2.1). assumed (see above)
   via_y: 0.19             # |SF_y(T)|: lateral foot distance at the via-point postures. assumed
-  via_z: 0.20             # SF_z(T): swing foot height at the via-point postures. assumed
+  via_z: 0.10             # SF_z(T): swing foot height at the via-point postures. assumed
   h_clear: 0.05           # the swing foot moves horizontally only this high or higher. assumed
-  min_zmp_shift_gap: 0.3  # least time between two ZMP shifts under smoothing (Fig. 5.7). assumed
+  rise_fraction: 0.5      # the swing foot rises to via_z over this share of the swing. assumed
+  min_zmp_shift_gap: 0.8  # least time between two ZMP shifts under smoothing (Fig. 5.7): the single
+                          # support of a smoothed step, which bounds the swing foot's speed. assumed
   zmp_margin: 0.01        # the ZMP stays this far inside the support polygon. assumed
-  max_swing_speed: 1.5    # bound on the swing foot speed under smoothing (m/s). assumed
+  max_swing_speed: 2.0    # bound on the swing foot speed under smoothing (m/s). assumed
   sample_dt: 0.005        # sampling step of trajectories (5 ms, §5.1.1 "discretized")

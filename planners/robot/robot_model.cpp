@@ -108,7 +108,7 @@ Robot load_robot(const std::filesystem::path& path) {
 
   const JsonField gait = root["gait"];
   gait.expect_keys({"waist_height", "z_c", "g", "T", "t1", "via_y", "via_z", "lift_fraction",
-                    "max_swing_speed", "sample_dt", "h_clear", "min_zmp_shift_gap", "zmp_margin"});
+                    "max_swing_speed", "sample_dt", "h_clear", "rise_fraction", "min_zmp_shift_gap", "zmp_margin"});
   GaitParameters& G = r.gait;
   G.waist_height = positive(gait["waist_height"]);
   G.z_c = positive(gait["z_c"]);
@@ -125,6 +125,10 @@ Robot load_robot(const std::filesystem::path& path) {
   if (gait.has("h_clear")) {
     G.h_clear = positive(gait["h_clear"]);
     if (!(G.h_clear < G.via_z)) gait["h_clear"].fail("must be below via_z (the swing foot's height at the via point)");
+  }
+  if (gait.has("rise_fraction")) {
+    G.rise_fraction = gait["rise_fraction"].as_double();
+    if (!(G.rise_fraction > 0 && G.rise_fraction <= 1)) gait["rise_fraction"].fail("must lie in (0, 1]");
   }
   if (gait.has("min_zmp_shift_gap")) {
     G.min_shift_gap = gait["min_zmp_shift_gap"].as_double();
@@ -159,7 +163,7 @@ support::Json Robot::to_json() const {
            {{"waist_height", gait.waist_height}, {"z_c", gait.z_c}, {"g", gait.g}, {"T", gait.T},
             {"t1", gait.t1}, {"t2", gait.t2()}, {"via_y", gait.via_y}, {"via_z", gait.via_z},
             {"lift_fraction", gait.lift_fraction}, {"max_swing_speed", gait.max_swing_speed},
-            {"sample_dt", gait.sample_dt}, {"h_clear", gait.h_clear}, {"min_zmp_shift_gap", gait.min_shift_gap},
+            {"sample_dt", gait.sample_dt}, {"h_clear", gait.h_clear}, {"rise_fraction", gait.rise_fraction}, {"min_zmp_shift_gap", gait.min_shift_gap},
             {"zmp_margin", gait.zmp_margin}, {"time_constant", 1 / gait.omega()}}}};
 }
 

@@ -54,6 +54,7 @@ struct GaitParameters {
   // default 0): the foot also stays vertical until it is h_clear above the floor.
   double lift_fraction = 0, max_swing_speed = 0, sample_dt = 0;
   double h_clear = 0.05;        // the swing foot moves horizontally only at least this high (m)
+  double rise_fraction = 1;     // share of the swing over which the foot rises to via_z (upward)
   double min_shift_gap = 0.3;   // least time between two ZMP shifts under smoothing (s, Fig. 5.7)
   double zmp_margin = 0.01;     // the ZMP stays this far inside the support polygon (m)
   double t2() const { return T - t1; }

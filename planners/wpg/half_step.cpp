@@ -71,19 +71,21 @@ HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, P
   const double via_y = robot::lateral_sign(robot::other(support)) * G.via_y;
   // The swing foot moves only while the other foot is the only support, after the ZMP shift
   // of an upward half-step ([t2, T]) and before that of a downward one ([0, t1]): the ZMP is
-  // then at the support foot's centre. It leaves and lands vertically (§4.2.1): its horizontal
-  // motion and turn wait until it is h_clear high (and at least a share lift_fraction of the
-  // swing), and end when it comes back down to h_clear (F's symmetry B(u) + B(1 - u) = 1).
-  const double swing = kind == HalfStepKind::upward ? T_ - G.t2() : G.t1;
-  const double lift = swing * std::max(G.lift_fraction, inverse_smooth_profile(G.h_clear / G.via_z));
+  // then at the support foot's centre. It rises to via_z over the first share rise_fraction of
+  // the swing (upward; downward it comes down over the last share). It leaves and lands
+  // vertically (§4.2.1): its horizontal motion and turn wait until it is h_clear high (and at
+  // least a share lift_fraction of the swing), and end when it comes back down to h_clear (F's
+  // symmetry B(u) + B(1 - u) = 1).
+  const double swing = kind == HalfStepKind::upward ? T_ - G.t2() : G.t1, rise = G.rise_fraction * swing;
+  const double lift = std::max(swing * G.lift_fraction, rise * inverse_smooth_profile(G.h_clear / G.via_z));
   if (kind == HalfStepKind::upward) {
-    swing_z_ = {0, G.via_z, G.t2(), T_};
+    swing_z_ = {0, G.via_z, G.t2(), G.t2() + rise};
     swing_x_ = {ground.x, 0, G.t2() + lift, T_};  // (4.24)
     swing_y_ = {ground.y, via_y, G.t2() + lift, T_};  // (4.25)
     swing_yaw_ = {ground.yaw, 0, G.t2() + lift, T_};  // (4.26)
     waist_yaw_ = {0, 0, 0, T_};  // (4.15): the support foot's orientation throughout
   } else {
-    swing_z_ = {G.via_z, 0, 0, G.t1};
+    swing_z_ = {G.via_z, 0, G.t1 - rise, G.t1};
     swing_x_ = {0, ground.x, 0, G.t1 - lift};
     swing_y_ = {via_y, ground.y, 0, G.t1 - lift};
     swing_yaw_ = {0, ground.yaw, 0, G.t1 - lift};

@@ -38,18 +38,48 @@ OverlapSearch largest_acceptable_overlap(double delta_max, const std::function<b
 }
 
 bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end) {
+  return swing_foot_acceptable(robot, seq, t_begin, t_end, robot.gait.max_swing_speed);
+}
+
+double max_swing_speed(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end) {
+  double v = 0;
+  for (double t = t_begin; t <= t_end + 1e-12; t += robot.gait.sample_dt) {
+    const State s = seq.at(t);
+    for (int f = 0; f < 2; ++f) v = std::max(v, s.foot_velocity[f].head<3>().norm());
+  }
+  return v;
+}
+
+bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end,
+                           double max_speed) {
   const double dt = robot.gait.sample_dt;
-  const double vmax2 = robot.gait.max_swing_speed * robot.gait.max_swing_speed;
-  const double radius = std::hypot(robot.legs.foot_length, robot.legs.foot_width) / 2;
-  for (double t = t_begin; t <= t_end + 1e-12; t += dt) {
+  const double vmax2 = max_speed * max_speed;
+  // A foot moves horizontally (or turns) at t when the horizontal ramp of a half-step that
+  // swings it is running: exact, from the ramps' times, so that a ramp starting between two
+  // samples is seen too (the times just after each ramp starts and before it ends are checked).
+  auto moving = [&](int foot, double t) {
+    for (std::size_t j = 0; j < seq.size(); ++j) {
+      const HalfStep& h = seq.half_step(j);
+      if (static_cast<int>(robot::other(h.support())) != foot) continue;
+      if (seq.start(j) + h.horizontal_begin() < t && t < seq.start(j) + h.horizontal_end()) return true;
+    }
+    return false;
+  };
+  auto acceptable_at = [&](double t) {
     const State s = seq.at(t);
     for (int f = 0; f < 2; ++f) {
       if (s.foot[f][2] < -1e-12) return false;
       if (s.foot_velocity[f].head<3>().squaredNorm() > vmax2) return false;
-      // Horizontal motion of the sole's farthest point (the turn included) below h_clear.
-      const double sliding = s.foot_velocity[f].head<2>().norm() + radius * std::abs(s.foot_velocity[f][3]);
-      if (sliding > 1e-9 && s.foot[f][2] < robot.gait.h_clear - 1e-12) return false;
+      if (s.foot[f][2] < robot.gait.h_clear - 1e-12 && moving(f, t)) return false;
     }
+    return true;
+  };
+  for (double i = std::ceil(t_begin / dt - 1e-9); i * dt <= t_end + 1e-12; ++i)
+    if (!acceptable_at(i * dt)) return false;
+  for (std::size_t j = 0; j < seq.size(); ++j) {
+    const HalfStep& h = seq.half_step(j);
+    for (double t : {seq.start(j) + h.horizontal_begin() + 1e-9, seq.start(j) + h.horizontal_end() - 1e-9})
+      if (t >= t_begin && t <= t_end && !acceptable_at(t)) return false;
   }
   return true;
 }
@@ -94,12 +124,15 @@ double overlap_bound(const robot::Robot& robot, const Sequence& seq, std::size_t
   // The upward shift ends at s_k + t2, the downward one starts at s_k + T - Delta + t1.
   const double gap_bound = T - (robot.gait.t2() - robot.gait.t1) - robot.gait.min_shift_gap;
   Sequence trial = seq;
+  trial.set_overlap(k, 0);
+  const auto [a0, b0] = window(trial, k);
+  const double speed = std::max(robot.gait.max_swing_speed, max_swing_speed(robot, trial, a0, b0) * (1 + 1e-12));
   const OverlapSearch s = largest_acceptable_overlap(
       std::clamp(gap_bound, 0.0, T),
       [&](double d) {
         trial.set_overlap(k, d);
         const auto [a, b] = window(trial, k);
-        return swing_foot_acceptable(robot, trial, a, b);
+        return swing_foot_acceptable(robot, trial, a, b, speed);
       },
       max_evaluations);
   return s.delta;

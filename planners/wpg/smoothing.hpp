@@ -31,6 +31,11 @@ OverlapSearch largest_acceptable_overlap(double delta_max, const std::function<b
 // its speed at most robot.gait.max_swing_speed, and it moves horizontally (or turns) only when
 // at least robot.gait.h_clear above the floor, on [t_begin, t_end] (checked at dt).
 bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end);
+// The same with another speed bound (m/s).
+bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end,
+                           double max_speed);
+// The swing feet's largest speed on [t_begin, t_end] (at dt).
+double max_swing_speed(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end);
 // At least one foot on the ground at all times (a foot may lift only after the other has
 // landed). Exact, from the landing and lift-off times.
 bool ground_contact_acceptable(const robot::Robot& robot, const Sequence& seq);
@@ -43,7 +48,9 @@ TrajectoryCheck kinematic_check(const robot::Robot& robot, const robot::SelfColl
 // The upper bound on Delta_k (§4.2.2): T for downward -> upward; for upward -> downward, the
 // largest Delta (by the same dichotomy) below T - (t2 - t1) - min_shift_gap - the two ZMP shifts
 // at least min_shift_gap apart, Fig. 5.7, which also keeps the ZMP on the support foot until
-// the swing foot has landed - for which swing_foot_acceptable holds.
+// the swing foot has landed - for which swing_foot_acceptable holds, with the speed bound
+// max_swing_speed or the raw pair's own peak speed, whichever is larger (the overlap must not
+// make the swing faster, §4.2.2; a raw swing may already be faster than the bound).
 double overlap_bound(const robot::Robot& robot, const Sequence& seq, std::size_t k, int max_evaluations = 30);
 
 struct SmoothingOptions {
