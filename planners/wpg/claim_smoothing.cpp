@@ -6,6 +6,7 @@
 
 #include "planners/robot/body.hpp"
 #include "planners/wpg/claims.hpp"
+#include "planners/wpg/gait_cost.hpp"
 #include "planners/wpg/smoothing.hpp"
 #include "support/csv.hpp"
 #include "support/figure.hpp"
@@ -37,11 +38,12 @@ std::vector<double> times(double duration, double dt) {
 
 // Fig. 4.2: the ZMP of one upward half-step and CoM candidates for several y'(0).
 void figure_4_2(const robot::Robot& robot, const std::filesystem::path& path) {
-  const HalfStep h(robot, HalfStepKind::upward, Side::left, {0, 0, 0}, {0.1, -0.2, 0});
+  // The thesis's form: a family of C^2 solutions indexed by y'(0) (at rest there is one, y'(0) = 0).
+  const HalfStep h(robot, HalfStepKind::upward, Side::left, {0, 0, 0}, {0.1, -0.2, 0}, BoundarySolve::closed_form);
   const Pendulum p{robot.gait.z_c, robot.gait.g};
   const double v = h.com_y().initial_velocity();
   support::LinePlot plot;
-  plot.title = "Upward half-step: p_y(t) and C^2 solutions y(t) (cf. Fig. 4.2)";
+  plot.title = "Upward half-step, thesis's form: p_y(t) and C^2 solutions y(t) (cf. Fig. 4.2)";
   plot.x_label = "t (s)";
   plot.y_label = "y (m)";
   const std::vector<double> t = times(h.duration(), 0.01);
@@ -158,6 +160,106 @@ void figure_against_time(const Sequence& raw, const Sequence& smooth, const std:
   plot.save(path);
 }
 
+
+// The swing foot's height against time, and its side view (height against the distance it has
+// travelled horizontally), for the raw and the smoothed sequence (cf. Fig. 5.7).
+struct SwingTrace {
+  std::vector<double> t, z, travelled;
+};
+SwingTrace swing_trace(const Sequence& seq, Side foot, double t_begin, double t_end) {
+  SwingTrace tr;
+  const int f = static_cast<int>(foot);
+  Eigen::Vector2d last = seq.at(t_begin).foot[f].head<2>();
+  double d = 0;
+  for (double u : times(t_end - t_begin, 0.005)) {
+    const State st = seq.at(t_begin + u);
+    d += (st.foot[f].head<2>() - last).norm();
+    last = st.foot[f].head<2>();
+    tr.t.push_back(t_begin + u);
+    tr.z.push_back(st.foot[f][2]);
+    tr.travelled.push_back(d);
+  }
+  return tr;
+}
+
+void figure_5_7(const robot::Robot& robot, const Sequence& raw, const Sequence& smoothed, Side foot,
+                const std::string& what, const std::filesystem::path& height, const std::filesystem::path& side_view) {
+  support::LinePlot h, v;
+  h.title = "Swing foot height against time, " + what + " (cf. Fig. 5.7)";
+  h.x_label = "t (s)";
+  h.y_label = "swing foot height (m)";
+  v.title = "Swing foot side view, " + what + ": height against horizontal distance travelled";
+  v.x_label = "horizontal distance travelled (m)";
+  v.y_label = "height (m)";
+  int i = 0;
+  for (const Sequence* s : {&raw, &smoothed}) {
+    const SwingTrace tr = swing_trace(*s, foot, 0, s->duration());
+    const std::string name = i == 0 ? "raw" : "smoothed";
+    auto& a = h.add(name, tr.t, tr.z, support::Series::Style::line);
+    a.color = support::palette(i);
+    a.dashed = i == 0;
+    auto& b = v.add(name, tr.travelled, tr.z, support::Series::Style::line);
+    b.color = support::palette(i);
+    b.dashed = i == 0;
+    ++i;
+  }
+  for (support::LinePlot* p : {&h, &v}) {
+    const auto x = p->series[0].x.back();
+    p->add("h_clear", {0, std::max(x, p->series[1].x.back())}, {robot.gait.h_clear, robot.gait.h_clear},
+           support::Series::Style::line)
+        .color = support::Color{0.5, 0.5, 0.5, 1};
+    p->series.back().dashed = true;
+  }
+  h.save(height);
+  v.save(side_view);
+}
+
+// The CoM's lateral velocity across the first junctions of a walk: the thesis's form jumps
+// there (x'(0), x'(T) neglected), the at-rest half-steps do not.
+void figure_com_velocity(const robot::Robot& robot, const std::vector<Placement>& steps, const Sequence& smoothed,
+                         const std::filesystem::path& path) {
+  // Before: the thesis's form with the timing used until now (T = 1.0 s, t1 = 0.35 s).
+  const robot::Robot before_robot = with_timing(robot, 1.0, 0.35);
+  const Sequence before = make_walk(before_robot, Side::left, steps, BoundarySolve::closed_form);
+  const Sequence thesis = make_walk(robot, Side::left, steps, BoundarySolve::closed_form);
+  const Sequence rest = make_walk(robot, Side::left, steps);
+  support::LinePlot plot;
+  plot.title = "CoM lateral velocity, 5 ms samples (grey: the junctions of \"before\")";
+  plot.x_label = "t (s)";
+  plot.y_label = "dy/dt (m/s)";
+  const double end = 3 * robot.gait.T;
+  int i = 0;
+  for (auto [seq, name] : {std::pair{&before, "before: thesis's form, T = 1.0 s, t1 = 0.35 s, raw"},
+                           {&thesis, "thesis's form, T = 2.4 s, t1 = 0.6 s, raw"}, {&rest, "at rest, raw"},
+                           {&smoothed, "at rest, smoothed"}}) {
+    std::vector<double> t, v;
+    for (double u : times(std::min(end, seq->duration()), 0.005)) {
+      t.push_back(u);
+      v.push_back(seq->at(u).com_velocity.y());
+    }
+    plot.add(name, t, v, support::Series::Style::line).color = support::palette(i++);
+  }
+  for (double b : {1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0}) {  // the junctions of "before"
+    plot.add("", {b, b}, {-0.3, 0.3}, support::Series::Style::line).color = support::Color{0.7, 0.7, 0.7, 1};
+    plot.series.back().dashed = true;
+  }
+  plot.y_range = std::array<double, 2>{-0.4, 0.6};  // room for the legend
+  plot.save(path);
+}
+
+void write_gait_costs(const std::vector<GaitCost>& costs, const std::filesystem::path& path) {
+  support::CsvTable csv({"T_s", "t1_s", "t2_s", "shift_s", "shift_over_time_constant", "min_shift_gap_s",
+                         "raw_duration_s", "smoothed_duration_s", "speedup", "kept", "grid", "min_zmp_margin_walk_m",
+                         "min_zmp_margin_kept_m", "kept_below_zmp_margin", "thesis_form_boundary_velocity_mps"});
+  const robot::GaitParameters& G = robot::default_robot().gait;
+  for (const GaitCost& c : costs)
+    csv.add_row({c.T, c.t1, c.T - c.t1, c.T - 2 * c.t1, (c.T - 2 * c.t1) * G.omega(), c.min_shift_gap, c.raw_duration,
+                 c.smoothed_duration, c.speedup(), static_cast<long long>(c.kept), static_cast<long long>(c.grid),
+                 c.min_zmp_margin_walk, c.min_zmp_margin_kept, static_cast<long long>(c.kept_below_margin),
+                 c.thesis_boundary_velocity});
+  csv.write(path);
+}
+
 support::ClaimResult run_smoothing(const support::ClaimContext& ctx) {
   const robot::Robot& robot = robot::default_robot();
   const robot::SelfCollision collision(robot);
@@ -192,9 +294,35 @@ support::ClaimResult run_smoothing(const support::ClaimContext& ctx) {
       HalfStep(robot, HalfStepKind::downward, Side::left, {0, 0, 0}, {0.2, -0.19, 0})}), 0));
   figure_4_5(robot, raw, ours, ctx.artifact("fig4_5_paths.svg"));
   figure_against_time(raw, ours, ctx.artifact("com_zmp_time.svg"));
+  // Fig. 5.7: one full step (upward then downward half-step on the left foot) raw and smoothed,
+  // and the right foot along the ten-step walk.
+  const Sequence step_raw({HalfStep(robot, HalfStepKind::upward, Side::left, {0, 0, 0}, {-0.2, -0.19, 0}),
+                           HalfStep(robot, HalfStepKind::downward, Side::left, {0, 0, 0}, {0.2, -0.19, 0})});
+  Sequence step_smoothed = step_raw;
+  smooth(robot, step_smoothed, kinematics, with_contact);
+  figure_5_7(robot, step_raw, step_smoothed, Side::right, "one step", ctx.artifact("fig5_7_swing_height.png"),
+             ctx.artifact("fig5_7_swing_side_view.png"));
+  figure_5_7(robot, raw, ours, Side::right, "right foot of the 10-step walk", ctx.artifact("swing_height_walk.png"),
+             ctx.artifact("swing_side_view_walk.png"));
+  figure_com_velocity(robot, ten_steps(), ours, ctx.artifact("com_velocity_junctions.png"));
+
+  // The cost of the gait's timing (hrp2.yaml, docs/wpg.md).
+  std::vector<std::pair<double, double>> timings = {{1.6, 0.4}, {2.4, 0.6}};
+  if (!ctx.quick()) timings = {{1.2, 0.3}, {1.6, 0.4}, {2.0, 0.5}, {2.0, 0.6}, {2.4, 0.6}, {2.4, 0.8}, {2.8, 0.7}};
+  std::vector<GaitCost> costs;
+  for (auto [T, t1] : timings) costs.push_back(measure_gait_cost(with_timing(robot, T, t1), Side::left, ten_steps(), ctx.jobs));
+  write_gait_costs(costs, ctx.artifact("gait_cost.csv"));
+  support::Json gait_costs = support::Json::array();
+  for (const GaitCost& c : costs)
+    gait_costs.push_back({{"T", c.T}, {"t1", c.t1}, {"raw_s", c.raw_duration}, {"smoothed_s", c.smoothed_duration},
+                          {"speedup", c.speedup()}, {"kept", c.kept}, {"min_zmp_margin_kept_m", c.min_zmp_margin_kept},
+                          {"kept_below_zmp_margin", c.kept_below_margin},
+                          {"thesis_form_boundary_velocity_mps", c.thesis_boundary_velocity}});
 
   support::ClaimResult r;
-  r.artifacts = {"fig4_5_paths.svg", "com_zmp_time.svg", "fig4_4_overlap.svg", "fig4_2_com_candidates.svg", "overlaps.csv"};
+  r.artifacts = {"fig5_7_swing_height.png", "fig5_7_swing_side_view.png", "swing_height_walk.png", "swing_side_view_walk.png",
+                 "com_velocity_junctions.png", "fig4_5_paths.svg", "com_zmp_time.svg", "fig4_4_overlap.svg",
+                 "fig4_2_com_candidates.svg", "overlaps.csv", "gait_cost.csv"};
   char line[256];
   std::snprintf(line, sizeof line, "10 steps: raw %.2f s, smoothed %.2f s, %.2fx faster (%.2fx with the thesis's bounds alone)",
                 a.raw_duration, a.smoothed_duration, ratio, ratio_literal);
@@ -216,15 +344,21 @@ support::ClaimResult run_smoothing(const support::ClaimContext& ctx) {
   r.measured = {{"raw_duration_s", a.raw_duration}, {"smoothed_duration_s", a.smoothed_duration}, {"ratio", ratio},
                 {"ratio_thesis_bounds", ratio_literal}, {"smoothed_duration_thesis_bounds_s", b.smoothed_duration},
                 {"overlaps_s", overlaps}, {"overlaps_thesis_bounds_s", overlaps_literal},
-                {"max_upward_downward_bound_s", ud_bound}, {"gait", robot.to_json()["gait"]}};
+                {"max_upward_downward_bound_s", ud_bound}, {"gait", robot.to_json()["gait"]}, {"gait_costs", gait_costs}};
   r.details =
-      "Ten transitions from Q_left (forward steps of 0.10-0.25 m, lateral 0.19 m, turning by 10 deg), each overlap "
-      "set left to right by the anytime dichotomy of §4.2.2 under: swing foot above the ground and slower than "
-      "max_swing_speed (the upward->downward bound), IK reachable, no joint-limit violation and no self-collision "
-      "(FCL). The first row also requires one foot on the ground at all times, which caps downward->upward "
-      "overlaps at 2 t1 (for larger D the lifting foot leaves before the other has landed); the second row uses "
-      "the bound D <= T of §4.2.2 as stated, and decides the verdict (about 3x means within [2.5x, 3.5x]). The half-step timing (T, t1) and the swing limits are assumed values "
-      "(planners/robot/hrp2.yaml); the thesis does not give its own.";
+      "Ten transitions from Q_left (forward steps of 0.10-0.25 m, lateral 0.19 m, turning by 10 deg), every half-step "
+      "at rest at both ends, each overlap set left to right by the anytime dichotomy of §4.2.2 under: the ZMP at "
+      "least zmp_margin inside the support polygon; for upward->downward pairs (the bound of §4.2.2) the two ZMP "
+      "shifts at least min_zmp_shift_gap apart (Fig. 5.7), the swing foot above the ground, no faster than "
+      "max_swing_speed (or the raw pair's own peak) and moving horizontally only at least h_clear high; IK "
+      "reachable, no joint-limit violation and no self-collision (FCL). The first row also requires one foot on the "
+      "ground at all times; since the swing foot now moves only in single support ([t2, T] upward, [0, t1] "
+      "downward), the bound D <= T of §4.2.2 for downward->upward pairs already implies it and both rows agree. "
+      "The verdict: about 3x means within [2.5x, 3.5x]. The half-step timing (T, t1), the swing and ZMP limits are "
+      "assumed values (planners/robot/hrp2.yaml); the thesis does not give its own. gait_cost.csv measures other "
+      "timings: raw and smoothed durations of this walk, transitions kept on the grid of §5.1.1, the ZMP's margin, "
+      "and the boundary velocities of the thesis's form. Figures: the swing foot's height against time and its "
+      "side view, raw and smoothed (cf. Fig. 5.7), and the CoM velocity across the junctions.";
   // The verdict follows the method as the thesis states it (D <= T down->up); the row with one
   // foot always on the ground is shown beside it (docs/wpg.md).
   if (ratio_literal >= 2.5 && ratio_literal <= 3.5) {
@@ -232,8 +366,8 @@ support::ClaimResult run_smoothing(const support::ClaimContext& ctx) {
   } else {
     r.verdict = support::Verdict::deviates;
     r.reason = std::string("speed-up ") + q2 + " with the bounds of §4.2.2 (" + q +
-               " with one foot always on the ground), outside [2.5x, 3.5x]; the ratio depends on T, t1 and the "
-               "swing limits, which the thesis does not give";
+               " with one foot always on the ground), outside [2.5x, 3.5x]; the ratio depends on T, t1, the ZMP and "
+               "swing limits, which the thesis does not give (gait_cost.csv)";
   }
   return r;
 }
