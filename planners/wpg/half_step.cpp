@@ -89,8 +89,9 @@ HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, P
     swing_x_ = {0, ground.x, 0, G.t1 - lift};
     swing_y_ = {via_y, ground.y, 0, G.t1 - lift};
     swing_yaw_ = {0, ground.yaw, 0, G.t1 - lift};
-    // From the support foot's orientation to the landed foot's (§4.2.1); over [0, T] (assumed).
-    waist_yaw_ = {0, ground.yaw, 0, T_};
+    // From the support foot's orientation to the landed foot's (§4.2.1), while both feet are
+    // down and the CoM shifts, [t1, t2] (assumed).
+    waist_yaw_ = {0, ground.yaw, G.t1, G.t2()};
   }
 }
 

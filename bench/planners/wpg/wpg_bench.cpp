@@ -1,13 +1,16 @@
 // Benchmarks of the walking pattern generator, each beside its baseline in the same binary:
-// half-step generation (closed-form boundary solve vs the thesis's dichotomy), a transition
-// sampled at 5 ms with IK (analytic vs numeric IK), f_sigma of one transition (lower-bound
-// pruning vs every FCL pair at every sample), and one leg IK (analytic vs Newton).
+// half-step generation (at rest, and the thesis's form by closed form, vs the thesis's
+// dichotomy), a transition sampled at 5 ms with IK (analytic vs numeric IK; and the same work
+// with the timing and form used before the at-rest half-steps, T = 1.0 s, t1 = 0.35 s), f_sigma
+// of one transition (lower-bound pruning vs every FCL pair at every sample), one leg IK
+// (analytic vs Newton).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
 #include <functional>
 
 #include "planners/wpg/feasibility.hpp"
+#include "planners/wpg/gait_cost.hpp"
 #include "planners/wpg/sampling.hpp"
 
 namespace {
@@ -51,9 +54,10 @@ void BM_HalfStep(benchmark::State& state) {
       benchmark::DoNotOptimize(h);
     };
   };
-  const auto ours = make(wpg::BoundarySolve::closed_form), baseline = make(wpg::BoundarySolve::dichotomy);
+  const auto ours = make(wpg::BoundarySolve::at_rest), baseline = make(wpg::BoundarySolve::dichotomy);
   for (auto _ : state) ours();
   report_against(state, ours, baseline);
+  state.counters["thesis_form_closed_form_ns"] = mean_ns(make(wpg::BoundarySolve::closed_form));
 }
 BENCHMARK(BM_HalfStep)->Unit(benchmark::kMicrosecond);
 
@@ -89,8 +93,22 @@ void BM_TransitionSampledWithIK(benchmark::State& state) {
   };
   for (auto _ : state) ours();
   report_against(state, ours, baseline);
-  state.counters["samples"] = static_cast<double>(wpg::sample(R(), wpg::make_walk(R(), robot::Side::left, {kStep}),
-                                                              R().gait.sample_dt).size());
+  const double samples = static_cast<double>(wpg::sample(R(), wpg::make_walk(R(), robot::Side::left, {kStep}),
+                                                         R().gait.sample_dt).size());
+  state.counters["samples"] = samples;
+  state.counters["ours_ns_per_sample"] = state.counters["ours_ns"] / samples;
+  // The same transition with the form and timing used before (thesis's form, T = 1.0 s,
+  // t1 = 0.35 s): the work per sample is comparable, the transition lasted 2.0 s instead of 2 T.
+  const robot::Robot before = wpg::with_timing(R(), 1.0, 0.35);
+  const auto previous = [&] {
+    const wpg::Sequence seq = wpg::make_walk(before, robot::Side::left, {kStep}, wpg::BoundarySolve::closed_form);
+    benchmark::DoNotOptimize(wpg::sample(before, seq, before.gait.sample_dt));
+  };
+  const double previous_samples = static_cast<double>(
+      wpg::sample(before, wpg::make_walk(before, robot::Side::left, {kStep}, wpg::BoundarySolve::closed_form),
+                  before.gait.sample_dt).size());
+  state.counters["previous_gait_ns"] = mean_ns(previous);
+  state.counters["previous_gait_ns_per_sample"] = state.counters["previous_gait_ns"] / previous_samples;
 }
 BENCHMARK(BM_TransitionSampledWithIK)->Unit(benchmark::kMicrosecond);
 
@@ -114,6 +132,11 @@ void BM_FSigma(benchmark::State& state) {
   };
   for (auto _ : state) ours();
   report_against(state, ours, baseline);
+  const robot::Robot before = wpg::with_timing(R(), 1.0, 0.35);
+  state.counters["previous_gait_ns"] = mean_ns([&] {
+    const wpg::Sequence seq = wpg::make_walk(before, robot::Side::left, {kStep}, wpg::BoundarySolve::closed_form);
+    benchmark::DoNotOptimize(wpg::evaluate_feasibility(before, collision, wpg::sample(before, seq, before.gait.sample_dt)));
+  });
 }
 BENCHMARK(BM_FSigma)->Unit(benchmark::kMicrosecond);
 

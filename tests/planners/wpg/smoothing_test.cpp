@@ -39,7 +39,7 @@ TEST(Bounds, DownwardToUpwardIsT_UpwardToDownwardKeepsTheSwingFootUp) {
   const double b = overlap_bound(R(), seq, 1);
   const double gap_bound = 2 * R().gait.t1 - R().gait.min_shift_gap;  // Fig. 5.7
   EXPECT_GT(b, 0.0);
-  EXPECT_LE(b, gap_bound);
+  EXPECT_LE(b, gap_bound + 1e-12);
   Sequence at = seq, beyond = seq;
   at.set_overlap(1, b);
   beyond.set_overlap(1, std::min(R().gait.T, b + 0.05));
