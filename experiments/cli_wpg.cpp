@@ -105,18 +105,21 @@ void add_sequence(CLI::App& wpg) {
   struct Options {
     RobotOption robot;
     std::string steps, output;
-    bool smooth = false, json = false;
+    bool smooth = false, json = false, thesis_form = false;
   };
   auto o = std::make_shared<Options>();
   o->robot.add(*cmd);
   cmd->add_option("steps", o->steps, "STEPS.json")->required();
+  cmd->add_flag("--thesis-form", o->thesis_form,
+                "half-steps of the thesis's form (cubic ZMP shift, CoM velocity not zero at the ends) instead of at rest");
   cmd->add_option("-o,--output", o->output, "TRAJ.csv to write (TRAJ.json beside it)")->required();
   cmd->add_flag("--smooth", o->smooth, "set the overlaps by the dichotomy of §4.2.2");
   cmd->add_flag("--json", o->json, "print TRAJ.json on stdout");
   cmd->callback([o] {
     const robot::Robot r = o->robot.load();
     const wpg::StepsFile steps = wpg::read_steps_file(o->steps);
-    wpg::Sequence seq = wpg::make_walk(r, steps.first_support, steps.steps);
+    const wpg::BoundarySolve form = o->thesis_form ? wpg::BoundarySolve::closed_form : wpg::BoundarySolve::at_rest;
+    wpg::Sequence seq = wpg::make_walk(r, steps.first_support, steps.steps, form);
     const robot::SelfCollision collision(r);
     if (o->smooth) wpg::smooth(r, seq, wpg::kinematic_check(r, collision));
     const std::vector<wpg::Sample> samples = wpg::sample(r, seq, r.gait.sample_dt);
@@ -127,6 +130,7 @@ void add_sequence(CLI::App& wpg) {
     json_path.replace_extension(".json");
     support::Json doc = wpg::trajectory_json(r, steps, seq, o->smooth, samples.size(), reachable);
     doc["csv"] = o->output;
+    doc["com_boundary"] = o->thesis_form ? "thesis" : "at_rest";
     support::write_file_atomic(json_path, doc.dump(1) + "\n");
     if (o->json) return print_json(doc);
     std::cout << seq.size() << " half-steps, " << samples.size() << " samples, duration " << seq.duration()
