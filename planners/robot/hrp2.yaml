@@ -47,11 +47,13 @@ collision:
 # Timing, with the pendulum's time constant 1/w = sqrt(z_c/g) = 0.286 s in view: a half-step is
 # [0, t1] still, [t1, t2] the ZMP shift (the whole CoM motion, at rest at both ends), [t2, T]
 # the swing (upward; the time reverse downward), t2 = T - t1. The ZMP of a rest-to-rest shift
-# of duration tau must leave [a, b] by (b - a) * 0.53 for tau = 3.5/w = 1.0 s (0.35 for 1.2 s,
-# 0.87 for 0.8 s, planners/wpg/lipm.hpp): with feet 0.19-0.22 m apart that is 5-6 cm beyond
-# the support foot's centre, inside the 7 cm half-width of the sole with the 1 cm margin below;
-# a shorter shift puts the ZMP off the sole. The swing (t1 = 0.5 s) keeps the raw swing foot
-# below 1.5 m/s for steps of 0.2 m. Costs of other choices: docs/wpg.md ("The gait").
+# of duration tau must leave the segment between the feet by 0.53 of its length for
+# tau = 3.5/w = 1.0 s, 0.35 for tau = 4.2/w = 1.2 s (ours), 0.87 for 0.8 s (planners/wpg/lipm.hpp):
+# with feet 0.19-0.25 m apart, 0.35 puts it 3.3-4.4 cm beyond the support foot's centre, inside
+# the 7 cm half-width of the sole with the 1 cm margin below; 1.0 s leaves 0.4 cm and shorter
+# shifts put it off the sole. The swing t1 = 0.6 s: the foot rises to h_clear in 0.15 s, travels
+# for 0.45 s. Measured costs (raw and smoothed durations, transitions kept, ZMP margins) of other
+# choices: docs/wpg.md, "The gait".
 gait:
   waist_height: 0.62      # waist origin above the ground. assumed (HRP-2 half-sitting order; lowered
                           # from 0.6487: at rest the feet land with the CoM above the other foot)

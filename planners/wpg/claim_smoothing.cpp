@@ -293,6 +293,7 @@ support::ClaimResult run_smoothing(const support::ClaimContext& ctx) {
       HalfStep(robot, HalfStepKind::upward, Side::left, {0, 0, 0}, {-0.2, -0.19, 0}),
       HalfStep(robot, HalfStepKind::downward, Side::left, {0, 0, 0}, {0.2, -0.19, 0})}), 0));
   figure_4_5(robot, raw, ours, ctx.artifact("fig4_5_paths.svg"));
+  figure_4_5(robot, raw, ours, ctx.artifact("fig4_5_paths.png"));
   figure_against_time(raw, ours, ctx.artifact("com_zmp_time.svg"));
   // Fig. 5.7: one full step (upward then downward half-step on the left foot) raw and smoothed,
   // and the right foot along the ten-step walk.
@@ -321,7 +322,7 @@ support::ClaimResult run_smoothing(const support::ClaimContext& ctx) {
 
   support::ClaimResult r;
   r.artifacts = {"fig5_7_swing_height.png", "fig5_7_swing_side_view.png", "swing_height_walk.png", "swing_side_view_walk.png",
-                 "com_velocity_junctions.png", "fig4_5_paths.svg", "com_zmp_time.svg", "fig4_4_overlap.svg",
+                 "com_velocity_junctions.png", "fig4_5_paths.png", "fig4_5_paths.svg", "com_zmp_time.svg", "fig4_4_overlap.svg",
                  "fig4_2_com_candidates.svg", "overlaps.csv", "gait_cost.csv"};
   char line[256];
   std::snprintf(line, sizeof line, "10 steps: raw %.2f s, smoothed %.2f s, %.2fx faster (%.2fx with the thesis's bounds alone)",

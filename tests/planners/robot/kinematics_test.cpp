@@ -169,5 +169,40 @@ TEST(RobotFile, RejectsAWrongJointOrderNamingTheFileAndField) {
   std::filesystem::remove(path);
 }
 
+TEST(RobotFile, GaitClearanceAndShiftGapAreCheckedAndOptional) {
+  std::stringstream text;
+  text << std::ifstream(default_robot_path()).rdbuf();
+  const std::string yaml = text.str();
+  const Robot& r = default_robot();
+  EXPECT_DOUBLE_EQ(r.gait.h_clear, 0.05);
+  EXPECT_LE(r.gait.min_shift_gap, 2 * r.gait.t1);
+  const auto path = std::filesystem::temp_directory_path() / "footlab_robot_gait.yaml";
+  auto expect_error = [&](const std::string& from, const std::string& to, const std::string& field) {
+    std::string bad = yaml;
+    bad.replace(bad.find(from), from.size(), to);
+    support::write_file_atomic(path, bad);
+    try {
+      load_robot(path);
+      ADD_FAILURE() << "accepted " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    }
+  };
+  expect_error("h_clear: 0.05", "h_clear: 0.12", "h_clear");               // above via_z
+  expect_error("min_zmp_shift_gap: 0.8", "min_zmp_shift_gap: 1.5", "min_zmp_shift_gap");  // beyond 2 t1
+  // Without the optional keys: the defaults.
+  std::string minimal = yaml;
+  for (const char* key : {"  h_clear:", "  rise_fraction:", "  min_zmp_shift_gap:", "  zmp_margin:"}) {
+    const std::size_t a = minimal.find(key);
+    minimal.erase(a, minimal.find('\n', a) + 1 - a);  // the line (a comment line after it stays)
+  }
+  support::write_file_atomic(path, minimal);
+  const Robot m = load_robot(path);
+  EXPECT_DOUBLE_EQ(m.gait.h_clear, 0.05);
+  EXPECT_DOUBLE_EQ(m.gait.rise_fraction, 1.0);
+  EXPECT_DOUBLE_EQ(m.gait.zmp_margin, 0.01);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace footlab::planners::robot
