@@ -5,6 +5,7 @@
 
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/sampling.hpp"
+#include "planners/wpg/support_polygon.hpp"
 
 namespace footlab::planners::wpg {
 
@@ -37,26 +38,64 @@ OverlapSearch largest_acceptable_overlap(double delta_max, const std::function<b
 }
 
 bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end) {
+  return swing_foot_acceptable(robot, seq, t_begin, t_end, robot.gait.max_swing_speed);
+}
+
+double max_swing_speed(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end) {
+  double v = 0;
+  for (double t = t_begin; t <= t_end + 1e-12; t += robot.gait.sample_dt) {
+    const State s = seq.at(t);
+    for (int f = 0; f < 2; ++f) v = std::max(v, s.foot_velocity[f].head<3>().norm());
+  }
+  return v;
+}
+
+bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end,
+                           double max_speed) {
   const double dt = robot.gait.sample_dt;
-  const double vmax2 = robot.gait.max_swing_speed * robot.gait.max_swing_speed;
-  for (double t = t_begin; t <= t_end + 1e-12; t += dt) {
+  const double vmax2 = max_speed * max_speed;
+  // A foot moves horizontally (or turns) at t when the horizontal ramp of a half-step that
+  // swings it is running: exact, from the ramps' times, so that a ramp starting between two
+  // samples is seen too (the times just after each ramp starts and before it ends are checked).
+  auto moving = [&](int foot, double t) {
+    for (std::size_t j = 0; j < seq.size(); ++j) {
+      const HalfStep& h = seq.half_step(j);
+      if (static_cast<int>(robot::other(h.support())) != foot) continue;
+      if (seq.start(j) + h.horizontal_begin() < t && t < seq.start(j) + h.horizontal_end()) return true;
+    }
+    return false;
+  };
+  auto acceptable_at = [&](double t) {
     const State s = seq.at(t);
     for (int f = 0; f < 2; ++f) {
       if (s.foot[f][2] < -1e-12) return false;
       if (s.foot_velocity[f].head<3>().squaredNorm() > vmax2) return false;
+      if (s.foot[f][2] < robot.gait.h_clear - 1e-12 && moving(f, t)) return false;
     }
+    return true;
+  };
+  for (double i = std::ceil(t_begin / dt - 1e-9); i * dt <= t_end + 1e-12; ++i)
+    if (!acceptable_at(i * dt)) return false;
+  for (std::size_t j = 0; j < seq.size(); ++j) {
+    const HalfStep& h = seq.half_step(j);
+    for (double t : {seq.start(j) + h.horizontal_begin() + 1e-9, seq.start(j) + h.horizontal_end() - 1e-9})
+      if (t >= t_begin && t <= t_end && !acceptable_at(t)) return false;
   }
   return true;
 }
 
-bool ground_contact_acceptable(const robot::Robot& robot, const Sequence& seq) {
+bool ground_contact_acceptable(const robot::Robot&, const Sequence& seq) {
   // The only flight risk is a downward half-step followed by an upward one: the landing foot
-  // touches down at s_k + t2, the other lifts off at s_{k+1} + t1.
-  const double t1 = robot.gait.t1, t2 = robot.gait.t2();
+  // touches down at s_k + (end of its swing), the other lifts off at s_{k+1} + (start of its).
   for (std::size_t k = 0; k + 1 < seq.size(); ++k)
-    if (seq.half_step(k).kind() == HalfStepKind::downward && seq.start(k + 1) + t1 < seq.start(k) + t2 - 1e-12)
+    if (seq.half_step(k).kind() == HalfStepKind::downward &&
+        seq.start(k + 1) + seq.half_step(k + 1).swing_begin() < seq.start(k) + seq.half_step(k).swing_end() - 1e-12)
       return false;
   return true;
+}
+
+bool zmp_support_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end) {
+  return min_zmp_support_margin(robot, seq, t_begin, t_end).min_margin >= robot.gait.zmp_margin;
 }
 
 TrajectoryCheck kinematic_check(const robot::Robot& robot, const robot::SelfCollision& collision) {
@@ -82,13 +121,18 @@ bool same_support(const Sequence& seq, std::size_t k) {
 double overlap_bound(const robot::Robot& robot, const Sequence& seq, std::size_t k, int max_evaluations) {
   const double T = seq.half_step(k).duration();
   if (!same_support(seq, k)) return T;
+  // The upward shift ends at s_k + t2, the downward one starts at s_k + T - Delta + t1.
+  const double gap_bound = T - (robot.gait.t2() - robot.gait.t1) - robot.gait.min_shift_gap;
   Sequence trial = seq;
+  trial.set_overlap(k, 0);
+  const auto [a0, b0] = window(trial, k);
+  const double speed = std::max(robot.gait.max_swing_speed, max_swing_speed(robot, trial, a0, b0) * (1 + 1e-12));
   const OverlapSearch s = largest_acceptable_overlap(
-      T,
+      std::clamp(gap_bound, 0.0, T),
       [&](double d) {
         trial.set_overlap(k, d);
         const auto [a, b] = window(trial, k);
-        return swing_foot_acceptable(robot, trial, a, b);
+        return swing_foot_acceptable(robot, trial, a, b, speed);
       },
       max_evaluations);
   return s.delta;
@@ -108,6 +152,7 @@ SmoothingResult smooth(const robot::Robot& robot, Sequence& seq, const Trajector
           trial.set_overlap(k, d);
           const auto [a, b] = window(trial, k);
           if (options.require_ground_contact && !ground_contact_acceptable(robot, trial)) return false;
+          if (options.require_zmp_support && !zmp_support_acceptable(robot, trial, a, b)) return false;
           return !check || check(trial, a, b);
         },
         options.max_evaluations, options.stop);
