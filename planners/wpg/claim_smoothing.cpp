@@ -250,12 +250,12 @@ void figure_com_velocity(const robot::Robot& robot, const std::vector<Placement>
 void write_gait_costs(const std::vector<GaitCost>& costs, const std::filesystem::path& path) {
   support::CsvTable csv({"T_s", "t1_s", "t2_s", "shift_s", "shift_over_time_constant", "min_shift_gap_s",
                          "raw_duration_s", "smoothed_duration_s", "speedup", "kept", "grid", "min_zmp_margin_walk_m",
-                         "min_zmp_margin_kept_m", "kept_below_zmp_margin", "thesis_form_boundary_velocity_mps"});
+                         "min_zmp_margin_kept_m", "rejected_by_zmp_margin", "thesis_form_boundary_velocity_mps"});
   const robot::GaitParameters& G = robot::default_robot().gait;
   for (const GaitCost& c : costs)
     csv.add_row({c.T, c.t1, c.T - c.t1, c.T - 2 * c.t1, (c.T - 2 * c.t1) * G.omega(), c.min_shift_gap, c.raw_duration,
                  c.smoothed_duration, c.speedup(), static_cast<long long>(c.kept), static_cast<long long>(c.grid),
-                 c.min_zmp_margin_walk, c.min_zmp_margin_kept, static_cast<long long>(c.kept_below_margin),
+                 c.min_zmp_margin_walk, c.min_zmp_margin_kept, static_cast<long long>(c.rejected_by_margin),
                  c.thesis_boundary_velocity});
   csv.write(path);
 }
@@ -317,7 +317,7 @@ support::ClaimResult run_smoothing(const support::ClaimContext& ctx) {
   for (const GaitCost& c : costs)
     gait_costs.push_back({{"T", c.T}, {"t1", c.t1}, {"raw_s", c.raw_duration}, {"smoothed_s", c.smoothed_duration},
                           {"speedup", c.speedup()}, {"kept", c.kept}, {"min_zmp_margin_kept_m", c.min_zmp_margin_kept},
-                          {"kept_below_zmp_margin", c.kept_below_margin},
+                          {"rejected_by_zmp_margin", c.rejected_by_margin},
                           {"thesis_form_boundary_velocity_mps", c.thesis_boundary_velocity}});
 
   support::ClaimResult r;

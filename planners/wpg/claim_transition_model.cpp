@@ -8,6 +8,7 @@
 #include "planners/wpg/support_polygon.hpp"
 #include "planners/wpg/transition_model.hpp"
 #include "support/csv.hpp"
+#include "support/text.hpp"
 #include "support/figure.hpp"
 #include "support/files.hpp"
 #include "support/parallel.hpp"
@@ -92,11 +93,6 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
   const robot::Robot& robot = robot::default_robot();
   const TransitionGrid grid;  // the thesis's grid at both scales: 600 transitions take about a second
   const std::vector<TransitionVerdict> v = evaluate_grid(robot, grid, ctx.jobs, ctx.progress);
-  // The ZMP's margin in the support polygon along each raw transition (5 ms).
-  std::vector<double> margin(v.size());
-  support::parallel_for(v.size(), ctx.jobs, [&](std::size_t i) {
-    margin[i] = min_zmp_support_margin(robot, make_walk(robot, Side::left, {v[i].step})).min_margin;
-  });
   support::CsvTable csv({"x_m", "y_m", "theta_deg", "reachable", "min_self_distance_m", "min_joint_margin_rad",
                          "min_zmp_margin_m", "kept"});
   std::size_t kept = 0, unreachable = 0, collide = 0, limits = 0, below_margin = 0;
@@ -107,12 +103,11 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
     unreachable += !t.reachable;
     collide += t.reachable && t.min_self_distance <= 0;
     limits += t.reachable && t.min_self_distance > 0 && t.min_joint_margin < 0;
-    if (t.kept) {
-      min_margin = std::min(min_margin, margin[i]);
-      below_margin += margin[i] < robot.gait.zmp_margin;
-    }
+    below_margin += t.reachable && t.min_self_distance > 0 && t.min_joint_margin >= 0 &&
+                    t.min_zmp_margin < robot.gait.zmp_margin;
+    if (t.kept) min_margin = std::min(min_margin, t.min_zmp_margin);
     csv.add_row({t.step.x, t.step.y, t.step.yaw / kDeg, static_cast<long long>(t.reachable), t.min_self_distance,
-                 t.min_joint_margin, margin[i], static_cast<long long>(t.kept)});
+                 t.min_joint_margin, v[i].min_zmp_margin, static_cast<long long>(t.kept)});
   }
   figure_transition_swing(robot, {0.2, -0.22, 10 * kDeg}, ctx.artifact("transition_swing_height.png"));
   csv.write(ctx.artifact("transitions.csv"));
@@ -130,12 +125,13 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
                    {"rejected: IK out of reach", "not stated", std::to_string(unreachable)},
                    {"rejected: self-collision", "not stated", std::to_string(collide)},
                    {"rejected: joint limits", "not stated", std::to_string(limits)},
+                   {"rejected: ZMP less than zmp_margin inside the support polygon", "not stated (our criterion)",
+                    std::to_string(below_margin)},
                    {"smallest ZMP margin in the support polygon over the kept transitions", "not stated",
-                    std::to_string(min_margin * 1000).substr(0, 5) + " mm"},
-                   {"kept transitions with the ZMP less than zmp_margin inside", "not stated", std::to_string(below_margin)}};
+                    support::format_measured(min_margin * 1000) + " mm"}};
   r.measured = {{"kept", kept}, {"grid", grid.size()}, {"unreachable", unreachable}, {"self_collision", collide},
                 {"joint_limits", limits}, {"thesis_kept", kThesisKept},
-                {"min_zmp_margin_kept_m", min_margin}, {"kept_below_zmp_margin", below_margin},
+                {"min_zmp_margin_kept_m", min_margin}, {"zmp_margin_rejected", below_margin},
                 {"zmp_margin_m", robot.gait.zmp_margin}, {"gait", robot.to_json()["gait"]}, {"relative_difference", rel},
                 {"grid_spec", grid.to_json()}};
   r.details =
@@ -146,9 +142,10 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
       "non-adjacent links (FCL on the capsules and boxes of planners/robot/hrp2.yaml). The counts depend on the "
       "collision shapes, joint limits and via-point posture, which are assumed (HRP-2's are not in the thesis); "
       "we call the count reproduced when it is within 5% of 276 (a count is exact; a larger gap says that our "
-      "assumed robot is not the thesis's). Beside the thesis's criterion, the ZMP's distance inside the support polygon "
-      "(the hull of the soles on the ground) is measured along every transition: the at-rest ZMP shift leaves the "
-      "segment between the feet by 0.35 times its length (lipm.hpp), so wide steps bring it near the sole's edge.";
+      "assumed robot is not the thesis's). Beyond the thesis's criterion, a kept transition has its ZMP at least "
+      "gait.zmp_margin inside the support polygon (the hull of the soles on the ground) at every sample, so that every "
+      "transition of the model can be executed as it is: the at-rest ZMP shift leaves the segment between the feet by "
+      "0.35 times its length (lipm.hpp), so wide steps bring it near the sole's edge.";
   if (std::abs(rel) <= 0.05) {
     r.verdict = support::Verdict::reproduced;
   } else {

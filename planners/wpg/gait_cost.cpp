@@ -7,7 +7,6 @@
 #include "planners/wpg/smoothing.hpp"
 #include "planners/wpg/support_polygon.hpp"
 #include "planners/wpg/transition_model.hpp"
-#include "support/parallel.hpp"
 
 namespace footlab::planners::wpg {
 
@@ -35,17 +34,14 @@ GaitCost measure_gait_cost(const robot::Robot& robot, Side first_support, const 
 
   const TransitionGrid grid;
   const std::vector<TransitionVerdict> v = evaluate_grid(robot, grid, jobs, false);
-  std::vector<double> margin(v.size(), std::numeric_limits<double>::infinity());
-  support::parallel_for(v.size(), jobs, [&](std::size_t i) {
-    if (v[i].kept) margin[i] = min_zmp_support_margin(robot, make_walk(robot, Side::left, {v[i].step})).min_margin;
-  });
   c.grid = v.size();
   c.min_zmp_margin_kept = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    if (!v[i].kept) continue;
+  for (const TransitionVerdict& t : v) {
+    const bool thesis_criterion = t.reachable && t.min_self_distance > 0 && t.min_joint_margin >= 0;
+    c.rejected_by_margin += thesis_criterion && !t.kept;
+    if (!t.kept) continue;
     ++c.kept;
-    c.min_zmp_margin_kept = std::min(c.min_zmp_margin_kept, margin[i]);
-    c.kept_below_margin += margin[i] < robot.gait.zmp_margin;
+    c.min_zmp_margin_kept = std::min(c.min_zmp_margin_kept, t.min_zmp_margin);
   }
   const Sequence thesis = make_walk(robot, first_support, walk, BoundarySolve::closed_form);
   for (std::size_t k = 0; k < thesis.size(); ++k)

@@ -12,10 +12,10 @@ namespace footlab::planners::wpg {
 struct GaitCost {
   double T = 0, t1 = 0, min_shift_gap = 0;
   double raw_duration = 0, smoothed_duration = 0;  // of the walk, at rest (s)
-  std::size_t kept = 0, grid = 0;                  // transitions kept (§5.1.1 criterion)
+  std::size_t kept = 0, grid = 0;                  // transitions kept (evaluate_transition)
   double min_zmp_margin_walk = 0;                  // raw walk (m)
   double min_zmp_margin_kept = 0;                  // over the kept transitions, raw (m)
-  std::size_t kept_below_margin = 0;               // kept transitions with less than zmp_margin
+  std::size_t rejected_by_margin = 0;              // kept by §5.1.1 alone, but the ZMP within zmp_margin of the edge
   double thesis_boundary_velocity = 0;             // largest |x'(0)|, |x'(T)| of the thesis's form on the walk
   double speedup() const { return raw_duration / smoothed_duration; }
 };

@@ -4,6 +4,7 @@
 
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/sampling.hpp"
+#include "planners/wpg/support_polygon.hpp"
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
 
@@ -35,7 +36,8 @@ TransitionVerdict evaluate_transition(const robot::Robot& robot, const robot::Se
   v.reachable = k.reachable;
   v.min_self_distance = k.min_self_distance;
   v.min_joint_margin = k.min_joint_margin;
-  v.kept = k.feasible();
+  v.min_zmp_margin = min_zmp_support_margin(robot, seq).min_margin;
+  v.kept = k.feasible() && v.min_zmp_margin >= robot.gait.zmp_margin;
   return v;
 }
 

@@ -29,10 +29,13 @@ struct TransitionVerdict {
   Placement step;  // yaw in radians
   bool reachable = true;
   double min_self_distance = 0, min_joint_margin = 0;  // minima up to the first violation
-  bool kept = false;
+  double min_zmp_margin = 0;  // the ZMP's smallest distance inside the support polygon (m)
+  bool kept = false;          // reachable, free, within the limits, ZMP >= gait.zmp_margin inside
 };
 
-// One transition with the left foot as support, sampled at the gait's sample_dt.
+// One transition with the left foot as support, sampled at the gait's sample_dt. Beyond the
+// criteria of §5.1.1 a kept transition has its ZMP at least gait.zmp_margin inside the support
+// polygon at every sample, so that every transition of the model can be executed as it is.
 TransitionVerdict evaluate_transition(const robot::Robot& robot, const robot::SelfCollision& collision,
                                       const Placement& step);
 
