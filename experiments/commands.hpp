@@ -13,5 +13,7 @@ void add_approx_commands(CLI::App& root);
 void add_geometry_commands(CLI::App& root);
 void add_automata_commands(CLI::App& root);
 void add_automata_ii_commands(CLI::App& root);  // after add_automata_commands
+void add_preview_commands(CLI::App& root);  // after add_wpg_commands
+void add_feasibility_commands(CLI::App& root);
 
 }  // namespace footlab::experiments

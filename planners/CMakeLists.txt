@@ -2,5 +2,7 @@
 add_subdirectory(robot)
 add_subdirectory(wpg)
 add_subdirectory(approx)
+add_subdirectory(preview)
+add_subdirectory(feasibility)
 add_subdirectory(discrete)
 add_subdirectory(continuous)

@@ -27,6 +27,11 @@ std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, doubl
     }
     out.emplace_back(t, seq.at(t));  // the state built in place (Sample{t, state})
   }
+  solve_ik(robot, out);
+  return out;
+}
+
+void solve_ik(const robot::Robot& robot, std::vector<Sample>& out) {
   // The waist and feet poses of every sample (cos and sin of their yaws vectorised across
   // samples), then the IK of each leg over all samples at once.
   std::vector<robot::YawPose> waists(out.size()), feet(out.size());
@@ -49,7 +54,6 @@ std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, doubl
       else out[i].reachable = false;
     }
   }
-  return out;
 }
 
 }  // namespace footlab::planners::wpg

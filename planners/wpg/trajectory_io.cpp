@@ -47,17 +47,19 @@ std::vector<std::string> trajectory_columns() {
 void write_trajectory_csv(const std::filesystem::path& path, const robot::Robot& robot,
                           const std::vector<Sample>& samples) {
   support::CsvTable table(trajectory_columns());
-  for (const Sample& s : samples) {
-    const State& x = s.state;
-    const Eigen::Vector4d& lf = x.foot[static_cast<int>(Side::left)];
-    const Eigen::Vector4d& rf = x.foot[static_cast<int>(Side::right)];
-    std::vector<support::CsvTable::Cell> row = {s.t,   x.com.x(), x.com.y(), robot.gait.z_c, x.zmp.x(), x.zmp.y(),
-                                                lf[0], lf[1],     lf[2],     lf[3],          rf[0],     rf[1],
-                                                rf[2], rf[3],     x.waist_yaw};
-    for (double q : s.q) row.emplace_back(q);
-    table.add_row(std::move(row));
-  }
+  for (const Sample& s : samples) table.add_row(trajectory_row(robot, s));
   table.write(path);
+}
+
+std::vector<support::CsvTable::Cell> trajectory_row(const robot::Robot& robot, const Sample& s) {
+  const State& x = s.state;
+  const Eigen::Vector4d& lf = x.foot[static_cast<int>(Side::left)];
+  const Eigen::Vector4d& rf = x.foot[static_cast<int>(Side::right)];
+  std::vector<support::CsvTable::Cell> row = {s.t,   x.com.x(), x.com.y(), robot.gait.z_c, x.zmp.x(), x.zmp.y(),
+                                              lf[0], lf[1],     lf[2],     lf[3],          rf[0],     rf[1],
+                                              rf[2], rf[3],     x.waist_yaw};
+  for (double q : s.q) row.emplace_back(q);
+  return row;
 }
 
 support::Json trajectory_json(const robot::Robot& robot, const StepsFile& steps, const Sequence& seq,

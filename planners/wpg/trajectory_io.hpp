@@ -6,6 +6,7 @@
 
 #include "planners/wpg/sampling.hpp"
 #include "planners/wpg/smoothing.hpp"
+#include "support/csv.hpp"
 #include "support/json.hpp"
 
 namespace footlab::planners::wpg {
@@ -19,6 +20,7 @@ StepsFile read_steps_file(const std::filesystem::path& path);
 // The CSV columns, in order: t, com_x, com_y, com_z, zmp_x, zmp_y, lf_x, lf_y, lf_z, lf_theta,
 // rf_x, rf_y, rf_z, rf_theta, waist_theta, q0 ... q11.
 std::vector<std::string> trajectory_columns();
+std::vector<support::CsvTable::Cell> trajectory_row(const robot::Robot& robot, const Sample& sample);  // one CSV row
 void write_trajectory_csv(const std::filesystem::path& path, const robot::Robot& robot,
                           const std::vector<Sample>& samples);
 // TRAJ.json: z_c, g, T, t1, t2, the overlaps, durations, and the input.
