@@ -7,7 +7,10 @@
 
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
+#include "planners/approx/format.hpp"
+#include "planners/feasibility/build.hpp"
 #include "planners/feasibility/parameter_space.hpp"
+#include "planners/feasibility/region.hpp"
 #include "support/csv.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
@@ -127,6 +130,76 @@ void add_check(CLI::App& group) {
   });
 }
 
+void add_build(CLI::App& group) {
+  auto* cmd = group.add_subcommand("build", "Algorithms 1-2 on sign(f_sigma) over the 4-parameter box (§3.5.1), resumable");
+  struct Options {
+    std::string robot = robot::default_robot_path().string(), output, journal;
+    feasibility::BuildOptions b;
+    bool json = false, no_journal = false;
+  };
+  auto o = std::make_shared<Options>();
+  o->b.jobs = support::hardware_jobs();
+  o->b.seed = kDefaultSeed;
+  cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
+  cmd->add_option("-o,--output", o->output, "FEAS.bin to write (the format of approx eval/test)")->required();
+  cmd->add_option("--samples", o->b.samples, "total samples of f_sigma")->capture_default_str();
+  cmd->add_option("--jobs", o->b.jobs, "worker threads for the samples of a visit")->capture_default_str();
+  cmd->add_option("--journal", o->journal, "evaluation journal (default: OUTPUT.journal); a rerun resumes from it");
+  cmd->add_flag("--no-journal", o->no_journal, "do not keep a journal");
+  add_seed_flag(*cmd, o->b.seed);
+  cmd->add_flag("--json", o->json, "print the build's statistics as JSON");
+  cmd->callback([o] {
+    if (o->b.samples < 1 || o->b.samples > 100'000'000) throw InputError("--samples", "must lie in 1..10^8");
+    if (o->b.jobs < 1) throw InputError("--jobs", "must be at least 1");
+    if (!o->no_journal) o->b.journal = o->journal.empty() ? o->output + ".journal" : o->journal;
+    o->b.progress = !o->json;
+    const robot::Robot r = robot::load_robot(o->robot);
+    const feasibility::StepEvaluator evaluator(r);
+    const feasibility::BuildResult b = feasibility::build_approximation(evaluator, o->b);
+    approx::save(b.approximation, o->output);
+    support::Json doc = b.stats.to_json();
+    doc["output"] = o->output;
+    doc["journal"] = o->b.journal.string();
+    doc["seed"] = o->b.seed;
+    doc["box"] = approx::format_box(feasibility::parameter_box());
+    doc["leaves"] = b.approximation.data().leaf_count();
+    doc["depth"] = b.approximation.depth();
+    if (o->json) return print_json(doc);
+    std::cout << b.stats.samples << " samples (" << b.stats.evaluated << " evaluated, " << b.stats.replayed
+              << " replayed from the journal) in " << b.stats.seconds << " s, " << b.approximation.data().leaf_count()
+              << " leaves -> " << o->output << "\n";
+  });
+}
+
+void add_region(CLI::App& group) {
+  auto* cmd = group.add_subcommand("region", "the linear region of Fig. 3.7 (A x <= b, symmetric about the y-axis) from FEAS.bin");
+  struct Options {
+    std::string file, output;
+    feasibility::RegionSearch s;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("file", o->file, "FEAS.bin (feasibility build)")->required();
+  cmd->add_option("-o,--output", o->output, "REGION.json to write")->required();
+  cmd->add_option("--margin", o->s.margin, "growth (m) under which the region must stay positive")->capture_default_str();
+  cmd->add_flag("--json", o->json, "print REGION.json");
+  cmd->callback([o] {
+    if (!(o->s.margin >= 0 && o->s.margin <= 0.05)) throw InputError("--margin", "must lie in [0, 0.05] m");
+    const approx::CompiledApproximation c = approx::load(o->file);
+    if (c.dimension() != 4) throw InputError(o->file, "not a 4-parameter feasibility approximation");
+    const feasibility::RegionResult r = feasibility::find_region(c, o->s);
+    if (!r.found) throw InputError(o->file, "no symmetric region on which the approximation is positive");
+    support::Json doc = r.region.to_json();
+    doc["source"] = o->file;
+    doc["margin_m"] = o->s.margin;
+    doc["candidates_tested"] = r.candidates_tested;
+    support::write_file_atomic(o->output, doc.dump(1) + "\n");
+    if (o->json) return print_json(doc);
+    std::cout << "region of " << r.region.vertices.size() << " vertices, area " << r.region.area() << " m^2 -> "
+              << o->output << "\n";
+  });
+}
+
 }  // namespace
 
 void add_feasibility_commands(CLI::App& root) {
@@ -134,6 +207,8 @@ void add_feasibility_commands(CLI::App& root) {
   cmd->require_subcommand(1);
   add_step(*cmd);
   add_check(*cmd);
+  add_build(*cmd);
+  add_region(*cmd);
 }
 
 }  // namespace footlab::experiments

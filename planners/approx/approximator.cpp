@@ -197,9 +197,15 @@ void Approximator::iterate() {
   const std::vector<double> xs = draw_samples(picked);
   std::vector<int> touched{picked};
   const double old_max = max_value_;
-  for (std::size_t s = 0; s < xs.size() / m; ++s) {
+  const std::size_t count = xs.size() / m;
+  std::vector<double> batch_values;
+  if (batch_) {
+    batch_values.resize(count);
+    batch_(xs.data(), count, batch_values.data());
+  }
+  for (std::size_t s = 0; s < count; ++s) {
     const double* x = &xs[s * m];
-    const double value = function_(x);
+    const double value = batch_ ? batch_values[s] : function_(x);
     if (!std::isfinite(value))
       throw InputError("function", "C is not finite at a sample (value " + std::to_string(value) + ")");
     const int leaf = locate(x);

@@ -63,6 +63,10 @@ class Approximator {
   void run_until(std::size_t total_samples);   // iterates until at least that many samples
   // Called after every iteration (tests check invariants there).
   void set_observer(std::function<void(const Approximator&)> observer) { observer_ = std::move(observer); }
+  // C of the samples of one visit at once, out[s] = C(&xs[s * m]), in place of the Function
+  // (e.g. on several threads when C is costly); the same values give the same approximation.
+  using BatchFunction = std::function<void(const double* xs, std::size_t count, double* out)>;
+  void set_batch_function(BatchFunction batch) { batch_ = std::move(batch); }
 
   std::uint64_t iterations() const { return iterations_; }
   std::size_t sample_count() const { return values_.size(); }
@@ -109,6 +113,7 @@ class Approximator {
   std::vector<int> fresh_leaves_;  // leaves produced by the current iteration
   std::uint64_t iterations_ = 0;
   std::function<void(const Approximator&)> observer_;
+  BatchFunction batch_;
 };
 
 }  // namespace footlab::planners::approx

@@ -1,0 +1,40 @@
+#pragma once
+// The offline approximation of §3.5.1: Algorithms 1-2 (planners/approx) on sign(f_sigma) over
+// the 4-parameter box, affine local fits, the samples of each visit evaluated on `jobs` threads
+// (the same values whatever the thread count, hence the same approximation), resumable through
+// an evaluation journal.
+#include <cstdint>
+#include <filesystem>
+
+#include "planners/approx/compiled.hpp"
+#include "planners/feasibility/isolated_step.hpp"
+#include "support/json.hpp"
+
+namespace footlab::planners::feasibility {
+
+struct BuildOptions {
+  std::size_t samples = 20000;
+  std::uint64_t seed = 1;
+  std::size_t samples_per_visit = 10, max_samples_per_fit = 50;  // N, N_max (planners/approx defaults)
+  int jobs = 1;
+  std::filesystem::path journal;  // empty: none
+  bool progress = true;
+};
+
+struct BuildStats {
+  std::size_t samples = 0, evaluated = 0, replayed = 0;  // evaluated now; replayed from the journal
+  std::uint64_t iterations = 0;
+  std::size_t positive_leaves = 0, negative_leaves = 0, frontier_leaves = 0;
+  double seconds = 0;       // wall time of this run
+  double positive_share = 0;  // of the samples
+  support::Json to_json() const;
+};
+
+struct BuildResult {
+  approx::CompiledApproximation approximation;
+  BuildStats stats;
+};
+
+BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptions& options);
+
+}  // namespace footlab::planners::feasibility
