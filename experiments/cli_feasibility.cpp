@@ -11,6 +11,8 @@
 #include "planners/feasibility/build.hpp"
 #include "planners/feasibility/parameter_space.hpp"
 #include "planners/feasibility/region.hpp"
+#include "planners/feasibility/steer.hpp"
+#include "planners/preview/trajectory_io.hpp"
 #include "support/csv.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
@@ -200,6 +202,52 @@ void add_region(CLI::App& group) {
   });
 }
 
+void add_steer(CLI::App& group) {
+  auto* cmd = group.add_subcommand("steer", "the gamepad experiment of §3.5.3: requests filtered by FEAS.bin, the walk by preview control");
+  struct Options {
+    std::string robot = robot::default_robot_path().string(), stream, output, approximation;
+    int jobs = support::hardware_jobs();
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
+  cmd->add_option("stream", o->stream, "STREAM.json: {period_s, step_period_s, requests: [[x, y, theta_deg], ...]}")->required();
+  cmd->add_option("--approximation", o->approximation, "FEAS.bin (feasibility build)")->required();
+  cmd->add_option("-o,--output", o->output, "WALK.csv to write (the columns of wpg preview; WALK.json beside it)")->required();
+  cmd->add_option("--jobs", o->jobs, "worker threads for the f_sigma checks")->capture_default_str();
+  cmd->add_flag("--json", o->json, "print the summary as JSON");
+  cmd->callback([o] {
+    const feasibility::Stream stream = feasibility::read_stream(o->stream);
+    const approx::CompiledApproximation c = approx::load(o->approximation);
+    if (c.dimension() != 4) throw InputError(o->approximation, "not a 4-parameter feasibility approximation");
+    const robot::Robot r = robot::load_robot(o->robot);
+    const feasibility::StepEvaluator evaluator(r);
+    const feasibility::SteerResult s = feasibility::steer(c, evaluator, stream, o->jobs);
+    if (s.steps.empty()) throw InputError(o->stream, "no request was judged feasible: no walk to write");
+    wpg::StepsFile steps;
+    steps.first_support = robot::Side::right;  // the left foot swings first (Fig. 3.5)
+    for (const feasibility::ExecutedStep& e : s.steps) steps.steps.push_back(e.request);
+    const preview::PreviewGenerator generator(r);
+    const preview::PreviewWalk walk = generator.generate(preview::plan_from_steps(r, steps.first_support, steps.steps));
+    preview::write_trajectory_csv(o->output, r, walk);
+    support::Json doc = s.to_json();
+    doc["walk"] = preview::trajectory_json(r, generator, steps, walk);
+    doc["walk"]["csv"] = o->output;
+    doc["walk"]["f_sigma_of_the_whole_walk"] =
+        wpg::evaluate_feasibility(r, robot::SelfCollision(r), preview::with_reference_zmp(walk), evaluator.margins()).to_json();
+    std::filesystem::path json_path = o->output;
+    json_path.replace_extension(".json");
+    support::write_file_atomic(json_path, doc.dump(1) + "\n");
+    if (o->json) {
+      doc.erase("steps");
+      return print_json(doc);
+    }
+    std::cout << s.requests << " requests, " << s.judged_feasible << " judged feasible, " << s.steps.size()
+              << " steps executed (" << s.infeasible_executed() << " infeasible by f_sigma), " << s.idle_periods
+              << " idle step periods -> " << o->output << ", " << json_path.string() << "\n";
+  });
+}
+
 }  // namespace
 
 void add_feasibility_commands(CLI::App& root) {
@@ -209,6 +257,7 @@ void add_feasibility_commands(CLI::App& root) {
   add_check(*cmd);
   add_build(*cmd);
   add_region(*cmd);
+  add_steer(*cmd);
 }
 
 }  // namespace footlab::experiments

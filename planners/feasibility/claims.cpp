@@ -1,0 +1,254 @@
+#include "planners/feasibility/claims.hpp"
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include "planners/approx/accuracy.hpp"
+#include "planners/approx/format.hpp"
+#include "planners/feasibility/build.hpp"
+#include "planners/feasibility/figures.hpp"
+#include "planners/feasibility/parameter_space.hpp"
+#include "planners/feasibility/region.hpp"
+#include "planners/feasibility/steer.hpp"
+#include "support/csv.hpp"
+#include "support/files.hpp"
+#include "support/rng.hpp"
+
+namespace footlab::planners::feasibility {
+
+namespace {
+
+using support::ClaimContext;
+using support::ClaimResult;
+using support::Verdict;
+
+// The scales: quick runs in well under a minute on 2 cores, full is the issue's.
+std::size_t build_samples(const ClaimContext& c) { return c.quick() ? 8000 : 300000; }
+std::size_t test_points(const ClaimContext& c) { return c.quick() ? 20000 : 349559; }
+std::size_t region_pairs(const ClaimContext& c) { return c.quick() ? 2000 : 10000; }
+double steer_seconds(const ClaimContext& c) { return c.quick() ? 60 : 600; }
+
+std::string num(double v, int precision = 4) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
+std::string percent(double share) { return num(100 * share, 4) + "%"; }
+
+const StepEvaluator& evaluator() {
+  static const StepEvaluator e(robot::default_robot());
+  return e;
+}
+
+// One build per (scale, seed) and process, shared by the claims that need it.
+const BuildResult& shared_build(const ClaimContext& ctx) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::size_t, std::uint64_t>, std::unique_ptr<BuildResult>> builds;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& slot = builds[{build_samples(ctx), ctx.seed}];
+  if (!slot) {
+    BuildOptions o;
+    o.samples = build_samples(ctx);
+    o.seed = ctx.seed;
+    o.jobs = ctx.jobs;
+    o.progress = ctx.progress;
+    slot = std::make_unique<BuildResult>(build_approximation(evaluator(), o));
+  }
+  return *slot;
+}
+
+ClaimResult run_accuracy(const ClaimContext& ctx) {
+  const BuildResult& b = shared_build(ctx);
+  approx::save(b.approximation, ctx.artifact("FEAS.bin"));
+  const std::size_t n = test_points(ctx);
+  const std::vector<double> pts = approx::uniform_points(parameter_box(), n, support::derive_seed(ctx.seed, 77));
+  std::vector<double> truth(n);
+  support::for_each_item(ctx, "feasibility-approx: f_sigma", n,
+                         [&](std::size_t i) { truth[i] = sign_of(evaluator().evaluate(step_of(&pts[4 * i])).f_sigma); });
+  approx::SignAccuracy acc;
+  for (std::size_t i = 0; i < n; ++i) acc.add(truth[i], b.approximation.evaluate(&pts[4 * i]));
+  const double ppv = acc.positive_predictive_value(), npv = acc.negative_predictive_value();
+  const double recall = 1 - acc.false_negative_rate();
+  support::CsvTable table({"truth", "approximation_positive", "approximation_negative"});
+  table.add_row({std::string("feasible"), static_cast<long long>(acc.true_positive), static_cast<long long>(acc.false_negative)});
+  table.add_row({std::string("infeasible"), static_cast<long long>(acc.false_positive), static_cast<long long>(acc.true_negative)});
+  table.write(ctx.artifact("confusion.csv"));
+  // §3.4.2's argument for dropping the orientations (Fig. 3.6).
+  const OrientationStudy study =
+      orientation_contours(evaluator(), {0, 0.19, 0}, ctx.quick() ? 0.02 : 0.01, ctx.jobs, ctx.artifact("fig-3.6.svg"));
+  double worst_difference = 0;
+  for (std::size_t i = 1; i < study.area.size(); ++i) worst_difference = std::max(worst_difference, study.difference[i]);
+  ClaimResult r;
+  r.artifacts = {"FEAS.bin", "confusion.csv", "fig-3.6.svg"};
+  r.measured = acc.to_json();
+  r.measured["orientations"] = study.to_json();
+  r.measured["build"] = b.stats.to_json();
+  r.measured["recall"] = recall;
+  r.comparisons = {
+      {"test points", "349,559", std::to_string(n)},
+      {"truly feasible / infeasible", "8,607 / 340,952",
+       std::to_string(acc.true_positive + acc.false_negative) + " / " + std::to_string(acc.true_negative + acc.false_positive)},
+      {"TP / FN / FP / TN", "8,278 / 329 / 90 / 340,862",
+       std::to_string(acc.true_positive) + " / " + std::to_string(acc.false_negative) + " / " +
+           std::to_string(acc.false_positive) + " / " + std::to_string(acc.true_negative)},
+      {"correct when \"feasible\" (PPV)", "98.8% (8,278 / 8,368 = 98.9%)", percent(ppv)},
+      {"correct when \"infeasible\" (NPV)", "99.9%", percent(npv)},
+      {"recall", "96.2% (not discussed)", percent(recall)},
+      {"build samples", "2,672,928", std::to_string(b.stats.samples)},
+      {"landing area change for orientations in [-5, 5] deg (Fig. 3.6)", "slight",
+       num(1e4 * worst_difference, 3) + " of " + num(1e4 * study.area[0], 3) + " cm^2 at most"}};
+  r.ours = "PPV " + percent(ppv) + ", NPV " + percent(npv) + ", recall " + percent(recall) + " on " + std::to_string(n) +
+           " points, " + std::to_string(b.stats.samples) + " samples";
+  const bool thesis_level = ppv >= 0.988 && npv >= 0.999;
+  const bool goal = ppv >= 0.995 && npv >= 0.9995 && recall >= 0.98;
+  r.verdict = thesis_level ? Verdict::reproduced : Verdict::deviates;
+  if (!thesis_level) r.reason = "the rates are below the thesis's 98.8% / 99.9% at this sample budget";
+  r.details = std::string("Our goals (PPV >= 99.5%, NPV >= 99.95%, recall >= 98%): ") + (goal ? "met." : "not met.") +
+              " The box is x in [-0.25, 0.25] m, y in [0.16, 0.29] m for both the start and the landing; " +
+              percent(b.stats.positive_share) + " of the build's samples are feasible (thesis: 2.5% of its test points).";
+  return r;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+ClaimResult run_speedup(const ClaimContext& ctx) {
+  const BuildResult& b = shared_build(ctx);
+  const std::size_t steps = ctx.quick() ? 100 : 1000, queries = ctx.quick() ? 1000000 : 10000000;
+  const std::vector<double> pts = approx::uniform_points(parameter_box(), steps, support::derive_seed(ctx.seed, 91));
+  auto t0 = std::chrono::steady_clock::now();
+  double sink = 0;
+  for (std::size_t i = 0; i < steps; ++i) sink += evaluator().evaluate(step_of(&pts[4 * i])).f_sigma > 0;
+  const double f_sigma_s = seconds_since(t0) / static_cast<double>(steps);
+  const std::vector<double> q = approx::uniform_points(parameter_box(), 4096, support::derive_seed(ctx.seed, 92));
+  t0 = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < queries; ++i) sink += b.approximation.evaluate(&q[4 * (i & 4095)]);
+  const double query_s = seconds_since(t0) / static_cast<double>(queries);
+  const double ratio = f_sigma_s / query_s;
+  ClaimResult r;
+  r.measured = {{"f_sigma_s", f_sigma_s}, {"query_s", query_s}, {"ratio", ratio}, {"checksum", sink},
+                {"steps_timed", steps}, {"queries_timed", queries}, {"threads", 1}};
+  r.comparisons = {{"query time", "9 us", num(query_s * 1e9, 3) + " ns"},
+                   {"f_sigma of one step", "~0.4 s (§3.4.2)", num(f_sigma_s * 1e3, 3) + " ms"},
+                   {"speed-up", "~40,000x", num(ratio, 3) + "x"}};
+  r.ours = num(query_s * 1e9, 3) + " ns per query, " + num(ratio, 3) + "x faster than f_sigma (" +
+           num(f_sigma_s * 1e3, 3) + " ms)";
+  r.verdict = query_s <= 9e-6 && ratio >= 4e4 ? Verdict::reproduced : Verdict::deviates;
+  if (r.verdict != Verdict::reproduced)
+    r.reason = "the ratio is below 40,000x: our f_sigma takes " + num(f_sigma_s * 1e3, 3) +
+               " ms, not 0.4 s, so the same query time gives a smaller ratio";
+  r.details = "Wall time on one thread of a shared machine (timing targets: bench_planners_feasibility). Goal: <= 50 ns per query.";
+  return r;
+}
+
+ClaimResult run_offline(const ClaimContext& ctx) {
+  const BuildResult& b = shared_build(ctx);
+  ClaimResult r;
+  r.measured = b.stats.to_json();
+  r.measured["threads"] = ctx.jobs;
+  r.measured["seconds_per_sample"] = b.stats.seconds / static_cast<double>(b.stats.samples);
+  r.comparisons = {{"samples", "2,672,928", std::to_string(b.stats.samples)},
+                   {"build time", "11 days (Pentium 3.4 GHz)", num(b.stats.seconds, 4) + " s on " + std::to_string(ctx.jobs) + " threads"},
+                   {"time per sample", "0.36 s", num(1e3 * b.stats.seconds / static_cast<double>(b.stats.samples), 3) + " ms"},
+                   {"leaves", "-", std::to_string(b.approximation.data().leaf_count())}};
+  r.ours = std::to_string(b.stats.samples) + " samples in " + num(b.stats.seconds, 4) + " s";
+  r.verdict = b.stats.seconds <= 600 ? Verdict::reproduced : Verdict::deviates;
+  if (r.verdict != Verdict::reproduced) r.reason = "the build took longer than our 10-minute goal";
+  r.details = "Resumable: `footlab feasibility build` keeps an evaluation journal; a rerun replays it.";
+  return r;
+}
+
+ClaimResult run_region(const ClaimContext& ctx) {
+  const BuildResult& b = shared_build(ctx);
+  const RegionResult found = find_region(b.approximation);
+  ClaimResult r;
+  if (!found.found) {
+    r.verdict = Verdict::failed;
+    r.reason = "no symmetric region on which the approximation is positive";
+    r.ours = "no region";
+    return r;
+  }
+  const Region& R = found.region;
+  support::write_file_atomic(ctx.artifact("REGION.json"), R.to_json().dump(1) + "\n");
+  const std::size_t n = region_pairs(ctx);
+  std::vector<double> pts(4 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    support::Rng rng(support::derive_seed(ctx.seed, 5000 + i));
+    const Eigen::Vector2d a = R.uniform_point(rng), c = R.uniform_point(rng);
+    pts[4 * i] = a.x(), pts[4 * i + 1] = a.y(), pts[4 * i + 2] = c.x(), pts[4 * i + 3] = c.y();
+  }
+  std::vector<double> f(n);
+  support::for_each_item(ctx, "feasibility-region: f_sigma", n,
+                         [&](std::size_t i) { f[i] = evaluator().evaluate(step_of(&pts[4 * i])).f_sigma; });
+  std::size_t feasible = 0;
+  double worst = std::numeric_limits<double>::infinity();
+  for (double v : f) feasible += v > 0, worst = std::min(worst, v);
+  // Symmetry about the y-axis: the mirror of every vertex is a vertex.
+  bool symmetric = true;
+  for (const auto& v : R.vertices) {
+    bool found_mirror = false;
+    for (const auto& w : R.vertices) found_mirror = found_mirror || (w.x() == -v.x() && w.y() == v.y());
+    symmetric = symmetric && found_mirror;
+  }
+  draw_region(b.approximation, R, ctx.artifact("fig-3.7.svg"));
+  const double share = static_cast<double>(feasible) / static_cast<double>(n);
+  r.artifacts = {"REGION.json", "fig-3.7.svg"};
+  r.measured = {{"region", R.to_json()}, {"pairs", n}, {"feasible", feasible}, {"share", share},
+                {"min_f_sigma", worst}, {"symmetric", symmetric}, {"candidates_tested", found.candidates_tested}};
+  r.comparisons = {{"region", "a convex polygon, symmetric about the y-axis (Fig. 3.7)",
+                    std::to_string(R.vertices.size()) + " vertices, " + num(R.area() * 1e4, 4) + " cm^2"},
+                   {"steps start and land in it: feasible", "all (the defining property)",
+                    std::to_string(feasible) + " / " + std::to_string(n)}};
+  r.ours = std::to_string(feasible) + " / " + std::to_string(n) + " region-to-region steps feasible, min f_sigma " + num(worst, 3);
+  r.verdict = feasible == n && symmetric ? Verdict::reproduced : Verdict::failed;
+  if (r.verdict != Verdict::reproduced) r.reason = symmetric ? "some region-to-region steps are infeasible" : "not symmetric";
+  return r;
+}
+
+ClaimResult run_gamepad(const ClaimContext& ctx) {
+  const BuildResult& b = shared_build(ctx);
+  const Stream stream = scripted_stream(steer_seconds(ctx), support::derive_seed(ctx.seed, 33));
+  const SteerResult s = steer(b.approximation, evaluator(), stream, ctx.jobs);
+  support::write_file_atomic(ctx.artifact("STREAM.json"), stream_json(stream).dump() + "\n");
+  support::write_file_atomic(ctx.artifact("steer.json"), s.to_json().dump(1) + "\n");
+  ClaimResult r;
+  r.artifacts = {"STREAM.json", "steer.json"};
+  r.measured = s.to_json();
+  r.measured.erase("steps");
+  const std::size_t bad = s.infeasible_executed();
+  r.comparisons = {{"requests filtered (every 20 ms)", "minutes of teleoperation", std::to_string(s.requests)},
+                   {"judged feasible", "-", std::to_string(s.judged_feasible)},
+                   {"steps executed", "-", std::to_string(s.steps.size())},
+                   {"executed steps infeasible by f_sigma", "not measured (the robot fell sometimes)", std::to_string(bad)}};
+  r.ours = std::to_string(s.steps.size()) + " steps executed from " + std::to_string(s.requests) + " requests, " +
+           std::to_string(bad) + " infeasible by f_sigma";
+  r.verdict = bad == 0 && !s.steps.empty() ? Verdict::reproduced : Verdict::deviates;
+  if (r.verdict != Verdict::reproduced)
+    r.reason = s.steps.empty() ? "no step executed" : "some executed steps are infeasible by the true f_sigma";
+  r.details = "Executed steps carry their orientations (within +-5 degrees), which the approximation ignores (§3.4.2).";
+  return r;
+}
+
+}  // namespace
+
+std::vector<support::Claim> claims() {
+  return {
+      {"feasibility-approx", "§3.5.1", "accuracy of the step feasibility approximation",
+       "98.8% of the \"feasible\" answers and 99.9% of the \"infeasible\" ones are right (349,559 points)", run_accuracy},
+      {"feasibility-speedup", "§3.5.1", "query time of the approximation",
+       "instantiated in 9 us: the verification time divided by about 40,000", run_speedup},
+      {"feasibility-offline", "§3.5.1", "offline cost of the approximation",
+       "11 days on a Pentium 3.4 GHz, 2,672,928 samples", run_offline},
+      {"feasibility-region", "§3.5.2, Fig. 3.7", "the linear feasibility region",
+       "a convex polygon inside the positive samples, symmetric about the y-axis, whatever the previous step", run_region},
+      {"gamepad-steering", "§3.5.3, Fig. 3.9", "steering with a gamepad",
+       "requests every 20 ms filtered by the approximation; the last feasible one is executed", run_gamepad},
+  };
+}
+
+}  // namespace footlab::planners::feasibility
