@@ -9,6 +9,7 @@
 #include "experiments/commands.hpp"
 #include "planners/approx/format.hpp"
 #include "planners/feasibility/build.hpp"
+#include "planners/feasibility/figures.hpp"
 #include "planners/feasibility/parameter_space.hpp"
 #include "planners/feasibility/region.hpp"
 #include "planners/feasibility/steer.hpp"
@@ -176,7 +177,7 @@ void add_build(CLI::App& group) {
 void add_region(CLI::App& group) {
   auto* cmd = group.add_subcommand("region", "the linear region of Fig. 3.7 (A x <= b, symmetric about the y-axis) from FEAS.bin");
   struct Options {
-    std::string file, output;
+    std::string file, output, figure;
     feasibility::RegionSearch s;
     bool json = false;
   };
@@ -184,6 +185,7 @@ void add_region(CLI::App& group) {
   cmd->add_option("file", o->file, "FEAS.bin (feasibility build)")->required();
   cmd->add_option("-o,--output", o->output, "REGION.json to write")->required();
   cmd->add_option("--margin", o->s.margin, "growth (m) under which the region must stay positive")->capture_default_str();
+  cmd->add_option("--figure", o->figure, "also draw Fig. 3.7 (SVG or PNG)");
   cmd->add_flag("--json", o->json, "print REGION.json");
   cmd->callback([o] {
     if (!(o->s.margin >= 0 && o->s.margin <= 0.05)) throw InputError("--margin", "must lie in [0, 0.05] m");
@@ -196,6 +198,7 @@ void add_region(CLI::App& group) {
     doc["margin_m"] = o->s.margin;
     doc["candidates_tested"] = r.candidates_tested;
     support::write_file_atomic(o->output, doc.dump(1) + "\n");
+    if (!o->figure.empty()) feasibility::draw_region(c, r.region, o->figure);
     if (o->json) return print_json(doc);
     std::cout << "region of " << r.region.vertices.size() << " vertices, area " << r.region.area() << " m^2 -> "
               << o->output << "\n";

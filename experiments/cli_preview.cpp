@@ -4,6 +4,7 @@
 
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
+#include "planners/preview/comparison.hpp"
 #include "planners/preview/trajectory_io.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
@@ -15,7 +16,7 @@ void add_preview_commands(CLI::App& root) {
   CLI::App* wpg = root.get_subcommand("wpg");
   auto* cmd = wpg->add_subcommand("preview", "preview-control walk (Kajita 2003) of STEPS.json at 5 ms into TRAJ.csv");
   struct Options {
-    std::string robot = robot::default_robot_path().string(), steps, output;
+    std::string robot = robot::default_robot_path().string(), steps, output, plot;
     preview::PreviewParameters p;
     bool json = false;
   };
@@ -26,6 +27,8 @@ void add_preview_commands(CLI::App& root) {
   cmd->add_option("--horizon", o->p.weights.horizon, "preview horizon (s)")->capture_default_str();
   cmd->add_option("--single-support", o->p.timing.single_support, "single-support duration (s)")->capture_default_str();
   cmd->add_option("--double-support", o->p.timing.double_support, "double-support duration (s)")->capture_default_str();
+  cmd->add_option("--plot", o->plot,
+                  "also plot CoM and ZMP beside the smoothed half-step walk of the same steps (FIG.svg|png: y; FIG_x: x)");
   cmd->add_flag("--json", o->json, "print TRAJ.json on stdout");
   cmd->callback([o] {
     if (!(o->p.weights.horizon >= o->p.dt && o->p.weights.horizon <= 10))
@@ -44,6 +47,11 @@ void add_preview_commands(CLI::App& root) {
     support::Json doc = preview::trajectory_json(r, generator, steps, walk);
     doc["csv"] = o->output;
     support::write_file_atomic(json_path, doc.dump(1) + "\n");
+    if (!o->plot.empty()) {
+      const std::filesystem::path y = o->plot;
+      preview::plot_generators(r, steps, 1, y);
+      preview::plot_generators(r, steps, 0, y.parent_path() / (y.stem().string() + "_x" + y.extension().string()));
+    }
     if (o->json) return print_json(doc);
     std::cout << steps.steps.size() << " steps, " << walk.samples.size() << " samples, duration "
               << walk.timeline.duration() << " s, max |ZMP - reference| "

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -49,6 +50,61 @@ TEST(Cli, CheckPrintsOneValuePerLineInOrder) {
   const auto bad = testing::run_cli("feasibility check --points " + pts.string());
   EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
   EXPECT_NE(bad.err.find("line 1"), std::string::npos);
+}
+
+TEST(Cli, BuildWritesTheApproxFormatAndResumes) {
+  const fs::path bin = scratch("FEAS.bin"), journal = scratch("FEAS.bin.journal"), pts = scratch("q.txt");
+  fs::remove(journal);
+  const auto first = testing::run_cli("feasibility build --samples 200 --jobs 2 --json -o " + bin.string());
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(support::Json::parse(first.out)["evaluated"].get<int>(), 200);
+  EXPECT_TRUE(fs::exists(journal));
+  const auto again = testing::run_cli("feasibility build --samples 250 --jobs 2 --json -o " + bin.string());
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const support::Json doc = support::Json::parse(again.out);
+  EXPECT_EQ(doc["replayed"].get<int>(), 200);
+  EXPECT_EQ(doc["samples"].get<int>(), 250);
+  // approx eval reads the file.
+  support::write_file_atomic(pts, "0 0.2 0 0.2\n0.1 0.25 -0.1 0.2\n");
+  const auto eval = testing::run_cli("approx eval " + bin.string() + " --points " + pts.string());
+  ASSERT_EQ(eval.exit_code, 0) << eval.err;
+  EXPECT_EQ(std::count(eval.out.begin(), eval.out.end(), '\n'), 2);
+  const auto bad = testing::run_cli("feasibility build --samples 0 -o " + bin.string());
+  EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
+}
+
+TEST(Cli, RegionAndSteer) {
+  const fs::path bin = scratch("FEAS2.bin"), region = scratch("REGION.json"), stream = scratch("STREAM.json"),
+                 walk = scratch("WALK.csv");
+  ASSERT_EQ(testing::run_cli("feasibility build --samples 300 --no-journal -o " + bin.string()).exit_code, 0);
+  const auto r = testing::run_cli("feasibility region " + bin.string() + " -o " + region.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const support::Json doc = support::read_json_file(region);
+  ASSERT_EQ(doc["A"].size(), doc["b"].size());
+  EXPECT_GE(doc["A"].size(), 3u);
+  support::write_file_atomic(stream, R"({"period_s": 0.02, "step_period_s": 0.8, "requests": [[0.05, 0.2, 0], [0.0, 0.2, 2]]})");
+  const auto s = testing::run_cli("feasibility steer " + stream.string() + " --approximation " + bin.string() +
+                                  " --json -o " + walk.string());
+  // Two requests, no step boundary: nothing executed, an input error without output.
+  EXPECT_TRUE(testing::is_one_line_input_error(s)) << s.err;
+  EXPECT_FALSE(fs::exists(walk));
+  std::string many = R"({"period_s": 0.02, "step_period_s": 0.8, "requests": [)";
+  for (int i = 0; i < 160; ++i) many += std::string(i ? "," : "") + "[0.0, 0.2, 0]";
+  support::write_file_atomic(stream, many + "]}");
+  const auto ok = testing::run_cli("feasibility steer " + stream.string() + " --approximation " + bin.string() +
+                                   " --json -o " + walk.string());
+  if (ok.exit_code == 0) {
+    const support::Json out = support::Json::parse(ok.out);
+    EXPECT_EQ(out["requests"].get<int>(), 160);
+    EXPECT_EQ(out["steps_executed"].get<int>() + out["idle_step_periods"].get<int>(), 4);
+    EXPECT_TRUE(fs::exists(walk));
+  } else {
+    EXPECT_TRUE(testing::is_one_line_input_error(ok)) << ok.err;  // the crude approximation refused every request
+  }
+  support::write_file_atomic(stream, R"({"period_s": 0, "step_period_s": 0.8, "requests": [[0, 0.2, 0]]})");
+  const auto bad = testing::run_cli("feasibility steer " + stream.string() + " --approximation " + bin.string() + " -o " + walk.string());
+  EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
+  EXPECT_NE(bad.err.find("period_s"), std::string::npos);
 }
 
 }  // namespace

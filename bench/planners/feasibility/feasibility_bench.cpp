@@ -1,0 +1,72 @@
+// f_sigma of an isolated step (target <= 1 ms) and the compiled feasibility query (target <=
+// 50 ns) with its ratio to f_sigma, measured side by side in this binary.
+#include <benchmark/benchmark.h>
+
+#include <time.h>
+#include <functional>
+
+#include "planners/approx/accuracy.hpp"
+#include "planners/feasibility/build.hpp"
+#include "planners/feasibility/parameter_space.hpp"
+
+namespace {
+
+using namespace footlab::planners;
+
+const feasibility::StepEvaluator& E() {
+  static const feasibility::StepEvaluator e(robot::default_robot());
+  return e;
+}
+
+double thread_cpu_ns() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
+}
+
+double mean_ns(const std::function<void()>& f) {
+  for (int reps = 1;; reps *= 4) {
+    const double t0 = thread_cpu_ns();
+    for (int i = 0; i < reps; ++i) f();
+    const double ns = thread_cpu_ns() - t0;
+    if (ns > 2e8 || reps > (1 << 24)) return ns / reps;
+  }
+}
+
+const std::vector<double>& points() {
+  static const std::vector<double> p = approx::uniform_points(feasibility::parameter_box(), 4096, 11);
+  return p;
+}
+
+void BM_FSigmaIsolatedStep(benchmark::State& state) {
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(E().evaluate(feasibility::step_of(&points()[4 * (i++ & 4095)])));
+  }
+}
+BENCHMARK(BM_FSigmaIsolatedStep)->Unit(benchmark::kMicrosecond);
+
+// The approximation of a 5,000-sample build (the query's cost depends on the tree's depth, which
+// grows slowly with the samples: see feasibility-speedup for the full-scale one).
+void BM_FeasibilityQuery(benchmark::State& state) {
+  feasibility::BuildOptions o;
+  o.samples = 5000;
+  o.jobs = 2;
+  o.progress = false;
+  static const feasibility::BuildResult b = feasibility::build_approximation(E(), o);
+  const approx::CompiledApproximation& f = b.approximation;
+  std::size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(f.evaluate(&points()[4 * (i++ & 4095)]));
+  std::size_t k = 0;
+  double sink = 0;
+  const double query = mean_ns([&] { sink += f.evaluate(&points()[4 * (k++ & 4095)]); });
+  const double f_sigma = mean_ns([&] { sink += E().evaluate(feasibility::step_of(&points()[4 * (k++ & 4095)])).f_sigma; });
+  benchmark::DoNotOptimize(sink);
+  state.counters["query_ns"] = query;
+  state.counters["f_sigma_ns"] = f_sigma;
+  state.counters["ratio"] = f_sigma / query;
+  state.counters["depth"] = static_cast<double>(f.depth());
+}
+BENCHMARK(BM_FeasibilityQuery)->Unit(benchmark::kNanosecond);
+
+}  // namespace

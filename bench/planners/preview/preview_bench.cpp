@@ -1,0 +1,62 @@
+// The preview-control generator (Kajita et al. 2003) on a 10-step walk at 5 ms with IK (target
+// <= 2 ms), beside the half-step generator of Ch. 4 on the same steps (raw sequence, sampled at
+// 5 ms with the same IK): "speedup" is half-step time / preview time.
+#include <benchmark/benchmark.h>
+
+#include <time.h>
+#include <functional>
+#include <numbers>
+
+#include "planners/preview/generator.hpp"
+
+namespace {
+
+using namespace footlab::planners;
+
+const robot::Robot& R() { return robot::default_robot(); }
+
+std::vector<wpg::Placement> ten_steps() {
+  const double d = std::numbers::pi / 180;
+  return {{0.2, 0.19, 0},      {0.2, -0.19, 0},      {0.2, 0.19, 0},  {0.2, -0.19, 0},  {0.2, 0.19, 5 * d},
+          {0.2, -0.19, 5 * d}, {0.2, 0.19, 5 * d}, {0.2, -0.19, 0}, {0.15, 0.19, 0}, {0.0, -0.19, 0}};
+}
+
+double thread_cpu_ns() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
+}
+
+double mean_ns(const std::function<void()>& f) {
+  for (int reps = 1;; reps *= 4) {
+    const double t0 = thread_cpu_ns();
+    for (int i = 0; i < reps; ++i) f();
+    const double ns = thread_cpu_ns() - t0;
+    if (ns > 2e8 || reps > (1 << 24)) return ns / reps;
+  }
+}
+
+void BM_PreviewTenStepWalkWithIK(benchmark::State& state) {
+  const preview::PreviewGenerator gen(R());
+  const preview::FootstepPlan plan = preview::plan_from_steps(R(), robot::Side::right, ten_steps());
+  const auto ours = [&] { benchmark::DoNotOptimize(gen.generate(plan)); };
+  const auto half_steps = [&] {
+    const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::right, ten_steps());
+    benchmark::DoNotOptimize(wpg::sample(R(), seq, R().gait.sample_dt));
+  };
+  for (auto _ : state) ours();
+  const double o = mean_ns(ours), b = mean_ns(half_steps);
+  state.counters["ours_ns"] = o;
+  state.counters["half_step_ns"] = b;
+  state.counters["speedup"] = b / o;
+  state.counters["samples"] = static_cast<double>(gen.generate(plan).samples.size());
+}
+BENCHMARK(BM_PreviewTenStepWalkWithIK)->Unit(benchmark::kMicrosecond);
+
+// The gains alone: the DARE by doubling and 320 preview gains.
+void BM_PreviewGains(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(preview::PreviewController({0.8, 9.81, 0.005}, {}));
+}
+BENCHMARK(BM_PreviewGains)->Unit(benchmark::kMicrosecond);
+
+}  // namespace

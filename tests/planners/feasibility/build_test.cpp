@@ -1,0 +1,126 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "planners/approx/format.hpp"
+#include "planners/feasibility/build.hpp"
+#include "planners/feasibility/parameter_space.hpp"
+#include "planners/feasibility/region.hpp"
+#include "planners/feasibility/steer.hpp"
+#include "support/error.hpp"
+#include "support/rng.hpp"
+
+namespace footlab::planners::feasibility {
+namespace {
+
+namespace fs = std::filesystem;
+
+const StepEvaluator& E() {
+  static const StepEvaluator e(robot::default_robot());
+  return e;
+}
+
+BuildOptions options(std::size_t samples, int jobs, fs::path journal = {}) {
+  BuildOptions o;
+  o.samples = samples;
+  o.seed = 7;
+  o.jobs = jobs;
+  o.journal = std::move(journal);
+  o.progress = false;
+  return o;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "footlab_feasibility_build_test";
+  fs::create_directories(dir);
+  return dir / name;
+}
+
+const BuildResult& small_build() {
+  static const BuildResult b = build_approximation(E(), options(1500, 2));
+  return b;
+}
+
+TEST(Build, TheSameApproximationWhateverTheThreadCount) {
+  const BuildResult one = build_approximation(E(), options(200, 1)), two = build_approximation(E(), options(200, 2));
+  EXPECT_EQ(approx::serialise(one.approximation), approx::serialise(two.approximation));
+  EXPECT_EQ(one.stats.samples, 200u);
+  EXPECT_EQ(one.stats.evaluated, 200u);
+  // The signs stored are those of f_sigma at the samples.
+  const auto& pts = one.approximation.data().sample_points;
+  const auto& vals = one.approximation.data().sample_values;
+  for (std::size_t k = 0; k < 20; ++k) EXPECT_EQ(vals[k], sign_of(E().evaluate(step_of(&pts[4 * k])).f_sigma));
+}
+
+TEST(Build, ResumesFromATornJournal) {
+  const fs::path journal = scratch("resume.journal");
+  fs::remove(journal);
+  const BuildResult whole = build_approximation(E(), options(300, 2, journal));
+  EXPECT_EQ(whole.stats.evaluated, 300u);
+  // A kill mid-write: half the records and a torn one.
+  const std::uintmax_t size = fs::file_size(journal), record = 5 * sizeof(double);
+  const std::uintmax_t header = size - 300 * record;
+  fs::resize_file(journal, header + 140 * record + 13);
+  const BuildResult resumed = build_approximation(E(), options(300, 1, journal));
+  EXPECT_EQ(resumed.stats.replayed, 140u);
+  EXPECT_EQ(resumed.stats.evaluated, 160u);
+  EXPECT_EQ(approx::serialise(resumed.approximation), approx::serialise(whole.approximation));
+  EXPECT_EQ(fs::file_size(journal), size);
+  // Another seed does not reuse it.
+  BuildOptions other = options(300, 1, journal);
+  other.seed = 8;
+  EXPECT_THROW(build_approximation(E(), other), footlab::InputError);
+}
+
+TEST(Region, SymmetricConvexAndPositiveOnRandomPairs) {
+  const approx::CompiledApproximation& f = small_build().approximation;
+  const RegionResult r = find_region(f);
+  ASSERT_TRUE(r.found);
+  const Region& R = r.region;
+  EXPECT_GT(R.area(), 0);
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& v : R.vertices) centroid += v / static_cast<double>(R.vertices.size());
+  for (const auto& v : R.vertices) {
+    EXPECT_TRUE(R.contains(v + 1e-9 * (centroid - v)));
+    const Eigen::Vector2d mirror(-v.x(), v.y());
+    EXPECT_TRUE(R.contains(mirror + 1e-9 * (centroid - mirror)));  // symmetric about the y-axis
+    EXPECT_FALSE(R.contains(v - 1e-9 * (centroid - v)));
+  }
+  support::Rng rng(3);
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector2d a = R.uniform_point(rng), b = R.uniform_point(rng);
+    ASSERT_TRUE(R.contains(a) && R.contains(b));
+    const double x[4] = {a.x(), a.y(), b.x(), b.y()};
+    ASSERT_GT(f.evaluate(x), 0) << a.transpose() << " -> " << b.transpose();
+  }
+}
+
+TEST(Steer, ExecutesTheLastRequestJudgedFeasibleAtEachBoundary) {
+  const approx::CompiledApproximation& f = small_build().approximation;
+  Stream s = scripted_stream(16, 5);
+  const SteerResult r = steer(f, E(), s, 2);
+  EXPECT_EQ(r.requests, s.requests.size());
+  EXPECT_EQ(r.steps.size() + r.idle_periods, s.requests.size() / 40);
+  // Replay of Fig. 3.9 from the executed steps: at each boundary, the last request of the
+  // period with a positive approximation from the posture the step starts from.
+  std::size_t k = 0;
+  for (std::size_t period = 0; period < s.requests.size() / 40 && k < r.steps.size(); ++period) {
+    const ExecutedStep& e = r.steps[k];
+    if (std::abs(e.t - 0.8 * static_cast<double>(period + 1)) > 1e-9) continue;
+    std::optional<std::size_t> last;
+    for (std::size_t i = 40 * period; i < 40 * (period + 1); ++i) {
+      const double x[4] = {e.step.from.x, e.step.from.y, s.requests[i].x, s.requests[i].y};
+      if (parameter_box().contains(x) && f.evaluate(x) > 0) last = i;
+    }
+    ASSERT_TRUE(last);
+    EXPECT_EQ(e.step.to.x, s.requests[*last].x);
+    EXPECT_EQ(e.step.to.y, s.requests[*last].y);
+    EXPECT_EQ(e.truth.f_sigma, E().evaluate(e.step).f_sigma);
+    ++k;
+  }
+  EXPECT_EQ(k, r.steps.size());
+}
+
+}  // namespace
+}  // namespace footlab::planners::feasibility
