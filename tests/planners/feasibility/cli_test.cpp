@@ -83,6 +83,7 @@ TEST(Cli, RegionAndSteer) {
   ASSERT_EQ(doc["A"].size(), doc["b"].size());
   EXPECT_GE(doc["A"].size(), 3u);
   support::write_file_atomic(stream, R"({"period_s": 0.02, "step_period_s": 0.8, "requests": [[0.05, 0.2, 0], [0.0, 0.2, 2]]})");
+  fs::remove(walk);
   const auto s = testing::run_cli("feasibility steer " + stream.string() + " --approximation " + bin.string() +
                                   " --json -o " + walk.string());
   // Two requests, no step boundary: nothing executed, an input error without output.
