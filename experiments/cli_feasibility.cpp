@@ -1,0 +1,266 @@
+// footlab feasibility step|check|build|region|steer: step feasibility regions of Ch. 3 (§3.4-3.5).
+#include <charconv>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <numbers>
+
+#include "experiments/cli_common.hpp"
+#include "experiments/commands.hpp"
+#include "planners/approx/format.hpp"
+#include "planners/feasibility/build.hpp"
+#include "planners/feasibility/figures.hpp"
+#include "planners/feasibility/parameter_space.hpp"
+#include "planners/feasibility/region.hpp"
+#include "planners/feasibility/steer.hpp"
+#include "planners/preview/trajectory_io.hpp"
+#include "support/csv.hpp"
+#include "support/error.hpp"
+#include "support/files.hpp"
+#include "support/parallel.hpp"
+
+namespace footlab::experiments {
+
+namespace {
+
+using namespace planners;
+constexpr double kDeg = std::numbers::pi / 180;
+
+preview::Placement parse_placement(const std::string& text, const std::string& flag) {
+  const std::vector<double> v = parse_number_list(text, flag);
+  if (v.size() != 3) throw InputError(flag, "expected x,y,theta_deg");
+  if (!(std::abs(v[2]) < 180)) throw InputError(flag, "theta_deg must lie in (-180, 180)");
+  return {v[0], v[1], v[2] * kDeg};
+}
+
+std::string f_text(double f) {
+  return std::isfinite(f) ? support::format_number(f) : std::string(f > 0 ? "inf" : "-inf");
+}
+
+void add_step(CLI::App& group) {
+  auto* cmd = group.add_subcommand("step", "f_sigma of an isolated step (§3.4.1): the left foot from --from to --to");
+  struct Options {
+    std::string robot = robot::default_robot_path().string(), from, to;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
+  cmd->add_option("--from", o->from, "xi,yi,thetai_deg: the swing foot's start in the stable foot's frame")->required();
+  cmd->add_option("--to", o->to, "xf,yf,thetaf_deg: its landing")->required();
+  cmd->add_flag("--json", o->json, "print JSON");
+  cmd->callback([o] {
+    const feasibility::StepGeometry step{parse_placement(o->from, "--from"), parse_placement(o->to, "--to")};
+    const robot::Robot r = robot::load_robot(o->robot);
+    const feasibility::StepEvaluator evaluator(r);
+    const wpg::Feasibility f = evaluator.evaluate(step);
+    if (o->json) {
+      support::Json doc = f.to_json();
+      doc["from"] = {{"x", step.from.x}, {"y", step.from.y}, {"theta_deg", step.from.yaw / kDeg}};
+      doc["to"] = {{"x", step.to.x}, {"y", step.to.y}, {"theta_deg", step.to.yaw / kDeg}};
+      doc["feasible"] = f.f_sigma > 0;
+      const wpg::Margins& m = evaluator.margins();
+      doc["margins"] = {{"sigma_sc_m", m.sc}, {"sigma_jl_rad", m.jl}, {"sigma_zd_m", m.zd}, {"sigma_vz_m2", m.vz}};
+      doc["robot"] = r.to_json();
+      return print_json(doc);
+    }
+    std::cout << "f_sigma = " << (f.reachable ? support::format_number(f.f_sigma) : std::string("-inf (unreachable)"))
+              << (f.f_sigma > 0 ? "  (feasible)\n" : "  (infeasible)\n")
+              << "  self-collision:  min distance " << f.min_self_distance << " m - sigma_SC -> " << f.sc_term << "\n"
+              << "  joint limits:    min margin " << f.min_joint_margin << " rad - sigma_JL -> " << f.jl_term << "\n"
+              << "  ZMP deviation:   sigma_ZD - max " << f.max_zmp_deviation << " m -> " << f.zd_term << "\n"
+              << "  ZMP variance:    sigma_VZ - mean square " << f.mean_square_deviation << " m^2 -> " << f.vz_term
+              << "\n";
+  });
+}
+
+// Lines "xi yi xf yf" (blank lines and lines starting with # skipped).
+std::vector<double> read_points(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "cannot open");
+  std::vector<double> out;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const std::size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    const std::string where = path + ": line " + std::to_string(number);
+    std::size_t pos = first, count = 0;
+    while (pos != std::string::npos && pos < line.size()) {
+      const std::size_t end = std::min(line.find_first_of(" \t\r", pos), line.size());
+      double v = 0;
+      const auto [ptr, ec] = std::from_chars(line.data() + pos, line.data() + end, v);
+      if (ec != std::errc() || ptr != line.data() + end || !std::isfinite(v))
+        throw InputError(where, "'" + line.substr(pos, end - pos) + "' is not a number");
+      out.push_back(v);
+      ++count;
+      pos = line.find_first_not_of(" \t\r", end);
+    }
+    if (count != 4) throw InputError(where, "expected 4 numbers \"xi yi xf yf\", found " + std::to_string(count));
+  }
+  return out;
+}
+
+void add_check(CLI::App& group) {
+  auto* cmd = group.add_subcommand("check", "f_sigma of the steps of a file of lines \"xi yi xf yf\" (orientations 0, §3.4.2)");
+  struct Options {
+    std::string robot = robot::default_robot_path().string(), points;
+    int jobs = support::hardware_jobs();
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
+  cmd->add_option("--points", o->points, "the steps, one \"xi yi xf yf\" a line")->required();
+  cmd->add_option("--jobs", o->jobs, "worker threads")->capture_default_str();
+  cmd->add_flag("--json", o->json, "print JSON (one object per step)");
+  cmd->callback([o] {
+    const std::vector<double> pts = read_points(o->points);
+    const robot::Robot r = robot::load_robot(o->robot);
+    const feasibility::StepEvaluator evaluator(r);
+    const std::size_t n = pts.size() / 4;
+    std::vector<wpg::Feasibility> f(n);
+    support::parallel_for(n, o->jobs, [&](std::size_t i) { f[i] = evaluator.evaluate(feasibility::step_of(&pts[4 * i])); });
+    if (o->json) {
+      support::Json list = support::Json::array();
+      for (std::size_t i = 0; i < n; ++i) {
+        support::Json item = f[i].to_json();
+        item["point"] = {pts[4 * i], pts[4 * i + 1], pts[4 * i + 2], pts[4 * i + 3]};
+        list.push_back(item);
+      }
+      return print_json({{"points", o->points}, {"steps", list}});
+    }
+    std::string out;
+    for (const wpg::Feasibility& x : f) out += f_text(x.f_sigma) + "\n";
+    std::cout << out;
+  });
+}
+
+void add_build(CLI::App& group) {
+  auto* cmd = group.add_subcommand("build", "Algorithms 1-2 on sign(f_sigma) over the 4-parameter box (§3.5.1), resumable");
+  struct Options {
+    std::string robot = robot::default_robot_path().string(), output, journal;
+    feasibility::BuildOptions b;
+    bool json = false, no_journal = false;
+  };
+  auto o = std::make_shared<Options>();
+  o->b.jobs = support::hardware_jobs();
+  o->b.seed = kDefaultSeed;
+  cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
+  cmd->add_option("-o,--output", o->output, "FEAS.bin to write (the format of approx eval/test)")->required();
+  cmd->add_option("--samples", o->b.samples, "total samples of f_sigma")->capture_default_str();
+  cmd->add_option("--jobs", o->b.jobs, "worker threads for the samples of a visit")->capture_default_str();
+  cmd->add_option("--journal", o->journal, "evaluation journal (default: OUTPUT.journal); a rerun resumes from it");
+  cmd->add_flag("--no-journal", o->no_journal, "do not keep a journal");
+  add_seed_flag(*cmd, o->b.seed);
+  cmd->add_flag("--json", o->json, "print the build's statistics as JSON");
+  cmd->callback([o] {
+    if (o->b.samples < 1 || o->b.samples > 100'000'000) throw InputError("--samples", "must lie in 1..10^8");
+    if (o->b.jobs < 1) throw InputError("--jobs", "must be at least 1");
+    if (!o->no_journal) o->b.journal = o->journal.empty() ? o->output + ".journal" : o->journal;
+    o->b.progress = !o->json;
+    const robot::Robot r = robot::load_robot(o->robot);
+    const feasibility::StepEvaluator evaluator(r);
+    const feasibility::BuildResult b = feasibility::build_approximation(evaluator, o->b);
+    approx::save(b.approximation, o->output);
+    support::Json doc = b.stats.to_json();
+    doc["output"] = o->output;
+    doc["journal"] = o->b.journal.string();
+    doc["seed"] = o->b.seed;
+    doc["box"] = approx::format_box(feasibility::parameter_box());
+    doc["leaves"] = b.approximation.data().leaf_count();
+    doc["depth"] = b.approximation.depth();
+    if (o->json) return print_json(doc);
+    std::cout << b.stats.samples << " samples (" << b.stats.evaluated << " evaluated, " << b.stats.replayed
+              << " replayed from the journal) in " << b.stats.seconds << " s, " << b.approximation.data().leaf_count()
+              << " leaves -> " << o->output << "\n";
+  });
+}
+
+void add_region(CLI::App& group) {
+  auto* cmd = group.add_subcommand("region", "the linear region of Fig. 3.7 (A x <= b, symmetric about the y-axis) from FEAS.bin");
+  struct Options {
+    std::string file, output, figure;
+    feasibility::RegionSearch s;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("file", o->file, "FEAS.bin (feasibility build)")->required();
+  cmd->add_option("-o,--output", o->output, "REGION.json to write")->required();
+  cmd->add_option("--margin", o->s.margin, "growth (m) under which the region must stay positive")->capture_default_str();
+  cmd->add_option("--figure", o->figure, "also draw Fig. 3.7 (SVG or PNG)");
+  cmd->add_flag("--json", o->json, "print REGION.json");
+  cmd->callback([o] {
+    if (!(o->s.margin >= 0 && o->s.margin <= 0.05)) throw InputError("--margin", "must lie in [0, 0.05] m");
+    const approx::CompiledApproximation c = approx::load(o->file);
+    if (c.dimension() != 4) throw InputError(o->file, "not a 4-parameter feasibility approximation");
+    const feasibility::RegionResult r = feasibility::find_region(c, o->s);
+    if (!r.found) throw InputError(o->file, "no symmetric region on which the approximation is positive");
+    support::Json doc = r.region.to_json();
+    doc["source"] = o->file;
+    doc["margin_m"] = o->s.margin;
+    doc["candidates_tested"] = r.candidates_tested;
+    support::write_file_atomic(o->output, doc.dump(1) + "\n");
+    if (!o->figure.empty()) feasibility::draw_region(c, r.region, o->figure);
+    if (o->json) return print_json(doc);
+    std::cout << "region of " << r.region.vertices.size() << " vertices, area " << r.region.area() << " m^2 -> "
+              << o->output << "\n";
+  });
+}
+
+void add_steer(CLI::App& group) {
+  auto* cmd = group.add_subcommand("steer", "the gamepad experiment of §3.5.3: requests filtered by FEAS.bin, the walk by preview control");
+  struct Options {
+    std::string robot = robot::default_robot_path().string(), stream, output, approximation;
+    int jobs = support::hardware_jobs();
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
+  cmd->add_option("stream", o->stream, "STREAM.json: {period_s, step_period_s, requests: [[x, y, theta_deg], ...]}")->required();
+  cmd->add_option("--approximation", o->approximation, "FEAS.bin (feasibility build)")->required();
+  cmd->add_option("-o,--output", o->output, "WALK.csv to write (the columns of wpg preview; WALK.json beside it)")->required();
+  cmd->add_option("--jobs", o->jobs, "worker threads for the f_sigma checks")->capture_default_str();
+  cmd->add_flag("--json", o->json, "print the summary as JSON");
+  cmd->callback([o] {
+    const feasibility::Stream stream = feasibility::read_stream(o->stream);
+    const approx::CompiledApproximation c = approx::load(o->approximation);
+    if (c.dimension() != 4) throw InputError(o->approximation, "not a 4-parameter feasibility approximation");
+    const robot::Robot r = robot::load_robot(o->robot);
+    const feasibility::StepEvaluator evaluator(r);
+    const feasibility::SteerResult s = feasibility::steer(c, evaluator, stream, o->jobs);
+    if (s.steps.empty()) throw InputError(o->stream, "no request was judged feasible: no walk to write");
+    wpg::StepsFile steps;
+    steps.first_support = robot::Side::right;  // the left foot swings first (Fig. 3.5)
+    for (const feasibility::ExecutedStep& e : s.steps) steps.steps.push_back(e.request);
+    const preview::PreviewGenerator generator(r);
+    const preview::PreviewWalk walk = generator.generate(preview::plan_from_steps(r, steps.first_support, steps.steps));
+    preview::write_trajectory_csv(o->output, r, walk);
+    support::Json doc = s.to_json();
+    doc["walk"] = preview::trajectory_json(r, generator, steps, walk);
+    doc["walk"]["csv"] = o->output;
+    doc["walk"]["f_sigma_of_the_whole_walk"] =
+        wpg::evaluate_feasibility(r, robot::SelfCollision(r), preview::with_reference_zmp(walk), evaluator.margins()).to_json();
+    std::filesystem::path json_path = o->output;
+    json_path.replace_extension(".json");
+    support::write_file_atomic(json_path, doc.dump(1) + "\n");
+    if (o->json) {
+      doc.erase("steps");
+      return print_json(doc);
+    }
+    std::cout << s.requests << " requests, " << s.judged_feasible << " judged feasible, " << s.steps.size()
+              << " steps executed (" << s.infeasible_executed() << " infeasible by f_sigma), " << s.idle_periods
+              << " idle step periods -> " << o->output << ", " << json_path.string() << "\n";
+  });
+}
+
+}  // namespace
+
+void add_feasibility_commands(CLI::App& root) {
+  auto* cmd = root.add_subcommand("feasibility", "feasibility of isolated steps and its approximation (Ch. 3, §3.4-3.5)");
+  cmd->require_subcommand(1);
+  add_step(*cmd);
+  add_check(*cmd);
+  add_build(*cmd);
+  add_region(*cmd);
+  add_steer(*cmd);
+}
+
+}  // namespace footlab::experiments
