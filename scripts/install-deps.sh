@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   cmake ninja-build ccache g++ make pkg-config
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
-  libboost-dev
+  libboost-dev libboost-filesystem-dev libboost-serialization-dev libsqlite3-dev
   coinor-libipopt-dev libompl-dev libfcl-dev libz3-dev libcadical-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libcairo2-dev libmuparser-dev
   libnanoflann-dev libgtest-dev libbenchmark-dev libxml2-dev

@@ -12,3 +12,4 @@ footlab_test_suite(planners/wpg DEPENDS footlab_planners_wpg)
 # Every command of the README's tour runs.
 add_test(NAME readme_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:footlab>)
 set_tests_properties(readme_examples PROPERTIES TIMEOUT 600)
+footlab_test_suite(planners/continuous DEPENDS footlab_planners_continuous)

@@ -1,1 +1,2 @@
-footlab_module(planners_continuous DEPENDS footlab_support)
+footlab_module(planners_continuous DEPENDS footlab_planners_wpg footlab_geometry footlab_support
+               PkgConfig::FCL PkgConfig::OMPL Threads::Threads)

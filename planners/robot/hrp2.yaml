@@ -55,3 +55,19 @@ gait:
   lift_fraction: 0.25     # share of the swing during which the foot moves only vertically. assumed
   max_swing_speed: 1.5    # bound on the swing foot speed under smoothing (m/s). assumed
   sample_dt: 0.005        # sampling step of trajectories (5 ms, §5.1.1 "discretized")
+
+# The continuous planner of Ch. 6 (planners/continuous, docs/continuous.md): Φ, the two-level
+# hybrid bounding box of §6.7 and the ∩-shaped raw steps. The box sizes are measured from the
+# bodies above over sampled raw steps (`footlab plan continuous-model`) and recorded here, rounded
+# up with 1-2 cm to spare; a test re-measures them.
+continuous:
+  h_m: 0.20               # highest obstacle stepped over. published (§6.7: 20 cm for HRP-2)
+  phi: {r: 0.26, h: 0.20, delta_max: 0.5, yaw_tolerance_deg: 3}   # chosen: the largest r for which the
+  # sampled admitted pairs keep f_sigma >= 0 with both gaits (r = 0.27, 0.28 fail the raw gait's 3° joint margin)
+  raw_step: {via_z: 0.22, clearance: 0.0, T: 2.5, t1: 0.9}   # ∩ swing: via-point height, clearance over h_m,
+  # slow half-steps (with T = 1 s the swing leg moves the ZMP 0.2 m off). assumed
+  margins: {planning: 0.03, construction: 0.01}   # §6.7.2: planning margin > construction margin. assumed
+  upper_body: {length: 0.355, width: 0.621}  # HRP-2 depth x width. published (Kaneko et al. 2004: 355 x 621 mm)
+  lower_box: {length: 0.26, width: 0.16, centre_x: 0.01}              # measured up to 0.240 x 0.143, centre 0.010
+  upper_box: {length: 0.70, width: 1.04, centre_x: 0.03, top: 1.539}  # measured up to 0.657 x 1.004, centre 0.032-0.035;
+  # top: HRP-2's height, published (1539 mm)

@@ -1,0 +1,157 @@
+#include "planners/continuous/validity.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/narrowphase/collision.h>
+
+namespace footlab::planners::continuous {
+
+double halton(std::size_t i, unsigned base) {
+  double f = 1, r = 0;
+  while (i > 0) {
+    f /= base;
+    r += f * static_cast<double>(i % base);
+    i /= base;
+  }
+  return r;
+}
+
+struct Validity::Fcl {
+  std::shared_ptr<fcl::Boxd> upper;
+  std::vector<std::shared_ptr<fcl::Boxd>> boxes;  // the boxes taller than h_m, grown by the margin
+  std::vector<fcl::Transform3d> poses;
+};
+
+namespace {
+int index(Part p) { return p == Part::left ? 0 : 1; }
+double angle_difference(double a, double b) { return std::remainder(a - b, 2 * std::numbers::pi); }
+}  // namespace
+
+Validity::Validity(const ContinuousModel& model, const Obstacles& obstacles, const ValidityOptions& options)
+    : model_(model), obstacles_(obstacles), options_(options), fcl_(std::make_unique<Fcl>()) {
+  // Candidates of Φ_L at the origin: Halton points (bases 2, 3) of the part's bounding rectangle
+  // that fall in the part, after the part's deepest point; yaw offsets from base 5.
+  const double r2 = model.phi.r / 2, h2 = model.phi.h / 2;
+  unit_left_.push_back({0, (r2 + h2) / 2});
+  yaw_offsets_.push_back(0);
+  for (std::size_t i = 1; static_cast<int>(unit_left_.size()) < options.samples; ++i) {
+    const Vec2 p{-r2 + 2 * r2 * halton(i, 2), h2 + (r2 - h2) * halton(i, 3)};
+    if (norm(p) > r2) continue;
+    unit_left_.push_back(p);
+    yaw_offsets_.push_back(model.phi.yaw_tolerance * (2 * halton(i, 5) - 1));
+  }
+  const double m = options.margin;
+  fcl_->upper = std::make_shared<fcl::Boxd>(model.upper.length + 2 * m, model.upper.width + 2 * m,
+                                            model.upper.top - model.h_m + 2 * m);
+  for (std::size_t i = 0; i < obstacles.boxes.size(); ++i) {
+    const ObstacleBox& b = obstacles.boxes[i];
+    if (b.bottom() < model.h_m) low_boxes_.push_back(i);
+    if (b.top() <= model.h_m) continue;
+    fcl_->boxes.push_back(std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z()));
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    tf.linear() = Eigen::AngleAxisd(b.yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    tf.translation() = b.centre;
+    fcl_->poses.push_back(tf);
+  }
+}
+
+Validity::~Validity() = default;
+
+ValidityStats Validity::stats() const { return {checks_.load(), cache_hits_.load(), sampled_.load()}; }
+
+void Validity::clear_cache() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  cache_[0].clear(), cache_[1].clear();
+}
+
+bool Validity::upper_box_free(const PhiConfig& c) const {
+  const Vec2 centre = c.c + rotate({model_.upper.centre_x, 0}, c.theta);
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.linear() = Eigen::AngleAxisd(c.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  tf.translation() = Eigen::Vector3d(centre.x, centre.y, (model_.h_m + model_.upper.top) / 2);
+  const double reach = std::hypot(model_.upper.length, model_.upper.width) / 2 + options_.margin;
+  fcl::CollisionRequestd request;
+  for (std::size_t i = 0; i < fcl_->boxes.size(); ++i) {
+    const Eigen::Vector3d& p = fcl_->poses[i].translation();
+    const double other = fcl_->boxes[i]->side.head<2>().norm() / 2;
+    if (std::hypot(p.x() - centre.x, p.y() - centre.y) > reach + other) continue;
+    fcl::CollisionResultd result;
+    if (fcl::collide(fcl_->upper.get(), tf, fcl_->boxes[i].get(), fcl_->poses[i], request, result) > 0) return false;
+  }
+  return true;
+}
+
+Rect Validity::lower_rect(const FootPose& f) const {
+  return {f.p + rotate({model_.lower.centre_x, 0}, f.theta), f.theta, model_.lower.length / 2 + options_.margin,
+          model_.lower.width / 2 + options_.margin};
+}
+
+bool Validity::lower_box_free(const FootPose& f) const {
+  const Rect r = lower_rect(f);
+  if (!rect_inside_bounds(r, obstacles_)) return false;
+  const double reach = std::hypot(r.half_x, r.half_y);
+  for (std::size_t i : low_boxes_) {
+    const ObstacleBox& b = obstacles_.boxes[i];
+    if (std::hypot(b.centre.x() - r.centre.x, b.centre.y() - r.centre.y) > reach + b.size.head<2>().norm() / 2) continue;
+    if (rects_overlap(r, footprint(b))) return false;
+  }
+  for (const auto& hole : obstacles_.holes)
+    if (rect_meets_polygon(r, hole)) return false;
+  return true;
+}
+
+bool Validity::pose_in_part(const PhiConfig& c, Part part, const FootPose& f) const {
+  return part_depth(model_.phi, c, part, f.p) >= 0 &&
+         std::abs(angle_difference(f.theta, c.theta)) <= model_.phi.yaw_tolerance;
+}
+
+std::vector<FootPose> Validity::candidates(const PhiConfig& c, Part part) const {
+  const double scale = part == Part::left ? 1 - c.delta : 1 + c.delta, side = part == Part::left ? 1 : -1;
+  std::vector<FootPose> out;
+  out.reserve(unit_left_.size());
+  for (std::size_t i = 0; i < unit_left_.size(); ++i) {
+    const Vec2 u{unit_left_[i].x, side * unit_left_[i].y};
+    out.push_back({c.c + rotate(scale * u, c.theta), c.theta + side * yaw_offsets_[i]});
+  }
+  return out;
+}
+
+std::optional<FootPose> Validity::free_pose(const PhiConfig& c, Part part) const {
+  if (options_.cache_size > 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const FootPose& f : cache_[index(part)])
+      if (pose_in_part(c, part, f)) {
+        ++cache_hits_;
+        return f;
+      }
+  }
+  for (const FootPose& f : candidates(c, part)) {
+    ++sampled_;
+    if (!lower_box_free(f)) continue;
+    if (options_.cache_size > 0) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      auto& cache = cache_[index(part)];
+      cache.push_front(f);
+      if (static_cast<int>(cache.size()) > options_.cache_size) cache.pop_back();
+    }
+    return f;
+  }
+  return std::nullopt;
+}
+
+Verdict Validity::check(const PhiConfig& c) const {
+  ++checks_;
+  Verdict v;
+  if (std::abs(c.delta) > model_.phi.delta_max) return v;
+  v.upper_free = upper_box_free(c);
+  if (!v.upper_free) return v;
+  v.left = free_pose(c, Part::left);
+  if (!v.left) return v;
+  v.right = free_pose(c, Part::right);
+  v.valid = v.right.has_value();
+  return v;
+}
+
+}  // namespace footlab::planners::continuous

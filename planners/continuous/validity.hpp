@@ -1,0 +1,82 @@
+#pragma once
+// Validity of a configuration Φ(x, y, θ, δ) (§6.7.1): the upper box, centred at Φ's centre with
+// Φ's orientation, meets no box taller than h_m (FCL); and the strong test of the lower boxes:
+// Φ_L(δ) and Φ_R(δ) each hold a lower-box pose (a foot pose of the part, its yaw within the
+// tolerance of θ) whose box is free of every box and hole and inside the floor. The free pose is
+// searched among the last few free poses found (the cache of §6.8), then among a fixed
+// low-discrepancy set of candidate poses of the part. Obstacles are grown by `margin`.
+//
+// Thread-safe (OMPL's PRM checks from two threads): the cache is behind a mutex.
+#include <atomic>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <vector>
+
+#include "planners/continuous/model.hpp"
+#include "planners/continuous/obstacles.hpp"
+
+namespace footlab::planners::continuous {
+
+using geometry::FootPose;
+using geometry::Part;
+using geometry::PhiConfig;
+
+struct ValidityOptions {
+  double margin = 0;
+  int samples = 48;       // candidate poses per part
+  int cache_size = 4;     // free poses remembered per part (0: no cache)
+};
+
+struct Verdict {
+  bool valid = false, upper_free = false;
+  std::optional<FootPose> left, right;  // the free lower-box poses found (the certificate)
+};
+
+struct ValidityStats {
+  std::size_t checks = 0, cache_hits = 0, sampled = 0;
+};
+
+class Validity {
+ public:
+  Validity(const ContinuousModel& model, const Obstacles& obstacles, const ValidityOptions& options);
+  ~Validity();
+
+  bool valid(const PhiConfig& config) const { return check(config).valid; }
+  Verdict check(const PhiConfig& config) const;
+  bool upper_box_free(const PhiConfig& config) const;
+  bool lower_box_free(const FootPose& foot) const;
+  // The pose is one of the part's: position in Φ_L(δ) / Φ_R(δ), |yaw - θ| <= tolerance.
+  bool pose_in_part(const PhiConfig& config, Part part, const FootPose& foot) const;
+  // The candidate poses of the part, best first (the first is the part's deepest point).
+  std::vector<FootPose> candidates(const PhiConfig& config, Part part) const;
+  // The lower box's floor rectangle for a foot pose, grown by the margin.
+  Rect lower_rect(const FootPose& foot) const;
+
+  const ContinuousModel& model() const { return model_; }
+  const Obstacles& obstacles() const { return obstacles_; }
+  const ValidityOptions& options() const { return options_; }
+  ValidityStats stats() const;
+  void clear_cache();
+
+ private:
+  std::optional<FootPose> free_pose(const PhiConfig& config, Part part) const;
+
+  ContinuousModel model_;
+  Obstacles obstacles_;
+  ValidityOptions options_;
+  std::vector<Vec2> unit_left_;   // candidates of Φ_L for Φ at the origin, θ = 0, δ = 0
+  std::vector<double> yaw_offsets_;
+  std::vector<std::size_t> low_boxes_;  // indices of boxes that reach below h_m
+  struct Fcl;
+  std::unique_ptr<Fcl> fcl_;
+  mutable std::mutex mutex_;
+  mutable std::deque<FootPose> cache_[2];
+  mutable std::atomic<std::size_t> checks_{0}, cache_hits_{0}, sampled_{0};
+};
+
+// Halton's low-discrepancy sequence in base b (b prime), index i >= 1.
+double halton(std::size_t i, unsigned base);
+
+}  // namespace footlab::planners::continuous

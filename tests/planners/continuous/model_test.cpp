@@ -1,0 +1,63 @@
+// The continuous planner's model: the robot file's section, the recorded box sizes against a
+// fresh measurement, and Φ's parameters against f_sigma on sampled admitted pairs.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "planners/continuous/box_sizing.hpp"
+#include "planners/continuous/model.hpp"
+#include "planners/robot/robot_model.hpp"
+#include "support/error.hpp"
+
+namespace footlab::planners::continuous {
+namespace {
+
+TEST(ContinuousModel, LoadsTheRobotFilesSection) {
+  const ContinuousModel& m = default_continuous_model();
+  EXPECT_DOUBLE_EQ(m.h_m, 0.20);
+  EXPECT_GT(m.planning_margin, m.construction_margin);
+  EXPECT_GT(m.lower.length, robot::default_robot().legs.foot_length);
+  const double L = raw_lift_fraction(m);
+  EXPECT_GT(L, 0);
+  EXPECT_LT(L, 1);
+}
+
+TEST(ContinuousModel, RecordedBoxesHoldTheMeasuredOnes) {
+  const ContinuousModel& m = default_continuous_model();
+  const BoxMeasurement b = measure_boxes(robot::default_robot(), m, 100, 7, 2);
+  std::cout << b.to_json().dump() << "\n";
+  EXPECT_EQ(b.unreachable_samples, 0u);
+  EXPECT_TRUE(box_holds(m.lower, b.lower));
+  EXPECT_TRUE(box_holds(m.upper, b.upper));
+  // Not over-conservative: within 3 cm of the measurement on each side.
+  EXPECT_LT(m.lower.length - b.lower.length, 0.06);
+  EXPECT_LT(m.lower.width - b.lower.width, 0.06);
+}
+
+TEST(ContinuousModel, AdmittedPairsAreFeasibleSteps) {
+  const ContinuousModel& m = default_continuous_model();
+  const PairVerification v = verify_pairs(robot::default_robot(), m, 100, 11, 2);
+  std::cout << v.to_json().dump() << "\n";
+  EXPECT_GE(v.worst_f_sigma, 0);
+  EXPECT_GE(v.worst_raw_f_sigma, 0);
+  EXPECT_TRUE(v.raw_kinematic);
+}
+
+TEST(ContinuousModel, BadSectionIsAnInputError) {
+  const auto path = std::filesystem::temp_directory_path() / "footlab-continuous-bad.yaml";
+  std::ifstream in(robot::default_robot_path());
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const auto at = text.find("planning: 0.03");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 14, "planning: 0.001");
+  std::ofstream(path) << text;
+  try {
+    load_continuous_model(path);
+    FAIL() << "accepted a planning margin below the construction margin";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("margins.planning"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace footlab::planners::continuous
