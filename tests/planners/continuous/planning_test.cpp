@@ -1,0 +1,167 @@
+// Phases 1 and 2 on small in-memory scenes: OMPL planners on Φ's space, the validity of the
+// returned paths at the construction margin, Algorithm 4's footprints under the exact checker,
+// a closed room, and the validity checker against a brute-force check.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planners/continuous/phase_one.hpp"
+#include "planners/continuous/steps.hpp"
+#include "support/error.hpp"
+#include "support/rng.hpp"
+
+namespace footlab::planners::continuous {
+namespace {
+
+ObstacleBox box(double x, double y, double lx, double ly, double height, double yaw = 0, double bottom = 0) {
+  return {{x, y, bottom + height / 2}, {lx, ly, height}, yaw};
+}
+
+// 3 m x 2 m: a tall wall with a 1.3 m gap, a hole, and a low box.
+Obstacles corridor() {
+  Obstacles o;
+  o.xmin = 0, o.xmax = 3, o.ymin = 0, o.ymax = 2;
+  o.boxes = {box(1.5, 0.2, 0.2, 0.4, 1.0), box(1.5, 1.85, 0.2, 0.3, 1.0), box(2.2, 1.5, 0.3, 0.3, 0.1)};
+  o.holes = {{{0.6, 1.5}, {0.9, 1.5}, {0.9, 1.9}, {0.6, 1.9}}};
+  return o;
+}
+
+ValidityOptions margin(double m) {
+  ValidityOptions v;
+  v.margin = m;
+  return v;
+}
+
+const FootPose kStart{{0.4, 0.8}, 0};
+const GoalDisk kGoal{{2.6, 1.0}, 0.15};
+
+TEST(PhaseOne, RrtConnectFindsAValidPathAndAlgorithm4FollowsIt) {
+  const ContinuousModel& m = default_continuous_model();
+  const Obstacles o = corridor();
+  const Validity planning(m, o, margin(m.planning_margin)), construction(m, o, margin(m.construction_margin));
+  const auto start = start_config(planning, kStart, robot::Side::left);
+  ASSERT_TRUE(start);
+  PhaseOneOptions opt;
+  opt.time_limit = 10;
+  const PhaseOneResult r = plan_phase_one(planning, *start, kGoal, opt);
+  ASSERT_TRUE(r.found) << r.status;
+  ASSERT_GE(r.path.size(), 2u);
+  // Every state, and states between them at OMPL's resolution, valid at the construction margin.
+  const PathFunction s(m, r.path);
+  for (int i = 0; i <= 2000; ++i) EXPECT_TRUE(construction.valid(s.at(i / 2000.0))) << "t = " << i / 2000.0;
+  for (const PhiConfig& c : r.path) EXPECT_TRUE(construction.valid(c));
+
+  const StepsResult steps = set_all_steps(construction, s, kGoal, {robot::Side::left, kStart, 0});
+  ASSERT_TRUE(steps.complete) << steps.failure;
+  EXPECT_GE(steps.footprints.size(), 6u);
+  EXPECT_EQ(check_footprints(construction, steps.footprints, kGoal), "");
+}
+
+TEST(PhaseOne, ProjectionPlannersRunByName) {
+  const ContinuousModel& m = default_continuous_model();
+  const Obstacles o = corridor();
+  const Validity planning(m, o, margin(m.planning_margin));
+  const auto start = start_config(planning, kStart, robot::Side::left);
+  ASSERT_TRUE(start);
+  for (const char* name : {"kpiece", "sbl", "prm", "rrtstar"}) {
+    PhaseOneOptions opt;
+    opt.planner = name;
+    opt.time_limit = name == std::string("rrtstar") ? 3 : 10;
+    const PhaseOneResult r = plan_phase_one(planning, *start, kGoal, opt);
+    EXPECT_TRUE(r.found) << name << ": " << r.status;
+  }
+}
+
+TEST(PhaseOne, ClosedRoomHasNoPath) {
+  const ContinuousModel& m = default_continuous_model();
+  Obstacles o = corridor();
+  o.boxes.push_back(box(1.0, 1.0, 0.1, 2.0, 1.2));  // a full-height wall across the floor
+  const Validity planning(m, o, margin(m.planning_margin));
+  const auto start = start_config(planning, kStart, robot::Side::left);
+  ASSERT_TRUE(start);
+  PhaseOneOptions opt;
+  opt.time_limit = 1;
+  EXPECT_FALSE(plan_phase_one(planning, *start, kGoal, opt).found);
+}
+
+TEST(PhaseOne, UnknownPlannerIsAnInputError) {
+  const ContinuousModel& m = default_continuous_model();
+  const Validity planning(m, corridor(), margin(m.planning_margin));
+  PhaseOneOptions opt;
+  opt.planner = "dijkstra";
+  EXPECT_THROW(plan_phase_one(planning, *start_config(planning, kStart, robot::Side::left), kGoal, opt), InputError);
+}
+
+// Brute force: a dense grid of poses over each part (2 cm, 5 yaws), each lower box tested by
+// sampling its floor rectangle's points against the boxes' rectangles and the holes' polygons
+// (point tests only), and the upper box by the separating-axis test on the floor plus heights.
+bool point_in_rect(Vec2 p, const Rect& r) {
+  const Vec2 q = rotate(p - r.centre, -r.yaw);
+  return std::abs(q.x) <= r.half_x && std::abs(q.y) <= r.half_y;
+}
+bool point_in_polygon(Vec2 p, const std::vector<Vec2>& poly) {
+  double winding = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 a = poly[i] - p, b = poly[(i + 1) % poly.size()] - p;
+    winding += std::atan2(cross(a, b), dot(a, b));
+  }
+  return std::abs(winding) > M_PI;
+}
+bool brute_lower_free(const Validity& v, const FootPose& f) {
+  const Rect r = v.lower_rect(f);
+  for (int i = 0; i <= 12; ++i)
+    for (int j = 0; j <= 8; ++j) {
+      const Vec2 p = r.centre + rotate({r.half_x * (2.0 * i / 12 - 1), r.half_y * (2.0 * j / 8 - 1)}, r.yaw);
+      const Obstacles& o = v.obstacles();
+      if (p.x < o.xmin || p.x > o.xmax || p.y < o.ymin || p.y > o.ymax) return false;
+      for (const ObstacleBox& b : o.boxes)
+        if (b.bottom() < v.model().h_m && point_in_rect(p, footprint(b))) return false;
+      for (const auto& h : o.holes)
+        if (point_in_polygon(p, h)) return false;
+    }
+  return true;
+}
+bool brute_part_free(const Validity& v, const PhiConfig& c, Part part) {
+  const double r = v.model().phi.r;
+  for (double x = -r; x <= r; x += 0.02)
+    for (double y = -r; y <= r; y += 0.02)
+      for (int k = -2; k <= 2; ++k) {
+        const FootPose f{c.c + Vec2{x, y}, c.theta + k * v.model().phi.yaw_tolerance / 2};
+        if (v.pose_in_part(c, part, f) && brute_lower_free(v, f)) return true;
+      }
+  return false;
+}
+
+TEST(Validity, AgreesWithBruteForce) {
+  const ContinuousModel& m = default_continuous_model();
+  const Obstacles o = corridor();
+  ValidityOptions nocache = margin(m.planning_margin);
+  nocache.cache_size = 0;
+  const Validity v(m, o, nocache);
+  support::Rng rng(3);
+  int agree = 0, valid = 0, n = 300;
+  for (int i = 0; i < n; ++i) {
+    const PhiConfig c{{rng.uniform(0, 3), rng.uniform(0, 2)}, rng.uniform(-M_PI, M_PI), rng.uniform(-0.5, 0.5)};
+    const Verdict verdict = v.check(c);
+    if (verdict.valid) {
+      ++valid;
+      // The certificate: two poses of the parts whose lower boxes the brute force finds free.
+      EXPECT_TRUE(v.pose_in_part(c, Part::left, *verdict.left) && brute_lower_free(v, *verdict.left));
+      EXPECT_TRUE(v.pose_in_part(c, Part::right, *verdict.right) && brute_lower_free(v, *verdict.right));
+    }
+    const bool brute = v.upper_box_free(c) && brute_part_free(v, c, Part::left) && brute_part_free(v, c, Part::right);
+    agree += verdict.valid == brute;
+  }
+  EXPECT_GT(valid, n / 5);
+  EXPECT_GE(agree, n * 95 / 100) << agree << " of " << n;
+}
+
+TEST(Validity, CacheHitsAlongASegment) {
+  const ContinuousModel& m = default_continuous_model();
+  const Validity v(m, corridor(), margin(m.planning_margin));
+  for (int i = 0; i <= 100; ++i) v.valid({{0.4 + 0.5 * i / 100, 0.8}, 0.1 * i / 100, 0});
+  EXPECT_GT(v.stats().cache_hits, 150u);
+}
+
+}  // namespace
+}  // namespace footlab::planners::continuous
