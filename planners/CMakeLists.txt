@@ -2,5 +2,6 @@
 add_subdirectory(robot)
 add_subdirectory(wpg)
 add_subdirectory(approx)
+add_subdirectory(scene)
 add_subdirectory(discrete)
 add_subdirectory(continuous)

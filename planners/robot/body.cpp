@@ -5,8 +5,8 @@
 #include <limits>
 
 #include <fcl/narrowphase/distance.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
+
+#include "planners/robot/link_geometry.hpp"
 
 namespace footlab::planners::robot {
 
@@ -80,15 +80,15 @@ double support_extent(const Eigen::Matrix3d& R, const Eigen::Vector3d& half_exte
 
 SelfCollision::SelfCollision(const Robot& robot) : shapes_(std::make_unique<Shapes>()) {
   auto box_shape = [&](int link, const Box& b) {
-    shapes_->geometry[link] = std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z());
-    shapes_->offset[link] = {Eigen::Matrix3d::Identity(), b.centre};
+    shapes_->geometry[link] = link_geometry(robot, link);
+    shapes_->offset[link] = link_geometry_offset(robot, link);
     shapes_->sphere_radius[link] = b.size.norm() / 2;
     shapes_->half_extent[link] = b.size / 2;
     shapes_->radius[link] = 0;
   };
   auto capsule_shape = [&](int link, const Capsule& c) {
-    shapes_->geometry[link] = std::make_shared<fcl::Capsuled>(c.radius, c.to - c.from);
-    shapes_->offset[link] = {Eigen::Matrix3d::Identity(), {0, 0, -(c.from + c.to) / 2}};
+    shapes_->geometry[link] = link_geometry(robot, link);
+    shapes_->offset[link] = link_geometry_offset(robot, link);
     shapes_->sphere_radius[link] = (c.to - c.from) / 2 + c.radius;
     shapes_->half_extent[link] = {0, 0, (c.to - c.from) / 2};
     shapes_->radius[link] = c.radius;

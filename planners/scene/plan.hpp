@@ -1,0 +1,41 @@
+#pragma once
+// PLAN.json (docs/formats-scene.md): the answer of a footstep planner. "steps" with
+// "first_support" is a STEPS.json for `footlab wpg sequence`; footprints[0] is the start's
+// support foot and footprints[k + 1] = successor(footprints[k], steps[k]). "found": false (not
+// found within the budget) is an answer, not an error.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planners/scene/scene.hpp"
+#include "support/json.hpp"
+
+namespace footlab::planners::scene {
+
+struct Plan {
+  bool found = false;
+  std::string planner;
+  std::uint64_t seed = 0;
+  double time_s = 0;
+  std::uint64_t collision_checks = 0;  // transitions checked against the scene
+  std::uint64_t tree_nodes = 0;        // states the search stored
+  Side first_support = Side::left;
+  std::vector<Step> steps;
+  std::vector<Footprint> footprints;   // steps.size() + 1 of them
+  std::optional<double> cost;          // none when not found
+};
+
+// Footprints from the start by successor(); the plan's own footprints must agree with them.
+std::vector<Footprint> footprints_of(const Footprint& start, const std::vector<Step>& steps);
+
+support::Json plan_to_json(const Plan& plan);
+// Reads and checks a plan: the fields above, feet alternating from first_support, and every
+// footprint within 1e-6 m and 1e-6 degree of successor() of the previous one (the file holds
+// rounded decimals).
+Plan plan_from_json(const support::Json& json, const std::string& where);
+Plan read_plan(const std::filesystem::path& path);
+void write_plan(const std::filesystem::path& path, const Plan& plan);
+
+}  // namespace footlab::planners::scene

@@ -1,0 +1,22 @@
+#pragma once
+// The scene from above (`footlab env render`): the floor, the holes, the boxes shaded by height
+// (bars and cables above the floor hatched by a dashed outline and labelled with their
+// clearance), the start and the goal, and a plan's footprints, left and right in two colours,
+// numbered.
+#include <filesystem>
+#include <string>
+
+#include "planners/scene/plan.hpp"
+#include "support/figure.hpp"
+
+namespace footlab::planners::scene {
+
+// Draws into `figure` (so that callers can add to it).
+void draw_scene(support::Scene& figure, const Scene& scene, const robot::Robot& robot);
+void draw_footprints(support::Scene& figure, const std::vector<Footprint>& footprints, const robot::Robot& robot,
+                     bool numbered = true);
+// The whole picture to an SVG or PNG file.
+void render_scene(const std::filesystem::path& path, const Scene& scene, const robot::Robot& robot,
+                  const Plan* plan = nullptr, const std::string& title = "");
+
+}  // namespace footlab::planners::scene
