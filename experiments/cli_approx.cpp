@@ -82,36 +82,6 @@ void run_build(const BuildOptions& o) {
             << "), seed " << o.seed << " -> " << o.output << "\n";
 }
 
-// One point per line, coordinates separated by blanks; empty lines and lines starting with
-// '#' are skipped.
-std::vector<double> read_points(const std::string& path, std::size_t m) {
-  const std::string text = support::read_file(path);
-  std::istringstream in(text);
-  std::string line;
-  std::vector<double> out;
-  for (std::size_t number = 1; std::getline(in, line); ++number) {
-    std::size_t pos = line.find_first_not_of(" \t\r");
-    if (pos == std::string::npos || line[pos] == '#') continue;
-    std::size_t count = 0;
-    while (pos < line.size()) {
-      const std::size_t end = std::min(line.find_first_of(" \t\r", pos), line.size());
-      double v = 0;
-      auto [ptr, ec] = std::from_chars(line.data() + pos, line.data() + end, v);
-      if (ec != std::errc() || ptr != line.data() + end)
-        throw InputError(path + ": line " + std::to_string(number),
-                         "'" + line.substr(pos, end - pos) + "' is not a number");
-      out.push_back(v);
-      ++count;
-      pos = line.find_first_not_of(" \t\r", end);
-      if (pos == std::string::npos) break;
-    }
-    if (count != m)
-      throw InputError(path + ": line " + std::to_string(number),
-                       "expected " + std::to_string(m) + " coordinates, found " + std::to_string(count));
-  }
-  return out;
-}
-
 struct EvalOptions {
   std::string file, points;
 };

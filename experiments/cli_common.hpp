@@ -20,6 +20,10 @@ void print_json(const support::Json& document);
 std::vector<double> parse_number_list(const std::string& text, const std::string& flag);
 std::vector<std::string> split(const std::string& text, char separator);
 
+// The points of a file, m coordinates per line separated by blanks (empty lines and lines
+// starting with '#' skipped), flattened; InputError naming the file and line.
+std::vector<double> read_points(const std::string& path, std::size_t m);
+
 // Adds `--seed` to a command, bound to `seed` (default kDefaultSeed).
 CLI::Option* add_seed_flag(CLI::App& command, std::uint64_t& seed);
 

@@ -13,5 +13,6 @@ void add_approx_commands(CLI::App& root);
 void add_geometry_commands(CLI::App& root);
 void add_automata_commands(CLI::App& root);
 void add_automata_ii_commands(CLI::App& root);  // after add_automata_commands
+void add_swept_commands(CLI::App& root);
 
 }  // namespace footlab::experiments

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   experiments::add_geometry_commands(app);
   experiments::add_automata_commands(app);
   experiments::add_automata_ii_commands(app);
+  experiments::add_swept_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -8,6 +8,7 @@ footlab_test_suite(reductions DEPENDS footlab_reductions)
 footlab_test_suite(geometry DEPENDS footlab_geometry)
 footlab_test_suite(planners/robot DEPENDS footlab_planners_robot)
 footlab_test_suite(planners/wpg DEPENDS footlab_planners_wpg)
+footlab_test_suite(planners/discrete DEPENDS footlab_planners_discrete)
 
 # Every command of the README's tour runs.
 add_test(NAME readme_examples COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:footlab>)

@@ -1,0 +1,176 @@
+#include "planners/discrete/swept_volume.hpp"
+
+#include <ctime>
+#include <mutex>
+#include <numbers>
+#include <sstream>
+
+#include "planners/approx/approximator.hpp"
+#include "planners/discrete/swept_format.hpp"
+#include "planners/discrete/swept_mesh.hpp"
+#include "planners/wpg/transition_model.hpp"
+#include "support/error.hpp"
+#include "support/parallel.hpp"
+#include "support/progress.hpp"
+#include "support/rng.hpp"
+
+namespace footlab::planners::discrete {
+
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+std::string step_text(const wpg::Placement& s) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "(" << s.x << ", " << s.y << ", " << s.yaw / kDeg << " deg)";
+  return o.str();
+}
+
+}  // namespace
+
+SweptVolume build_volume(const robot::Robot& robot, const wpg::Placement& step, const SweptBuildOptions& options,
+                         std::uint64_t seed, const std::string& where) {
+  const double start = thread_cpu_seconds();
+  if (!(options.padding > options.margin))
+    throw InputError("padding", "must exceed the margin, so that V_z > 0 on the box's boundary");
+  const SweptDistance C(robot, step, options.margin, options.trajectory_dt, where);
+  auto [lo, hi] = C.sweep().bounds();
+  lo.array() -= options.padding;
+  hi.array() += options.padding;
+  approx::Box box{{lo.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), hi.z()}};
+  // The sampling variant and coin of the swept cube of Fig. 3.3 (docs/approx.md): samples that
+  // spill into the neighbouring leaves, positive leaves picked with probability 3/4.
+  approx::Parameters p;
+  p.variant = approx::SamplingVariant::spill;
+  p.positive_probability = 0.75;
+  p.seed = seed;
+  approx::Approximator a(box, [&C](const double* x) { return C(x); }, approx::Basis::affine(3), p);
+  a.run_until(options.effective_samples());
+  const approx::CompiledApproximation trained =
+      approx::compile(a, approx::Provenance{"C_z of the transition " + step_text(step) + " minus " +
+                                            std::to_string(options.margin) + " m"});
+  // The training samples are not kept: they are 95% of an approximation's bytes.
+  approx::ApproximationData data = trained.data();
+  data.sample_points.clear();
+  data.sample_values.clear();
+  SweptVolume v{step, Box3{lo, hi}, options.padding - options.margin, approx::CompiledApproximation(std::move(data)),
+                {}, a.sample_count(), 0};
+  if (options.meshes) v.mesh = mesh_zero_level(v);
+  v.build_seconds = thread_cpu_seconds() - start;
+  return v;
+}
+
+SweptVolumes SweptVolumes::build(const robot::Robot& robot, const std::vector<wpg::Placement>& left_model,
+                                 const SweptBuildOptions& options) {
+  if (left_model.empty()) throw InputError("model", "no transition");
+  if (options.effective_samples() < 100) throw InputError("samples", "at least 100 samples per volume");
+  SweptVolumes out;
+  out.margin_ = options.margin;
+  out.trajectory_dt_ = options.trajectory_dt > 0 ? options.trajectory_dt : robot.gait.sample_dt;
+  out.seed_ = options.seed;
+  out.samples_per_volume_ = options.effective_samples();
+  out.robot_ = robot.to_json();
+
+  std::vector<std::optional<SweptVolume>> built(left_model.size());
+  std::unique_ptr<BuildJournal> journal;
+  if (!options.journal.empty()) {
+    journal = std::make_unique<BuildJournal>(options.journal, build_digest(robot, left_model, options));
+    for (auto& [index, bytes] : journal->finished())
+      if (index < built.size()) built[index] = deserialise_volume(bytes, options.journal.string());
+  }
+  std::size_t done = 0;
+  for (const auto& v : built) done += v.has_value();
+  support::Progress bar("swept volumes", left_model.size(), options.progress);
+  bar.advance(done);
+  out.resumed_ = done;
+  std::mutex mutex;
+  support::parallel_for(left_model.size(), options.jobs, [&](std::size_t i) {
+    if (built[i]) return;
+    SweptVolume v = build_volume(robot, left_model[i], options, support::derive_seed(options.seed, i),
+                                 "model: left[" + std::to_string(i) + "]");
+    if (journal) {
+      const std::string bytes = serialise_volume(v);
+      std::lock_guard lock(mutex);
+      journal->append(i, bytes);
+    }
+    built[i] = std::move(v);
+    bar.advance();
+  });
+  bar.finish();
+  for (auto& v : built) out.volumes_.push_back(std::move(*v));
+  if (journal) journal->remove();
+  return out;
+}
+
+wpg::Placement SweptVolumes::transition(std::size_t i, Side support) const {
+  const wpg::Placement& s = volumes_[i].step;
+  return support == Side::left ? s : wpg::Placement{s.x, -s.y, -s.yaw};
+}
+
+std::vector<wpg::Placement> SweptVolumes::transitions(Side support) const {
+  std::vector<wpg::Placement> out;
+  for (std::size_t i = 0; i < size(); ++i) out.push_back(transition(i, support));
+  return out;
+}
+
+approx::Mesh SweptVolumes::mesh(std::size_t i, Side support) const {
+  approx::Mesh m = volumes_[i].mesh.triangles.empty() ? mesh_zero_level(volumes_[i]) : volumes_[i].mesh;
+  if (support == Side::right) {
+    for (auto& v : m.vertices) v[1] = -v[1];
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);  // a mirror reverses the orientation
+  }
+  return m;
+}
+
+SweptDistance SweptVolumes::direct(const robot::Robot& robot, std::size_t i) const {
+  return SweptDistance(robot, volumes_[i].step, margin_, trajectory_dt_, "transition " + std::to_string(i));
+}
+
+support::Json SweptVolumes::summary() const {
+  double seconds = 0;
+  std::size_t leaves = 0, triangles = 0;
+  for (const auto& v : volumes_) {
+    seconds += v.build_seconds;
+    leaves += v.approximation.data().leaf_count();
+    triangles += v.mesh.triangles.size();
+  }
+  return {{"volumes", size()},
+          {"margin_m", margin_},
+          {"trajectory_dt_s", trajectory_dt_},
+          {"samples_per_volume", samples_per_volume_},
+          {"seed", seed_},
+          {"leaves", leaves},
+          {"mesh_triangles", triangles},
+          {"build_cpu_seconds", seconds},
+          {"robot", robot_}};
+}
+
+std::vector<wpg::Placement> read_transition_model(const std::filesystem::path& path) {
+  const support::Json doc = support::read_json_file(path);
+  const support::JsonField root(doc, support::json_root_name(path));
+  const support::JsonField left = root["left"];
+  const std::size_t n = left.expect_array(1);
+  std::vector<wpg::Placement> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const support::JsonField t = left[i];
+    if (t.expect_array() != 3) t.fail("expected [x, y, theta_deg]");
+    out.push_back({t[0].as_double(), t[1].as_double(), t[2].as_double() * kDeg});
+  }
+  return out;
+}
+
+std::vector<wpg::Placement> default_transition_model(const robot::Robot& robot, int jobs, bool progress) {
+  std::vector<wpg::Placement> out;
+  for (const wpg::TransitionVerdict& v : wpg::evaluate_grid(robot, wpg::TransitionGrid{}, jobs, progress))
+    if (v.kept) out.push_back(v.step);
+  return out;
+}
+
+}  // namespace footlab::planners::discrete
