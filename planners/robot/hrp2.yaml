@@ -62,7 +62,7 @@ gait:
 # up with 1-2 cm to spare; a test re-measures them.
 continuous:
   h_m: 0.20               # highest obstacle stepped over. published (§6.7: 20 cm for HRP-2)
-  phi: {r: 0.26, h: 0.20, delta_max: 0.5, yaw_tolerance_deg: 3}   # chosen: the largest r for which the
+  phi: {r: 0.26, h: 0.20, delta_max: 0.5, yaw_tolerance_deg: 10}  # chosen: the largest r for which the
   # sampled admitted pairs keep f_sigma >= 0 with both gaits (r = 0.27, 0.28 fail the raw gait's 3° joint margin)
   raw_step: {via_z: 0.22, clearance: 0.0, T: 2.5, t1: 0.9}   # ∩ swing: via-point height, clearance over h_m,
   # slow half-steps (with T = 1 s the swing leg moves the ZMP 0.2 m off). assumed

@@ -1,0 +1,166 @@
+#include "planners/continuous/steps.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planners/continuous/box_sizing.hpp"
+
+namespace footlab::planners::continuous {
+
+using robot::Side;
+
+namespace {
+Part part_of(Side s) { return s == Side::left ? Part::left : Part::right; }
+}  // namespace
+
+PathFunction::PathFunction(const ContinuousModel& m, std::vector<PhiConfig> states) : states_(std::move(states)) {
+  cumulative_.push_back(0);
+  for (std::size_t i = 1; i < states_.size(); ++i) {
+    const PhiConfig &a = states_[i - 1], &b = states_[i];
+    total_ += geometry::distance(a.c, b.c) + (1 + m.phi.delta_max) * m.phi.r / 2 * std::abs(b.theta - a.theta) +
+              m.phi.r / 2 * std::abs(b.delta - a.delta);
+    cumulative_.push_back(total_);
+  }
+}
+
+PhiConfig PathFunction::at(double t) const {
+  if (states_.size() == 1 || total_ == 0) return states_.front();
+  const double s = std::clamp(t, 0.0, 1.0) * total_;
+  std::size_t k = std::upper_bound(cumulative_.begin(), cumulative_.end(), s) - cumulative_.begin();
+  k = std::clamp<std::size_t>(k, 1, states_.size() - 1);
+  const double span = cumulative_[k] - cumulative_[k - 1];
+  const double u = span > 0 ? (s - cumulative_[k - 1]) / span : 1;
+  const PhiConfig &a = states_[k - 1], &b = states_[k];
+  return {a.c + u * (b.c - a.c), a.theta + u * (b.theta - a.theta), a.delta + u * (b.delta - a.delta)};
+}
+
+StepSetter::StepSetter(const Validity& v, const PathFunction& path, const GoalDisk& goal, Footprint start,
+                       const StepsOptions& options)
+    : v_(v), path_(path), goal_(goal), options_(options), support_(start.foot) {
+  (start.foot == Side::left ? left_ : right_) = start;
+}
+
+std::optional<FootPose> StepSetter::try_step(double t_new, Side moving, bool toward_goal) const {
+  const PhiConfig c = path_.at(t_new);
+  const std::optional<Footprint>& support = moving == Side::left ? right_ : left_;
+  if (!v_.pose_in_part(c, part_of(robot::other(moving)), support->pose)) return std::nullopt;
+  // The candidate poses of the moving foot's part, those toward the path's heading first:
+  // farther along the path, fewer steps.
+  const PhiConfig ahead = path_.at(std::min(1.0, t_new + 1e-3));
+  Vec2 heading = ahead.c - c.c;
+  if (norm(heading) < 1e-12) heading = rotate({1, 0}, c.theta);
+  std::vector<FootPose> candidates = v_.candidates(c, part_of(moving));
+  if (toward_goal) {
+    const Part part = part_of(moving);
+    candidates.clear();
+    for (std::size_t i = 0; i < 32; ++i) {
+      const double rho = i == 0 ? 0 : goal_.radius * std::sqrt(halton(i, 2)), phi = 2 * M_PI * halton(i, 3);
+      const FootPose f{goal_.centre + Vec2{rho * std::cos(phi), rho * std::sin(phi)}, c.theta};
+      if (v_.pose_in_part(c, part, f)) candidates.push_back(f);
+    }
+  } else {
+    std::stable_sort(candidates.begin(), candidates.end(), [&](const FootPose& a, const FootPose& b) {
+      return dot(a.p - c.c, heading) > dot(b.p - c.c, heading);
+    });
+  }
+  for (const FootPose& f : candidates) {
+    const geometry::Stance stance = moving == Side::left ? geometry::Stance{f, support->pose} : geometry::Stance{support->pose, f};
+    if (v_.lower_box_free(f) && stance_admitted(v_.model(), stance)) return f;
+  }
+  return std::nullopt;
+}
+
+std::optional<Footprint> StepSetter::next() {
+  if (done_ || !failure_.empty()) return std::nullopt;
+  const Side moving = robot::other(support_);
+  std::optional<Footprint>& moving_foot = moving == Side::left ? left_ : right_;
+  const std::optional<Footprint>& support_foot = moving == Side::left ? right_ : left_;
+  if (t_ >= 1) {
+    // At the goal's configuration: done when the support foot is in the goal disk; otherwise the
+    // moving foot lands in it (or, if it cannot, steps once more to let the other foot do it).
+    if (distance(support_foot->pose.p, goal_.centre) <= goal_.radius) {
+      done_ = true;
+      return std::nullopt;
+    }
+    std::optional<FootPose> f = try_step(1, moving, true);
+    if (!f) f = try_step(1, moving, false);
+    if (!f || ++count_ > options_.max_steps) {
+      failure_ = "no step into the goal disk from the path's last configuration";
+      return std::nullopt;
+    }
+    moving_foot = Footprint{moving, *f, 1};
+    support_ = moving;
+    return moving_foot;
+  }
+  // Algorithm 4 (SETNEXTLEFTSTEP for moving = left; its twin for the right foot).
+  double t_min = t_, t_max = std::min(1.0, t_ + options_.delta_max);
+  std::optional<std::pair<double, FootPose>> best;
+  for (;;) {
+    const double t_new = 0.5 * (t_min + t_max);
+    ++iterations_;
+    const std::optional<FootPose> f = try_step(t_new, moving, false);
+    if (f) {
+      best = {t_new, *f};
+      if (t_max - t_new < options_.epsilon) break;
+      t_min = t_new;
+    } else {
+      t_max = t_new;
+      if (t_max - t_min < options_.epsilon) break;
+    }
+  }
+  // At the path's end the dichotomy cannot reach t = 1 exactly: try it.
+  if (best && t_ + options_.delta_max >= 1 && best->first < 1) {
+    if (const auto f = try_step(1, moving, false)) best = {1.0, *f};
+  }
+  if (!best || ++count_ > options_.max_steps) {
+    failure_ = best ? "too many steps" : "Algorithm 4 found no next step at t = " + std::to_string(t_);
+    return std::nullopt;
+  }
+  t_ = best->first;
+  moving_foot = Footprint{moving, best->second, t_};
+  support_ = moving;
+  return moving_foot;
+}
+
+StepsResult set_all_steps(const Validity& v, const PathFunction& path, const GoalDisk& goal, const Footprint& start,
+                          const StepsOptions& options) {
+  StepsResult r;
+  r.footprints.push_back(start);
+  StepSetter setter(v, path, goal, start, options);
+  while (const auto f = setter.next()) r.footprints.push_back(*f);
+  r.complete = setter.done();
+  r.failure = setter.failure();
+  r.dichotomy_iterations = setter.iterations();
+  return r;
+}
+
+std::vector<wpg::Placement> relative_steps(const std::vector<Footprint>& f) {
+  std::vector<wpg::Placement> out;
+  for (std::size_t k = 1; k < f.size(); ++k) out.push_back(relative_placement(f[k - 1].pose, f[k].pose));
+  return out;
+}
+
+std::string check_footprints(const Validity& v, const std::vector<Footprint>& f, const GoalDisk& goal) {
+  if (f.empty()) return "no footprint";
+  geometry::SteppingModel sm;
+  sm.params = v.model().phi.params();
+  sm.interior = true;
+  auto stance = [](const Footprint& a, const Footprint& b) {
+    return a.foot == Side::left ? geometry::Stance{a.pose, b.pose} : geometry::Stance{b.pose, a.pose};
+  };
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const std::string at = "footprint " + std::to_string(k);
+    if (!v.lower_box_free(f[k].pose)) return at + ": its lower box is not free";
+    if (k > 0 && f[k].foot == f[k - 1].foot) return at + ": the feet do not alternate";
+    if (k >= 1 && !geometry::stance_acceptable(sm, stance(f[k - 1], f[k]))) return at + ": the stance is not acceptable";
+    if (k >= 2) {
+      // The step from (f[k-2], f[k-1]) to (f[k-1], f[k]): support f[k-1], the other foot moves.
+      const std::string why = geometry::why_step_infeasible(sm, stance(f[k - 2], f[k - 1]), stance(f[k - 1], f[k]), std::nullopt);
+      if (!why.empty()) return at + ": " + why;
+    }
+  }
+  if (distance(f.back().pose.p, goal.centre) > goal.radius) return "the last footprint is outside the goal disk";
+  return "";
+}
+
+}  // namespace footlab::planners::continuous

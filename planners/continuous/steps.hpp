@@ -1,0 +1,94 @@
+#pragma once
+// Phase 2 (§6.7.2, Algorithm 4): the continuous path s(t), t ∈ [0, 1], turned into a sequence
+// of footprints. From the double support (c_L, c_R) at t, SETNEXTLEFTSTEP (and its right twin)
+// searches by dichotomy on t_new ∈ (t, min(1, t + Δ_max)] the largest t_new (to ε) such that
+// the support foot is still a pose of its part of Φ(s(t_new)) and a new pose of the moving foot
+// — sampled in its part of Φ(s(t_new)) — has a free lower box (construction margin) and makes an
+// acceptable stance with the support (Def. 6.5.1, exact). Feet alternate; the last footprint is
+// a support foot with its centre in the goal disk.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planners/continuous/goal.hpp"
+#include "planners/wpg/half_step.hpp"
+
+namespace footlab::planners::continuous {
+
+// s(t): the path's states joined linearly, t proportional to the bound on how far a point of
+// Φ moves (|Δc| + (1 + δ_max) r/2 |Δθ| + r/2 |Δδ|).
+class PathFunction {
+ public:
+  PathFunction(const ContinuousModel& model, std::vector<PhiConfig> states);
+  PhiConfig at(double t) const;
+  const std::vector<PhiConfig>& states() const { return states_; }
+  double length() const { return total_; }
+
+ private:
+  std::vector<PhiConfig> states_;
+  std::vector<double> cumulative_;
+  double total_ = 0;
+};
+
+struct StepsOptions {
+  double delta_max = 0.25;  // Δ_max of Algorithm 4, in t
+  double epsilon = 1e-3;    // ε of Algorithm 4
+  std::size_t max_steps = 400;
+};
+
+struct Footprint {
+  robot::Side foot;
+  FootPose pose;
+  double t = 0;  // s(t) whose part holds it when it is set
+};
+
+struct StepsResult {
+  bool complete = false;
+  std::string failure;               // why the sequence stops, when it is not complete
+  std::vector<Footprint> footprints; // footprints[0]: the start's support foot
+  std::size_t dichotomy_iterations = 0;
+};
+
+// The start's support foot is footprints[0]; the other foot is in the air (the via-point
+// posture of ENV.json's start), so the first step only needs its own part.
+class StepSetter {
+ public:
+  StepSetter(const Validity& construction, const PathFunction& path, const GoalDisk& goal, Footprint start,
+             const StepsOptions& options = {});
+  // Sets the next footprint (Algorithm 4); nullopt when the goal is reached or no step is found
+  // (then `failure()` says why).
+  std::optional<Footprint> next();
+  bool done() const { return done_; }
+  const std::string& failure() const { return failure_; }
+  std::size_t iterations() const { return iterations_; }
+
+ private:
+  std::optional<FootPose> try_step(double t_new, robot::Side moving, bool toward_goal) const;
+
+  const Validity& v_;
+  const PathFunction& path_;
+  GoalDisk goal_;
+  StepsOptions options_;
+  double t_ = 0;
+  std::optional<Footprint> left_, right_;
+  robot::Side support_;
+  bool done_ = false;
+  std::string failure_;
+  std::size_t iterations_ = 0, count_ = 0;
+};
+
+StepsResult set_all_steps(const Validity& construction, const PathFunction& path, const GoalDisk& goal,
+                          const Footprint& start, const StepsOptions& options = {});
+
+// Each step of the footprints (the moving foot in the support's frame), as wpg::make_walk reads
+// them: the first support is footprints[0].foot.
+std::vector<wpg::Placement> relative_steps(const std::vector<Footprint>& footprints);
+
+// The independent check of a footprint sequence: every stance (consecutive footprints) is
+// acceptable in the exact sense of Def. 6.5.1 (geometry::why_step_infeasible with the interiors
+// of E_L, E_R, decided with GMP), feet alternate, every lower box is free at the construction
+// margin, and the last foot is in the goal disk. Empty string when all holds.
+std::string check_footprints(const Validity& construction, const std::vector<Footprint>& footprints,
+                             const GoalDisk& goal);
+
+}  // namespace footlab::planners::continuous
