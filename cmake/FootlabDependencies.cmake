@@ -46,6 +46,7 @@ footlab_pkg_config(IPOPT ipopt coinor-libipopt-dev)
 footlab_pkg_config(Z3 z3 libz3-dev)
 footlab_pkg_config(FCL fcl libfcl-dev)
 footlab_pkg_config(OMPL ompl libompl-dev)
+footlab_pkg_config(SQLITE3 sqlite3 libsqlite3-dev)
 footlab_pkg_config(MUPARSER muparser libmuparser-dev)
 
 

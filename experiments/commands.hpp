@@ -13,6 +13,7 @@ void add_approx_commands(CLI::App& root);
 void add_geometry_commands(CLI::App& root);
 void add_automata_commands(CLI::App& root);
 void add_automata_ii_commands(CLI::App& root);  // after add_automata_commands
+void add_plan_continuous_commands(CLI::App& root);  // after the "plan" group (if any)
 void add_env_commands(CLI::App& root);
 void add_swept_commands(CLI::App& root);
 

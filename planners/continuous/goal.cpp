@@ -1,5 +1,7 @@
 #include "planners/continuous/goal.hpp"
+#include "planners/continuous/phase_one.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace footlab::planners::continuous {
@@ -37,6 +39,37 @@ std::optional<GoalFoot> goal_foot(const Validity& validity, const PhiConfig& c, 
       if (validity.pose_in_part(c, part, f) && validity.lower_box_free(f)) return GoalFoot{part, f};
     }
   return std::nullopt;
+}
+
+bool segment_valid(const Validity& v, const PhiConfig& a, const PhiConfig& b) {
+  const int n = 1 + static_cast<int>(std::max({distance(a.c, b.c) / 0.01, std::abs(b.theta - a.theta) / (M_PI / 180),
+                                               std::abs(b.delta - a.delta) / 0.01}));
+  for (int i = 0; i <= n; ++i) {
+    const double u = static_cast<double>(i) / n;
+    if (!v.valid({a.c + u * (b.c - a.c), a.theta + u * (b.theta - a.theta), a.delta + u * (b.delta - a.delta)})) return false;
+  }
+  return true;
+}
+
+std::vector<PhiConfig> orient_along_motion(const Validity& v, const std::vector<PhiConfig>& path, double piece) {
+  if (path.size() < 2) return path;
+  std::vector<PhiConfig> dense{path.front()};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const PhiConfig &a = path[i - 1], &b = path[i];
+    const int n = std::max(1, static_cast<int>(std::ceil(distance(a.c, b.c) / piece)));
+    for (int k = 1; k <= n; ++k) {
+      const double u = static_cast<double>(k) / n;
+      dense.push_back({a.c + u * (b.c - a.c), a.theta + u * (b.theta - a.theta), a.delta + u * (b.delta - a.delta)});
+    }
+  }
+  for (std::size_t i = 1; i + 1 < dense.size(); ++i) {
+    const Vec2 d = dense[i + 1].c - dense[i - 1].c;
+    if (norm(d) < 1e-9) continue;
+    const double heading = std::atan2(d.y, d.x);
+    PhiConfig turned{dense[i].c, dense[i - 1].theta + std::remainder(heading - dense[i - 1].theta, 2 * M_PI), 0};
+    if (v.valid(turned) && segment_valid(v, dense[i - 1], turned) && segment_valid(v, turned, dense[i + 1])) dense[i] = turned;
+  }
+  return dense;
 }
 
 }  // namespace footlab::planners::continuous

@@ -1,4 +1,5 @@
 #include "planners/continuous/ompl_problem.hpp"
+#include "planners/continuous/pipeline.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -75,7 +76,7 @@ class PhiGoal : public ob::GoalSampleableRegion {
  public:
   PhiGoal(const ob::SpaceInformationPtr& si, const Validity& v, GoalDisk goal)
       : ob::GoalSampleableRegion(si), v_(v), goal_(goal) {
-    setThreshold(0);
+    setThreshold(1e-4);  // OMPL tests distance < threshold; ours is 0 when satisfied, >= 1e-3 otherwise
   }
   double distanceGoal(const ob::State* state) const override {
     const PhiConfig c = to_config(state);
@@ -158,7 +159,7 @@ ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationP
 
 og::SimpleSetupPtr make_setup(const Validity& v, const PhiConfig& start, const GoalDisk& goal,
                               const PhaseOneOptions& options) {
-  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // our status says what happened
   const ContinuousModel& m = v.model();
   const Obstacles& o = v.obstacles();
   auto plane = std::make_shared<ob::SE2StateSpace>();
@@ -218,9 +219,18 @@ PhaseOneResult plan_phase_one(const Validity& v, const PhiConfig& start, const G
       r.simplify_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     }
     r.path = solution_configs(ss->getSolutionPath());
+    if (options.orient) {
+      const auto t1 = std::chrono::steady_clock::now();
+      r.path = orient_along_motion(v, r.path);
+      r.simplify_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    }
   }
   r.validity_checks = v.stats().checks - checks0;
   return r;
 }
 
+}  // namespace footlab::planners::continuous
+
+namespace footlab::planners::continuous {
+void seed_ompl(std::uint64_t seed) { ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed % 0xfffffffeu + 1)); }  // OMPL refuses 0
 }  // namespace footlab::planners::continuous

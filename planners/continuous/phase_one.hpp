@@ -13,6 +13,7 @@ struct PhaseOneOptions {
   std::string planner = "rrtconnect";
   double time_limit = 5;      // s
   bool simplify = false;      // OMPL's path simplification before phase 2
+  bool orient = true;         // turn Φ toward its motion where valid (orient_along_motion)
   double resolution = 0.002;  // OMPL's state validity checking resolution (fraction of the space's extent)
 };
 
@@ -34,6 +35,15 @@ bool is_asymptotically_optimal(const std::string& name);
 // The validity checker's margin is the caller's (the model's planning margin, §6.7.2).
 PhaseOneResult plan_phase_one(const Validity& validity, const PhiConfig& start, const GoalDisk& goal,
                               const PhaseOneOptions& options);
+
+// §6.6 warns that lateral motions of Φ make many small steps: Φ's parts are bands (r - h) / 2
+// wide across its axis but a chord long along it. The planners ignore θ's role, so the path is
+// post-processed: split into pieces of at most `piece` metres, then every inner state turned to
+// the direction of motion with δ = 0 where the state and its two segments stay valid (checked at
+// 1 cm / 1° steps); start and goal states are kept.
+std::vector<PhiConfig> orient_along_motion(const Validity& validity, const std::vector<PhiConfig>& path, double piece = 0.15);
+// The segment a -> b is valid at steps of at most 1 cm and 1° (and 0.01 in δ).
+bool segment_valid(const Validity& validity, const PhiConfig& a, const PhiConfig& b);
 
 // θ unwrapped: consecutive orientations differ by at most π.
 std::vector<PhiConfig> unwrap(std::vector<PhiConfig> path);

@@ -44,30 +44,40 @@ std::optional<FootPose> StepSetter::try_step(double t_new, Side moving, bool tow
   const PhiConfig c = path_.at(t_new);
   const std::optional<Footprint>& support = moving == Side::left ? right_ : left_;
   if (!v_.pose_in_part(c, part_of(robot::other(moving)), support->pose)) return std::nullopt;
-  // The candidate poses of the moving foot's part, those toward the path's heading first:
-  // farther along the path, fewer steps.
-  const PhiConfig ahead = path_.at(std::min(1.0, t_new + 1e-3));
-  Vec2 heading = ahead.c - c.c;
-  if (norm(heading) < 1e-12) heading = rotate({1, 0}, c.theta);
-  std::vector<FootPose> candidates = v_.candidates(c, part_of(moving));
+  const Part part = part_of(moving);
+  std::vector<FootPose> candidates;
   if (toward_goal) {
-    const Part part = part_of(moving);
-    candidates.clear();
     for (std::size_t i = 0; i < 32; ++i) {
       const double rho = i == 0 ? 0 : goal_.radius * std::sqrt(halton(i, 2)), phi = 2 * M_PI * halton(i, 3);
-      const FootPose f{goal_.centre + Vec2{rho * std::cos(phi), rho * std::sin(phi)}, c.theta};
-      if (v_.pose_in_part(c, part, f)) candidates.push_back(f);
+      candidates.push_back({goal_.centre + Vec2{rho * std::cos(phi), rho * std::sin(phi)}, c.theta});
     }
   } else {
-    std::stable_sort(candidates.begin(), candidates.end(), [&](const FootPose& a, const FootPose& b) {
-      return dot(a.p - c.c, heading) > dot(b.p - c.c, heading);
-    });
+    candidates = v_.candidates(c, part);
+    if (const Verdict w = v_.check(c); w.valid) candidates.push_back(*(part == Part::left ? w.left : w.right));
   }
+  // Each position with Φ's orientation first (then the stance is in E_L, E_R seen from the new
+  // foot, Fig. 6.9), then with the support's, then with the candidate's own yaw.
+  std::vector<FootPose> poses;
+  for (const FootPose& f : candidates)
+    for (double yaw : {c.theta, support->pose.theta, f.theta}) {
+      const FootPose g{f.p, yaw};
+      if (v_.pose_in_part(c, part, g)) poses.push_back(g);
+    }
+  candidates.swap(poses);
+  // Among the admissible poses, the one that stays longest in its part along the path (it is the
+  // next step's support: the longer it stays, the longer that step can be).
+  std::optional<FootPose> best;
+  double best_stay = -1;
   for (const FootPose& f : candidates) {
     const geometry::Stance stance = moving == Side::left ? geometry::Stance{f, support->pose} : geometry::Stance{support->pose, f};
-    if (v_.lower_box_free(f) && stance_admitted(v_.model(), stance)) return f;
+    if (!v_.lower_box_free(f) || !stance_admitted(v_.model(), stance)) continue;
+    if (toward_goal) return f;
+    double stay = 0;
+    const double dt = options_.delta_max / 64;
+    while (stay < options_.delta_max && t_new + stay + dt <= 1 && v_.pose_in_part(path_.at(t_new + stay + dt), part, f)) stay += dt;
+    if (stay > best_stay) best_stay = stay, best = f;
   }
-  return std::nullopt;
+  return best;
 }
 
 std::optional<Footprint> StepSetter::next() {
@@ -104,8 +114,10 @@ std::optional<Footprint> StepSetter::next() {
       if (t_max - t_new < options_.epsilon) break;
       t_min = t_new;
     } else {
+      // Nothing at t_new: halve toward t. Below ε, keep halving (to a floor) while nothing was
+      // found at all, since a step just after t exists whenever the path is valid there.
       t_max = t_new;
-      if (t_max - t_min < options_.epsilon) break;
+      if (t_max - t_min < (best ? options_.epsilon : options_.epsilon * 1e-4)) break;
     }
   }
   // At the path's end the dichotomy cannot reach t = 1 exactly: try it.

@@ -57,9 +57,12 @@ TEST(PhaseOne, RrtConnectFindsAValidPathAndAlgorithm4FollowsIt) {
   EXPECT_EQ(check_footprints(construction, steps.footprints, kGoal), "");
 }
 
+// The planners that need a projection (KPIECE1, SBL) and the others, on the corridor's floor
+// without its wall.
 TEST(PhaseOne, ProjectionPlannersRunByName) {
   const ContinuousModel& m = default_continuous_model();
-  const Obstacles o = corridor();
+  Obstacles o = corridor();
+  o.boxes.erase(o.boxes.begin(), o.boxes.begin() + 2);
   const Validity planning(m, o, margin(m.planning_margin));
   const auto start = start_config(planning, kStart, robot::Side::left);
   ASSERT_TRUE(start);

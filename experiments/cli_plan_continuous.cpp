@@ -1,0 +1,142 @@
+// footlab plan continuous: the continuous footstep planner of Ch. 6 (planners/continuous,
+// docs/continuous.md) on an ENV.json scene; footlab plan continuous-model: Φ's parameters and
+// the hybrid bounding box of the robot file, re-measured and verified by sampling.
+#include <iostream>
+
+#include "experiments/cli_common.hpp"
+#include "experiments/commands.hpp"
+#include "planners/continuous/box_sizing.hpp"
+#include "planners/continuous/pipeline.hpp"
+#include "planners/continuous/render.hpp"
+#include "planners/scene/box_collision.hpp"
+#include "planners/wpg/trajectory_io.hpp"
+#include "support/error.hpp"
+#include "support/files.hpp"
+
+namespace footlab::experiments {
+
+namespace {
+
+namespace pc = planners::continuous;
+namespace robot = planners::robot;
+
+std::string extension_of(const std::string& path) { return std::filesystem::path(path).extension().string(); }
+
+void add_continuous(CLI::App& plan) {
+  auto* cmd = plan.add_subcommand("continuous", "the continuous planner of Ch. 6: OMPL on Φ's space, Algorithm 4, smoothing");
+  struct Options {
+    std::string env, output, svg, traj, planner = "rrtconnect", robot = robot::default_robot_path().string();
+    double time_limit = 5, resolution = pc::PhaseOneOptions{}.resolution, playback_speed = 100;
+    std::uint64_t seed = kDefaultSeed;
+    bool json = false, smooth = false, simplify = false;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("env", o->env, "ENV.json")->required();
+  cmd->add_option("--planner", o->planner, "OMPL planner: rrtconnect, kpiece, prm, sbl, rrt, bkpiece, lbkpiece, est, "
+                                           "lazyprm, rrtstar, prmstar, lazyprmstar, bitstar, informedrrtstar")
+      ->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit, "phase 1 budget (s)")->capture_default_str();
+  cmd->add_option("--resolution", o->resolution, "OMPL's state validity checking resolution (fraction of the extent)")
+      ->capture_default_str();
+  cmd->add_flag("--simplify", o->simplify, "simplify the continuous path with OMPL before phase 2");
+  add_seed_flag(*cmd, o->seed);
+  cmd->add_flag("--json", o->json, "print PLAN.json on stdout");
+  cmd->add_option("-o,--output", o->output, "PLAN.json to write");
+  cmd->add_option("--svg", o->svg, "PLAN.svg (or .png): boxes, the swept shape of Φ, footprints");
+  cmd->add_flag("--smooth", o->smooth, "phase 3: smooth the steps online (builder and executor threads, §6.8)");
+  cmd->add_option("--traj", o->traj, "TRAJ.csv: the walking motion (raw ∩-shaped steps, or smoothed with --smooth)");
+  cmd->add_option("--playback-speed", o->playback_speed, "the executor thread plays the motion this many times faster than real time")
+      ->capture_default_str();
+  cmd->add_option("--robot", o->robot, "Robot file (YAML) with its \"continuous\" section")->capture_default_str();
+  cmd->callback([o] {
+    if (!pc::is_planner_name(o->planner)) throw InputError("--planner", "unknown planner '" + o->planner + "'");
+    if (!(o->time_limit > 0)) throw InputError("--time-limit", "must be positive");
+    if (!(o->resolution > 0 && o->resolution < 1)) throw InputError("--resolution", "must lie in (0, 1)");
+    if (!(o->playback_speed > 0)) throw InputError("--playback-speed", "must be positive");
+    if (!o->svg.empty() && extension_of(o->svg) != ".svg" && extension_of(o->svg) != ".png")
+      throw InputError("--svg", "expected a .svg or .png file");
+    if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj (the smoothed motion is written there)");
+    const robot::Robot r = robot::load_robot(o->robot);
+    const pc::ContinuousModel model = pc::load_continuous_model(o->robot);
+    const planners::scene::Scene scene = planners::scene::read_scene(o->env, r);
+    pc::seed_ompl(o->seed);
+
+    pc::ContinuousOptions options;
+    options.seed = o->seed;
+    options.phase_one.planner = o->planner;
+    options.phase_one.time_limit = o->time_limit;
+    options.phase_one.resolution = o->resolution;
+    options.phase_one.simplify = o->simplify;
+    options.online = !o->traj.empty();
+    options.online_options.smooth = o->smooth;
+    options.online_options.playback_speed = o->playback_speed;
+    const robot::Robot raw = pc::raw_step_robot(r, model);
+    const robot::SelfCollision self(raw);
+    const planners::scene::RobotBoxCollision boxes(raw, scene);
+    const planners::wpg::TrajectoryCheck check = pc::body_check(raw, self, boxes);
+    const pc::Checkers checkers(model, pc::obstacles_of(scene));
+    const pc::ContinuousResult result = pc::plan_continuous(checkers, scene, options, &raw, &check);
+
+    support::Json doc = pc::continuous_plan_json(result, model);
+    if (!o->traj.empty() && result.online && result.online->motion.size() > 0) {
+      const auto samples = planners::wpg::sample(raw, result.online->motion, raw.gait.sample_dt);
+      planners::wpg::write_trajectory_csv(o->traj, raw, samples);
+      doc["traj"] = {{"csv", o->traj}, {"smoothed", o->smooth}, {"samples", samples.size()}};
+    }
+    if (!o->output.empty()) support::write_file_atomic(o->output, doc.dump(1) + "\n");
+    if (!o->svg.empty()) pc::render_plan(o->svg, scene, r, model, result);
+    if (o->json) return print_json(doc);
+    std::cout << (result.plan.found ? "found" : "not found") << ": " << result.plan.steps.size() << " steps, phase 1 "
+              << result.phase_one.time_s << " s (" << result.phase_one.status << ", " << result.phase_one.path.size()
+              << " states), phase 2" << (o->smooth ? "+3" : "") << " " << result.phase_two_s << " s";
+    if (result.online && o->smooth) std::cout << ", first step ready after " << result.online->first_step_ready_s << " s";
+    if (!result.steps.failure.empty()) std::cout << " [" << result.steps.failure << "]";
+    std::cout << "\n";
+  });
+}
+
+void add_model(CLI::App& plan) {
+  auto* cmd = plan.add_subcommand("continuous-model", "re-measure the hybrid bounding box and verify Φ's parameters by f_sigma");
+  struct Options {
+    std::string robot = robot::default_robot_path().string(), svg;
+    std::size_t pairs = 500;
+    int jobs = 1;
+    std::uint64_t seed = kDefaultSeed;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("--pairs", o->pairs, "admitted pairs of feet sampled (two transitions each)")->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "threads")->capture_default_str();
+  cmd->add_option("--svg", o->svg, "draw the hybrid bounding box (SVG or PNG)");
+  cmd->add_option("--robot", o->robot, "Robot file (YAML) with its \"continuous\" section")->capture_default_str();
+  add_seed_flag(*cmd, o->seed);
+  cmd->callback([o] {
+    if (o->pairs == 0) throw InputError("--pairs", "must be positive");
+    if (!o->svg.empty() && extension_of(o->svg) != ".svg" && extension_of(o->svg) != ".png")
+      throw InputError("--svg", "expected a .svg or .png file");
+    const robot::Robot r = robot::load_robot(o->robot);
+    const pc::ContinuousModel m = pc::load_continuous_model(o->robot);
+    if (!o->svg.empty()) pc::render_model(o->svg, r, m, 0.3);
+    const pc::BoxMeasurement b = pc::measure_boxes(r, m, o->pairs, o->seed, o->jobs);
+    const pc::PairVerification v = pc::verify_pairs(r, m, o->pairs, o->seed, o->jobs, true);
+    support::Json doc = {{"robot", o->robot}, {"seed", o->seed}, {"measured", b.to_json()}, {"verification", v.to_json()}};
+    doc["recorded_holds_measured"] = pc::box_holds(m.lower, b.lower) && pc::box_holds(m.upper, b.upper);
+    doc["raw_lift_fraction"] = pc::raw_lift_fraction(m);
+    print_json(doc);
+  });
+}
+
+}  // namespace
+
+void add_plan_continuous_commands(CLI::App& root) {
+  CLI::App* plan = nullptr;
+  for (CLI::App* sub : root.get_subcommands({}))
+    if (sub->get_name() == "plan") plan = sub;
+  if (!plan) {
+    plan = root.add_subcommand("plan", "footstep planners on ENV.json scenes");
+    plan->require_subcommand(1);
+  }
+  add_continuous(*plan);
+  add_model(*plan);
+}
+
+}  // namespace footlab::experiments

@@ -1,0 +1,149 @@
+// ch6-planners (§6.8, Figs. 6.18 and 6.19): four OMPL planners on the reconstructed room, 8
+// consecutive random goals, N runs per goal and planner: the mean phase-1 time and the mean
+// number of steps per goal, goals sorted by difficulty. Runs through ompl::tools::Benchmark: the
+// OMPL logs and the Planner Arena database are artifacts.
+#include <algorithm>
+#include <iomanip>
+#include <numeric>
+#include <sstream>
+
+#include "planners/continuous/benchmark.hpp"
+#include "planners/continuous/claims.hpp"
+#include "planners/continuous/room_goals.hpp"
+#include "support/csv.hpp"
+#include "support/figure.hpp"
+#include "support/progress.hpp"
+
+namespace footlab::planners::continuous {
+
+namespace {
+
+const std::vector<std::string> kPlanners = {"rrtconnect", "kpiece", "prm", "sbl"};
+
+struct Cell {
+  double mean_time = 0, success = 0, mean_steps = 0;
+  std::size_t runs = 0, complete = 0;
+};
+
+std::string fixed(double v, int digits = 3) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+support::ClaimResult run(const support::ClaimContext& ctx) {
+  const unsigned runs = ctx.quick() ? 3 : 10;
+  const double time_limit = ctx.quick() ? 2 : 10;
+  const ContinuousModel& model = default_continuous_model();
+  const scene::Scene room = scene::read_scene(examples_dir() / "room.json");
+  const Checkers checkers(model, obstacles_of(room));
+  seed_ompl(ctx.seed);
+  const std::vector<RoomGoal> goals = random_goals(checkers, room, 8, ctx.seed);
+
+  // table[g][p]
+  std::vector<std::vector<Cell>> table(goals.size(), std::vector<Cell>(kPlanners.size()));
+  std::vector<std::filesystem::path> logs;
+  support::Progress bar("ch6-planners goals", goals.size(), ctx.progress);
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    BenchmarkRequest req;
+    req.experiment = "room goal " + std::to_string(g + 1);
+    req.planners = kPlanners;
+    req.runs = runs;
+    req.time_limit = time_limit;
+    const auto log = ctx.artifact("ch6-planners-goal" + std::to_string(g + 1) + ".log");
+    const BenchmarkExperiment e = run_benchmark(checkers, goals[g].start_config, goals[g].start, goals[g].goal, req, log);
+    logs.push_back(log);
+    bar.advance();
+    for (std::size_t p = 0; p < kPlanners.size(); ++p) {
+      Cell& c = table[g][p];
+      const auto& rs = e.runs.at(kPlanners[p]);
+      double t = 0, steps = 0, solved = 0;
+      for (const BenchmarkRun& r : rs) {
+        t += r.time_s;  // a failed run counts with the time it used (the limit)
+        solved += r.solved;
+        if (r.steps_complete) steps += r.steps, ++c.complete;
+      }
+      c.runs = rs.size();
+      c.mean_time = t / rs.size();
+      c.success = solved / rs.size();
+      c.mean_steps = c.complete ? steps / c.complete : 0;
+    }
+  }
+  bar.finish();
+  write_planner_arena_db(logs, ctx.artifact("ch6-planners.db"));
+
+  // Goals by increasing difficulty: the mean phase-1 time over the planners.
+  std::vector<std::size_t> order(goals.size());
+  std::iota(order.begin(), order.end(), 0);
+  auto difficulty = [&](std::size_t g) {
+    double s = 0;
+    for (const Cell& c : table[g]) s += c.mean_time;
+    return s;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return difficulty(a) < difficulty(b); });
+
+  support::CsvTable csv({"rank", "goal", "goal_x", "goal_y", "planner", "runs", "success", "mean_phase1_s", "runs_with_steps", "mean_steps"});
+  support::LinePlot times, steps;
+  times.title = "phase 1 time per goal (Fig. 6.18)", times.x_label = "goal (by increasing difficulty)", times.y_label = "mean time (s)";
+  steps.title = "steps per goal (Fig. 6.19)", steps.x_label = times.x_label, steps.y_label = "mean number of steps";
+  std::vector<double> mean_time(kPlanners.size(), 0), mean_steps(kPlanners.size(), 0), success(kPlanners.size(), 0);
+  for (std::size_t p = 0; p < kPlanners.size(); ++p) {
+    std::vector<double> x, ty, sy;
+    for (std::size_t rank = 0; rank < order.size(); ++rank) {
+      const std::size_t g = order[rank];
+      const Cell& c = table[g][p];
+      csv.add_row({static_cast<long long>(rank + 1), static_cast<long long>(g + 1), goals[g].goal.centre.x, goals[g].goal.centre.y,
+                   kPlanners[p], static_cast<long long>(c.runs), c.success, c.mean_time, static_cast<long long>(c.complete), c.mean_steps});
+      x.push_back(rank + 1), ty.push_back(c.mean_time), sy.push_back(c.mean_steps);
+      mean_time[p] += c.mean_time / order.size();
+      mean_steps[p] += c.mean_steps / order.size();
+      success[p] += c.success / order.size();
+    }
+    times.add(kPlanners[p], x, ty);
+    steps.add(kPlanners[p], x, sy);
+  }
+  csv.write(ctx.artifact("ch6-planners.csv"));
+  times.save(ctx.artifact("ch6-planners-time.png"));
+  steps.save(ctx.artifact("ch6-planners-steps.png"));
+
+  support::ClaimResult r;
+  r.artifacts = {"ch6-planners.csv", "ch6-planners-time.png", "ch6-planners-steps.png", "ch6-planners.db"};
+  for (std::size_t g = 0; g < goals.size(); ++g) r.artifacts.push_back("ch6-planners-goal" + std::to_string(g + 1) + ".log");
+  auto index = [](const std::string& n) { return std::find(kPlanners.begin(), kPlanners.end(), n) - kPlanners.begin(); };
+  const std::size_t rc = index("rrtconnect"), kp = index("kpiece");
+  for (std::size_t p = 0; p < kPlanners.size(); ++p) {
+    r.comparisons.push_back({kPlanners[p] + ": mean phase-1 time over the goals", p == rc || p == kp ? "< 0.5 s" : "slower than RRT-Connect and KPIECE",
+                             fixed(mean_time[p]) + " s (success " + fixed(100 * success[p], 0) + " %)"});
+    r.comparisons.push_back({kPlanners[p] + ": mean number of steps", p == kp ? "more than RRT-Connect" : "-", fixed(mean_steps[p], 1)});
+    r.measured[kPlanners[p]] = {{"mean_phase1_s", mean_time[p]}, {"mean_steps", mean_steps[p]}, {"success", success[p]}};
+  }
+  r.measured["runs_per_goal"] = runs;
+  r.measured["time_limit_s"] = time_limit;
+  const bool fast = mean_time[rc] < 0.5 && mean_time[kp] < 0.5;
+  const bool fastest = std::max(mean_time[rc], mean_time[kp]) <= std::min(mean_time[index("prm")], mean_time[index("sbl")]);
+  const bool more_steps = mean_steps[kp] > mean_steps[rc];
+  r.ours = "mean phase 1: RRT-Connect " + fixed(mean_time[rc]) + " s, KPIECE " + fixed(mean_time[kp]) + " s, PRM " +
+           fixed(mean_time[index("prm")]) + " s, SBL " + fixed(mean_time[index("sbl")]) + " s; steps RRT-Connect " +
+           fixed(mean_steps[rc], 1) + ", KPIECE " + fixed(mean_steps[kp], 1);
+  r.verdict = fast && fastest && more_steps ? support::Verdict::reproduced : support::Verdict::deviates;
+  if (r.verdict != support::Verdict::reproduced) {
+    r.reason = std::string(fast ? "" : "RRT-Connect or KPIECE is not under 0.5 s on average; ") +
+               (fastest ? "" : "RRT-Connect and KPIECE are not the two fastest; ") +
+               (more_steps ? "" : "KPIECE's paths do not lead to more steps than RRT-Connect's; ");
+  }
+  r.details = "Room: examples/room.json, a reconstruction (Fig. 6.17 is missing from our copy). " + std::to_string(goals.size()) +
+              " consecutive random goals (seeded), " + std::to_string(runs) + " runs per goal and planner, time limit " + fixed(time_limit, 0) +
+              " s per run (a failed run counts with the time it used). Phase 1 is timed by ompl::tools::Benchmark; phase 2 (Algorithm 4) "
+              "runs after every solved run and gives the steps. The thesis's machine: two Intel i7 1.60 GHz CPUs.";
+  return r;
+}
+
+}  // namespace
+
+support::Claim planners_claim() {
+  return {"ch6-planners", "§6.8, Figs. 6.18-6.19", "OMPL planners on the hybrid bounding box",
+          "RRT-Connect and KPIECE are the fastest (both under 0.5 s on average over 8 random goals); KPIECE's paths lead to more steps",
+          run};
+}
+
+}  // namespace footlab::planners::continuous
