@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <sqlite3.h>
 
@@ -34,7 +35,9 @@ BenchmarkExperiment run_benchmark(const Checkers& c, const PhiConfig& start_conf
     r.time_s = std::stod(run["time REAL"]);
     if (r.solved) {
       const auto t0 = std::chrono::steady_clock::now();
-      const PathFunction path(c.construction.model(), solution_configs(*pdef->getSolutionPath()->as<og::PathGeometric>()));
+      og::PathGeometric found = *pdef->getSolutionPath()->as<og::PathGeometric>();
+      if (request.simplify) og::PathSimplifier(ss->getSpaceInformation()).simplifyMax(found);
+      const PathFunction path(c.construction.model(), orient_along_motion(c.planning, solution_configs(found)));
       const StepsResult steps = set_all_steps(c.construction, path, goal, start);
       r.phase_two_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       r.steps_complete = steps.complete;

@@ -45,6 +45,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   for (std::size_t g = 0; g < goal_count; ++g) {
     PhaseOneOptions p1;
     p1.time_limit = 10;
+    p1.simplify = true;
     const PhaseOneResult path = plan_phase_one(checkers.planning, goals[g].start_config, goals[g].goal, p1);
     bar.advance();
     if (!path.found) continue;

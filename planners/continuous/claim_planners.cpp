@@ -33,7 +33,7 @@ std::string fixed(double v, int digits = 3) {
 
 support::ClaimResult run(const support::ClaimContext& ctx) {
   const unsigned runs = ctx.quick() ? 3 : 10;
-  const double time_limit = ctx.quick() ? 2 : 10;
+  const double time_limit = ctx.quick() ? 0.5 : 2;
   const ContinuousModel& model = default_continuous_model();
   const scene::Scene room = scene::read_scene(examples_dir() / "room.json");
   const Checkers checkers(model, obstacles_of(room));
@@ -134,7 +134,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   r.details = "Room: examples/room.json, a reconstruction (Fig. 6.17 is missing from our copy). " + std::to_string(goals.size()) +
               " consecutive random goals (seeded), " + std::to_string(runs) + " runs per goal and planner, time limit " + fixed(time_limit, 0) +
               " s per run (a failed run counts with the time it used). Phase 1 is timed by ompl::tools::Benchmark; phase 2 (Algorithm 4) "
-              "runs after every solved run and gives the steps. The thesis's machine: two Intel i7 1.60 GHz CPUs.";
+              "runs after every solved run on the path simplified by OMPL and turned along its motion (§6.6: Φ's parts are thin across its axis, so raw planner paths give many tiny lateral steps), and gives the steps. The thesis's machine: two Intel i7 1.60 GHz CPUs.";
   return r;
 }
 

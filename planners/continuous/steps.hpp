@@ -33,7 +33,7 @@ class PathFunction {
 struct StepsOptions {
   double delta_max = 0.25;  // Δ_max of Algorithm 4, in t
   double epsilon = 1e-3;    // ε of Algorithm 4
-  std::size_t max_steps = 400;
+  std::size_t max_steps = 2000;
 };
 
 struct Footprint {
