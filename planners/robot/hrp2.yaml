@@ -68,6 +68,6 @@ continuous:
   # slow half-steps (with T = 1 s the swing leg moves the ZMP 0.2 m off). assumed
   margins: {planning: 0.03, construction: 0.01}   # §6.7.2: planning margin > construction margin. assumed
   upper_body: {length: 0.355, width: 0.621}  # HRP-2 depth x width. published (Kaneko et al. 2004: 355 x 621 mm)
-  lower_box: {length: 0.26, width: 0.16, centre_x: 0.01}              # measured up to 0.240 x 0.143, centre 0.010
-  upper_box: {length: 0.70, width: 1.04, centre_x: 0.03, top: 1.539}  # measured up to 0.657 x 1.004, centre 0.032-0.035;
+  lower_box: {length: 0.26, width: 0.16, centre_x: 0.01}              # measured up to 0.240 x 0.144, centre 0.010
+  upper_box: {length: 0.76, width: 1.08, centre_x: 0.01, top: 1.539}  # measured up to 0.709 x 1.047, centre 0.013 (1000 pairs);
   # top: HRP-2's height, published (1539 mm)
