@@ -66,7 +66,6 @@ void render_model(const std::filesystem::path& file, const robot::Robot& robot, 
   support::Style part;
   part.stroke = support::Color{0.75, 0.5, 0.2, 1};
   part.fill = support::Color{0.95, 0.85, 0.6, 0.5};
-  for (Part p : {Part::left, Part::right}) fig.polygon(points(geometry::part_outline(params, c, p, 64)), part);
   support::Style upper;
   upper.stroke = support::Color{0.3, 0.3, 0.8, 1};
   upper.dashed = true;
@@ -85,6 +84,7 @@ void render_model(const std::filesystem::path& file, const robot::Robot& robot, 
     fig.polygon(points(Rect{f.p + Vec2{m.lower.centre_x, 0}, 0, m.lower.length / 2, m.lower.width / 2}.corners()), lower);
     fig.polygon(points(Rect{f.p + Vec2{robot.foot_box.centre.x(), 0}, 0, robot.legs.foot_length / 2, robot.legs.foot_width / 2}.corners()), sole);
   }
+  for (Part p : {Part::left, Part::right}) fig.polygon(points(geometry::part_outline(params, c, p, 64)), part);
   support::Style text;
   fig.label({-ub.half_x, ub.half_y + 0.03}, "from above: upper box (dashed), Φ_L, Φ_R (δ = " + fixed_text(delta) + "), lower boxes, soles", text, 11);
   // Side view, to the right: x along Φ's axis, z up (same scale).
