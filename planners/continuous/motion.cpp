@@ -83,8 +83,14 @@ wpg::TrajectoryCheck body_check(const robot::Robot& robot, const robot::SelfColl
   return [&robot, &boxes, kinematic](const wpg::Sequence& seq, double a, double b) {
     if (!kinematic(seq, a, b)) return false;
     const double dt = robot.gait.sample_dt;
-    for (const wpg::Sample& s : wpg::sample(robot, seq, dt, std::ceil(a / dt - 1e-9) * dt, b))
+    for (const wpg::Sample& s : wpg::sample(robot, seq, dt, std::ceil(a / dt - 1e-9) * dt, b)) {
+      // No foot slides: a foot that moves horizontally (over 1 mm per sample) is at least
+      // kSwingClearance above the floor (the smoothing of today's wpg would otherwise drag the
+      // swing foot along the floor, issue 12).
+      for (int f = 0; f < 2; ++f)
+        if (s.state.foot[f].z() < kSwingClearance && s.state.foot_velocity[f].head<2>().norm() * dt > 1e-3) return false;
       if (boxes.collides(robot::body_frames(robot, wpg::waist_pose(robot, s.state), s.q))) return false;
+    }
     return true;
   };
 }

@@ -32,7 +32,9 @@ struct RawStepCheck {
 // or reaches; the soles' lower boxes free at the construction margin.
 RawStepCheck check_raw_walk(const robot::Robot& raw, const Validity& construction, const std::vector<Footprint>& footprints);
 
-// The real bodies against the scene's boxes and the joint limits / self-collision on a window.
+inline constexpr double kSwingClearance = 0.05;  // m: a foot moving horizontally is this high at least
+// The real bodies against the scene's boxes, the joint limits / self-collision, and no foot
+// sliding (moving horizontally below kSwingClearance) on a window.
 wpg::TrajectoryCheck body_check(const robot::Robot& robot, const robot::SelfCollision& self,
                                 const scene::RobotBoxCollision& boxes);
 
