@@ -86,7 +86,9 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   support::LinePlot times, steps;
   times.title = "phase 1 time per goal (Fig. 6.18)", times.x_label = "goal (by increasing difficulty)", times.y_label = "mean time (s)";
   steps.title = "steps per goal (Fig. 6.19)", steps.x_label = times.x_label, steps.y_label = "mean number of steps";
+  // Steps are averaged over the goals where some run completed phase 2 (others have none).
   std::vector<double> mean_time(kPlanners.size(), 0), mean_steps(kPlanners.size(), 0), success(kPlanners.size(), 0);
+  std::vector<std::size_t> goals_with_steps(kPlanners.size(), 0);
   for (std::size_t p = 0; p < kPlanners.size(); ++p) {
     std::vector<double> x, ty, sy;
     for (std::size_t rank = 0; rank < order.size(); ++rank) {
@@ -96,9 +98,10 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
                    kPlanners[p], static_cast<long long>(c.runs), c.success, c.mean_time, static_cast<long long>(c.complete), c.mean_steps});
       x.push_back(rank + 1), ty.push_back(c.mean_time), sy.push_back(c.mean_steps);
       mean_time[p] += c.mean_time / order.size();
-      mean_steps[p] += c.mean_steps / order.size();
+      if (c.complete) mean_steps[p] += c.mean_steps, ++goals_with_steps[p];
       success[p] += c.success / order.size();
     }
+    if (goals_with_steps[p]) mean_steps[p] /= goals_with_steps[p];
     times.add(kPlanners[p], x, ty);
     steps.add(kPlanners[p], x, sy);
   }
