@@ -9,6 +9,7 @@
 #include "reductions/jumpgrid_claims.hpp"
 #include "planners/approx/claims.hpp"
 #include "planners/feasibility/claims.hpp"
+#include "planners/continuous/claims.hpp"
 
 namespace footlab::experiments {
 
@@ -30,6 +31,7 @@ std::vector<support::Claim> all_claims() {
   append(claims, reductions::jumpgrid_claims());
   append(claims, planners::approx::claims());
   append(claims, planners::feasibility::claims());
+  append(claims, planners::continuous::claims());
   return claims;
 }
 

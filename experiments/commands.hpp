@@ -15,5 +15,8 @@ void add_automata_commands(CLI::App& root);
 void add_automata_ii_commands(CLI::App& root);  // after add_automata_commands
 void add_preview_commands(CLI::App& root);  // after add_wpg_commands
 void add_feasibility_commands(CLI::App& root);
+void add_plan_continuous_commands(CLI::App& root);  // after the "plan" group (if any)
+void add_env_commands(CLI::App& root);
+void add_swept_commands(CLI::App& root);
 
 }  // namespace footlab::experiments

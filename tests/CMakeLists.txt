@@ -10,6 +10,9 @@ footlab_test_suite(planners/robot DEPENDS footlab_planners_robot)
 footlab_test_suite(planners/wpg DEPENDS footlab_planners_wpg)
 footlab_test_suite(planners/preview DEPENDS footlab_planners_preview)
 footlab_test_suite(planners/feasibility DEPENDS footlab_planners_feasibility)
+footlab_test_suite(planners/scene DEPENDS footlab_planners_scene)
+footlab_test_suite(planners/discrete DEPENDS footlab_planners_discrete)
+footlab_test_suite(planners/continuous DEPENDS footlab_planners_continuous)
 
 # Every command of the README's tour runs, with the binary where the README says it is
 # (<build folder>/footlab).
