@@ -15,5 +15,6 @@ void add_automata_commands(CLI::App& root);
 void add_automata_ii_commands(CLI::App& root);  // after add_automata_commands
 void add_env_commands(CLI::App& root);
 void add_swept_commands(CLI::App& root);
+void add_plan_commands(CLI::App& root);  // `plan discrete`; the group is shared (cli_group.hpp)
 
 }  // namespace footlab::experiments

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   experiments::add_automata_ii_commands(app);
   experiments::add_env_commands(app);
   experiments::add_swept_commands(app);
+  experiments::add_plan_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

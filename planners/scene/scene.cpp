@@ -153,6 +153,10 @@ void validate_scene(const Scene& scene, const std::string& where, const robot::R
   if (!b.contains(scene.goal.x, scene.goal.y)) throw InputError(where + ": goal", "outside the bounds");
 }
 
+std::filesystem::path example_path(const std::string& name) {
+  return std::filesystem::path(FOOTLAB_EXAMPLES_DIR) / name;
+}
+
 Scene read_scene(const std::filesystem::path& path, const robot::Robot& robot) {
   return scene_from_json(support::read_json_file(path), path.string(), robot);
 }

@@ -98,4 +98,7 @@ support::Json scene_to_json(const Scene& scene);
 
 Side parse_side(const support::JsonField& field);  // "left" or "right"
 
+// examples/<name> of the source tree (the reconstructed setups that claims and benchmarks use).
+std::filesystem::path example_path(const std::string& name);
+
 }  // namespace footlab::planners::scene

@@ -1,0 +1,135 @@
+// footlab plan discrete: the discrete footstep planners of Ch. 5 on a scene (ENV.json), with the
+// plan (PLAN.json), its picture and its motion, raw or smoothed (§5.3.2).
+#include <cstdio>
+#include <iostream>
+
+#include "experiments/cli_common.hpp"
+#include "experiments/cli_group.hpp"
+#include "experiments/commands.hpp"
+#include "planners/discrete/plan_motion.hpp"
+#include "planners/discrete/simple_setup.hpp"
+#include "planners/scene/render.hpp"
+#include "support/error.hpp"
+#include "support/parallel.hpp"
+
+namespace footlab::experiments {
+
+namespace {
+
+using namespace planners;
+
+void add_discrete(CLI::App& plan) {
+  auto* cmd = plan.add_subcommand("discrete", "RRT variant (Algorithm 3), its global-nearest-neighbour variant, A*, ARA*");
+  struct Options {
+    std::string env, planner = "rrt", swept, collision, model, output, svg, traj;
+    std::string robot = robot::default_robot_path().string();
+    double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60;
+    std::uint64_t iterations = 0, seed = kDefaultSeed;
+    int jobs = support::hardware_jobs();
+    bool json = false, smooth = false;
+    discrete::SearchOptions search;
+  };
+  auto o = std::make_shared<Options>();
+  cmd->add_option("env", o->env, "ENV.json (docs/formats-scene.md)")->required();
+  cmd->add_option("--planner", o->planner, "rrt, rrt-global, astar or arastar")->capture_default_str();
+  cmd->add_option("--swept", o->swept, "SWEPT.bin of `footlab swept build` (the transitions and their swept volumes)");
+  cmd->add_option("--collision", o->collision,
+                  "lower legs: points (swept-volume approximation at the obstacle points), mesh (swept meshes "
+                  "against the boxes, FCL) - both need --swept - or direct (distance to the bodies at every "
+                  "sample); default: points with --swept, direct without");
+  cmd->add_option("--model", o->model, "MODEL.json of `footlab wpg transitions` (default: computed; with --swept: the volumes')");
+  cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
+  cmd->add_option("--time-limit", o->time_limit, "planning budget (s)")->capture_default_str();
+  cmd->add_option("--iterations", o->iterations, "iteration budget (0: none)")->capture_default_str();
+  add_seed_flag(*cmd, o->seed);
+  cmd->add_option("--point-spacing", o->point_spacing, "spacing of the obstacle points on the boxes (m)")
+      ->capture_default_str();
+  cmd->add_option("--path-factor", o->path_factor, "stop rule: steps <= ceil(factor * distance / reach)")
+      ->capture_default_str();
+  cmd->add_option("--cell-xy", o->search.cell_xy, "A*/ARA* lattice cell in x and y (m)")->capture_default_str();
+  cmd->add_option("--cell-theta", o->search.cell_theta_deg, "A*/ARA* lattice cell in theta (degrees)")->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "threads for the model and the sweeps (the plan does not depend on it)")
+      ->capture_default_str();
+  cmd->add_flag("--json", o->json, "print PLAN.json");
+  cmd->add_option("-o,--output", o->output, "PLAN.json to write");
+  cmd->add_option("--svg", o->svg, "picture of the plan (.svg or .png)");
+  cmd->add_flag("--smooth", o->smooth, "smooth the motion (§5.3.2) before writing --traj");
+  cmd->add_option("--smooth-budget", o->smooth_budget, "anytime budget of the smoothing (s)")->capture_default_str();
+  cmd->add_option("--traj", o->traj, "TRAJ.csv of the plan's motion (TRAJ.json beside it)");
+  cmd->callback([o] {
+    if (!(o->time_limit > 0)) throw InputError("--time-limit", "must be positive");
+    if (!(o->point_spacing > 0)) throw InputError("--point-spacing", "must be positive");
+    if (!(o->path_factor >= 1)) throw InputError("--path-factor", "must be at least 1");
+    if (!(o->search.cell_xy > 0) || !(o->search.cell_theta_deg > 0)) throw InputError("--cell-xy", "cells must be positive");
+    if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj");
+    if (std::find(discrete::kPlannerNames.begin(), discrete::kPlannerNames.end(), o->planner) ==
+        discrete::kPlannerNames.end())
+      throw InputError("--planner", "unknown planner '" + o->planner + "' (rrt, rrt-global, astar, arastar)");
+    const std::string collision = o->collision.empty() ? (o->swept.empty() ? "direct" : "points") : o->collision;
+    const discrete::CollisionMode mode = discrete::parse_collision_mode(collision, "--collision");
+    if (mode != discrete::CollisionMode::direct && o->swept.empty()) throw InputError("--collision", collision + " needs --swept");
+    const robot::Robot robot = robot::load_robot(o->robot);
+    const scene::Scene scene = scene::read_scene(o->env, robot);
+    std::shared_ptr<const discrete::SweptVolumes> volumes;
+    discrete::TransitionModel model;
+    if (!o->swept.empty()) {
+      volumes = std::make_shared<discrete::SweptVolumes>(discrete::SweptVolumes::load(o->swept));
+      model = discrete::model_of(*volumes);
+      if (!o->model.empty() && discrete::read_transition_model(o->model).size() != model.size())
+        throw InputError("--model", "not the transitions of " + o->swept);
+    } else {
+      model.left = o->model.empty() ? discrete::default_transition_model(robot, o->jobs)
+                                    : discrete::read_transition_model(o->model);
+    }
+    discrete::LowerLegModel legs = mode == discrete::CollisionMode::direct ? discrete::LowerLegModel::direct(robot, model, o->jobs)
+                                   : mode == discrete::CollisionMode::points ? discrete::LowerLegModel::approximate(volumes)
+                                                                             : discrete::LowerLegModel::mesh(volumes);
+    const discrete::SimpleSetup setup(robot, scene, model, legs, o->point_spacing, o->jobs);
+    discrete::Termination termination;
+    termination.time_limit_s = o->time_limit;
+    if (o->iterations > 0) termination.max_iterations = o->iterations;
+    discrete::PlannerSettings settings;
+    settings.path_factor = o->path_factor;
+    settings.search = o->search;
+    const discrete::SolveResult r = setup.solve(o->planner, o->seed, termination, settings);
+    const scene::Plan& plan = r.plan;
+    if (!o->output.empty()) scene::write_plan(o->output, plan);
+    if (!o->svg.empty()) scene::render_scene(o->svg, scene, robot, &plan);
+    std::string motion;
+    if (!o->traj.empty() && plan.found) {
+      wpg::Sequence seq = discrete::plan_walk(robot, plan);
+      char text[256];
+      if (o->smooth) {
+        const discrete::PlanSmoothing s = discrete::smooth_plan(robot, scene, seq, o->smooth_budget);
+        std::snprintf(text, sizeof text, "smoothing %.2f s (%zu of %zu overlaps set%s); execution %.2f s (raw %.2f s)",
+                      s.smoothing_time_s, s.overlaps_set, s.result.searches.size(), s.interrupted ? ", interrupted" : "",
+                      s.smoothed_duration_s, s.raw_duration_s);
+      } else {
+        std::snprintf(text, sizeof text, "raw motion, execution %.2f s", seq.duration());
+      }
+      motion = text;
+      discrete::write_motion(o->traj, robot, plan, scene, seq, o->smooth);
+    } else if (!o->traj.empty()) {
+      motion = "no plan: no motion written";
+    }
+    if (o->json) return print_json(scene::plan_to_json(plan));
+    std::printf("%s: %s, %s in %.3f s, %llu collision checks (%s), %llu states, %llu iterations\n", plan.planner.c_str(),
+                discrete::to_string(r.status),
+                plan.found ? (std::to_string(plan.steps.size()) + " steps").c_str() : "not found", plan.time_s,
+                static_cast<unsigned long long>(plan.collision_checks), setup.make_checker()->lower_leg_mode(),
+                static_cast<unsigned long long>(plan.tree_nodes), static_cast<unsigned long long>(r.iterations));
+    std::printf("rejected transitions: %llu by the sole, %llu by the upper body, %llu by the lower legs\n",
+                static_cast<unsigned long long>(r.counts.sole_rejections),
+                static_cast<unsigned long long>(r.counts.upper_body_rejections),
+                static_cast<unsigned long long>(r.counts.lower_leg_rejections));
+    if (!motion.empty()) std::printf("%s\n", motion.c_str());
+  });
+}
+
+}  // namespace
+
+void add_plan_commands(CLI::App& root) {
+  add_discrete(command_group(root, "plan", "footstep planners on a scene (ENV.json)"));
+}
+
+}  // namespace footlab::experiments

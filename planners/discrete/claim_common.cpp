@@ -1,0 +1,94 @@
+#include "planners/discrete/claim_common.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <mutex>
+
+#include "support/rng.hpp"
+
+namespace footlab::planners::discrete {
+
+std::shared_ptr<const SweptVolumes> claim_volumes(const support::ClaimContext& ctx, double* seconds) {
+  static std::mutex mutex;
+  static std::map<bool, std::pair<std::shared_ptr<const SweptVolumes>, double>> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  auto& entry = cache[ctx.quick()];
+  if (!entry.first) {
+    const robot::Robot& robot = robot::default_robot();
+    const auto t0 = std::chrono::steady_clock::now();
+    SweptBuildOptions options;
+    options.coarse = ctx.quick();
+    options.seed = ctx.seed;
+    options.jobs = ctx.jobs;
+    options.progress = ctx.progress;
+    entry.first = std::make_shared<const SweptVolumes>(
+        SweptVolumes::build(robot, default_transition_model(robot, ctx.jobs), options));
+    entry.second = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  if (seconds) *seconds = entry.second;
+  return entry.first;
+}
+
+const scene::Scene& reconstructed_setup(int which) {
+  static const scene::Scene one = scene::read_scene(scene::example_path("setup1-bedroom.json"));
+  static const scene::Scene two = scene::read_scene(scene::example_path("setup2-local-minimum.json"));
+  return which == 1 ? one : two;
+}
+
+TrialSummary summarise(const std::vector<SolveResult>& runs) {
+  TrialSummary s;
+  s.trials = runs.size();
+  std::vector<double> times, iterations;
+  for (const SolveResult& r : runs) {
+    times.push_back(r.plan.time_s);
+    iterations.push_back(static_cast<double>(r.iterations));
+    s.mean_time_s += r.plan.time_s / runs.size();
+    s.mean_checks += static_cast<double>(r.plan.collision_checks) / runs.size();
+    s.max_time_s = std::max(s.max_time_s, r.plan.time_s);
+    if (!r.plan.found) continue;
+    ++s.successes;
+    s.mean_steps += static_cast<double>(r.plan.steps.size());
+  }
+  if (s.successes) s.mean_steps /= s.successes;
+  auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+  };
+  s.median_time_s = median(times);
+  s.median_iterations = median(iterations);
+  return s;
+}
+
+std::vector<SolveResult> run_trials(const support::ClaimContext& ctx, const SimpleSetup& setup,
+                                    const std::string& planner, std::size_t count, const Termination& termination,
+                                    const std::string& label) {
+  std::vector<SolveResult> runs(count);
+  support::for_each_item(ctx, label, count, [&](std::size_t i) {
+    runs[i] = setup.solve(planner, support::derive_seed(ctx.seed, i), termination);
+  });
+  return runs;
+}
+
+support::CsvTable runs_table() {
+  return support::CsvTable({"setup", "planner", "seed", "found", "status", "time_s", "steps", "collision_checks",
+                            "tree_nodes", "iterations"});
+}
+
+void add_runs(support::CsvTable& table, const std::string& setup, const std::vector<SolveResult>& runs) {
+  for (const SolveResult& r : runs)
+    table.add_row({setup, r.plan.planner, std::to_string(r.plan.seed), r.plan.found ? "true" : "false",
+                   std::string(to_string(r.status)), r.plan.time_s, static_cast<long long>(r.plan.steps.size()),
+                   static_cast<long long>(r.plan.collision_checks), static_cast<long long>(r.plan.tree_nodes),
+                   static_cast<long long>(r.iterations)});
+}
+
+std::string fixed(double value, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
+
+}  // namespace footlab::planners::discrete

@@ -1,0 +1,56 @@
+// Claim ch5-1000-trials (§5.4): the PQP variant (swept meshes against the obstacles with a BVH
+// collision checker) on Setup 2: 1000 trials, always a solution, 1.60 s on average (Xeon
+// 2.40 GHz), 28.5 steps, 18,000 collision checks.
+#include "planners/discrete/claim_common.hpp"
+#include "planners/discrete/planning_claims.hpp"
+#include "planners/scene/render.hpp"
+
+namespace footlab::planners::discrete {
+
+namespace {
+
+support::ClaimResult run(const support::ClaimContext& ctx) {
+  const robot::Robot& robot = robot::default_robot();
+  const auto volumes = claim_volumes(ctx);
+  const std::size_t trials = ctx.quick() ? 100 : 1000;
+  Termination budget;
+  budget.time_limit_s = 30.0;
+  const scene::Scene& scene = reconstructed_setup(2);
+  const SimpleSetup setup(robot, scene, model_of(*volumes), LowerLegModel::mesh(volumes), kSetupPointSpacing, ctx.jobs);
+  const auto runs = run_trials(ctx, setup, "rrt", trials, budget, "setup2 rrt mesh");
+  const TrialSummary s = summarise(runs);
+
+  support::ClaimResult r;
+  support::CsvTable table = runs_table();
+  add_runs(table, "setup2", runs);
+  table.write(ctx.artifact("trials.csv"));
+  scene::render_scene(ctx.artifact("setup2-rrt-mesh.svg"), scene, robot, &runs.front().plan);
+  r.artifacts = {"trials.csv", "setup2-rrt-mesh.svg"};
+  r.measured = {{"trials", trials},          {"success_rate", s.success_rate()}, {"mean_time_s", s.mean_time_s},
+                {"median_time_s", s.median_time_s}, {"max_time_s", s.max_time_s}, {"mean_steps", s.mean_steps},
+                {"mean_collision_checks", s.mean_checks}, {"budget_s", *budget.time_limit_s}};
+  r.comparisons = {{"success rate", "100 % (1000 trials)", fixed(100 * s.success_rate(), 1) + " % (" + std::to_string(trials) + " trials)"},
+                   {"mean time", "1.60 s (Xeon 2.40 GHz)", fixed(s.mean_time_s, 3) + " s"},
+                   {"mean steps", "28.5", fixed(s.mean_steps, 1)},
+                   {"mean collision checks", "18,000", fixed(s.mean_checks, 0)}};
+  r.ours = fixed(100 * s.success_rate(), 1) + " % success, " + fixed(s.mean_time_s, 3) + " s, " + fixed(s.mean_steps, 1) +
+           " steps, " + fixed(s.mean_checks, 0) + " checks on average";
+  r.details = "Setup 2 reconstructed (docs/discrete.md), so steps and checks depend on our scene and model; the verdict "
+              "asks for every trial to succeed and a mean time at most the thesis's 1.60 s.";
+  if (s.successes == s.trials && s.mean_time_s <= 1.60) {
+    r.verdict = support::Verdict::reproduced;
+  } else {
+    r.verdict = support::Verdict::deviates;
+    r.reason = s.successes == s.trials ? "mean time above 1.60 s" : "some trials found no plan within the budget";
+  }
+  return r;
+}
+
+}  // namespace
+
+support::Claim thousand_trials_claim() {
+  return {"ch5-1000-trials", "§5.4", "1000 RRT trials on Setup 2 with swept meshes (PQP variant)",
+          "always a solution; 1.60 s, 28.5 steps and 18,000 collision checks on average", run};
+}
+
+}  // namespace footlab::planners::discrete

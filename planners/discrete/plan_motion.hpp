@@ -1,0 +1,48 @@
+#pragma once
+// The motion of a plan (§5.3.2): its raw walk of half-steps (wpg::make_walk, in the frame of the
+// start's support foot), and its smoothing by the homotopy of §4.2.2, overlap by overlap in
+// order, each overlap's dichotomy checking along the smoothed motion the real robot bodies (the
+// FCL shapes of the robot file) against the boxes, the soles on the floor against the holes,
+// and the kinematic constraints (joint limits, self-collision) - no swept volumes there, as the
+// thesis says. Anytime: a time budget ends the smoothing with the overlaps set so far, never
+// worse than the raw plan (an overlap that is not accepted stays 0).
+#include <filesystem>
+
+#include "planners/scene/box_collision.hpp"
+#include "planners/scene/plan.hpp"
+#include "planners/wpg/smoothing.hpp"
+#include "planners/wpg/trajectory_io.hpp"
+
+namespace footlab::planners::discrete {
+
+using robot::Side;
+
+// The steps of a plan as a STEPS.json (yaw in radians).
+wpg::StepsFile steps_file(const scene::Plan& plan);
+wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan);
+
+// The robot's bodies against the scene on [t_begin, t_end] of a walk started on `start`
+// (sampled on the global grid of the gait's sample_dt, as wpg::kinematic_check): no link meets a
+// box, and every foot on the floor (height below 1 mm) has its sole free of the holes and inside
+// the bounds.
+bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
+                 const wpg::Sequence& seq, double t_begin, double t_end);
+
+struct PlanSmoothing {
+  wpg::SmoothingResult result;
+  double smoothing_time_s = 0;   // wall-clock time of the smoothing
+  double raw_duration_s = 0, smoothed_duration_s = 0;  // execution times of the motions
+  bool interrupted = false;      // the budget ended it
+  std::size_t overlaps_set = 0;  // overlaps accepted > 0
+};
+
+// Smooths `seq` (the walk of a plan from `scene.start`) in place.
+PlanSmoothing smooth_plan(const robot::Robot& robot, const scene::Scene& scene, wpg::Sequence& seq,
+                          double time_budget_s = 1e9);
+
+// Writes TRAJ.csv and TRAJ.json beside it (the files of `footlab wpg sequence`, in the frame of
+// the start's support foot; TRAJ.json also records the start's world pose).
+void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Plan& plan,
+                  const scene::Scene& scene, const wpg::Sequence& seq, bool smoothed);
+
+}  // namespace footlab::planners::discrete

@@ -1,0 +1,99 @@
+#include "planners/discrete/rrt.hpp"
+
+#include <cmath>
+
+#include <nanoflann.hpp>
+
+namespace footlab::planners::discrete {
+
+namespace {
+
+// The (x, y) of some nodes, for nanoflann.
+struct Cloud {
+  const std::vector<scene::Footprint>* states = nullptr;
+  std::vector<std::uint32_t> ids;  // indices into the planner's nodes
+  std::size_t kdtree_get_point_count() const { return ids.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const {
+    const scene::Footprint& f = (*states)[ids[i]];
+    return dim == 0 ? f.x : f.y;
+  }
+  template <class BBox>
+  bool kdtree_get_bbox(BBox&) const {
+    return false;
+  }
+};
+
+using KdTree = nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 2,
+                                                          std::uint32_t>;
+
+}  // namespace
+
+struct Rrt::Trees {
+  std::vector<scene::Footprint> states;  // a copy of the nodes' states, indexed like them
+  // [0]: right-support states, [1]: left-support ones (alternating); [0] alone (global).
+  std::array<Cloud, 2> clouds;
+  std::array<std::unique_ptr<KdTree>, 2> trees;
+  Trees() {
+    for (int k = 0; k < 2; ++k) {
+      clouds[k].states = &states;
+      trees[k] = std::make_unique<KdTree>(2, clouds[k], nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    }
+  }
+};
+
+Rrt::Rrt(RrtOptions options) : options_(options) { seed_ = options.seed; }
+Rrt::~Rrt() = default;
+
+void Rrt::add(const Node& node) {
+  const std::uint32_t id = static_cast<std::uint32_t>(nodes_.size());
+  nodes_.push_back(node);
+  trees_->states.push_back(node.state);
+  const int k = options_.alternate ? static_cast<int>(node.state.foot) : 0;
+  Cloud& cloud = trees_->clouds[k];
+  cloud.ids.push_back(id);
+  trees_->trees[k]->addPoints(cloud.ids.size() - 1, cloud.ids.size() - 1);
+  const scene::Scene& scene = *problem().scene;
+  if (scene.reaches_goal(node.state.x, node.state.y) && (!best_goal_ || node.depth < nodes_[*best_goal_].depth))
+    best_goal_ = id;
+}
+
+void Rrt::reset() {
+  nodes_.clear();
+  trees_ = std::make_unique<Trees>();
+  rng_.emplace(options_.seed);
+  best_goal_.reset();
+  const scene::Scene& scene = *problem().scene;
+  step_bound_ = discrete::step_bound(scene, problem().model(), options_.path_factor);
+  add({scene.start, -1, 0, 0});
+}
+
+bool Rrt::step() {
+  const scene::Scene& scene = *problem().scene;
+  support::Rng& rng = *rng_;
+  const double query[2] = {rng.uniform(scene.bounds.xmin, scene.bounds.xmax),
+                           rng.uniform(scene.bounds.ymin, scene.bounds.ymax)};
+  // Algorithm 3, lines 7-12: left support at even iterations, right support at odd ones.
+  const int k = options_.alternate ? (iterations() % 2 == 0 ? 1 : 0) : 0;
+  if (trees_->clouds[k].ids.empty()) return true;
+  std::uint32_t nearest = 0;
+  double distance = 0;
+  nanoflann::KNNResultSet<double, std::uint32_t> result(1);
+  result.init(&nearest, &distance);
+  trees_->trees[k]->findNeighbors(result, query, nanoflann::SearchParams());
+  const std::uint32_t near_id = trees_->clouds[k].ids[nearest];
+  const Node near = nodes_[near_id];
+  const std::size_t transition = rng.below(problem().model().size());
+  if (!problem().checker->free(near.state, transition)) return true;
+  add({problem().model().landing(near.state, transition), near_id, transition, near.depth + 1});
+  return !(best_goal_ && nodes_[*best_goal_].depth <= step_bound_);
+}
+
+std::optional<std::vector<std::size_t>> Rrt::solution() const {
+  if (!best_goal_) return std::nullopt;
+  std::vector<std::size_t> transitions;
+  for (std::int64_t n = static_cast<std::int64_t>(*best_goal_); nodes_[n].parent >= 0; n = nodes_[n].parent)
+    transitions.push_back(nodes_[n].transition);
+  return std::vector<std::size_t>(transitions.rbegin(), transitions.rend());
+}
+
+}  // namespace footlab::planners::discrete

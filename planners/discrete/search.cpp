@@ -1,0 +1,203 @@
+#include "planners/discrete/search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+namespace footlab::planners::discrete {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct State {
+  scene::Footprint f;
+  double g = kInf;
+  std::int64_t parent = -1;
+  std::size_t transition = 0;
+  int closed_round = -1;
+  bool open = false, in_incons = false, successors_valid = false;
+  std::vector<std::uint32_t> free_transitions;  // checked from f (valid while f is unchanged)
+};
+
+struct Entry {
+  double key, g;
+  std::uint32_t id;
+  bool operator>(const Entry& o) const { return key != o.key ? key > o.key : g < o.g; }  // ties: deeper first
+};
+
+bool same_footprint(const scene::Footprint& a, const scene::Footprint& b) {
+  return a.foot == b.foot && a.x == b.x && a.y == b.y && a.theta_deg == b.theta_deg;
+}
+
+}  // namespace
+
+struct LatticeSearch::Data {
+  std::vector<State> states;
+  std::unordered_map<std::uint64_t, std::uint32_t> cells;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  std::vector<std::uint32_t> incons;
+  std::size_t round = 0;
+  std::optional<std::uint32_t> best_goal;
+  std::vector<std::size_t> solution;
+  bool has_solution = false;
+  double solution_cost = kInf;
+  double reach = 1;
+};
+
+LatticeSearch::LatticeSearch(std::string name, SearchOptions options)
+    : name_(std::move(name)), options_(std::move(options)) {}
+LatticeSearch::~LatticeSearch() = default;
+
+SearchOptions astar_options(std::optional<double> stop_cost) {
+  SearchOptions o;
+  o.stop_cost = stop_cost;
+  return o;
+}
+
+SearchOptions arastar_options() {
+  SearchOptions o;
+  o.inflations = {3.0, 2.5, 2.0, 1.5, 1.2, 1.0};
+  return o;
+}
+
+namespace {
+std::uint64_t cell_key(const scene::Footprint& f, const SearchOptions& o) {
+  const auto ix = static_cast<std::int64_t>(std::floor(f.x / o.cell_xy));
+  const auto iy = static_cast<std::int64_t>(std::floor(f.y / o.cell_xy));
+  const auto it = static_cast<std::int64_t>(std::floor((f.theta_deg + 180) / o.cell_theta_deg));
+  // 28 bits per coordinate (+-3.3 km at 2.5 cm), 7 for the angle, 1 for the foot.
+  return (static_cast<std::uint64_t>(ix & 0xFFFFFFF) << 36) | (static_cast<std::uint64_t>(iy & 0xFFFFFFF) << 8) |
+         (static_cast<std::uint64_t>(it & 0x7F) << 1) | (f.foot == Side::left ? 1u : 0u);
+}
+}  // namespace
+
+std::uint64_t LatticeSearch::stored_states() const { return d_ ? d_->states.size() : 0; }
+
+void LatticeSearch::reset() {
+  d_ = std::make_unique<Data>();
+  published_.clear();
+  d_->reach = problem().model().reach();
+  State start;
+  start.f = problem().scene->start;
+  start.g = 0;
+  start.open = true;
+  d_->states.push_back(start);
+  d_->cells.emplace(cell_key(start.f, options_), 0);
+  begin_inflation();
+}
+
+void LatticeSearch::begin_inflation() {
+  Data& d = *d_;
+  const scene::Scene& scene = *problem().scene;
+  const double eps = options_.inflations[d.round];
+  d.open = {};
+  for (std::uint32_t id = 0; id < d.states.size(); ++id) {
+    State& s = d.states[id];
+    if (!(s.open || s.in_incons)) continue;
+    const double h = std::max(0.0, std::hypot(s.f.x - scene.goal.x, s.f.y - scene.goal.y) - scene.goal.radius) / d.reach;
+    s.open = true;
+    s.in_incons = false;
+    d.open.push({s.g + eps * h, s.g, id});
+  }
+  d.incons.clear();
+}
+
+bool LatticeSearch::publish_if_valid(std::size_t goal_state) {
+  Data& d = *d_;
+  std::vector<std::size_t> transitions;
+  for (std::int64_t n = static_cast<std::int64_t>(goal_state); d.states[n].parent >= 0; n = d.states[n].parent) {
+    transitions.push_back(d.states[n].transition);
+  }
+  std::reverse(transitions.begin(), transitions.end());
+  // Replay from the start, checking every transition again (a reparented cell moves its
+  // footprint, so a branch below it may have been checked from another footprint).
+  scene::Footprint at = problem().scene->start;
+  for (std::size_t t : transitions) {
+    if (!problem().checker->free(at, t)) return false;
+    at = problem().model().landing(at, t);
+  }
+  if (!problem().scene->reaches_goal(at.x, at.y)) return false;
+  const double cost = static_cast<double>(transitions.size());
+  if (cost >= d.solution_cost) return false;
+  d.solution = transitions;
+  d.solution_cost = cost;
+  d.has_solution = true;
+  published_.push_back({elapsed(), cost, options_.inflations[d.round]});
+  return true;
+}
+
+bool LatticeSearch::step() {
+  Data& d = *d_;
+  const scene::Scene& scene = *problem().scene;
+  const double eps = options_.inflations[d.round];
+  const double goal_g = d.best_goal ? d.states[*d.best_goal].g : kInf;
+  // Pop the next valid entry.
+  while (!d.open.empty()) {
+    const Entry e = d.open.top();
+    const State& s = d.states[e.id];
+    if (s.open && s.g == e.g) break;
+    d.open.pop();
+  }
+  if (d.open.empty() || d.open.top().key >= goal_g) {
+    // The end of this inflation: publish, then go on with the next one.
+    if (d.best_goal) publish_if_valid(*d.best_goal);
+    if (d.round + 1 < options_.inflations.size()) {
+      ++d.round;
+      begin_inflation();
+      return true;
+    }
+    return false;  // done: the solution of the last inflation, or infeasible
+  }
+  const std::uint32_t id = d.open.top().id;
+  d.open.pop();
+  d.states[id].open = false;
+  d.states[id].closed_round = static_cast<int>(d.round);
+  if (scene.reaches_goal(d.states[id].f.x, d.states[id].f.y)) return true;  // goal states are not expanded
+  if (!d.states[id].successors_valid) {
+    d.states[id].free_transitions.clear();
+    const scene::Footprint from = d.states[id].f;
+    for (std::uint32_t t = 0; t < problem().model().size(); ++t)
+      if (problem().checker->free(from, t)) d.states[id].free_transitions.push_back(t);
+    d.states[id].successors_valid = true;
+  }
+  const scene::Footprint from = d.states[id].f;
+  const double g = d.states[id].g + 1;  // fixed cost per transition
+  const std::vector<std::uint32_t> successors = d.states[id].free_transitions;
+  for (std::uint32_t t : successors) {
+    const scene::Footprint to = problem().model().landing(from, t);
+    const std::uint64_t key = cell_key(to, options_);
+    auto [it, inserted] = d.cells.try_emplace(key, static_cast<std::uint32_t>(d.states.size()));
+    if (inserted) d.states.emplace_back();
+    const std::uint32_t c = it->second;
+    State& child = d.states[c];
+    if (!(g < child.g)) continue;
+    child.g = g;
+    child.parent = id;
+    child.transition = t;
+    if (!same_footprint(child.f, to)) child.successors_valid = false;
+    child.f = to;
+    if (scene.reaches_goal(to.x, to.y)) {
+      if (!d.best_goal || g < d.states[*d.best_goal].g) d.best_goal = c;
+      if (options_.stop_cost && g <= *options_.stop_cost && publish_if_valid(c)) return false;
+    }
+    if (child.closed_round == static_cast<int>(d.round)) {
+      if (!child.in_incons) d.incons.push_back(c), child.in_incons = true;
+    } else {
+      const double h = std::max(0.0, std::hypot(to.x - scene.goal.x, to.y - scene.goal.y) - scene.goal.radius) / d.reach;
+      child.open = true;
+      d.open.push({g + eps * h, g, c});
+    }
+  }
+  return true;
+}
+
+std::optional<std::vector<std::size_t>> LatticeSearch::solution() const {
+  if (!d_ || !d_->has_solution) return std::nullopt;
+  return d_->solution;
+}
+
+}  // namespace footlab::planners::discrete
