@@ -12,8 +12,12 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const robot::Robot& robot = robot::default_robot();
   const auto volumes = claim_volumes(ctx);
   const std::size_t seeds = ctx.quick() ? 20 : 100;
+  // Iterations to the first goal-reaching state (the stop rule disabled), within a budget.
   Termination budget;
-  budget.time_limit_s = ctx.quick() ? 5.0 : 30.0;
+  budget.max_iterations = ctx.quick() ? 20000 : 200000;
+  budget.time_limit_s = 60.0;
+  PlannerSettings first_solution;
+  first_solution.path_factor = 1e9;
   support::ClaimResult r;
   support::CsvTable table = runs_table();
   TrialSummary s[2][2];  // [setup][alternate, global]
@@ -23,7 +27,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     const std::string name = "setup" + std::to_string(which);
     for (int k = 0; k < 2; ++k) {
       const std::string planner = k == 0 ? "rrt" : "rrt-global";
-      const auto runs = run_trials(ctx, setup, planner, seeds, budget, name + " " + planner);
+      const auto runs = run_trials(ctx, setup, planner, seeds, budget, name + " " + planner, first_solution);
       s[which - 1][k] = summarise(runs);
       add_runs(table, name, runs);
       r.measured[name][planner] = {{"success_rate", s[which - 1][k].success_rate()},
@@ -39,7 +43,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   table.write(ctx.artifact("runs.csv"));
   r.artifacts = {"runs.csv"};
   r.measured["seeds"] = seeds;
-  r.measured["budget_s"] = *budget.time_limit_s;
+  r.measured["iteration_budget"] = *budget.max_iterations;
   bool better = true;
   for (int w = 0; w < 2; ++w)
     better = better && s[w][0].median_iterations < s[w][1].median_iterations && s[w][0].successes >= s[w][1].successes;

@@ -20,6 +20,7 @@ std::shared_ptr<const SweptVolumes> claim_volumes(const support::ClaimContext& c
     const auto t0 = std::chrono::steady_clock::now();
     SweptBuildOptions options;
     options.coarse = ctx.quick();
+    options.meshes = false;  // meshed on demand, by the mesh mode only
     options.seed = ctx.seed;
     options.jobs = ctx.jobs;
     options.progress = ctx.progress;
@@ -64,10 +65,10 @@ TrialSummary summarise(const std::vector<SolveResult>& runs) {
 
 std::vector<SolveResult> run_trials(const support::ClaimContext& ctx, const SimpleSetup& setup,
                                     const std::string& planner, std::size_t count, const Termination& termination,
-                                    const std::string& label) {
+                                    const std::string& label, const PlannerSettings& settings) {
   std::vector<SolveResult> runs(count);
   support::for_each_item(ctx, label, count, [&](std::size_t i) {
-    runs[i] = setup.solve(planner, support::derive_seed(ctx.seed, i), termination);
+    runs[i] = setup.solve(planner, support::derive_seed(ctx.seed, i), termination, settings);
   });
   return runs;
 }

@@ -32,7 +32,7 @@ TrialSummary summarise(const std::vector<SolveResult>& runs);
 // run single-threaded; the results do not depend on the thread count, the times do).
 std::vector<SolveResult> run_trials(const support::ClaimContext& ctx, const SimpleSetup& setup,
                                     const std::string& planner, std::size_t count, const Termination& termination,
-                                    const std::string& label);
+                                    const std::string& label, const PlannerSettings& settings = {});
 
 // One CSV row per run: setup, planner, seed, found, status, time_s, steps, collision_checks,
 // tree_nodes, iterations.

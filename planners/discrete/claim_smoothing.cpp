@@ -15,7 +15,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const auto volumes = claim_volumes(ctx);
   const std::size_t plans = ctx.quick() ? 2 : 10;
   Termination budget;
-  budget.time_limit_s = 60.0;
+  budget.time_limit_s = ctx.quick() ? 5.0 : 30.0;
   support::ClaimResult r;
   support::CsvTable table({"setup", "seed", "steps", "smoothing_s", "raw_duration_s", "smoothed_duration_s",
                            "overlaps_set", "overlaps"});

@@ -14,7 +14,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const auto volumes = claim_volumes(ctx);
   const std::size_t trials = ctx.quick() ? 100 : 1000;
   Termination budget;
-  budget.time_limit_s = 30.0;
+  budget.time_limit_s = ctx.quick() ? 5.0 : 30.0;
   const scene::Scene& scene = reconstructed_setup(2);
   const SimpleSetup setup(robot, scene, model_of(*volumes), LowerLegModel::mesh(volumes), kSetupPointSpacing, ctx.jobs);
   const auto runs = run_trials(ctx, setup, "rrt", trials, budget, "setup2 rrt mesh");

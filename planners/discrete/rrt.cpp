@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+// nanoflann 1.4's dynamic index copies a bounding box that GCC cannot see initialised.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <nanoflann.hpp>
+#pragma GCC diagnostic pop
 
 namespace footlab::planners::discrete {
 

@@ -53,6 +53,7 @@ UpperBodyBoxes::UpperBodyBoxes(const robot::Robot& robot, const scene::Scene& sc
   for (const auto& b : bounds_) {
     const Eigen::Vector3d size = b[1] - b[0];
     shapes_.push_back(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
+    shapes_.back()->computeLocalAABB();  // the bounding sphere of BoxObstacles::collides
   }
 }
 

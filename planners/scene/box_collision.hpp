@@ -23,8 +23,7 @@ class BoxObstacles {
   const fcl::Transform3d& pose(std::size_t i) const { return poses_[i]; }
 
   // Does `geometry` placed at `pose` meet a box (touching counts)? FCL narrowphase after a
-  // bounding-sphere test; `geometry` must have its local AABB computed (FCL shapes do on
-  // construction; call computeLocalAABB() on a BVH model).
+  // bounding-sphere test; `geometry` must have its local AABB computed (computeLocalAABB()).
   bool collides(const fcl::CollisionGeometryd& geometry, const fcl::Transform3d& pose) const;
   // The smallest distance from `geometry` at `pose` to a box (0 when they meet; +inf: no box).
   double distance(const fcl::CollisionGeometryd& geometry, const fcl::Transform3d& pose) const;
