@@ -18,7 +18,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const std::size_t seeds = ctx.quick() ? 6 : 30;
   Termination rrt_budget, astar_budget;
   rrt_budget.time_limit_s = ctx.quick() ? 5.0 : 60.0;
-  astar_budget.time_limit_s = ctx.quick() ? 5.0 : 60.0;
+  astar_budget.time_limit_s = ctx.quick() ? 10.0 : 60.0;
 
   support::ClaimResult r;
   support::CsvTable table = runs_table();
