@@ -25,6 +25,7 @@ std::shared_ptr<const discrete::SweptVolumes> volumes() {
   static const auto v = [] {
     discrete::SweptBuildOptions o;
     o.coarse = true;
+    o.meshes = false;  // the point mode does not use them
     o.jobs = 2;
     return std::make_shared<const discrete::SweptVolumes>(
         discrete::SweptVolumes::build(R(), discrete::default_transition_model(R(), 2), o));
