@@ -10,6 +10,7 @@
 #include "planners/approx/claims.hpp"
 #include "planners/feasibility/claims.hpp"
 #include "planners/continuous/claims.hpp"
+#include "planners/discrete/planning_claims.hpp"
 
 namespace footlab::experiments {
 
@@ -32,6 +33,7 @@ std::vector<support::Claim> all_claims() {
   append(claims, planners::approx::claims());
   append(claims, planners::feasibility::claims());
   append(claims, planners::continuous::claims());
+  append(claims, planners::discrete::planning_claims());
   return claims;
 }
 

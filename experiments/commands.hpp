@@ -18,5 +18,6 @@ void add_feasibility_commands(CLI::App& root);
 void add_plan_continuous_commands(CLI::App& root);  // after the "plan" group (if any)
 void add_env_commands(CLI::App& root);
 void add_swept_commands(CLI::App& root);
+void add_plan_commands(CLI::App& root);  // `plan discrete`; the group is shared (cli_group.hpp)
 
 }  // namespace footlab::experiments

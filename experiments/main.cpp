@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
   experiments::add_feasibility_commands(app);
   experiments::add_env_commands(app);
   experiments::add_swept_commands(app);
-  experiments::add_plan_continuous_commands(app);  // last: fetches the "plan" group
+  experiments::add_plan_commands(app);
+  experiments::add_plan_continuous_commands(app);  // after add_plan_commands: fetches the "plan" group
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
