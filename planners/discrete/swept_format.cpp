@@ -202,6 +202,8 @@ std::uint64_t build_digest(const robot::Robot& robot, const std::vector<wpg::Pla
   w.put<std::uint64_t>(options.effective_samples());
   w.put(options.padding);
   w.put<std::uint8_t>(options.meshes);
+  const MeshOptions& m = options.effective_mesh();
+  for (double x : {m.facet_size, m.facet_distance, m.facet_angle_deg, m.seed_spacing}) w.put(x);
   for (const auto& s : model) {
     w.put(s.x);
     w.put(s.y);

@@ -11,10 +11,10 @@ namespace footlab::planners::discrete {
 struct SweptVolume;
 
 struct MeshOptions {
-  double facet_size = 0.015;      // m: radius bound of the surface Delaunay balls
-  double facet_distance = 0.003;  // m: centre-to-surface distance bound
+  double facet_size = 0.025;      // m: radius bound of the surface Delaunay balls
+  double facet_distance = 0.004;  // m: centre-to-surface distance bound
   double facet_angle_deg = 25;    // lower bound on the triangles' angles
-  double seed_spacing = 0.02;     // m: grid on which sign changes seed every component
+  double seed_spacing = 0.04;     // m: grid on which sign changes seed every component
 };
 
 // Triangles oriented with V_z increasing along their normals (outward), in the left frame.

@@ -63,9 +63,9 @@ void render_swept_volumes(const SweptVolumes& volumes, const std::vector<std::si
   floor.line_width = 1.2;
   support::Style support_foot, landing_foot;
   support_foot.stroke = support::Color{0.1, 0.5, 0.1, 1};
-  support_foot.fill = support::Color{0.2, 0.7, 0.2, 0.25};
+  support_foot.line_width = 2;
   landing_foot.stroke = support::Color{0.7, 0.1, 0.1, 1};
-  landing_foot.fill = support::Color{0.9, 0.2, 0.2, 0.25};
+  landing_foot.line_width = 2;
   landing_foot.dashed = true;
   for (std::size_t row = 0; row < transitions.size(); ++row) {
     const SweptVolume& vol = volumes.volume(transitions[row]);
@@ -88,10 +88,7 @@ void render_swept_volumes(const SweptVolumes& volumes, const std::vector<std::si
         order.push_back({depth, t});
       }
       std::sort(order.begin(), order.end());
-      if (c == 0) {
-        scene.polygon(footprint({0, 0, 0}, robot.legs.foot_length, robot.legs.foot_width, view, offset), support_foot);
-        scene.polygon(footprint(vol.step, robot.legs.foot_length, robot.legs.foot_width, view, offset), landing_foot);
-      } else {
+      if (c != 0) {
         const double u0 = std::min(view.u.dot(vol.box.lo), view.u.dot(vol.box.hi));
         const double u1 = std::max(view.u.dot(vol.box.lo), view.u.dot(vol.box.hi));
         scene.polyline({{offset.x + u0, offset.y}, {offset.x + u1, offset.y}}, floor);
@@ -110,12 +107,17 @@ void render_swept_volumes(const SweptVolumes& volumes, const std::vector<std::si
         for (int k = 0; k < 3; ++k) tri.push_back({offset.x + view.u.dot(p[k]), offset.y + view.v.dot(p[k])});
         scene.polygon(std::move(tri), st);
       }
+      if (c == 0) {  // over the volume, seen from above
+        scene.polygon(footprint({0, 0, 0}, robot.legs.foot_length, robot.legs.foot_width, view, offset), support_foot);
+        scene.polygon(footprint(vol.step, robot.legs.foot_length, robot.legs.foot_width, view, offset), landing_foot);
+      }
     }
   }
   scene.set_view({-gap / 2, -static_cast<double>(transitions.size()) * pitch_y + gap},
                  {3 * pitch_x, 1.8 * gap});
   scene.set_title("swept volumes of the lower legs (zero level of V_z, margin " +
-                  std::to_string(static_cast<int>(std::lround(volumes.margin() * 1000))) + " mm), left support foot at the origin");
+                  std::to_string(static_cast<int>(std::lround(volumes.margin() * 1000))) +
+                  " mm); top view: support foot at the origin (green), landing foot (red, dashed)");
   scene.save(figure, 1400);
 }
 

@@ -62,7 +62,7 @@ SweptVolume build_volume(const robot::Robot& robot, const wpg::Placement& step, 
   data.sample_values.clear();
   SweptVolume v{step, Box3{lo, hi}, options.padding - options.margin, approx::CompiledApproximation(std::move(data)),
                 {}, a.sample_count(), 0};
-  if (options.meshes) v.mesh = mesh_zero_level(v);
+  if (options.meshes) v.mesh = mesh_zero_level(v, options.effective_mesh());
   v.build_seconds = thread_cpu_seconds() - start;
   return v;
 }

@@ -18,18 +18,21 @@
 #include "planners/approx/compiled.hpp"
 #include "planners/approx/render.hpp"
 #include "planners/discrete/swept_direct.hpp"
+#include "planners/discrete/swept_mesh.hpp"
 #include "support/json.hpp"
 
 namespace footlab::planners::discrete {
 
 struct SweptBuildOptions {
   std::size_t samples = 60000;        // evaluations of C_z per volume (the budget of Algorithm 1)
-  bool coarse = false;                // use coarse_samples instead: a quick build of every volume
-  std::size_t coarse_samples = 3000;
+  bool coarse = false;                // use the coarse_ settings instead: a quick build of every volume
+  std::size_t coarse_samples = 12000;
   double margin = kThesisMargin;      // m (§5.1.2: 1 cm)
   double padding = 0.03;              // m: the box is the bodies' bounding box grown by this
   double trajectory_dt = 0;           // s; <= 0: the robot's gait.sample_dt (5 ms)
   bool meshes = true;                 // mesh each zero level (swept_mesh.hpp) while building
+  MeshOptions mesh;
+  MeshOptions coarse_mesh{0.06, 0.012, 25, 0.08};
   std::uint64_t seed = 1;             // volume i uses derive_seed(seed, i)
   int jobs = 1;
   bool progress = false;
@@ -38,6 +41,7 @@ struct SweptBuildOptions {
   std::filesystem::path journal;
 
   std::size_t effective_samples() const { return coarse ? coarse_samples : samples; }
+  const MeshOptions& effective_mesh() const { return coarse ? coarse_mesh : mesh; }
 };
 
 // Axis-aligned box in a support foot's frame.
