@@ -8,6 +8,7 @@
 #include "planners/wpg/claims.hpp"
 #include "reductions/jumpgrid_claims.hpp"
 #include "planners/approx/claims.hpp"
+#include "planners/discrete/swept_claims.hpp"
 
 namespace footlab::experiments {
 
@@ -28,6 +29,7 @@ std::vector<support::Claim> all_claims() {
   append(claims, planners::wpg::claims());
   append(claims, reductions::jumpgrid_claims());
   append(claims, planners::approx::claims());
+  append(claims, planners::discrete::swept_claims());
   return claims;
 }
 
