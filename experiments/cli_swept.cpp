@@ -73,6 +73,7 @@ void add_build(CLI::App& swept) {
     options.meshes = !o->no_mesh;
     options.progress = !o->json;
     options.journal = o->output + ".journal";
+    if (!o->model.empty()) options.model_name = o->model;
     const auto start = std::chrono::steady_clock::now();
     const SweptVolumes volumes = SweptVolumes::build(r, model, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -91,18 +91,25 @@ SweptVolumes SweptVolumes::build(const robot::Robot& robot, const std::vector<wp
   bar.advance(done);
   out.resumed_ = done;
   std::mutex mutex;
-  support::parallel_for(left_model.size(), options.jobs, [&](std::size_t i) {
-    if (built[i]) return;
-    SweptVolume v = build_volume(robot, left_model[i], options, support::derive_seed(options.seed, i),
-                                 "model: left[" + std::to_string(i) + "]");
-    if (journal) {
-      const std::string bytes = serialise_volume(v);
-      std::lock_guard lock(mutex);
-      journal->append(i, bytes);
-    }
-    built[i] = std::move(v);
-    bar.advance();
-  });
+  // Bad input (a transition out of reach) stops the build: its journal, made for these very
+  // inputs, cannot serve again and is removed. A kill leaves it for the next run.
+  try {
+    support::parallel_for(left_model.size(), options.jobs, [&](std::size_t i) {
+      if (built[i]) return;
+      SweptVolume v = build_volume(robot, left_model[i], options, support::derive_seed(options.seed, i),
+                                   options.model_name + ": left[" + std::to_string(i) + "]");
+      if (journal) {
+        const std::string bytes = serialise_volume(v);
+        std::lock_guard lock(mutex);
+        journal->append(i, bytes);
+      }
+      built[i] = std::move(v);
+      bar.advance();
+    });
+  } catch (...) {
+    if (journal) journal->remove();
+    throw;
+  }
   bar.finish();
   for (auto& v : built) out.volumes_.push_back(std::move(*v));
   if (journal) journal->remove();

@@ -39,6 +39,7 @@ struct SweptBuildOptions {
   // When not empty: finished volumes are appended to this file as they complete, and a build
   // with the same inputs started again skips them (resuming after a kill). Removed at the end.
   std::filesystem::path journal;
+  std::string model_name = "model";   // names the model in errors ("MODEL.json: left[3]: ...")
 
   std::size_t effective_samples() const { return coarse ? coarse_samples : samples; }
   const MeshOptions& effective_mesh() const { return coarse ? coarse_mesh : mesh; }
