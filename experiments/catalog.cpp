@@ -11,6 +11,7 @@
 #include "planners/feasibility/claims.hpp"
 #include "planners/continuous/claims.hpp"
 #include "planners/discrete/planning_claims.hpp"
+#include "planners/discrete/swept_claims.hpp"
 
 namespace footlab::experiments {
 
@@ -34,6 +35,7 @@ std::vector<support::Claim> all_claims() {
   append(claims, planners::feasibility::claims());
   append(claims, planners::continuous::claims());
   append(claims, planners::discrete::planning_claims());
+  append(claims, planners::discrete::swept_claims());
   return claims;
 }
 
