@@ -25,7 +25,7 @@ std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, doubl
       if (t_end - out.back().t < 1e-9 * dt) break;
       t = t_end;
     }
-    out.emplace_back(t, seq.at(t));  // the state built in place (Sample{t, state})
+    out.push_back(Sample{t, seq.at(t)});
   }
   solve_ik(robot, out);
   return out;
