@@ -6,6 +6,7 @@
 #include "planners/discrete/claim_common.hpp"
 #include "planners/discrete/planning_claims.hpp"
 #include "planners/scene/render.hpp"
+#include "support/text.hpp"
 
 namespace footlab::planners::discrete {
 
@@ -62,13 +63,13 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const bool astar_fails = !astar[1].plan.found;
   const bool rrt_always = rrt[1].successes == rrt[1].trials;
   r.comparisons = {
-      {"Setup 1: A* time / RRT median time", "about 1", a1.plan.found ? fixed(ratio, 2) : "A* not found"},
+      {"Setup 1: A* time / RRT median time", "about 1", a1.plan.found ? support::format_measured(ratio) : "A* not found"},
       {"Setup 1: steps A* vs RRT mean", "A* fewer", std::to_string(a1.plan.steps.size()) + " vs " + fixed(rrt[0].mean_steps, 1)},
       {"Setup 2: A* within the budget", "fails", astar_fails ? "fails (" + fixed(*astar_budget.time_limit_s, 0) + " s)" : "found"},
       {"Setup 2: RRT success", "always", std::to_string(rrt[1].successes) + "/" + std::to_string(rrt[1].trials)},
       {"Setup 2: RRT mean time", "29.8 s (Xeon 2.0 GHz, swept volumes)", fixed(rrt[1].mean_time_s, 3) + " s"},
       {"Setup 2: RRT mean steps", "-", fixed(rrt[1].mean_steps, 1)}};
-  r.ours = "Setup 1: A*/RRT time " + fixed(ratio, 2) + ", steps " + std::to_string(a1.plan.steps.size()) + " vs " +
+  r.ours = "Setup 1: A*/RRT time " + support::format_measured(ratio) + ", steps " + std::to_string(a1.plan.steps.size()) + " vs " +
            fixed(rrt[0].mean_steps, 1) + "; Setup 2: A* " + (astar_fails ? "fails" : "finds") + ", RRT " +
            std::to_string(rrt[1].successes) + "/" + std::to_string(rrt[1].trials) + " in " + fixed(rrt[1].mean_time_s, 2) +
            " s mean";

@@ -5,6 +5,7 @@
 #include "planners/discrete/claim_common.hpp"
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/planning_claims.hpp"
+#include "support/text.hpp"
 
 namespace footlab::planners::discrete {
 
@@ -52,11 +53,11 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     const std::string name = "setup" + std::to_string(which);
     r.measured[name] = {{"plans", n}, {"mean_smoothing_s", mean_smoothing}, {"mean_execution_s", mean_execution}};
     r.comparisons.push_back({"Setup " + std::to_string(which) + ": mean smoothing time", thesis[which - 1][0],
-                             fixed(mean_smoothing, 2) + " s (" + std::to_string(n) + " plans)"});
+                             support::format_measured(mean_smoothing) + " s (" + std::to_string(n) + " plans)"});
     r.comparisons.push_back({"Setup " + std::to_string(which) + ": mean execution time of the final motion",
-                             thesis[which - 1][1], fixed(mean_execution, 2) + " s"});
-    r.ours += (which == 1 ? "" : "; ") + name + ": smoothing " + fixed(mean_smoothing, 2) + " s vs execution " +
-              fixed(mean_execution, 2) + " s";
+                             thesis[which - 1][1], support::format_measured(mean_execution) + " s"});
+    r.ours += (which == 1 ? "" : "; ") + name + ": smoothing " + support::format_measured(mean_smoothing) + " s vs execution " +
+              support::format_measured(mean_execution) + " s";
   }
   table.write(ctx.artifact("smoothing.csv"));
   r.artifacts = {"smoothing.csv"};

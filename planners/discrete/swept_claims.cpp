@@ -12,6 +12,7 @@
 #include "planners/discrete/swept_volume.hpp"
 #include "support/csv.hpp"
 #include "support/rng.hpp"
+#include "support/text.hpp"
 
 namespace footlab::planners::discrete {
 
@@ -202,7 +203,7 @@ ClaimResult run_query(const ClaimContext& ctx) {
       {"query time", "4 us", fixed(query * 1e9, 1) + " ns (thread CPU, " + std::to_string(timed.size()) + " volumes)"},
       {"speed-up vs the thesis's direct C_z (distance to every body at every sample)", "about 2,000x",
        fixed(speedup, 0) + "x (direct: " + fixed(thesis * 1e6, 1) + " us with FCL)"},
-      {"speed-up vs an FCL broad-phase direct C_z", "-", fixed(broad / query, 0) + "x (broad phase: " + fixed(broad * 1e6, 2) + " us)"},
+      {"speed-up vs an FCL broad-phase direct C_z", "-", support::format_measured(broad / query) + "x (broad phase: " + support::format_measured(broad * 1e6) + " us)"},
       {"speed-up vs our pruned closed-form C_z (the build's)", "-",
        fixed(ours_direct / query, 0) + "x (" + fixed(ours_direct * 1e6, 2) + " us)"},
       {"sign agreement, points with |C_z| <= 2 cm", "not reported", percent(agreement) + " of " + std::to_string(total.near)},
