@@ -1,6 +1,6 @@
 #pragma once
-// The binary file of a compiled approximation (docs/formats-approx.md): magic, version,
-// little-endian fields, and an FNV-1a 64 checksum of everything before it.
+// The binary file of a compiled approximation (docs/formats-approx.md): a sealed file of
+// support/binary.hpp (magic, version, size, little-endian fields, FNV-1a 64 checksum).
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -12,8 +12,6 @@ namespace footlab::planners::approx {
 
 inline constexpr char kFileMagic[8] = {'F', 'O', 'O', 'T', 'A', 'P', 'X', '\n'};
 inline constexpr std::uint32_t kFormatVersion = 1;
-
-std::uint64_t fnv1a64(std::string_view bytes);
 
 std::string serialise(const CompiledApproximation& approximation);
 // InputError(where, one line) for a foreign, truncated, corrupted or malformed file.

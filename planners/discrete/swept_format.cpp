@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "planners/approx/format.hpp"
+#include "support/binary.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
 
@@ -14,58 +15,17 @@ static_assert(std::endian::native == std::endian::little, "the swept-volume form
 
 namespace {
 
-struct Writer {
-  std::string out;
-  template <class T>
-  void put(T v) {
-    char b[sizeof(T)];
-    std::memcpy(b, &v, sizeof(T));
-    out.append(b, sizeof(T));
-  }
-  void put_bytes(std::string_view s) {
-    put<std::uint64_t>(s.size());
-    out += s;
-  }
-  void put_vector(const Eigen::Vector3d& v) {
-    for (int k = 0; k < 3; ++k) put(v[k]);
-  }
-};
+using Writer = support::BinaryWriter;
+using Reader = support::BinaryReader;
 
-class Reader {
- public:
-  Reader(std::string_view bytes, std::string where) : bytes_(bytes), where_(std::move(where)) {}
-  template <class T>
-  T get(const char* field) {
-    need(sizeof(T), field);
-    T v;
-    std::memcpy(&v, bytes_.data() + pos_, sizeof(T));
-    pos_ += sizeof(T);
-    return v;
-  }
-  std::string_view get_bytes(const char* field) {
-    const auto n = get<std::uint64_t>(field);
-    need(n, field);
-    const std::string_view s = bytes_.substr(pos_, n);
-    pos_ += n;
-    return s;
-  }
-  Eigen::Vector3d get_vector(const char* field) {
-    Eigen::Vector3d v;
-    for (int k = 0; k < 3; ++k) v[k] = get<double>(field);
-    return v;
-  }
-  std::size_t remaining() const { return bytes_.size() - pos_; }
-  std::size_t position() const { return pos_; }
-  [[noreturn]] void fail(const std::string& what) const { throw InputError(where_, what); }
-
- private:
-  void need(std::uint64_t n, const char* field) const {
-    if (n > bytes_.size() - pos_) fail(std::string("truncated in ") + field);
-  }
-  std::string_view bytes_;
-  std::size_t pos_ = 0;
-  std::string where_;
-};
+void put_vector(Writer& w, const Eigen::Vector3d& v) {
+  for (int k = 0; k < 3; ++k) w.put(v[k]);
+}
+Eigen::Vector3d get_vector(Reader& r, const char* field) {
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) v[k] = r.get<double>(field);
+  return v;
+}
 
 void put_header(Writer& w, const SweptVolumes& v) {
   w.put_bytes(v.robot_summary().dump());
@@ -82,8 +42,8 @@ std::string serialise_volume(const SweptVolume& v) {
   w.put(v.step.x);
   w.put(v.step.y);
   w.put(v.step.yaw);
-  w.put_vector(v.box.lo);
-  w.put_vector(v.box.hi);
+  put_vector(w, v.box.lo);
+  put_vector(w, v.box.hi);
   w.put(v.outside_value);
   w.put<std::uint64_t>(v.samples);
   w.put(v.build_seconds);
@@ -103,7 +63,7 @@ SweptVolume deserialise_volume(std::string_view bytes, const std::string& where)
   step.x = r.get<double>("step");
   step.y = r.get<double>("step");
   step.yaw = r.get<double>("step");
-  Box3 box{r.get_vector("box"), r.get_vector("box")};
+  Box3 box{get_vector(r, "box"), get_vector(r, "box")};
   if (!((box.lo.array() < box.hi.array()).all())) r.fail("empty volume box");
   const double outside = r.get<double>("outside value");
   if (!(outside > 0)) r.fail("the value outside the box must be positive");
@@ -134,38 +94,15 @@ SweptVolume deserialise_volume(std::string_view bytes, const std::string& where)
 
 std::string serialise(const SweptVolumes& v) {
   Writer w;
-  w.out.append(kSweptMagic, sizeof kSweptMagic);
-  w.put<std::uint32_t>(kSweptFormatVersion);
-  const std::size_t size_at = w.out.size();
-  w.put<std::uint64_t>(0);  // the file's total size, patched below
+  w.begin_sealed(kSweptMagic, kSweptFormatVersion);
   put_header(w, v);
   w.put<std::uint64_t>(v.size());
   for (const SweptVolume& volume : v.volumes_) w.put_bytes(serialise_volume(volume));
-  const std::uint64_t total = w.out.size() + 8;
-  std::memcpy(w.out.data() + size_at, &total, 8);
-  w.put<std::uint64_t>(approx::fnv1a64(w.out));
-  return w.out;
+  return w.seal();
 }
 
 SweptVolumes deserialise_volumes(std::string_view bytes, const std::string& where) {
-  if (bytes.size() < sizeof kSweptMagic || std::memcmp(bytes.data(), kSweptMagic, sizeof kSweptMagic) != 0)
-    throw InputError(where, "not a footlab swept-volume file (bad magic number)");
-  Reader header(bytes.substr(sizeof kSweptMagic), where);
-  const auto version = header.get<std::uint32_t>("version");
-  if (version != kSweptFormatVersion)
-    throw InputError(where, "format version " + std::to_string(version) + " is not supported (this footlab reads version " +
-                                std::to_string(kSweptFormatVersion) + ")");
-  const auto declared = header.get<std::uint64_t>("file size");
-  if (bytes.size() < declared)
-    throw InputError(where, "truncated: " + std::to_string(bytes.size()) + " of " + std::to_string(declared) + " bytes");
-  if (bytes.size() > declared)
-    throw InputError(where, std::to_string(bytes.size() - declared) + " bytes of unexpected data after the end");
-  const std::string_view body = bytes.substr(0, bytes.size() - 8);
-  std::uint64_t stored;
-  std::memcpy(&stored, bytes.data() + body.size(), 8);
-  if (approx::fnv1a64(body) != stored) throw InputError(where, "checksum mismatch: the file is truncated or corrupted");
-
-  Reader r(body.substr(sizeof kSweptMagic + 4 + 8), where);
+  Reader r(support::open_sealed(bytes, kSweptMagic, kSweptFormatVersion, where, "swept-volume file"), where);
   SweptVolumes out;
   const std::string_view robot = r.get_bytes("robot");
   try {
@@ -209,7 +146,7 @@ std::uint64_t build_digest(const robot::Robot& robot, const std::vector<wpg::Pla
     w.put(s.y);
     w.put(s.yaw);
   }
-  return approx::fnv1a64(w.out);
+  return support::fnv1a64(w.out);
 }
 
 // ---- the journal -------------------------------------------------------------------------
@@ -233,7 +170,7 @@ BuildJournal::BuildJournal(std::filesystem::path path, std::uint64_t digest) : p
         const std::string_view record = r.get_bytes("record");
         const auto sum = r.get<std::uint64_t>("checksum");
         const std::string_view covered = std::string_view(bytes).substr(head.out.size() + begin, 16 + record.size());
-        if (approx::fnv1a64(covered) != sum) break;
+        if (support::fnv1a64(covered) != sum) break;
         finished_.emplace_back(static_cast<std::size_t>(index), std::string(record));
         keep = head.out.size() + r.position();
       }
@@ -259,7 +196,7 @@ void BuildJournal::append(std::size_t index, const std::string& record) {
   Writer w;
   w.put<std::uint64_t>(index);
   w.put_bytes(record);
-  w.put<std::uint64_t>(approx::fnv1a64(w.out));
+  w.put<std::uint64_t>(support::fnv1a64(w.out));
   if (std::fwrite(w.out.data(), 1, w.out.size(), file_) != w.out.size() || std::fflush(file_) != 0 ||
       ::fsync(fileno(file_)) != 0)
     throw InputError(path_.string(), "cannot write the build journal");
