@@ -101,7 +101,11 @@ double raw_lift_fraction(const ContinuousModel& model) {
 robot::Robot raw_step_robot(const robot::Robot& robot, const ContinuousModel& model) {
   robot::Robot raw = robot;
   raw.gait.via_z = model.raw.via_z;
-  raw.gait.lift_fraction = raw_lift_fraction(model);
+  // The half-step generator keeps the swing foot vertical until it is h_clear high (it rises
+  // to via_z over the share rise_fraction of the swing): the ∩ shape is h_clear = h_m +
+  // clearance. No extra wait at via_z (lift_fraction 0): the swing would only get faster.
+  raw.gait.h_clear = model.h_m + model.raw.clearance;
+  raw.gait.lift_fraction = 0;
   raw.gait.T = model.raw.T;
   raw.gait.t1 = model.raw.t1;
   return raw;

@@ -57,10 +57,11 @@ struct ContinuousModel {
 ContinuousModel load_continuous_model(const std::filesystem::path& robot_file);
 const ContinuousModel& default_continuous_model();  // of robot::default_robot_path(), loaded once
 
-// The robot whose half-steps are the ∩-shaped raw steps: via_z raised and the lift fraction
-// chosen so that the swing sole is at h_m + clearance when it starts to move horizontally.
+// The robot whose half-steps are the ∩-shaped raw steps: via_z raised and h_clear = h_m +
+// clearance, so that the swing sole is that high when it starts to move horizontally.
 robot::Robot raw_step_robot(const robot::Robot& robot, const ContinuousModel& model);
-// The lift fraction L with via_z · B(L) = h_m + clearance (B: wpg::smooth_profile).
+// The share L of the swing foot's rise with via_z · B(L) = h_m + clearance (B:
+// wpg::smooth_profile): the foot moves horizontally from L · rise_fraction of the swing on.
 double raw_lift_fraction(const ContinuousModel& model);
 
 }  // namespace footlab::planners::continuous

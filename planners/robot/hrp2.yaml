@@ -77,12 +77,14 @@ gait:
 # up with 1-2 cm to spare; a test re-measures them.
 continuous:
   h_m: 0.20               # highest obstacle stepped over. published (§6.7: 20 cm for HRP-2)
-  phi: {r: 0.26, h: 0.20, delta_max: 0.5, yaw_tolerance_deg: 10}  # chosen: the largest r for which the
-  # sampled admitted pairs keep f_sigma >= 0 with both gaits (r = 0.27, 0.28 fail the raw gait's 3° joint margin)
-  raw_step: {via_z: 0.22, clearance: 0.0, T: 2.5, t1: 0.9}   # ∩ swing: via-point height, clearance over h_m,
-  # slow half-steps (with T = 1 s the swing leg moves the ZMP 0.2 m off). assumed
+  phi: {r: 0.24, h: 0.20, delta_max: 0.5, yaw_tolerance_deg: 7}  # chosen by sampling admitted pairs
+  # (f_sigma >= 0 with both gaits, 1000 pairs): r = 0.25, 0.26 fail the raw gait's 3° joint margin (rear foot
+  # lifted: ankle pitch); r = 0.22-0.24 with 10° (feet 20° apart) fail self-collision, with 8° the joint margin
+  raw_step: {via_z: 0.205, clearance: 0.0, T: 3.0, t1: 0.9}   # ∩ swing: via-point height, clearance over h_m,
+  # half-steps: a 1.2 s ZMP shift as the robot's gait (T - 2 t1; shorter moves the ZMP off the sole), a 0.9 s
+  # swing; via_z 0.22 fails the 3° joint margin on wide lateral steps with the 0.62 m waist. assumed
   margins: {planning: 0.03, construction: 0.01}   # §6.7.2: planning margin > construction margin. assumed
   upper_body: {length: 0.355, width: 0.621}  # HRP-2 depth x width. published (Kaneko et al. 2004: 355 x 621 mm)
-  lower_box: {length: 0.26, width: 0.16, centre_x: 0.01}              # measured up to 0.240 x 0.144, centre 0.010
-  upper_box: {length: 0.76, width: 1.08, centre_x: 0.01, top: 1.539}  # measured up to 0.709 x 1.047, centre 0.013 (1000 pairs);
+  lower_box: {length: 0.28, width: 0.19, centre_x: 0.02}              # measured up to 0.255 x 0.172, centre 0.017
+  upper_box: {length: 0.68, width: 1.04, centre_x: 0.03, top: 1.539}  # measured up to 0.635 x 1.008, centre 0.028 (1000 pairs);
   # top: HRP-2's height, published (1539 mm)
