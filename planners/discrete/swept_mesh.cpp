@@ -1,6 +1,8 @@
 // The only translation unit that includes CGAL's surface mesher (it is heavy to compile).
 #include "planners/discrete/swept_mesh.hpp"
 
+#include <mutex>
+
 #include <cmath>
 #include <functional>
 #include <map>
@@ -75,6 +77,11 @@ approx::Mesh mesh_zero_level(const SweptVolume& volume, const MeshOptions& optio
           else bisect(grid_point(i2, j2, k2), grid_point(i, j, k));
         }
 
+  // One volume is meshed at a time: a build meshing two volumes at once on two threads ended
+  // once in a heap corruption inside the mesher and once in one of its assertions, so CGAL's
+  // surface mesher is not relied on to be safe across threads here.
+  static std::mutex mesher;
+  const std::lock_guard lock(mesher);
   Triangulation tr;
   tr.insert(seeds.begin(), seeds.end());
   Complex c2t3(tr);
