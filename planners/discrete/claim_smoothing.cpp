@@ -81,17 +81,7 @@ support::Claim smoothing_claim() {
 }
 
 std::vector<support::Claim> planning_claims() {
-  std::vector<support::Claim> claims = {rrt_vs_astar_claim(), thousand_trials_claim(), alternation_claim(),
-                                        smoothing_claim()};
-  // The planning claims run their trials on one thread: on two, the quick reproduce ended twice in
-  // a heap corruption (a data race on objects the trials share is suspected and not yet found).
-  for (support::Claim& claim : claims)
-    claim.run = [run = claim.run](const support::ClaimContext& ctx) {
-      support::ClaimContext one_thread = ctx;
-      one_thread.jobs = 1;
-      return run(one_thread);
-    };
-  return claims;
+  return {rrt_vs_astar_claim(), thousand_trials_claim(), alternation_claim(), smoothing_claim()};
 }
 
 }  // namespace footlab::planners::discrete

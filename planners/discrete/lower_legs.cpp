@@ -60,11 +60,11 @@ DirectSign::DirectSign(const robot::Robot& robot, const TransitionModel& model, 
 }
 
 bool PointLowerLegs::free(const scene::Footprint& support, std::size_t transition) const {
-  near_.clear();
+  thread_local std::vector<Eigen::Vector3d> near;  // reused by the thread's later calls
+  near.clear();
   const Box3 left = sign_->bounds(transition);
-  points_->query(support, support.foot == Side::left ? left : left.mirrored(), near_);
-  for (const Eigen::Vector3d& p : near_) {
-    ++point_tests_;
+  points_->query(support, support.foot == Side::left ? left : left.mirrored(), near);
+  for (const Eigen::Vector3d& p : near) {
     if (sign_->inside(transition, to_left_frame(p, support.foot))) return false;
   }
   return true;

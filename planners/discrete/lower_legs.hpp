@@ -79,15 +79,12 @@ class PointLowerLegs : public LowerLegTest {
   PointLowerLegs(std::shared_ptr<const ObstaclePoints> points, std::shared_ptr<const SweptSign> sign)
       : points_(std::move(points)), sign_(std::move(sign)) {}
   const char* name() const override { return sign_->name(); }
+  // Thread-safe: one PointLowerLegs serves the checkers of every thread.
   bool free(const scene::Footprint& support, std::size_t transition) const override;
-  // Point tests made so far (calls to the sign; not thread-safe, one checker per thread).
-  std::uint64_t point_tests() const { return point_tests_; }
 
  private:
   std::shared_ptr<const ObstaclePoints> points_;
   std::shared_ptr<const SweptSign> sign_;
-  mutable std::vector<Eigen::Vector3d> near_;
-  mutable std::uint64_t point_tests_ = 0;
 };
 
 class MeshLowerLegs : public LowerLegTest {

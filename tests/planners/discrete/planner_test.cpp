@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <thread>
 
 #include "planners/discrete/simple_setup.hpp"
 #include "support/files.hpp"
@@ -104,6 +105,30 @@ TEST(Planners, EveryStepIsAModelTransitionFreeByTheDirectCheck) {
     EXPECT_EQ(r.plan.footprints.size(), r.plan.steps.size() + 1);
     EXPECT_EQ(*r.plan.cost, static_cast<double>(r.plan.steps.size()));
   }
+}
+
+TEST(Planners, OneSetupServesManyThreadsAsItServesOne) {
+  // The trials of a claim share one SimpleSetup (its obstacle points, swept signs and upper-body
+  // boxes): solving on four threads at once must give, seed by seed, the plans of a serial run.
+  const scene::Scene s = corridor({}, {box(1.5, 0.0, 0.03, 0.05, 1.6, 0.06), box(2.1, -0.4, 0.1, 0.2, 0.2, 0.2)});
+  const SimpleSetup setup(hrp2(), s, model(), direct_legs(), 0.03);
+  Termination t;
+  t.max_iterations = 400;
+  constexpr int kSeeds = 8;
+  auto footprints = [&](std::uint64_t seed) {
+    std::vector<double> xs;
+    for (const scene::Footprint& f : setup.solve("rrt", seed, t).plan.footprints) xs.push_back(f.x), xs.push_back(f.y);
+    return xs;
+  };
+  std::vector<std::vector<double>> serial(kSeeds), parallel(kSeeds);
+  for (int i = 0; i < kSeeds; ++i) serial[i] = footprints(i);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([&, k] {
+      for (int i = k; i < kSeeds; i += 4) parallel[i] = footprints(i);
+    });
+  for (std::thread& thread : threads) thread.join();
+  for (int i = 0; i < kSeeds; ++i) EXPECT_EQ(parallel[i], serial[i]) << "seed " << i;
 }
 
 TEST(Planners, AGapNarrowerThanASoleIsRefused) {
