@@ -36,8 +36,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
                                    {"mean_steps", s[which - 1][k].mean_steps}};
       r.comparisons.push_back({name + " " + planner + ": median iterations, time, success",
                                k == 0 ? "fewer (Fig. 5.4 right)" : "more (Fig. 5.4 left)",
-                               fixed(s[which - 1][k].median_iterations, 0) + ", " + fixed(s[which - 1][k].median_time_s, 3) +
-                                   " s, " + fixed(100 * s[which - 1][k].success_rate(), 0) + " %"});
+                               support::format_measured(s[which - 1][k].median_iterations) + ", " + support::format_measured(s[which - 1][k].median_time_s) +
+                                   " s, " + support::format_measured(100 * s[which - 1][k].success_rate()) + " %"});
     }
   }
   table.write(ctx.artifact("runs.csv"));
@@ -47,9 +47,9 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   bool better = true;
   for (int w = 0; w < 2; ++w)
     better = better && s[w][0].median_iterations < s[w][1].median_iterations && s[w][0].successes >= s[w][1].successes;
-  r.ours = "median iterations alternating/global: Setup 1 " + fixed(s[0][0].median_iterations, 0) + "/" +
-           fixed(s[0][1].median_iterations, 0) + ", Setup 2 " + fixed(s[1][0].median_iterations, 0) + "/" +
-           fixed(s[1][1].median_iterations, 0);
+  r.ours = "median iterations alternating/global: Setup 1 " + support::format_measured(s[0][0].median_iterations) + "/" +
+           support::format_measured(s[0][1].median_iterations) + ", Setup 2 " + support::format_measured(s[1][0].median_iterations) + "/" +
+           support::format_measured(s[1][1].median_iterations);
   r.details = "Unfinished runs count with the iterations of their whole budget, so the medians are those of the "
               "iterations to a solution or to the end of the budget.";
   r.verdict = better ? support::Verdict::reproduced : support::Verdict::deviates;

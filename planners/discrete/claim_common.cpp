@@ -86,10 +86,4 @@ void add_runs(support::CsvTable& table, const std::string& setup, const std::vec
                    static_cast<long long>(r.iterations)});
 }
 
-std::string fixed(double value, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
-
 }  // namespace footlab::planners::discrete

@@ -8,6 +8,7 @@
 #include "planners/discrete/simple_setup.hpp"
 #include "support/claim.hpp"
 #include "support/csv.hpp"
+#include "support/text.hpp"
 
 namespace footlab::planners::discrete {
 
@@ -38,7 +39,5 @@ std::vector<SolveResult> run_trials(const support::ClaimContext& ctx, const Simp
 // tree_nodes, iterations.
 support::CsvTable runs_table();
 void add_runs(support::CsvTable& table, const std::string& setup, const std::vector<SolveResult>& runs);
-
-std::string fixed(double value, int digits);
 
 }  // namespace footlab::planners::discrete

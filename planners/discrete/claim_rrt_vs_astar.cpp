@@ -64,16 +64,16 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const bool rrt_always = rrt[1].successes == rrt[1].trials;
   r.comparisons = {
       {"Setup 1: A* time / RRT median time", "about 1", a1.plan.found ? support::format_measured(ratio) : "A* not found"},
-      {"Setup 1: steps A* vs RRT mean", "A* fewer", std::to_string(a1.plan.steps.size()) + " vs " + fixed(rrt[0].mean_steps, 1)},
-      {"Setup 2: A* within the budget", "fails", astar_fails ? "fails (" + fixed(*astar_budget.time_limit_s, 0) + " s)" : "found"},
+      {"Setup 1: steps A* vs RRT mean", "A* fewer", std::to_string(a1.plan.steps.size()) + " vs " + support::format_measured(rrt[0].mean_steps)},
+      {"Setup 2: A* within the budget", "fails", astar_fails ? "fails (" + support::format_measured(*astar_budget.time_limit_s) + " s)" : "found"},
       {"Setup 2: RRT success", "always", std::to_string(rrt[1].successes) + "/" + std::to_string(rrt[1].trials)},
-      {"Setup 2: RRT mean time", "29.8 s (Xeon 2.0 GHz, swept volumes)", fixed(rrt[1].mean_time_s, 3) + " s"},
-      {"Setup 2: RRT mean steps", "-", fixed(rrt[1].mean_steps, 1)}};
+      {"Setup 2: RRT mean time", "29.8 s (Xeon 2.0 GHz, swept volumes)", support::format_measured(rrt[1].mean_time_s) + " s"},
+      {"Setup 2: RRT mean steps", "-", support::format_measured(rrt[1].mean_steps)}};
   r.ours = "Setup 1: A*/RRT time " + support::format_measured(ratio) + ", steps " + std::to_string(a1.plan.steps.size()) + " vs " +
-           fixed(rrt[0].mean_steps, 1) + "; Setup 2: A* " + (astar_fails ? "fails" : "finds") + ", RRT " +
-           std::to_string(rrt[1].successes) + "/" + std::to_string(rrt[1].trials) + " in " + fixed(rrt[1].mean_time_s, 2) +
+           support::format_measured(rrt[0].mean_steps) + "; Setup 2: A* " + (astar_fails ? "fails" : "finds") + ", RRT " +
+           std::to_string(rrt[1].successes) + "/" + std::to_string(rrt[1].trials) + " in " + support::format_measured(rrt[1].mean_time_s) +
            " s mean";
-  r.details = "Reconstructed setups (examples/, docs/discrete.md), obstacle points every " + fixed(kSetupPointSpacing, 2) +
+  r.details = "Reconstructed setups (examples/, docs/discrete.md), obstacle points every " + support::format_measured(kSetupPointSpacing) +
               " m, lower legs by the swept-volume approximation (" + (ctx.quick() ? "coarse build" : "full build") +
               "), " + std::to_string(seeds) + " RRT seeds per setup, A* deterministic.";
   if (similar && fewer && astar_fails && rrt_always) {

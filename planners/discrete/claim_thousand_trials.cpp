@@ -29,12 +29,12 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   r.measured = {{"trials", trials},          {"success_rate", s.success_rate()}, {"mean_time_s", s.mean_time_s},
                 {"median_time_s", s.median_time_s}, {"max_time_s", s.max_time_s}, {"mean_steps", s.mean_steps},
                 {"mean_collision_checks", s.mean_checks}, {"budget_s", *budget.time_limit_s}};
-  r.comparisons = {{"success rate", "100 % (1000 trials)", fixed(100 * s.success_rate(), 1) + " % (" + std::to_string(trials) + " trials)"},
-                   {"mean time", "1.60 s (Xeon 2.40 GHz)", fixed(s.mean_time_s, 3) + " s"},
-                   {"mean steps", "28.5", fixed(s.mean_steps, 1)},
-                   {"mean collision checks", "18,000", fixed(s.mean_checks, 0)}};
-  r.ours = fixed(100 * s.success_rate(), 1) + " % success, " + fixed(s.mean_time_s, 3) + " s, " + fixed(s.mean_steps, 1) +
-           " steps, " + fixed(s.mean_checks, 0) + " checks on average";
+  r.comparisons = {{"success rate", "100 % (1000 trials)", support::format_measured(100 * s.success_rate()) + " % (" + std::to_string(trials) + " trials)"},
+                   {"mean time", "1.60 s (Xeon 2.40 GHz)", support::format_measured(s.mean_time_s) + " s"},
+                   {"mean steps", "28.5", support::format_measured(s.mean_steps)},
+                   {"mean collision checks", "18,000", support::format_measured(s.mean_checks)}};
+  r.ours = support::format_measured(100 * s.success_rate()) + " % success, " + support::format_measured(s.mean_time_s) + " s, " + support::format_measured(s.mean_steps) +
+           " steps, " + support::format_measured(s.mean_checks) + " checks on average";
   r.details = "Setup 2 reconstructed (docs/discrete.md), so steps and checks depend on our scene and model; the verdict "
               "asks for every trial to succeed and a mean time at most the thesis's 1.60 s.";
   if (s.successes == s.trials && s.mean_time_s <= 1.60) {

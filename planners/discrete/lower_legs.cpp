@@ -92,8 +92,10 @@ std::shared_ptr<fcl::BVHModel<fcl::OBBRSSd>> bvh_of(const approx::Mesh& mesh) {
 
 MeshLowerLegs::MeshLowerLegs(const SweptVolumes& volumes, const scene::Scene& scene)
     : meshes_(std::make_unique<Meshes>()), boxes_(scene) {
-  for (std::size_t i = 0; i < volumes.size(); ++i)
-    meshes_->bvh.push_back({bvh_of(volumes.mesh(i, Side::right)), bvh_of(volumes.mesh(i, Side::left))});
+  for (std::size_t i = 0; i < volumes.size(); ++i) {
+    const approx::Mesh left = volumes.mesh(i, Side::left);  // meshed once, mirrored for the right foot
+    meshes_->bvh.push_back({bvh_of(mirrored(left)), bvh_of(left)});
+  }
 }
 
 MeshLowerLegs::~MeshLowerLegs() = default;

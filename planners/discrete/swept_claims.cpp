@@ -34,14 +34,7 @@ double thread_cpu_seconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << v;
-  return o.str();
-}
-std::string percent(double share, int digits = 2) { return fixed(100 * share, digits) + "%"; }
+std::string percent(double share) { return support::format_measured(100 * share) + "%"; }
 
 Eigen::Vector3d uniform_in(support::Rng& rng, const Box3& b, double grow) {
   Eigen::Vector3d p;
@@ -195,25 +188,25 @@ ClaimResult run_query(const ClaimContext& ctx) {
   const bool fast = query <= kThesisQuerySeconds && speedup >= kThesisSpeedup;
   r.verdict = fast ? Verdict::reproduced : Verdict::deviates;
   if (!fast)
-    r.reason = "query " + fixed(query * 1e9, 1) + " ns, " + fixed(speedup, 0) + "x the direct evaluation (thesis: 4 us, 2,000x)";
-  r.ours = fixed(query * 1e9, 1) + " ns per query, " + fixed(speedup, 0) + "x the thesis's direct evaluation (" +
-           fixed(thesis * 1e6, 1) + " us); near the surfaces " + percent(agreement) + " signs agree, false-free " +
-           percent(false_free, 3);
+    r.reason = "query " + support::format_measured(query * 1e9) + " ns, " + support::format_measured(speedup) + "x the direct evaluation (thesis: 4 us, 2,000x)";
+  r.ours = support::format_measured(query * 1e9) + " ns per query, " + support::format_measured(speedup) + "x the thesis's direct evaluation (" +
+           support::format_measured(thesis * 1e6) + " us); near the surfaces " + percent(agreement) + " signs agree, false-free " +
+           percent(false_free);
   r.comparisons = {
-      {"query time", "4 us", fixed(query * 1e9, 1) + " ns (thread CPU, " + std::to_string(timed.size()) + " volumes)"},
+      {"query time", "4 us", support::format_measured(query * 1e9) + " ns (thread CPU, " + std::to_string(timed.size()) + " volumes)"},
       {"speed-up vs the thesis's direct C_z (distance to every body at every sample)", "about 2,000x",
-       fixed(speedup, 0) + "x (direct: " + fixed(thesis * 1e6, 1) + " us with FCL)"},
+       support::format_measured(speedup) + "x (direct: " + support::format_measured(thesis * 1e6) + " us with FCL)"},
       {"speed-up vs an FCL broad-phase direct C_z", "-", support::format_measured(broad / query) + "x (broad phase: " + support::format_measured(broad * 1e6) + " us)"},
       {"speed-up vs our pruned closed-form C_z (the build's)", "-",
-       fixed(ours_direct / query, 0) + "x (" + fixed(ours_direct * 1e6, 2) + " us)"},
+       support::format_measured(ours_direct / query) + "x (" + support::format_measured(ours_direct * 1e6) + " us)"},
       {"sign agreement, points with |C_z| <= 2 cm", "not reported", percent(agreement) + " of " + std::to_string(total.near)},
       {"false free (C_z <= 0, V_z > 0) near the surfaces", "not reported",
-       percent(false_free, 3) + " of " + std::to_string(total.near_colliding) + " colliding points"},
+       percent(false_free) + " of " + std::to_string(total.near_colliding) + " colliding points"},
       {"false collision (C_z > 0, V_z <= 0) near the surfaces", "not reported",
        percent(false_collision) + " of " + std::to_string(total.near_free) + " free points"},
       {"false free on points of the legs themselves", "not reported",
-       percent(contact_ff, 4) + " of " + std::to_string(total.contact)},
-      {"misclassified share of the boxes (uniform points)", "not reported", percent(uniform, 3)},
+       percent(contact_ff) + " of " + std::to_string(total.contact)},
+      {"misclassified share of the boxes (uniform points)", "not reported", percent(uniform)},
       {"volumes", "276 (of 600 grid points)", std::to_string(volumes.size()) + " of the " + std::to_string(model.size()) +
                                                    " transitions, " + std::to_string(volumes.samples_per_volume()) +
                                                    " samples each"},
@@ -287,17 +280,17 @@ ClaimResult run_offline(const ClaimContext& ctx) {
   r.artifacts = {"swept-volume-offline.csv", "swept-volumes-fig-5.3.png"};
   r.verdict = wall < kThesisBuildSeconds ? Verdict::reproduced : Verdict::deviates;
   if (r.verdict != Verdict::reproduced) r.reason = "the build took longer than the thesis's 48 hours";
-  r.ours = std::to_string(volumes.size()) + " volumes in " + fixed(wall, 1) + " s on " + std::to_string(ctx.jobs) +
-           " threads (" + fixed(cpu, 1) + " s CPU), " + std::to_string(volumes.samples_per_volume()) + " samples each";
+  r.ours = std::to_string(volumes.size()) + " volumes in " + support::format_measured(wall) + " s on " + std::to_string(ctx.jobs) +
+           " threads (" + support::format_measured(cpu) + " s CPU), " + std::to_string(volumes.samples_per_volume()) + " samples each";
   r.comparisons = {
       {"time to build all the volumes", "a bit less than 48 h (Xeon 2.00 GHz)",
-       fixed(wall, 1) + " s wall on " + std::to_string(ctx.jobs) + " threads, " + fixed(cpu, 1) + " s CPU (" +
-           fixed(kThesisBuildSeconds / wall, 0) + "x less)"},
+       support::format_measured(wall) + " s wall on " + std::to_string(ctx.jobs) + " threads, " + support::format_measured(cpu) + " s CPU (" +
+           support::format_measured(kThesisBuildSeconds / wall) + "x less)"},
       {"target of the benchmark (issue 14)", "-", "all volumes in <= 300 s on 2 cores"},
       {"volumes", "276", std::to_string(volumes.size()) + " (our transition model)"},
       {"samples of C_z per volume", "not reported", std::to_string(volumes.samples_per_volume())},
-      {"misclassified share of the boxes (uniform points)", "not reported", percent(uniform, 3)},
-      {"false free on points of the legs themselves", "not reported", percent(contact_ff, 4)},
+      {"misclassified share of the boxes (uniform points)", "not reported", percent(uniform)},
+      {"false free on points of the legs themselves", "not reported", percent(contact_ff)},
       {"zero-level meshes", "simplified meshes (§5.4)", std::to_string(triangles) + " triangles in all"},
   };
   r.measured = {{"wall_seconds", wall},    {"cpu_seconds", cpu},   {"jobs", ctx.jobs},

@@ -76,6 +76,7 @@ SweptVolumes SweptVolumes::build(const robot::Robot& robot, const std::vector<wp
   out.trajectory_dt_ = options.trajectory_dt > 0 ? options.trajectory_dt : robot.gait.sample_dt;
   out.seed_ = options.seed;
   out.samples_per_volume_ = options.effective_samples();
+  out.mesh_options_ = options.effective_mesh();
   out.robot_ = robot.to_json();
 
   std::vector<std::optional<SweptVolume>> built(left_model.size());
@@ -127,13 +128,15 @@ std::vector<wpg::Placement> SweptVolumes::transitions(Side support) const {
   return out;
 }
 
-approx::Mesh SweptVolumes::mesh(std::size_t i, Side support) const {
-  approx::Mesh m = volumes_[i].mesh.triangles.empty() ? mesh_zero_level(volumes_[i]) : volumes_[i].mesh;
-  if (support == Side::right) {
-    for (auto& v : m.vertices) v[1] = -v[1];
-    for (auto& t : m.triangles) std::swap(t[1], t[2]);  // a mirror reverses the orientation
-  }
+approx::Mesh mirrored(approx::Mesh m) {
+  for (auto& v : m.vertices) v[1] = -v[1];
+  for (auto& t : m.triangles) std::swap(t[1], t[2]);  // a mirror reverses the orientation
   return m;
+}
+
+approx::Mesh SweptVolumes::mesh(std::size_t i, Side support) const {
+  approx::Mesh m = volumes_[i].mesh.triangles.empty() ? mesh_zero_level(volumes_[i], mesh_options_) : volumes_[i].mesh;
+  return support == Side::right ? mirrored(std::move(m)) : m;
 }
 
 SweptDistance SweptVolumes::direct(const robot::Robot& robot, std::size_t i) const {

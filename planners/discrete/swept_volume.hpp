@@ -78,6 +78,9 @@ struct SweptVolume {
 SweptVolume build_volume(const robot::Robot& robot, const wpg::Placement& step, const SweptBuildOptions& options,
                          std::uint64_t seed, const std::string& where = "transition");
 
+// The mirror image y -> -y of a left-support mesh: the right-support one (§5.1.1's symmetry).
+approx::Mesh mirrored(approx::Mesh mesh);
+
 class SweptVolumes {
  public:
   // Builds every volume of `left_model` (the left-support transitions) on options.jobs threads.
@@ -105,7 +108,8 @@ class SweptVolumes {
     return value(i, p, support) <= 0;
   }
   // The zero-level mesh of transition i for a `support` foot (mirrored and with its triangles
-  // reoriented for the right foot); meshed now when the volumes were built without meshes.
+  // reoriented for the right foot); meshed now when the volumes were built without meshes, with
+  // the mesh options of their build (the default ones for volumes loaded from a file).
   approx::Mesh mesh(std::size_t i, Side support = Side::left) const;
 
   double margin() const { return margin_; }
@@ -128,6 +132,7 @@ class SweptVolumes {
   std::size_t samples_per_volume_ = 0;
   support::Json robot_ = support::Json::object();
   std::size_t resumed_ = 0;
+  MeshOptions mesh_options_;
 
   friend std::string serialise(const SweptVolumes& volumes);
   friend SweptVolumes deserialise_volumes(std::string_view bytes, const std::string& where);
