@@ -1,6 +1,7 @@
 #include "experiments/cli_common.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <algorithm>
 #include <iostream>
 #include <sstream>
@@ -56,9 +57,9 @@ std::vector<double> read_points(const std::string& path, std::size_t m) {
       const std::size_t end = std::min(line.find_first_of(" \t\r", pos), line.size());
       double v = 0;
       auto [ptr, ec] = std::from_chars(line.data() + pos, line.data() + end, v);
-      if (ec != std::errc() || ptr != line.data() + end)
+      if (ec != std::errc() || ptr != line.data() + end || !std::isfinite(v))
         throw InputError(path + ": line " + std::to_string(number),
-                         "'" + line.substr(pos, end - pos) + "' is not a number");
+                         "'" + line.substr(pos, end - pos) + "' is not a finite number");
       out.push_back(v);
       ++count;
       pos = line.find_first_not_of(" \t\r", end);

@@ -73,32 +73,6 @@ void add_step(CLI::App& group) {
   });
 }
 
-// Lines "xi yi xf yf" (blank lines and lines starting with # skipped).
-std::vector<double> read_points(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "cannot open");
-  std::vector<double> out;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    const std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    const std::string where = path + ": line " + std::to_string(number);
-    std::size_t pos = first, count = 0;
-    while (pos != std::string::npos && pos < line.size()) {
-      const std::size_t end = std::min(line.find_first_of(" \t\r", pos), line.size());
-      double v = 0;
-      const auto [ptr, ec] = std::from_chars(line.data() + pos, line.data() + end, v);
-      if (ec != std::errc() || ptr != line.data() + end || !std::isfinite(v))
-        throw InputError(where, "'" + line.substr(pos, end - pos) + "' is not a number");
-      out.push_back(v);
-      ++count;
-      pos = line.find_first_not_of(" \t\r", end);
-    }
-    if (count != 4) throw InputError(where, "expected 4 numbers \"xi yi xf yf\", found " + std::to_string(count));
-  }
-  return out;
-}
-
 void add_check(CLI::App& group) {
   auto* cmd = group.add_subcommand("check", "f_sigma of the steps of a file of lines \"xi yi xf yf\" (orientations 0, §3.4.2)");
   struct Options {
@@ -112,7 +86,7 @@ void add_check(CLI::App& group) {
   cmd->add_option("--jobs", o->jobs, "worker threads")->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON (one object per step)");
   cmd->callback([o] {
-    const std::vector<double> pts = read_points(o->points);
+    const std::vector<double> pts = read_points(o->points, 4);  // "xi yi xf yf" a line
     const robot::Robot r = robot::load_robot(o->robot);
     const feasibility::StepEvaluator evaluator(r);
     const std::size_t n = pts.size() / 4;
