@@ -1,7 +1,6 @@
 #include "planners/approx/claims.hpp"
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <sstream>
 
@@ -17,6 +16,7 @@
 #include "support/progress.hpp"
 #include "support/rng.hpp"
 #include "support/text.hpp"
+#include "support/cpu_time.hpp"
 
 namespace footlab::planners::approx {
 
@@ -166,11 +166,6 @@ ClaimResult run_convergence(const ClaimContext& ctx) {
 
 // CPU time of this thread in nanoseconds: the machine is shared, so wall time would count
 // other processes.
-double thread_cpu_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
 
 // Nanoseconds (thread CPU time) per call of `eval` over the points, best of a few rounds.
 template <class Eval>
@@ -178,11 +173,11 @@ double nanoseconds_per_query(const std::vector<double>& pts, std::size_t m, std:
   const std::size_t n = pts.size() / m;
   double best = 1e300, sink = 0;
   for (int round = 0; round < 3; ++round) {
-    const double start = thread_cpu_ns();
+    const double start = support::thread_cpu_ns();
     std::size_t calls = 0;
     while (calls < min_calls)
       for (std::size_t i = 0; i < n; ++i, ++calls) sink += eval(&pts[i * m]);
-    const double ns = thread_cpu_ns() - start;
+    const double ns = support::thread_cpu_ns() - start;
     best = std::min(best, ns / static_cast<double>(calls));
   }
   if (sink == 12345.678) best += 0;  // keeps the calls observable

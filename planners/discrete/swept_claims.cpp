@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <numbers>
 #include <sstream>
 
@@ -13,6 +12,7 @@
 #include "support/csv.hpp"
 #include "support/rng.hpp"
 #include "support/text.hpp"
+#include "support/cpu_time.hpp"
 
 namespace footlab::planners::discrete {
 
@@ -28,11 +28,6 @@ constexpr double kThesisSpeedup = 2000;        // "about 2,000 times faster"
 constexpr double kThesisBuildSeconds = 48 * 3600.0;  // "a bit less than 48 hours"
 constexpr double kNearBand = 0.02;             // m: |C_z| below this is "near the surface"
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 std::string percent(double share) { return support::format_measured(100 * share) + "%"; }
 
@@ -143,22 +138,22 @@ ClaimResult run_query(const ClaimContext& ctx) {
     std::vector<Eigen::Vector3d> pts, few;
     for (std::size_t k = 0; k < queries; ++k) pts.push_back(uniform_in(rng, v.box, 0.02));
     few.assign(pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(direct_points));
-    double t0 = thread_cpu_seconds();
+    double t0 = support::thread_cpu_seconds();
     for (const auto& p : pts) sink = sink + v.value(p);
-    query_s += thread_cpu_seconds() - t0;
+    query_s += support::thread_cpu_seconds() - t0;
     query_n += pts.size();
     const SweptDistance C = volumes.direct(robot, i);
     const ThesisDirectDistance thesis(C.sweep(), volumes.margin());
     const BroadphaseDirectDistance broad(C.sweep(), volumes.margin());
-    t0 = thread_cpu_seconds();
+    t0 = support::thread_cpu_seconds();
     for (const auto& p : few) sink = sink + thesis(p);
-    thesis_s += thread_cpu_seconds() - t0;
-    t0 = thread_cpu_seconds();
+    thesis_s += support::thread_cpu_seconds() - t0;
+    t0 = support::thread_cpu_seconds();
     for (const auto& p : few) sink = sink + broad(p);
-    broad_s += thread_cpu_seconds() - t0;
-    t0 = thread_cpu_seconds();
+    broad_s += support::thread_cpu_seconds() - t0;
+    t0 = support::thread_cpu_seconds();
     for (const auto& p : few) sink = sink + C(p);
-    ours_direct_s += thread_cpu_seconds() - t0;
+    ours_direct_s += support::thread_cpu_seconds() - t0;
     direct_n += few.size();
   }
   const double query = query_s / static_cast<double>(query_n);

@@ -1,6 +1,5 @@
 #include "planners/discrete/swept_volume.hpp"
 
-#include <ctime>
 #include <mutex>
 #include <numbers>
 #include <sstream>
@@ -13,6 +12,7 @@
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
 #include "support/rng.hpp"
+#include "support/cpu_time.hpp"
 
 namespace footlab::planners::discrete {
 
@@ -20,11 +20,6 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 std::string step_text(const wpg::Placement& s) {
   std::ostringstream o;
@@ -37,7 +32,7 @@ std::string step_text(const wpg::Placement& s) {
 
 SweptVolume build_volume(const robot::Robot& robot, const wpg::Placement& step, const SweptBuildOptions& options,
                          std::uint64_t seed, const std::string& where) {
-  const double start = thread_cpu_seconds();
+  const double start = support::thread_cpu_seconds();
   if (!(options.padding > options.margin))
     throw InputError("padding", "must exceed the margin, so that V_z > 0 on the box's boundary");
   const SweptDistance C(robot, step, options.margin, options.trajectory_dt, where);
@@ -63,7 +58,7 @@ SweptVolume build_volume(const robot::Robot& robot, const wpg::Placement& step, 
   SweptVolume v{step, Box3{lo, hi}, options.padding - options.margin, approx::CompiledApproximation(std::move(data)),
                 {}, a.sample_count(), 0};
   if (options.meshes) v.mesh = mesh_zero_level(v, options.effective_mesh());
-  v.build_seconds = thread_cpu_seconds() - start;
+  v.build_seconds = support::thread_cpu_seconds() - start;
   return v;
 }
 

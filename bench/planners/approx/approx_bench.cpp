@@ -1,7 +1,6 @@
 // Point queries of the compiled evaluator (3D) beside direct evaluation of the function it
 // approximates: a muparser expression, and the swept-cube distance of Fig. 3.3.
 #include <chrono>
-#include <ctime>
 #include <map>
 #include <memory>
 
@@ -12,6 +11,7 @@
 #include "planners/approx/expression.hpp"
 #include "planners/approx/swept_cube.hpp"
 #include "planners/approx/test_functions.hpp"
+#include "support/cpu_time.hpp"
 
 using namespace footlab::planners::approx;
 
@@ -53,11 +53,6 @@ void run_queries(benchmark::State& state, Eval eval) {
   state.SetItemsProcessed(state.iterations());
 }
 
-double thread_cpu_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
 
 // ns of thread CPU time per query of `eval` (for the ratio counters; CPU time because the
 // machine is shared).
@@ -65,10 +60,10 @@ template <class Eval>
 double ns_per_query(Eval eval, std::size_t calls) {
   const std::vector<double>& pts = query_points();
   double sink = 0;
-  const double start = thread_cpu_ns();
+  const double start = footlab::support::thread_cpu_ns();
   for (std::size_t c = 0; c < calls; ++c) sink += eval(&pts[3 * (c & (kPoints - 1))]);
   benchmark::DoNotOptimize(sink);
-  return (thread_cpu_ns() - start) / static_cast<double>(calls);
+  return (footlab::support::thread_cpu_ns() - start) / static_cast<double>(calls);
 }
 
 void BM_CompiledSweptCube(benchmark::State& state) {

@@ -2,7 +2,6 @@
 // replaces (the thesis's: every body at every sample, with FCL; FCL's broad phase; our pruned
 // closed form), and the build of every volume of the transition model on 2 threads.
 #include <chrono>
-#include <ctime>
 #include <memory>
 #include <numbers>
 
@@ -11,6 +10,7 @@
 #include "planners/discrete/swept_baselines.hpp"
 #include "planners/discrete/swept_volume.hpp"
 #include "support/rng.hpp"
+#include "support/cpu_time.hpp"
 
 using namespace footlab::planners;
 using namespace footlab::planners::discrete;
@@ -62,20 +62,15 @@ void run_queries(benchmark::State& state, Eval eval) {
   state.SetItemsProcessed(state.iterations());
 }
 
-double thread_cpu_ns() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
 
 template <class Eval>
 double ns_per_query(Eval eval, std::size_t calls) {
   const auto& pts = query_points();
   double sink = 0;
-  const double start = thread_cpu_ns();
+  const double start = footlab::support::thread_cpu_ns();
   for (std::size_t c = 0; c < calls; ++c) sink += eval(pts[c & (kPoints - 1)]);
   benchmark::DoNotOptimize(sink);
-  return (thread_cpu_ns() - start) / static_cast<double>(calls);
+  return (footlab::support::thread_cpu_ns() - start) / static_cast<double>(calls);
 }
 
 void BM_SweptQuery(benchmark::State& state) {

@@ -3,11 +3,11 @@
 #include <benchmark/benchmark.h>
 
 #include <time.h>
-#include <functional>
 
 #include "planners/approx/accuracy.hpp"
 #include "planners/feasibility/build.hpp"
 #include "planners/feasibility/parameter_space.hpp"
+#include "support/cpu_time.hpp"
 
 namespace {
 
@@ -18,20 +18,6 @@ const feasibility::StepEvaluator& E() {
   return e;
 }
 
-double thread_cpu_ns() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
-
-double mean_ns(const std::function<void()>& f) {
-  for (int reps = 1;; reps *= 4) {
-    const double t0 = thread_cpu_ns();
-    for (int i = 0; i < reps; ++i) f();
-    const double ns = thread_cpu_ns() - t0;
-    if (ns > 2e8 || reps > (1 << 24)) return ns / reps;
-  }
-}
 
 const std::vector<double>& points() {
   static const std::vector<double> p = approx::uniform_points(feasibility::parameter_box(), 4096, 11);
@@ -59,8 +45,8 @@ void BM_FeasibilityQuery(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(f.evaluate(&points()[4 * (i++ & 4095)]));
   std::size_t k = 0;
   double sink = 0;
-  const double query = mean_ns([&] { sink += f.evaluate(&points()[4 * (k++ & 4095)]); });
-  const double f_sigma = mean_ns([&] { sink += E().evaluate(feasibility::step_of(&points()[4 * (k++ & 4095)])).f_sigma; });
+  const double query = footlab::support::mean_thread_cpu_ns([&] { sink += f.evaluate(&points()[4 * (k++ & 4095)]); });
+  const double f_sigma = footlab::support::mean_thread_cpu_ns([&] { sink += E().evaluate(feasibility::step_of(&points()[4 * (k++ & 4095)])).f_sigma; });
   benchmark::DoNotOptimize(sink);
   state.counters["query_ns"] = query;
   state.counters["f_sigma_ns"] = f_sigma;

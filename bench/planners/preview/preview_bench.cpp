@@ -4,10 +4,10 @@
 #include <benchmark/benchmark.h>
 
 #include <time.h>
-#include <functional>
 #include <numbers>
 
 #include "planners/preview/generator.hpp"
+#include "support/cpu_time.hpp"
 
 namespace {
 
@@ -21,20 +21,6 @@ std::vector<wpg::Placement> ten_steps() {
           {0.2, -0.19, 5 * d}, {0.2, 0.19, 5 * d}, {0.2, -0.19, 0}, {0.15, 0.19, 0}, {0.0, -0.19, 0}};
 }
 
-double thread_cpu_ns() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
-
-double mean_ns(const std::function<void()>& f) {
-  for (int reps = 1;; reps *= 4) {
-    const double t0 = thread_cpu_ns();
-    for (int i = 0; i < reps; ++i) f();
-    const double ns = thread_cpu_ns() - t0;
-    if (ns > 2e8 || reps > (1 << 24)) return ns / reps;
-  }
-}
 
 void BM_PreviewTenStepWalkWithIK(benchmark::State& state) {
   const preview::PreviewGenerator gen(R());
@@ -45,7 +31,7 @@ void BM_PreviewTenStepWalkWithIK(benchmark::State& state) {
     benchmark::DoNotOptimize(wpg::sample(R(), seq, R().gait.sample_dt));
   };
   for (auto _ : state) ours();
-  const double o = mean_ns(ours), b = mean_ns(half_steps);
+  const double o = footlab::support::mean_thread_cpu_ns(ours), b = footlab::support::mean_thread_cpu_ns(half_steps);
   state.counters["ours_ns"] = o;
   state.counters["half_step_ns"] = b;
   state.counters["speedup"] = b / o;

@@ -12,6 +12,7 @@
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/gait_cost.hpp"
 #include "planners/wpg/sampling.hpp"
+#include "support/cpu_time.hpp"
 
 namespace {
 
@@ -20,28 +21,10 @@ using namespace footlab::planners;
 const robot::Robot& R() { return robot::default_robot(); }
 const wpg::Placement kStep{0.2, -0.19, 0.17};
 
-double thread_cpu_ns() {
-  timespec t;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return 1e9 * static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec);
-}
-
-// Mean thread CPU time of `f` in nanoseconds over enough repetitions to last ~0.2 s (CPU time,
-// so that the ratio survives a loaded machine).
-double mean_ns(const std::function<void()>& f) {
-  int reps = 1;
-  for (;;) {
-    const double t0 = thread_cpu_ns();
-    for (int i = 0; i < reps; ++i) f();
-    const double ns = thread_cpu_ns() - t0;
-    if (ns > 2e8 || reps > (1 << 24)) return ns / reps;
-    reps *= 4;
-  }
-}
 
 // Sets "baseline_ns" and "speedup" (baseline / ours) from side-by-side timings.
 void report_against(benchmark::State& state, const std::function<void()>& ours, const std::function<void()>& baseline) {
-  const double o = mean_ns(ours), b = mean_ns(baseline);
+  const double o = footlab::support::mean_thread_cpu_ns(ours), b = footlab::support::mean_thread_cpu_ns(baseline);
   state.counters["ours_ns"] = o;
   state.counters["baseline_ns"] = b;
   state.counters["speedup"] = b / o;
@@ -57,7 +40,7 @@ void BM_HalfStep(benchmark::State& state) {
   const auto ours = make(wpg::BoundarySolve::at_rest), baseline = make(wpg::BoundarySolve::dichotomy);
   for (auto _ : state) ours();
   report_against(state, ours, baseline);
-  state.counters["thesis_form_closed_form_ns"] = mean_ns(make(wpg::BoundarySolve::closed_form));
+  state.counters["thesis_form_closed_form_ns"] = footlab::support::mean_thread_cpu_ns(make(wpg::BoundarySolve::closed_form));
 }
 BENCHMARK(BM_HalfStep)->Unit(benchmark::kMicrosecond);
 
@@ -107,7 +90,7 @@ void BM_TransitionSampledWithIK(benchmark::State& state) {
   const double previous_samples = static_cast<double>(
       wpg::sample(before, wpg::make_walk(before, robot::Side::left, {kStep}, wpg::BoundarySolve::closed_form),
                   before.gait.sample_dt).size());
-  state.counters["previous_gait_ns"] = mean_ns(previous);
+  state.counters["previous_gait_ns"] = footlab::support::mean_thread_cpu_ns(previous);
   state.counters["previous_gait_ns_per_sample"] = state.counters["previous_gait_ns"] / previous_samples;
 }
 BENCHMARK(BM_TransitionSampledWithIK)->Unit(benchmark::kMicrosecond);
@@ -133,7 +116,7 @@ void BM_FSigma(benchmark::State& state) {
   for (auto _ : state) ours();
   report_against(state, ours, baseline);
   const robot::Robot before = wpg::with_timing(R(), 1.0, 0.35);
-  state.counters["previous_gait_ns"] = mean_ns([&] {
+  state.counters["previous_gait_ns"] = footlab::support::mean_thread_cpu_ns([&] {
     const wpg::Sequence seq = wpg::make_walk(before, robot::Side::left, {kStep}, wpg::BoundarySolve::closed_form);
     benchmark::DoNotOptimize(wpg::evaluate_feasibility(before, collision, wpg::sample(before, seq, before.gait.sample_dt)));
   });
