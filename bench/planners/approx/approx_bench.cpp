@@ -11,7 +11,7 @@
 #include "planners/approx/expression.hpp"
 #include "planners/approx/swept_cube.hpp"
 #include "planners/approx/test_functions.hpp"
-#include "support/cpu_time.hpp"
+#include "bench/query_timing.hpp"
 
 using namespace footlab::planners::approx;
 
@@ -42,33 +42,16 @@ const CompiledApproximation& approximation(const std::string& which) {
   return *slot;
 }
 
-template <class Eval>
-void run_queries(benchmark::State& state, Eval eval) {
-  const std::vector<double>& pts = query_points();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(eval(&pts[3 * i]));
-    i = (i + 1) & (kPoints - 1);
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-
-
-// ns of thread CPU time per query of `eval` (for the ratio counters; CPU time because the
-// machine is shared).
-template <class Eval>
-double ns_per_query(Eval eval, std::size_t calls) {
-  const std::vector<double>& pts = query_points();
-  double sink = 0;
-  const double start = footlab::support::thread_cpu_ns();
-  for (std::size_t c = 0; c < calls; ++c) sink += eval(&pts[3 * (c & (kPoints - 1))]);
-  benchmark::DoNotOptimize(sink);
-  return (footlab::support::thread_cpu_ns() - start) / static_cast<double>(calls);
-}
+// The query points as the timing helpers index them: point i is the address of its 3 coordinates.
+struct QueryPoints {
+  const std::vector<double>& flat = query_points();
+  std::size_t size() const { return flat.size() / 3; }
+  const double* operator[](std::size_t i) const { return &flat[3 * i]; }
+};
 
 void BM_CompiledSweptCube(benchmark::State& state) {
   const CompiledApproximation& c = approximation("swept-cube");
-  run_queries(state, [&](const double* x) { return c.evaluate(x); });
+  footlab::bench::run_queries(state, QueryPoints{}, [&](const double* x) { return c.evaluate(x); });
   state.counters["leaves"] = static_cast<double>(c.data().leaf_count());
   state.counters["depth"] = static_cast<double>(c.depth());
 }
@@ -76,21 +59,21 @@ BENCHMARK(BM_CompiledSweptCube);
 
 void BM_DirectSweptCube(benchmark::State& state) {
   const SweptCube s = SweptCube::figure_3_3();
-  run_queries(state, [&](const double* x) { return s(x); });
+  footlab::bench::run_queries(state, QueryPoints{}, [&](const double* x) { return s(x); });
   state.counters["poses"] = static_cast<double>(s.poses.size());
 }
 BENCHMARK(BM_DirectSweptCube);
 
 void BM_CompiledExpression(benchmark::State& state) {
   const CompiledApproximation& c = approximation("expression");
-  run_queries(state, [&](const double* x) { return c.evaluate(x); });
+  footlab::bench::run_queries(state, QueryPoints{}, [&](const double* x) { return c.evaluate(x); });
   state.counters["leaves"] = static_cast<double>(c.data().leaf_count());
 }
 BENCHMARK(BM_CompiledExpression);
 
 void BM_DirectExpression(benchmark::State& state) {
   const Function f = expression_function(kExpression, 3, "bench");
-  run_queries(state, [&](const double* x) { return f(x); });
+  footlab::bench::run_queries(state, QueryPoints{}, [&](const double* x) { return f(x); });
 }
 BENCHMARK(BM_DirectExpression);
 
@@ -102,10 +85,10 @@ void BM_SpeedRatios(benchmark::State& state) {
   const Function f = expression_function(kExpression, 3, "bench");
   double compiled_sc = 0, direct_sc = 0, compiled_ex = 0, direct_ex = 0;
   for (auto _ : state) {
-    compiled_sc = ns_per_query([&](const double* x) { return sc.evaluate(x); }, 2000000);
-    direct_sc = ns_per_query([&](const double* x) { return direct(x); }, 20000);
-    compiled_ex = ns_per_query([&](const double* x) { return ex.evaluate(x); }, 2000000);
-    direct_ex = ns_per_query([&](const double* x) { return f(x); }, 2000000);
+    compiled_sc = footlab::bench::ns_per_query(QueryPoints{}, [&](const double* x) { return sc.evaluate(x); }, 2000000);
+    direct_sc = footlab::bench::ns_per_query(QueryPoints{}, [&](const double* x) { return direct(x); }, 20000);
+    compiled_ex = footlab::bench::ns_per_query(QueryPoints{}, [&](const double* x) { return ex.evaluate(x); }, 2000000);
+    direct_ex = footlab::bench::ns_per_query(QueryPoints{}, [&](const double* x) { return f(x); }, 2000000);
   }
   state.counters["ns_compiled_swept_cube"] = compiled_sc;
   state.counters["ns_direct_swept_cube"] = direct_sc;

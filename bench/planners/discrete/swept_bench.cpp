@@ -10,7 +10,7 @@
 #include "planners/discrete/swept_baselines.hpp"
 #include "planners/discrete/swept_volume.hpp"
 #include "support/rng.hpp"
-#include "support/cpu_time.hpp"
+#include "bench/query_timing.hpp"
 
 using namespace footlab::planners;
 using namespace footlab::planners::discrete;
@@ -51,31 +51,9 @@ const std::vector<Eigen::Vector3d>& query_points() {
   return pts;
 }
 
-template <class Eval>
-void run_queries(benchmark::State& state, Eval eval) {
-  const auto& pts = query_points();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(eval(pts[i]));
-    i = (i + 1) & (kPoints - 1);
-  }
-  state.SetItemsProcessed(state.iterations());
-}
-
-
-template <class Eval>
-double ns_per_query(Eval eval, std::size_t calls) {
-  const auto& pts = query_points();
-  double sink = 0;
-  const double start = footlab::support::thread_cpu_ns();
-  for (std::size_t c = 0; c < calls; ++c) sink += eval(pts[c & (kPoints - 1)]);
-  benchmark::DoNotOptimize(sink);
-  return (footlab::support::thread_cpu_ns() - start) / static_cast<double>(calls);
-}
-
 void BM_SweptQuery(benchmark::State& state) {
   const SweptVolume& v = volume();
-  run_queries(state, [&](const Eigen::Vector3d& p) { return v.value(p); });
+  footlab::bench::run_queries(state, query_points(), [&](const Eigen::Vector3d& p) { return v.value(p); });
   state.counters["leaves"] = static_cast<double>(v.approximation.data().leaf_count());
   state.counters["depth"] = static_cast<double>(v.approximation.depth());
 }
@@ -83,20 +61,20 @@ BENCHMARK(BM_SweptQuery);
 
 void BM_ThesisDirect(benchmark::State& state) {
   const ThesisDirectDistance d(direct().sweep());
-  run_queries(state, [&](const Eigen::Vector3d& p) { return d(p); });
+  footlab::bench::run_queries(state, query_points(), [&](const Eigen::Vector3d& p) { return d(p); });
   state.counters["bodies"] = static_cast<double>(direct().sweep().shins.size() + direct().sweep().feet.size());
 }
 BENCHMARK(BM_ThesisDirect);
 
 void BM_BroadphaseDirect(benchmark::State& state) {
   const BroadphaseDirectDistance d(direct().sweep());
-  run_queries(state, [&](const Eigen::Vector3d& p) { return d(p); });
+  footlab::bench::run_queries(state, query_points(), [&](const Eigen::Vector3d& p) { return d(p); });
 }
 BENCHMARK(BM_BroadphaseDirect);
 
 void BM_ClosedFormDirect(benchmark::State& state) {
   const SweptDistance& d = direct();
-  run_queries(state, [&](const Eigen::Vector3d& p) { return d(p); });
+  footlab::bench::run_queries(state, query_points(), [&](const Eigen::Vector3d& p) { return d(p); });
 }
 BENCHMARK(BM_ClosedFormDirect);
 
@@ -108,10 +86,10 @@ void BM_SweptSpeedRatios(benchmark::State& state) {
   const BroadphaseDirectDistance broad(direct().sweep());
   double query = 0, t = 0, b = 0, c = 0;
   for (auto _ : state) {
-    query = ns_per_query([&](const Eigen::Vector3d& p) { return v.value(p); }, 4000000);
-    t = ns_per_query([&](const Eigen::Vector3d& p) { return thesis(p); }, 2000);
-    b = ns_per_query([&](const Eigen::Vector3d& p) { return broad(p); }, 5000);
-    c = ns_per_query([&](const Eigen::Vector3d& p) { return direct()(p); }, 50000);
+    query = footlab::bench::ns_per_query(query_points(), [&](const Eigen::Vector3d& p) { return v.value(p); }, 4000000);
+    t = footlab::bench::ns_per_query(query_points(), [&](const Eigen::Vector3d& p) { return thesis(p); }, 2000);
+    b = footlab::bench::ns_per_query(query_points(), [&](const Eigen::Vector3d& p) { return broad(p); }, 5000);
+    c = footlab::bench::ns_per_query(query_points(), [&](const Eigen::Vector3d& p) { return direct()(p); }, 50000);
   }
   state.counters["ns_query"] = query;
   state.counters["ns_thesis_direct"] = t;
