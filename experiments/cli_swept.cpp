@@ -1,9 +1,11 @@
 // footlab swept build|query|mesh|render: the swept-volume approximations of §5.1.2.
 #include <chrono>
 #include <iostream>
+#include <memory>
 
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/mpi_items.hpp"
 #include "planners/discrete/swept_mesh.hpp"
 #include "planners/discrete/swept_render.hpp"
 #include "planners/discrete/swept_volume.hpp"
@@ -67,27 +69,37 @@ void add_build(CLI::App& swept) {
     if (o->build.jobs < 1) throw InputError("--jobs", "must be at least 1");
     if (!(o->build.margin >= 0 && o->build.margin < o->build.padding))
       throw InputError("--margin", "must lie in [0, " + std::to_string(o->build.padding) + ") m");
-    const auto model = o->model.empty() ? discrete::default_transition_model(r, o->build.jobs, !o->json)
+    // Under mpirun the volumes are built on the ranks (experiments/mpi_items.hpp); rank 0 keeps
+    // the journal, prints and writes the file.
+    std::unique_ptr<MpiSession> mpi;
+    if (launched_by_mpi()) mpi = std::make_unique<MpiSession>();
+    const bool root = !mpi || mpi->root();
+    const auto model = o->model.empty() ? discrete::default_transition_model(r, o->build.jobs, !o->json && root)
                                         : discrete::read_transition_model(o->model);
     discrete::SweptBuildOptions options = o->build;
     options.meshes = !o->no_mesh;
-    options.progress = !o->json;
-    options.journal = o->output + ".journal";
+    options.progress = !o->json && root;
+    if (root) options.journal = o->output + ".journal";
+    if (mpi && mpi->ranks() > 1) options.distributor = mpi->distributor();
     if (!o->model.empty()) options.model_name = o->model;
     const auto start = std::chrono::steady_clock::now();
     const SweptVolumes volumes = SweptVolumes::build(r, model, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!root) return;
     volumes.save(o->output);
     support::Json summary = volumes.summary();
     summary["output"] = o->output;
     summary["wall_seconds"] = seconds;
     summary["jobs"] = options.jobs;
+    summary["mpi_ranks"] = mpi ? mpi->ranks() : 0;
     summary["resumed_volumes"] = volumes.resumed_volumes();
     summary["model"] = o->model.empty() ? "computed (default grid of §5.1.1)" : o->model;
     if (o->json) return print_json(summary);
     std::cout << volumes.size() << " swept volumes (" << volumes.samples_per_volume() << " samples each"
               << (volumes.resumed_volumes() ? ", " + std::to_string(volumes.resumed_volumes()) + " resumed from the journal" : "")
-              << ") in " << seconds << " s on " << options.jobs << " threads -> " << o->output << "\n";
+              << ") in " << seconds << " s on "
+              << (mpi ? std::to_string(mpi->ranks()) + " MPI ranks" : std::to_string(options.jobs) + " threads") << " -> "
+              << o->output << "\n";
   });
 }
 

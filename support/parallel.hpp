@@ -3,6 +3,8 @@
 // task, tasks write only their own slot, and the first exception (lowest index) is rethrown.
 #include <cstddef>
 #include <functional>
+#include <string>
+#include <vector>
 
 namespace footlab::support {
 
@@ -11,5 +13,14 @@ void parallel_for(std::size_t count, int jobs, const std::function<void(std::siz
 
 // The default thread count: the hardware's, at least 1.
 int hardware_jobs();
+
+// Independent items whose results travel as bytes, for work that may leave this process (the
+// ranks of an MPI job, experiments/mpi_items.hpp): a distributor has compute(i) run for every i
+// of `todo` somewhere and calls accept(i, bytes) here, on one thread at a time. It returns
+// whether this process holds the results (false on the ranks that only computed).
+using ItemCompute = std::function<std::string(std::size_t)>;
+using ItemAccept = std::function<void(std::size_t, const std::string&)>;
+using ItemDistributor =
+    std::function<bool(const std::vector<std::size_t>& todo, const ItemCompute& compute, const ItemAccept& accept)>;
 
 }  // namespace footlab::support

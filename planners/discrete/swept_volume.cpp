@@ -89,19 +89,36 @@ SweptVolumes SweptVolumes::build(const robot::Robot& robot, const std::vector<wp
   std::mutex mutex;
   // Bad input (a transition out of reach) stops the build: its journal, made for these very
   // inputs, cannot serve again and is removed. A kill leaves it for the next run.
+  const auto build_one = [&](std::size_t i) {
+    return build_volume(robot, left_model[i], options, support::derive_seed(options.seed, i),
+                        options.model_name + ": left[" + std::to_string(i) + "]");
+  };
   try {
-    support::parallel_for(left_model.size(), options.jobs, [&](std::size_t i) {
-      if (built[i]) return;
-      SweptVolume v = build_volume(robot, left_model[i], options, support::derive_seed(options.seed, i),
-                                   options.model_name + ": left[" + std::to_string(i) + "]");
-      if (journal) {
-        const std::string bytes = serialise_volume(v);
-        std::lock_guard lock(mutex);
-        journal->append(i, bytes);
-      }
-      built[i] = std::move(v);
-      bar.advance();
-    });
+    if (options.distributor) {
+      std::vector<std::size_t> todo;
+      for (std::size_t i = 0; i < built.size(); ++i)
+        if (!built[i]) todo.push_back(i);
+      const bool holds_results = options.distributor(
+          todo, [&](std::size_t i) { return serialise_volume(build_one(i)); },
+          [&](std::size_t i, const std::string& bytes) {
+            if (journal) journal->append(i, bytes);
+            built[i] = deserialise_volume(bytes, "the volume of transition " + std::to_string(i));
+            bar.advance();
+          });
+      if (!holds_results) return SweptVolumes{};
+    } else {
+      support::parallel_for(left_model.size(), options.jobs, [&](std::size_t i) {
+        if (built[i]) return;
+        SweptVolume v = build_one(i);
+        if (journal) {
+          const std::string bytes = serialise_volume(v);
+          std::lock_guard lock(mutex);
+          journal->append(i, bytes);
+        }
+        built[i] = std::move(v);
+        bar.advance();
+      });
+    }
   } catch (...) {
     if (journal) journal->remove();
     throw;

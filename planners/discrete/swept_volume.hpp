@@ -19,6 +19,7 @@
 #include "planners/approx/render.hpp"
 #include "planners/discrete/swept_direct.hpp"
 #include "planners/discrete/swept_mesh.hpp"
+#include "support/parallel.hpp"
 #include "support/json.hpp"
 
 namespace footlab::planners::discrete {
@@ -39,6 +40,10 @@ struct SweptBuildOptions {
   // When not empty: finished volumes are appended to this file as they complete, and a build
   // with the same inputs started again skips them (resuming after a kill). Removed at the end.
   std::filesystem::path journal;
+  // When set: the volumes are built by it (for example on the ranks of an MPI job) instead of on
+  // `jobs` threads here; the result is the same. On a process that only computed, build returns
+  // no volumes.
+  support::ItemDistributor distributor;
   std::string model_name = "model";   // names the model in errors ("MODEL.json: left[3]: ...")
 
   std::size_t effective_samples() const { return coarse ? coarse_samples : samples; }
