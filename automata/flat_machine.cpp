@@ -2,76 +2,55 @@
 
 #include <algorithm>
 #include <limits>
-#include <utility>
 
 #include "support/error.hpp"
 
 namespace footlab::automata {
 
 namespace {
-bool fits_62_bits(const BigInt& v) {
-  // |v| < 2^62: at most one limb, below 2^62 (GMP limbs are 64 bits here).
-  const mpz_srcptr z = v.get_mpz_t();
-  return mpz_size(z) == 0 || (mpz_size(z) == 1 && mpz_getlimbn(z, 0) < (mp_limb_t(1) << 62));
+// Edges per window of the second level of the sort: the window's final arrays (4 + 4 + 8 + 8
+// bytes per edge) stay within half of a 512 kB L2 cache.
+constexpr std::size_t kWindowEdges = 8192;
+
+// The value of a GMP integer read inline (no library call) when |v| < 2^62; `fits` is cleared
+// otherwise (and the value is then meaningless).
+inline std::int64_t small_value(mpz_srcptr z, bool& fits) {
+  const int size = z->_mp_size;
+  if (size == 0) return 0;
+  const mp_limb_t limb = z->_mp_d[0];
+  fits = fits && (size == 1 || size == -1) && limb < (mp_limb_t(1) << 62);
+  const auto v = static_cast<std::int64_t>(limb & ((mp_limb_t(1) << 62) - 1));
+  return size > 0 ? v : -v;
+}
+
+// log2 of the states per window: about kWindowEdges edges per window on average.
+unsigned window_shift(std::size_t states, std::size_t edges) {
+  const std::size_t per_window = std::max<std::size_t>(1, kWindowEdges * states / std::max<std::size_t>(edges, 1));
+  unsigned shift = 0;
+  while ((std::size_t(2) << shift) <= per_window) ++shift;
+  return shift;
 }
 }  // namespace
 
-namespace {
-// Stable least-significant-digit radix sort of `records` by a state id below `states`, in
-// digits of at most 11 bits: every scatter writes to at most 2048 places at a time, whose
-// cache lines stay resident, where a one-pass counting sort by state would write to one place
-// per state (a cache miss per record once the machine outgrows the caches).
-template <class Record, class Key>
-void sort_by_state(std::vector<Record>& records, std::size_t states, Key key) {
-  unsigned bits = 1;
-  while ((std::size_t(1) << bits) < states) ++bits;
-  const unsigned passes = (bits + 10) / 11, digit = (bits + passes - 1) / passes;
-  const std::uint32_t mask = (std::uint32_t(1) << digit) - 1;
-  std::vector<Record> buffer(records.size());
-  std::vector<std::uint32_t> next(std::size_t(1) << digit);
-  for (unsigned pass = 0, shift = 0; pass < passes; ++pass, shift += digit) {
-    std::fill(next.begin(), next.end(), 0);
-    for (const Record& r : records) ++next[(key(r) >> shift) & mask];
-    std::uint32_t sum = 0;
-    for (std::uint32_t& c : next) sum += std::exchange(c, sum);
-    for (const Record& r : records) buffer[next[(key(r) >> shift) & mask]++] = r;
-    records.swap(buffer);
-  }
+FlatMachine::FlatMachine(const Machine& m) {
+  rebuild(m);
+  // A one-off layout: the scratch buffers are not kept.
+  std::vector<std::uint32_t>().swap(cursor_);
+  std::vector<OutRecord>().swap(out_scratch_);
+  std::vector<InRecord>().swap(in_scratch_);
 }
 
-struct OutRecord {
-  std::uint32_t from, to, id;
-  std::uint8_t parity;
-  std::int64_t dx, dy;
-};
-struct InRecord {
-  std::uint32_t to, from;
-};
-}  // namespace
-
-FlatMachine::FlatMachine(const Machine& m) : machine(&m), states(m.state_count()) {
+void FlatMachine::rebuild(const Machine& m) {
+  machine = &m;
+  states = m.state_count();
   const auto& ts = m.transitions();
   const std::size_t n = ts.size();
   ensure(n < std::numeric_limits<std::uint32_t>::max() && states < (std::size_t(1) << 30),
          "FlatMachine: more than 2^32 transitions or 2^30 states");
-  // One pass over the machine (the only one that follows GMP's limb pointers), in transition
-  // order; then the edges sorted by source (and, for the reverse adjacency, by target).
-  std::vector<OutRecord> out(n);
-  std::vector<InRecord> in(n);
+  // Degrees (reading only the states of each transition), then the first edge of every state.
   out_begin.assign(states + 1, 0);
   in_begin.assign(states + 1, 0);
-  for (std::size_t t = 0; t < n; ++t) {
-    const Transition& tr = ts[t];
-    const mpz_srcptr x = tr.dx.get_mpz_t(), y = tr.dy.get_mpz_t();
-    OutRecord& r = out[t];
-    r.from = static_cast<std::uint32_t>(tr.from);
-    r.to = static_cast<std::uint32_t>(tr.to);
-    r.id = static_cast<std::uint32_t>(t);
-    r.parity = static_cast<std::uint8_t>(mpz_odd_p(x) | (mpz_odd_p(y) << 1));
-    small = small && fits_62_bits(tr.dx) && fits_62_bits(tr.dy);
-    r.dx = small ? mpz_get_si(x) : 0;
-    r.dy = small ? mpz_get_si(y) : 0;
-    in[t] = InRecord{r.to, r.from};
+  for (const Transition& tr : ts) {
     ++out_begin[tr.from + 1];
     ++in_begin[tr.to + 1];
   }
@@ -79,27 +58,73 @@ FlatMachine::FlatMachine(const Machine& m) : machine(&m), states(m.state_count()
     out_begin[q + 1] += out_begin[q];
     in_begin[q + 1] += in_begin[q];
   }
-  sort_by_state(out, states, [](const OutRecord& r) { return r.from; });
-  sort_by_state(in, states, [](const InRecord& r) { return r.to; });
-  to.resize(n);
+  head.resize(n);
   id.resize(n);
-  parity.resize(n);
+  dx.resize(n);
+  dy.resize(n);
   in_from.resize(n);
-  if (small) {
-    dx.resize(n);
-    dy.resize(n);
-  }
-  for (std::size_t e = 0; e < n; ++e) {
-    to[e] = out[e].to;
-    id[e] = out[e].id;
-    parity[e] = out[e].parity;
-    in_from[e] = in[e].from;
-  }
-  if (small)
-    for (std::size_t e = 0; e < n; ++e) {
-      dx[e] = out[e].dx;
-      dy[e] = out[e].dy;
+  small = true;
+  // Second level: the next free edge of every state (forward and reverse).
+  cursor_.resize(2 * states);
+  auto reset_cursors = [&] {
+    std::copy(out_begin.begin(), out_begin.end() - 1, cursor_.begin());
+    std::copy(in_begin.begin(), in_begin.end() - 1, cursor_.begin() + static_cast<std::ptrdiff_t>(states));
+  };
+  auto place = [&](std::uint32_t from, std::uint32_t packed, std::uint32_t t, std::int64_t x, std::int64_t y) {
+    const std::uint32_t e = cursor_[from]++;
+    head[e] = packed;
+    id[e] = t;
+    dx[e] = x;
+    dy[e] = y;
+  };
+  auto place_in = [&](std::uint32_t to, std::uint32_t from) { in_from[cursor_[states + to]++] = from; };
+  // The pass over the machine: source, packed target and parities, id, weights.
+  auto read = [&](auto&& emit) {
+    constexpr std::size_t kAhead = 8;  // limbs prefetched this many transitions ahead
+    for (std::size_t t = 0; t < n; ++t) {
+      if (t + kAhead < n) {
+        __builtin_prefetch(ts[t + kAhead].dx.get_mpz_t()->_mp_d);
+        __builtin_prefetch(ts[t + kAhead].dy.get_mpz_t()->_mp_d);
+      }
+      const Transition& tr = ts[t];
+      const mpz_srcptr x = tr.dx.get_mpz_t(), y = tr.dy.get_mpz_t();
+      const auto from = static_cast<std::uint32_t>(tr.from), to = static_cast<std::uint32_t>(tr.to);
+      const auto packed = static_cast<std::uint32_t>(to << 2 | mpz_odd_p(x) | mpz_odd_p(y) << 1);
+      emit(from, to, packed, static_cast<std::uint32_t>(t), small_value(x, small), small_value(y, small));
     }
+  };
+  const unsigned shift = window_shift(states, n);
+  const std::size_t windows = states == 0 ? 0 : ((states - 1) >> shift) + 1;
+  reset_cursors();
+  if (windows <= 1) {
+    read([&](std::uint32_t from, std::uint32_t to, std::uint32_t packed, std::uint32_t t, std::int64_t x,
+             std::int64_t y) {
+      place(from, packed, t, x, y);
+      place_in(to, from);
+    });
+  } else {
+    // First level: the edges grouped by window of the source (of the target for the reverse
+    // adjacency), in transition order; a window of states starts where its first state's edges do.
+    out_scratch_.resize(n);
+    in_scratch_.resize(n);
+    std::vector<std::uint32_t>& window_cursor = cursor_;  // the states' cursors are set after
+    for (std::size_t w = 0; w < windows; ++w) {
+      window_cursor[w] = out_begin[w << shift];
+      window_cursor[states + w] = in_begin[w << shift];
+    }
+    read([&](std::uint32_t from, std::uint32_t to, std::uint32_t packed, std::uint32_t t, std::int64_t x,
+             std::int64_t y) {
+      out_scratch_[window_cursor[from >> shift]++] = OutRecord{from, packed, t, x, y};
+      in_scratch_[window_cursor[states + (to >> shift)]++] = InRecord{to, from};
+    });
+    reset_cursors();
+    for (const OutRecord& r : out_scratch_) place(r.from, r.head, r.id, r.dx, r.dy);
+    for (const InRecord& r : in_scratch_) place_in(r.to, r.from);
+  }
+  if (!small) {
+    std::vector<std::int64_t>().swap(dx);
+    std::vector<std::int64_t>().swap(dy);
+  }
 }
 
 StateId FlatMachine::from(std::uint32_t edge) const {

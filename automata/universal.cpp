@@ -57,8 +57,29 @@ std::vector<std::vector<TransitionId>> incoming(const Machine& m) {
   return in;
 }
 
-constexpr std::uint32_t kUnseen = std::numeric_limits<std::uint32_t>::max();
-constexpr std::uint32_t kRoot = kUnseen - 1;
+constexpr std::uint32_t kRoot = std::numeric_limits<std::uint32_t>::max();
+// How many queue entries ahead a search prefetches: first the CSR row bounds of the vertex that
+// far ahead, then, half as far ahead, its edges (whose row bounds are then in the cache).
+constexpr std::size_t kAhead = 16;
+
+inline void prefetch(const void* p) { __builtin_prefetch(p); }
+
+// A bit per state or vertex: the searches' "seen" sets stay in the L1 cache.
+class Bits {
+ public:
+  explicit Bits(std::size_t n) : words_((n + 63) / 64, 0) {}
+  bool test(std::size_t i) const { return words_[i / 64] >> (i % 64) & 1u; }
+  // Sets bit i; true if it was clear.
+  bool set(std::size_t i) {
+    const std::uint64_t bit = std::uint64_t(1) << (i % 64);
+    const bool was_clear = !(words_[i / 64] & bit);
+    words_[i / 64] |= bit;
+    return was_clear;
+  }
+
+ private:
+  std::vector<std::uint64_t> words_;
+};
 
 // One coordinate of steps 2-3: the first counter x, or the sheared second counter y - a x of
 // step 4. Parities come from the flat bits, weights from the flat arrays (machine integers)
@@ -70,7 +91,7 @@ struct Coordinate {
   bool a_odd = false;
 
   unsigned odd(std::uint32_t e) const {
-    const unsigned p = f.parity[e];
+    const unsigned p = f.parity(e);
     return sheared ? ((p >> 1) ^ (a_odd & p)) & 1u : p & 1u;
   }
   BigInt value(std::uint32_t e) const {
@@ -81,37 +102,43 @@ struct Coordinate {
 
 // Breadth-first search on the doubled graph of Fig. A.1 from (q0, even): vertex 2q + parity,
 // an edge of parity p goes from (q1, e) to (q2, e xor p). parent[v] is the edge that reached v
-// (kRoot at the root, kUnseen if not reached). Stops once (q0, odd) is reached if asked.
-// (The thesis lists the odd edges as (q1^odd, q2^even) and (q1^even, q2^even); the second
-// must be (q1^even, q2^odd).)
-std::vector<std::uint32_t> doubled_search(const FlatMachine& f, StateId q0, const Coordinate& w, bool stop_at_odd) {
-  std::vector<std::uint32_t> parent(2 * f.states, kUnseen), queue;
-  std::vector<std::uint64_t> seen((2 * f.states + 63) / 64, 0);  // a bit per vertex: stays in the caches
+// (kRoot at the root, meaningless where seen is clear). Stops once (q0, odd) is reached if
+// asked. (The thesis lists the odd edges as (q1^odd, q2^even) and (q1^even, q2^even); the
+// second must be (q1^even, q2^odd).)
+struct DoubledSearch {
+  std::vector<std::uint32_t> parent;
+  Bits seen;
+};
+DoubledSearch doubled_search(const FlatMachine& f, StateId q0, const Coordinate& w, bool stop_at_odd) {
+  DoubledSearch s{std::vector<std::uint32_t>(2 * f.states), Bits(2 * f.states)};
+  std::vector<std::uint32_t> queue;
   queue.reserve(2 * f.states);
   const std::uint32_t root = static_cast<std::uint32_t>(2 * q0), odd_root = root + 1;
-  parent[root] = kRoot;
-  seen[root / 64] |= std::uint64_t(1) << (root % 64);
+  s.parent[root] = kRoot;
+  s.seen.set(root);
   queue.push_back(root);
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const std::uint32_t v = queue[head], q = v >> 1, side = v & 1u;
-    for (std::uint32_t e = f.out_begin[q], end = f.out_begin[q + 1]; e < end; ++e) {
-      const std::uint32_t u = 2 * f.to[e] + (side ^ w.odd(e));
-      const std::uint64_t bit = std::uint64_t(1) << (u % 64);
-      if (seen[u / 64] & bit) continue;
-      seen[u / 64] |= bit;
-      parent[u] = e;
+  const std::uint32_t* begin = f.out_begin.data();
+  const std::uint32_t* head = f.head.data();
+  for (std::size_t h = 0; h < queue.size(); ++h) {
+    if (h + kAhead < queue.size()) prefetch(begin + (queue[h + kAhead] >> 1));
+    if (h + kAhead / 2 < queue.size()) prefetch(head + begin[queue[h + kAhead / 2] >> 1]);
+    const std::uint32_t v = queue[h], q = v >> 1, side = v & 1u;
+    for (std::uint32_t e = begin[q], end = begin[q + 1]; e < end; ++e) {
+      const std::uint32_t u = 2 * (head[e] >> 2) + (side ^ w.odd(e));
+      if (!s.seen.set(u)) continue;
+      s.parent[u] = e;
       queue.push_back(u);
     }
-    if (stop_at_odd && (seen[odd_root / 64] >> (odd_root % 64) & 1)) break;
+    if (stop_at_odd && s.seen.test(odd_root)) break;
   }
-  return parent;
+  return s;
 }
 
 // The closed walk at q0 of odd weight that the search found: the tree path (q0, 0) -> (q0, 1).
-Path odd_cycle(const FlatMachine& f, const std::vector<std::uint32_t>& parent, StateId q0, const Coordinate& w) {
+Path odd_cycle(const FlatMachine& f, const DoubledSearch& s, StateId q0, const Coordinate& w) {
   Path path;
-  for (std::uint32_t v = static_cast<std::uint32_t>(2 * q0 + 1); parent[v] != kRoot;) {
-    const std::uint32_t e = parent[v];
+  for (std::uint32_t v = static_cast<std::uint32_t>(2 * q0 + 1); s.parent[v] != kRoot;) {
+    const std::uint32_t e = s.parent[v];
     path.push_back(f.id[e]);
     v = static_cast<std::uint32_t>(2 * f.from(e)) + ((v & 1u) ^ w.odd(e));
   }
@@ -120,15 +147,20 @@ Path odd_cycle(const FlatMachine& f, const std::vector<std::uint32_t>& parent, S
 }
 
 // States reaching q0 (reverse adjacency).
-std::vector<char> reaching(const FlatMachine& f, StateId q0) {
-  std::vector<char> seen(f.states, 0);
+Bits reaching(const FlatMachine& f, StateId q0) {
+  Bits seen(f.states);
   std::vector<std::uint32_t> queue;
   queue.reserve(f.states);
-  seen[q0] = 1;
+  seen.set(q0);
   queue.push_back(static_cast<std::uint32_t>(q0));
-  for (std::size_t head = 0; head < queue.size(); ++head)
-    for (std::uint32_t i = f.in_begin[queue[head]], end = f.in_begin[queue[head] + 1]; i < end; ++i)
-      if (!seen[f.in_from[i]]) seen[f.in_from[i]] = 1, queue.push_back(f.in_from[i]);
+  const std::uint32_t* begin = f.in_begin.data();
+  const std::uint32_t* from = f.in_from.data();
+  for (std::size_t h = 0; h < queue.size(); ++h) {
+    if (h + kAhead < queue.size()) prefetch(begin + queue[h + kAhead]);
+    if (h + kAhead / 2 < queue.size()) prefetch(from + begin[queue[h + kAhead / 2]]);
+    for (std::uint32_t i = begin[queue[h]], end = begin[queue[h] + 1]; i < end; ++i)
+      if (seen.set(from[i])) queue.push_back(from[i]);
+  }
   return seen;
 }
 
@@ -162,11 +194,11 @@ class Divisibility {
   std::int64_t gs_ = 1, a_mod_ = 0;
 };
 
-std::size_t edges_inside(const FlatMachine& f, const std::vector<char>& comp) {
+std::size_t edges_inside(const FlatMachine& f, const Bits& comp) {
   std::size_t inside = 0;
   for (std::size_t q = 0; q < f.states; ++q)
-    if (comp[q])
-      for (std::uint32_t e = f.out_begin[q], end = f.out_begin[q + 1]; e < end; ++e) inside += comp[f.to[e]];
+    if (comp.test(q))
+      for (std::uint32_t e = f.out_begin[q], end = f.out_begin[q + 1]; e < end; ++e) inside += comp.test(f.target(e));
   return inside;
 }
 
@@ -174,7 +206,7 @@ std::size_t edges_inside(const FlatMachine& f, const std::vector<char>& comp) {
 // inside the component. The running gcd changes at most log2(max weight) + 1 times; only those
 // steps get a coefficient, found by back substitution (coefficient of step k =
 // u_k x prod_{j > k} s_j). Once the gcd is 1 it cannot change: the pass stops there.
-void gcd_with_bezout(const FlatMachine& f, const std::vector<char>& comp, const Coordinate& w, CoordinateCertificate& c) {
+void gcd_with_bezout(const FlatMachine& f, const Bits& comp, const Coordinate& w, CoordinateCertificate& c) {
   struct Step {
     TransitionId t;
     BigInt s, u, value;  // new gcd = s x old gcd + u x value
@@ -183,9 +215,9 @@ void gcd_with_bezout(const FlatMachine& f, const std::vector<char>& comp, const 
   BigInt g = 0;
   Divisibility divisibility(w);
   for (std::size_t q = 0; q < f.states && g != 1; ++q) {
-    if (!comp[q]) continue;
+    if (!comp.test(q)) continue;
     for (std::uint32_t e = f.out_begin[q], end = f.out_begin[q + 1]; e < end && g != 1; ++e) {
-      if (!comp[f.to[e]]) continue;
+      if (!comp.test(f.target(e))) continue;
       if (sgn(g) != 0 && divisibility.divides(e)) continue;
       BigInt value = w.value(e);
       if (sgn(value) == 0) continue;
@@ -237,28 +269,29 @@ UniversalResult decide_universal(const FlatMachine& f, StateId q0) {
   // the end, reaches (q, some parity) for every state q reachable from q0. A closed walk at q0
   // stays inside q0's component, so the odd cycle needs no restriction to it.
   const Coordinate x{f, false, 0, false};
-  const std::vector<std::uint32_t> parent_x = doubled_search(f, q0, x, false);
+  const DoubledSearch search_x = doubled_search(f, q0, x, false);
   for (StateId q = 0; q < f.states; ++q) {
-    if (parent_x[2 * q] == kUnseen && parent_x[2 * q + 1] == kUnseen) {
+    if (!search_x.seen.test(2 * q) && !search_x.seen.test(2 * q + 1)) {
       r.reason = "state " + m.state_name(q) + " is not reachable from " + m.state_name(q0) + " (step 1)";
       return finish(UniversalStep::unreachable_state);
     }
   }
-  r.in_component = reaching(f, q0);  // every state is reachable: the component is what reaches q0
-  for (char c : r.in_component) r.component_states += c;
-  r.component_transitions = edges_inside(f, r.in_component);
+  const Bits component = reaching(f, q0);  // every state is reachable: the component is what reaches q0
+  r.in_component.resize(f.states);
+  for (StateId q = 0; q < f.states; ++q) r.component_states += r.in_component[q] = component.test(q);
+  r.component_transitions = edges_inside(f, component);
   // Steps 2-3 for one coordinate; UniversalStep::none when both pass.
-  auto coordinate_steps = [&](const Coordinate& w, const std::vector<std::uint32_t>& parent, bool second,
+  auto coordinate_steps = [&](const Coordinate& w, const DoubledSearch& search, bool second,
                               CoordinateCertificate& c) {
     const std::string counter = second ? "the sheared second counter y - a x" : "the first counter x";
-    if (parent[2 * q0 + 1] == kUnseen) {
+    if (!search.seen.test(2 * q0 + 1)) {
       r.reason = "no closed walk at " + m.state_name(q0) + " has an odd displacement in " + counter + " (step " +
                  std::string(second ? "4" : "2") + ", doubled graph of Fig. A.1)";
       return second ? UniversalStep::no_odd_y : UniversalStep::no_odd_x;
     }
-    c.odd_cycle = odd_cycle(f, parent, q0, w);
+    c.odd_cycle = odd_cycle(f, search, q0, w);
     c.odd_weight = path_weight(m, c.odd_cycle, w);
-    gcd_with_bezout(f, r.in_component, w, c);
+    gcd_with_bezout(f, component, w, c);
     if (c.gcd != 1) {
       r.reason = "the gcd of the displacements in " + counter + " of the component of " + m.state_name(q0) + " is " +
                  c.gcd.get_str() + ", not 1 (step " + std::string(second ? "4" : "3") + ")";
@@ -266,7 +299,7 @@ UniversalResult decide_universal(const FlatMachine& f, StateId q0) {
     }
     return UniversalStep::none;
   };
-  UniversalStep step = coordinate_steps(x, parent_x, false, r.x);
+  UniversalStep step = coordinate_steps(x, search_x, false, r.x);
   if (step != UniversalStep::none) return finish(step);
   // Step 4: the closed walk O - k sum c_t D_t, D_t of displacement 2 d_t (proof of step 3),
   // has x-displacement 2k + 1 - 2k = 1 and y-displacement a.

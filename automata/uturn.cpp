@@ -128,13 +128,18 @@ bool images_by_index(const Machine& m, const Involution& inv, InvolutionCheck& o
   return true;
 }
 
-// Condition 2 with machine-integer weights, state by state on the flat layout: the image
-// (q'^T, -x, -y) of every edge of q must be an edge (target, x, y) of q^T. No hashing: a state
-// of degree d <= kDirect is matched by a direct scan of the (contiguous) edges of q^T, at most
-// kDirect comparisons per edge; a larger one by sorting both lists and merging, O(d log d).
-// Among repeated tuples the first transition is the image, as with the index.
+// Condition 2 with machine-integer weights, pair by pair {q, q^T} on the flat layout: the image
+// (q'^T, -x, -y) of every edge of q must be an edge (target, x, y) of q^T, and the other way
+// round, both checked while the two rows are in the cache (the row of q^T, at a random place,
+// prefetched a few pairs ahead). No hashing: a state of degree d <= kDirect is matched by a
+// direct scan of the (contiguous) edges of q^T, at most kDirect comparisons per edge; a larger
+// one by sorting both lists and merging, O(d log d). Among repeated tuples the first transition
+// is the image, as with the index.
 bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionCheck& out) {
   constexpr std::uint32_t kDirect = 32;
+  constexpr std::uint32_t kAhead = 16;
+  std::vector<std::uint32_t> image_of(f.states);  // the involution in 4 bytes a state
+  for (StateId q = 0; q < f.states; ++q) image_of[q] = static_cast<std::uint32_t>(inv[q]);
   struct Key {
     std::uint32_t to;
     std::int64_t dx, dy;
@@ -147,39 +152,72 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
     return before(a, b) || (!before(b, a) && a.edge < b.edge);
   };
   std::vector<Key> images, edges;
-  for (StateId q = 0; q < f.states; ++q) {
-    const StateId p = inv[q];
-    const std::uint32_t q0 = f.out_begin[q], q1 = f.out_begin[q + 1], p0 = f.out_begin[p], p1 = f.out_begin[p + 1];
-    if (q1 - q0 <= kDirect && p1 - p0 <= kDirect) {
-      for (std::uint32_t e = q0; e < q1; ++e) {
-        const std::uint32_t to = static_cast<std::uint32_t>(inv[f.to[e]]);
-        const std::int64_t dx = -f.dx[e], dy = -f.dy[e];
-        std::uint32_t u = p0;
-        while (u < p1 && !(f.to[u] == to && f.dx[u] == dx && f.dy[u] == dy)) ++u;
-        if (u == p1) {
-          out.reason = no_image_reason(*f.machine, inv, f.id[e]);
-          return false;
-        }
-        out.edge_image[e] = u;
-      }
-      continue;
+  auto fail = [&](std::uint32_t e) {
+    out.reason = no_image_reason(*f.machine, inv, f.id[e]);
+    return false;
+  };
+  // The first edge (target, x, y) among the edges [p0, p1) of p = q^T that is the image of edge e
+  // of q (p1 if none).
+  auto find_image = [&](std::uint32_t e, std::uint32_t p0, std::uint32_t p1) {
+    const std::uint32_t to = image_of[f.target(e)];
+    const std::int64_t dx = -f.dx[e], dy = -f.dy[e];
+    std::uint32_t u = p0;
+    while (u < p1 && !(f.target(u) == to && f.dx[u] == dx && f.dy[u] == dy)) ++u;
+    return u;
+  };
+  // The images of the edges of q among the edges of p = q^T, and (p != q) the other way round.
+  // Direct scans: where edge e of q has the image u, the image of u is the first edge of q
+  // with the tuple of e, that is the first e that hits u; only the edges of p that no edge hits
+  // (repeated tuples, or a missing image) are looked for.
+  auto match_direct = [&](std::uint32_t q0, std::uint32_t q1, std::uint32_t p0, std::uint32_t p1, bool pair) {
+    std::uint32_t hit = 0;  // bit u - p0: edge u of p is the image of an edge of q
+    for (std::uint32_t e = q0; e < q1; ++e) {
+      const std::uint32_t u = find_image(e, p0, p1);
+      if (u == p1) return fail(e);
+      out.edge_image[e] = u;
+      const std::uint32_t bit = std::uint32_t(1) << (u - p0);
+      if (pair && !(hit & bit)) hit |= bit, out.edge_image[u] = e;
     }
+    for (std::uint32_t u = p0; pair && u < p1; ++u) {
+      if (hit >> (u - p0) & 1u) continue;
+      const std::uint32_t e = find_image(u, q0, q1);
+      if (e == q1) return fail(u);
+      out.edge_image[u] = e;
+    }
+    return true;
+  };
+  auto match_sorted = [&](std::uint32_t q0, std::uint32_t q1, std::uint32_t p0, std::uint32_t p1) {
     images.clear();
     edges.clear();
-    for (std::uint32_t e = q0; e < q1; ++e)
-      images.push_back(Key{static_cast<std::uint32_t>(inv[f.to[e]]), -f.dx[e], -f.dy[e], e});
-    for (std::uint32_t e = p0; e < p1; ++e) edges.push_back(Key{f.to[e], f.dx[e], f.dy[e], e});
+    for (std::uint32_t e = q0; e < q1; ++e) images.push_back(Key{image_of[f.target(e)], -f.dx[e], -f.dy[e], e});
+    for (std::uint32_t e = p0; e < p1; ++e) edges.push_back(Key{f.target(e), f.dx[e], f.dy[e], e});
     std::sort(images.begin(), images.end(), before);
     std::sort(edges.begin(), edges.end(), before_or_first);
     std::size_t j = 0;
     for (const Key& image : images) {
       while (j < edges.size() && before(edges[j], image)) ++j;
-      if (j == edges.size() || before(image, edges[j])) {
-        out.reason = no_image_reason(*f.machine, inv, f.id[image.edge]);
-        return false;
-      }
+      if (j == edges.size() || before(image, edges[j])) return fail(image.edge);
       out.edge_image[image.edge] = edges[j].edge;
     }
+    return true;
+  };
+  auto match = [&](std::uint32_t q, std::uint32_t p) {
+    const std::uint32_t q0 = f.out_begin[q], q1 = f.out_begin[q + 1], p0 = f.out_begin[p], p1 = f.out_begin[p + 1];
+    if (q1 - q0 <= kDirect && p1 - p0 <= kDirect) return match_direct(q0, q1, p0, p1, p != q);
+    return match_sorted(q0, q1, p0, p1) && (p == q || match_sorted(p0, p1, q0, q1));
+  };
+  const auto states = static_cast<std::uint32_t>(f.states);
+  for (std::uint32_t q = 0; q < states; ++q) {
+    if (q + kAhead < states) __builtin_prefetch(f.out_begin.data() + image_of[q + kAhead]);
+    if (q + kAhead / 2 < states) {
+      const std::uint32_t e = f.out_begin[image_of[q + kAhead / 2]];
+      __builtin_prefetch(f.head.data() + e);
+      __builtin_prefetch(f.dx.data() + e);
+      __builtin_prefetch(f.dy.data() + e);
+    }
+    const std::uint32_t p = image_of[q];
+    if (p < q) continue;  // the pair was checked at p
+    if (!match(q, p)) return false;
   }
   return true;
 }
