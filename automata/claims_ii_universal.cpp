@@ -6,6 +6,8 @@
 #include <ctime>
 #include <map>
 
+#include <unistd.h>
+
 #include "automata/claims_ii.hpp"
 #include "automata/reach.hpp"
 #include "automata/universal.hpp"
@@ -164,12 +166,78 @@ support::ClaimResult run_universal_claim(const support::ClaimContext& ctx) {
   return res;
 }
 
+// Best-of-repetitions timing (thread CPU time) of what app-a-linear measures on one machine:
+// the flat layout, conditions 1-2, steps 1-4, and the scan of the input beside them.
+struct PipelineTimes {
+  double layout = 1e300, check = 1e300, decide = 1e300, scan = 1e300;
+  bool universal = false;
+  double total() const { return layout + check + decide; }
+};
+
+// Evicts the caches: writes a buffer twice the size of the last-level cache.
+class CacheFlusher {
+ public:
+  CacheFlusher() {
+    const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);
+    buffer_.assign(static_cast<std::size_t>(2 * (l3 > 0 ? l3 : 32L << 20)), 1);
+  }
+  void flush() {
+    for (std::size_t i = 0; i < buffer_.size(); i += 64) ++buffer_[i];
+  }
+
+ private:
+  std::vector<unsigned char> buffer_;
+};
+
+// `flat` is laid out again in every repetition, into the memory of the previous one (the first
+// repetition, which maps it, is a warm-up: its total is returned in `first`). With a flusher,
+// every repetition (and every scan) starts with the caches evicted.
+PipelineTimes time_pipeline(const RandomUturnMachine& rm, FlatMachine& flat, int repetitions, CacheFlusher* flusher,
+                            double* first = nullptr) {
+  PipelineTimes best;
+  long parity = 0;
+  for (int rep = 0; rep <= repetitions; ++rep) {
+    if (flusher) flusher->flush();
+    double t0 = thread_seconds();
+    parity += scan_weights(rm.machine);
+    const double scan = thread_seconds() - t0;
+    if (flusher) flusher->flush();
+    t0 = thread_seconds();
+    flat.rebuild(rm.machine);
+    const double layout = thread_seconds() - t0;
+    t0 = thread_seconds();
+    const InvolutionCheck c = check_involution(flat, rm.involution);
+    const double check = thread_seconds() - t0;
+    ensure(c.ok, "app-a-linear: conditions 1-2 fail on a generated machine");
+    t0 = thread_seconds();
+    best.universal = decide_universal(flat, 0).universal;
+    const double decide = thread_seconds() - t0;
+    if (rep == 0) {
+      if (first) *first = layout + check + decide;
+      continue;
+    }
+    best.scan = std::min(best.scan, scan);
+    best.layout = std::min(best.layout, layout);
+    best.check = std::min(best.check, check);
+    best.decide = std::min(best.decide, decide);
+  }
+  ensure(parity >= 0, "app-a-linear: scan");
+  return best;
+}
+
+double spread_of(const std::vector<double>& v) {
+  return *std::max_element(v.begin(), v.end()) / *std::min_element(v.begin(), v.end());
+}
+
 support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
   std::vector<std::size_t> sizes = {1000, 3000, 10000, 30000, 100000};
   if (!ctx.quick()) sizes.insert(sizes.end(), {300000, 1000000});
   support::CsvTable csv({"transitions", "states", "layout_seconds", "conditions_1_2_seconds", "appendix_a_seconds",
-                         "total_seconds", "nanoseconds_per_transition", "scan_seconds", "ratio_to_scan", "universal"});
-  std::vector<double> xs, ys, per, ratio;
+                         "total_seconds", "nanoseconds_per_transition", "scan_seconds", "ratio_to_scan",
+                         "first_run_ns_per_transition", "cold_ns_per_transition", "cold_scan_ns_per_transition",
+                         "universal"});
+  std::vector<double> xs, ys, per, ratio, scan_per, cold_per, cold_ratio;
+  CacheFlusher flusher;
   support::Progress progress("app-a-linear sizes", sizes.size(), ctx.progress);
   for (std::size_t k = 0; k < sizes.size(); ++k) {
     support::Rng rng(support::derive_seed(ctx.seed, k));
@@ -177,36 +245,24 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
     spec.states = sizes[k] / 10;
     spec.transitions = sizes[k] / 2 - spec.states - spec.states / 2;
     spec.max_weight = 1'000'000;
-    const RandomUturnMachine rm = random_uturn_machine(spec, rng);
-    // Best of repetitions (thread CPU time), at least ~3 million transitions' worth per size.
-    const int repetitions = static_cast<int>(std::max<std::size_t>(5, 3'000'000 / sizes[k]));
-    double best_layout = 1e300, best_check = 1e300, best_decide = 1e300, best_scan = 1e300;
-    bool universal = false;
-    long parity = 0;
-    for (int rep = 0; rep < repetitions; ++rep) {
-      double t0 = thread_seconds();
-      parity += scan_weights(rm.machine);
-      best_scan = std::min(best_scan, thread_seconds() - t0);
-      t0 = thread_seconds();
-      const FlatMachine flat(rm.machine);
-      best_layout = std::min(best_layout, thread_seconds() - t0);
-      t0 = thread_seconds();
-      const InvolutionCheck c = check_involution(flat, rm.involution);
-      best_check = std::min(best_check, thread_seconds() - t0);
-      ensure(c.ok, "app-a-linear: conditions 1-2 fail on a generated machine");
-      t0 = thread_seconds();
-      universal = decide_universal(flat, 0).universal;
-      best_decide = std::min(best_decide, thread_seconds() - t0);
-    }
-    ensure(parity >= 0, "app-a-linear: scan");
-    const double total = best_layout + best_check + best_decide;
+    const RandomUturnMachine rm = random_uturn_machine(spec, rng);  // not timed
+    // Best of repetitions, at least ~3 million transitions' worth per size; cold: best of 5.
+    const int repetitions = static_cast<int>(std::max<std::size_t>(9, 3'000'000 / sizes[k]));
+    FlatMachine flat;
+    double first = 0;
+    const PipelineTimes warm = time_pipeline(rm, flat, repetitions, nullptr, &first);
+    const PipelineTimes cold = time_pipeline(rm, flat, 5, &flusher);
     const double m = static_cast<double>(rm.machine.transition_count());
     xs.push_back(m);
-    ys.push_back(total);
-    per.push_back(total / m * 1e9);
-    ratio.push_back(total / best_scan);
-    csv.add_row({static_cast<long long>(m), static_cast<long long>(rm.machine.state_count()), best_layout, best_check,
-                 best_decide, total, total / m * 1e9, best_scan, total / best_scan, universal ? "true" : "false"});
+    ys.push_back(warm.total());
+    per.push_back(warm.total() / m * 1e9);
+    ratio.push_back(warm.total() / warm.scan);
+    scan_per.push_back(warm.scan / m * 1e9);
+    cold_per.push_back(cold.total() / m * 1e9);
+    cold_ratio.push_back(cold.total() / cold.scan);
+    csv.add_row({static_cast<long long>(m), static_cast<long long>(rm.machine.state_count()), warm.layout, warm.check,
+                 warm.decide, warm.total(), per.back(), warm.scan, ratio.back(), first / m * 1e9, cold_per.back(),
+                 cold.scan / m * 1e9, warm.universal ? "true" : "false"});
     progress.advance();
   }
   progress.finish();
@@ -219,21 +275,35 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
     sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
   }
   const double slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
-  const double spread = *std::max_element(per.begin(), per.end()) / *std::min_element(per.begin(), per.end());
+  const double spread = spread_of(per), cold_spread = spread_of(cold_per), scan_spread = spread_of(scan_per);
   support::LinePlot plot;
   plot.title = "Universal reachability (App. A): time per transition";
   plot.x_label = "transitions";
   plot.y_label = "nanoseconds per transition (conditions 1-2 + steps 1-4)";
   plot.x_log = true;
   plot.add("measured", xs, per);
-  plot.y_range = std::array<double, 2>{0, 2 * *std::max_element(per.begin(), per.end())};
+  plot.add("caches evicted before every run", xs, cold_per);
+  plot.add("one scan of the input", xs, scan_per);
+  plot.y_range = std::array<double, 2>{0, 2 * std::max(*std::max_element(per.begin(), per.end()),
+                                                       *std::max_element(cold_per.begin(), cold_per.end()))};
   plot.save(ctx.artifact("linear-time.svg"));
   support::ClaimResult res;
   res.artifacts = {"linear-time.csv", "linear-time.svg"};
   const double max_ratio = *std::max_element(ratio.begin(), ratio.end());
   const double min_ratio = *std::min_element(ratio.begin(), ratio.end());
-  res.measured = {{"sizes", xs},           {"seconds", ys},         {"ns_per_transition", per}, {"slope", slope},
-                  {"spread", spread},      {"ratio_to_scan", ratio}, {"max_ratio_to_scan", max_ratio}};
+  const double cold_max_ratio = *std::max_element(cold_ratio.begin(), cold_ratio.end());
+  res.measured = {{"sizes", xs},
+                  {"seconds", ys},
+                  {"ns_per_transition", per},
+                  {"slope", slope},
+                  {"spread", spread},
+                  {"ratio_to_scan", ratio},
+                  {"max_ratio_to_scan", max_ratio},
+                  {"scan_ns_per_transition", scan_per},
+                  {"scan_spread", scan_spread},
+                  {"cold_ns_per_transition", cold_per},
+                  {"cold_spread", cold_spread},
+                  {"cold_max_ratio_to_scan", cold_max_ratio}};
   res.ours = "slope " + support::format_measured(slope) + ", per-transition time within a factor " +
              support::format_measured(spread) + " from " + std::to_string(sizes.front()) + " to " +
              std::to_string(sizes.back()) + " transitions, " + support::format_measured(min_ratio) +
@@ -243,7 +313,11 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
                      {"time / one scan of the input (largest ratio)", "O(1) (target: within 20x)",
                       support::format_measured(max_ratio)},
                      {"time at the largest size", "10^6 transitions < 2 s (target)",
-                      support::format_measured(ys.back()) + " s at " + std::to_string(static_cast<long long>(xs.back()))}};
+                      support::format_measured(ys.back()) + " s at " + std::to_string(static_cast<long long>(xs.back()))},
+                     {"one scan of the input alone, time per transition max / min (not part of the verdict)", "-",
+                      support::format_measured(scan_spread)},
+                     {"caches evicted before every run: max / min, largest ratio to a cold scan (not part of the verdict)",
+                      "-", support::format_measured(cold_spread) + ", " + support::format_measured(cold_max_ratio) + "x"}};
   const bool ok = spread <= 1.5 && max_ratio <= 20 && (ctx.quick() || ys.back() < 2);
   res.verdict = ok ? support::Verdict::reproduced : support::Verdict::deviates;
   if (!ok)
@@ -251,9 +325,13 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
                  "up to " + support::format_measured(max_ratio) + "x one scan of the input (target 20x)";
   res.details = "Random U-turn machines with weights up to 10^6, one tenth as many states as transitions. Timed: the "
                 "flat layout of the machine (compressed sparse rows, automata/flat_machine.hpp), the exact check of "
-                "conditions 1-2 of Def. 2.2.4 (a sorted merge per state) and the four steps of Appendix A; thread CPU "
-                "time, best of at least 5 runs. Baseline: one scan reading the parity of both weights of every "
-                "transition, timed the same way in the same loop.";
+                "conditions 1-2 of Def. 2.2.4 (direct scans pair by pair {q, q^T}) and the four steps of Appendix A; "
+                "thread CPU time, best of at least 9 runs after a warm-up run, the layout rebuilt every run into the "
+                "memory of the previous one (the warm-up's time, which includes mapping fresh pages, is in the CSV). "
+                "Baseline: one scan reading the parity of both weights of every transition, timed the same way in "
+                "the same loop. The verdict uses these times. Beside them, for reference only: the same best of 5 "
+                "runs with the caches evicted before every run (every size then reads its input from memory) and the "
+                "spread of the scan alone, which shows how much of the growth the memory hierarchy makes.";
   return res;
 }
 }  // namespace

@@ -44,7 +44,8 @@ struct FlatMachine {
   BigInt weight_y(std::uint32_t edge) const;
 
  private:
-  struct OutRecord {
+  // 28 bytes (weights at 4-byte alignment): the two-level sort moves less memory.
+  struct __attribute__((packed, aligned(4))) OutRecord {
     std::uint32_t from, head, id;
     std::int64_t dx, dy;
   };

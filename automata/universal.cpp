@@ -90,10 +90,9 @@ struct Coordinate {
   BigInt a;  // the shear (sheared only)
   bool a_odd = false;
 
-  unsigned odd(std::uint32_t e) const {
-    const unsigned p = f.parity(e);
-    return sheared ? ((p >> 1) ^ (a_odd & p)) & 1u : p & 1u;
-  }
+  unsigned odd(std::uint32_t e) const { return odd_of_parity(f.parity(e)); }
+  // From the parity bits p of an edge (bit 0: dx odd, bit 1: dy odd).
+  unsigned odd_of_parity(unsigned p) const { return sheared ? ((p >> 1) ^ (a_odd & p)) & 1u : p & 1u; }
   BigInt value(std::uint32_t e) const {
     if (!sheared) return f.weight_x(e);
     return f.weight_y(e) - a * f.weight_x(e);
@@ -124,7 +123,8 @@ DoubledSearch doubled_search(const FlatMachine& f, StateId q0, const Coordinate&
     if (h + kAhead / 2 < queue.size()) prefetch(head + begin[queue[h + kAhead / 2] >> 1]);
     const std::uint32_t v = queue[h], q = v >> 1, side = v & 1u;
     for (std::uint32_t e = begin[q], end = begin[q + 1]; e < end; ++e) {
-      const std::uint32_t u = 2 * (head[e] >> 2) + (side ^ w.odd(e));
+      const std::uint32_t packed = head[e];
+      const std::uint32_t u = 2 * (packed >> 2) + (side ^ w.odd_of_parity(packed & 3u));
       if (!s.seen.set(u)) continue;
       s.parent[u] = e;
       queue.push_back(u);

@@ -210,6 +210,8 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
   for (std::uint32_t q = 0; q < states; ++q) {
     if (q + kAhead < states) __builtin_prefetch(f.out_begin.data() + image_of[q + kAhead]);
     if (q + kAhead / 2 < states) {
+      for (std::uint32_t e = f.out_begin[q + kAhead / 2], end = f.out_begin[q + kAhead / 2 + 1]; e < end; ++e)
+        __builtin_prefetch(image_of.data() + f.target(e));
       const std::uint32_t e = f.out_begin[image_of[q + kAhead / 2]];
       __builtin_prefetch(f.head.data() + e);
       __builtin_prefetch(f.dx.data() + e);

@@ -5,6 +5,8 @@
 //   - AppendixABaseline: the implementation before the flat layout (bench/automata/
 //     app_a_baseline.cpp); BM_FlatVsBaseline times both and the scan in every iteration and
 //     reports `speedup` = baseline / flat and `ratio_to_scan` = flat / scan.
+//   - flat_v1: the flat layout before the two-level sort (bench/automata/app_a_flat_v1.cpp);
+//     BM_FlatVsBaseline times it too and reports `speedup_vs_v1` = v1 / flat.
 //   - NineQueries: the 9 reachability queries of §2.2 with the smt engine, at small sizes;
 //     its counter `appendix_a_ms` is App. A on the same machine, `ratio` = queries / App. A.
 #include <benchmark/benchmark.h>
@@ -15,6 +17,7 @@
 #include "automata/flat_machine.hpp"
 #include "automata/reach.hpp"
 #include "bench/automata/app_a_baseline.hpp"
+#include "bench/automata/app_a_flat_v1.hpp"
 #include "automata/universal.hpp"
 #include "automata/uturn_random.hpp"
 
@@ -83,17 +86,20 @@ BENCHMARK(BM_AppendixABaseline)->RangeMultiplier(10)->Range(1000, 1000000)->Unit
 // the same moments of a possibly loaded machine.
 void BM_FlatVsBaseline(benchmark::State& state) {
   const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
-  double flat = 0, old = 0, scan = 0;
+  double flat = 0, v1 = 0, old = 0, scan = 0;
   for (auto _ : state) {
     flat += seconds_of([&] { return appendix_a(rm); });
+    v1 += seconds_of([&] { return flat_v1::appendix_a(rm.machine, rm.involution); });
     old += seconds_of([&] { return appendix_a_baseline(rm); });
     scan += scan_seconds(rm.machine);
   }
   const double n = static_cast<double>(rm.machine.transition_count()) * static_cast<double>(state.iterations());
   state.counters["flat_ns_per_transition"] = flat / n * 1e9;
+  state.counters["v1_ns_per_transition"] = v1 / n * 1e9;
   state.counters["baseline_ns_per_transition"] = old / n * 1e9;
   state.counters["scan_ns_per_transition"] = scan / n * 1e9;
   state.counters["speedup"] = old / flat;
+  state.counters["speedup_vs_v1"] = v1 / flat;
   state.counters["ratio_to_scan"] = flat / scan;
 }
 BENCHMARK(BM_FlatVsBaseline)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
