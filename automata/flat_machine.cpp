@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include <unistd.h>
+
 #include "support/error.hpp"
 
 namespace footlab::automata {
@@ -23,6 +25,22 @@ inline std::int64_t small_value(mpz_srcptr z, bool& fits) {
   return size > 0 ? v : -v;
 }
 
+// Up to how many edges the direct placement (one pass, writes at one place per state) beats
+// the two-level sort: while the final arrays fit in a quarter of the last-level cache (measured
+// on a 32 MB L3: direct is faster up to 3*10^5 edges, the two-level sort from 10^6 on).
+}  // namespace
+
+std::size_t FlatMachine::direct_limit() {
+  static const std::size_t limit = [] {
+    const long cache = sysconf(_SC_LEVEL3_CACHE_SIZE);
+    const std::size_t bytes = cache > 0 ? static_cast<std::size_t>(cache) : std::size_t(8) << 20;
+    return bytes / 4 / (sizeof(std::uint32_t) * 2 + sizeof(std::int64_t) * 2);
+  }();
+  return limit;
+}
+
+namespace {
+
 // log2 of the states per window: about kWindowEdges edges per window on average.
 unsigned window_shift(std::size_t states, std::size_t edges) {
   const std::size_t per_window = std::max<std::size_t>(1, kWindowEdges * states / std::max<std::size_t>(edges, 1));
@@ -40,7 +58,7 @@ FlatMachine::FlatMachine(const Machine& m) {
   std::vector<InRecord>().swap(in_scratch_);
 }
 
-void FlatMachine::rebuild(const Machine& m) {
+void FlatMachine::rebuild(const Machine& m, std::size_t direct_edges) {
   machine = &m;
   states = m.state_count();
   const auto& ts = m.transitions();
@@ -96,7 +114,7 @@ void FlatMachine::rebuild(const Machine& m) {
   const unsigned shift = window_shift(states, n);
   const std::size_t windows = states == 0 ? 0 : ((states - 1) >> shift) + 1;
   reset_cursors();
-  if (windows <= 1) {
+  if (windows <= 1 || n <= direct_edges) {
     read([&](std::uint32_t from, std::uint32_t to, std::uint32_t packed, std::uint32_t t, std::int64_t x,
              std::int64_t y) {
       place(from, packed, t, x, y);

@@ -8,7 +8,8 @@
 // one pass counts the degrees; one pass over the machine (the only one that follows GMP's limb
 // pointers) scatters the edges into windows of consecutive source states, a window's edges
 // (about kWindowEdges of them) staying in the L2 cache; one pass per window places them at
-// their final positions. A machine that fits one window is placed directly in the pass over it.
+// their final positions. A machine that fits one window, or whose arrays fit in a quarter of the
+// last-level cache, is placed directly in the pass over it.
 #include <cstdint>
 #include <vector>
 
@@ -17,11 +18,16 @@
 namespace footlab::automata {
 
 struct FlatMachine {
+  // Up to this many edges the layout is placed directly, in one pass over the machine: while
+  // its arrays fit in a quarter of the last-level cache.
+  static std::size_t direct_limit();
+
   FlatMachine() = default;
   explicit FlatMachine(const Machine& machine);
   // Lays out `machine` again, reusing the arrays (and the sort's scratch buffers) of the
   // previous layout: repeated timings pay for the algorithm, not for mapping fresh pages.
-  void rebuild(const Machine& machine);
+  // Machines of up to `direct_edges` transitions (or of one window) are placed directly.
+  void rebuild(const Machine& machine, std::size_t direct_edges = direct_limit());
 
   const Machine* machine = nullptr;
   std::size_t states = 0;

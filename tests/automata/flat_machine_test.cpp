@@ -1,5 +1,5 @@
-// The flat layout of automata/flat_machine.hpp against a reference built by a stable sort of
-// the transition ids, on machines that take the one-window path and the two-level path; and
+// The flat layout of automata/flat_machine.hpp against a reference that groups the transition
+// ids by state, on machines that take the direct path and the two-level path; and
 // conditions 1-2 checked on it (pairwise direct scans) against the hash index of uturn.hpp.
 #include <gtest/gtest.h>
 
@@ -13,13 +13,13 @@
 namespace footlab::automata {
 namespace {
 
-// The edges of each state in transition order, by a stable sort of the ids on `key`.
+// The edges of each state in transition order: the ids grouped by source (or target) state.
 std::vector<TransitionId> sorted_ids(const Machine& m, bool by_target) {
-  std::vector<TransitionId> ids(m.transition_count());
-  std::iota(ids.begin(), ids.end(), TransitionId{0});
-  std::stable_sort(ids.begin(), ids.end(), [&](TransitionId a, TransitionId b) {
-    return by_target ? m.transition(a).to < m.transition(b).to : m.transition(a).from < m.transition(b).from;
-  });
+  std::vector<std::vector<TransitionId>> by_state(m.state_count());
+  for (TransitionId t = 0; t < m.transition_count(); ++t)
+    by_state[by_target ? m.transition(t).to : m.transition(t).from].push_back(t);
+  std::vector<TransitionId> ids;
+  for (const auto& list : by_state) ids.insert(ids.end(), list.begin(), list.end());
   return ids;
 }
 
@@ -27,29 +27,41 @@ void expect_layout(const Machine& m, const FlatMachine& f) {
   ASSERT_EQ(f.states, m.state_count());
   ASSERT_EQ(f.edges(), m.transition_count());
   const std::vector<TransitionId> out = sorted_ids(m, false), in = sorted_ids(m, true);
+  const BigInt limit = BigInt(1) << 62;
   bool small = true;
-  for (const Transition& t : m.transitions())
-    small = small && abs(t.dx) < BigInt(1) << 62 && abs(t.dy) < BigInt(1) << 62;
+  for (const Transition& t : m.transitions()) small = small && abs(t.dx) < limit && abs(t.dy) < limit;
   EXPECT_EQ(f.small, small);
+  // Edge by edge: the expected and the laid-out id, source, target, parities, weights, and
+  // source of the reverse adjacency.
+  std::vector<std::size_t> id(f.edges()), from(f.edges()), to(f.edges()), parity(f.edges()), in_from(f.edges());
+  std::vector<std::size_t> got_id(f.edges()), got_from(f.edges()), got_to(f.edges()), got_parity(f.edges()),
+      got_in_from(f.edges());
+  std::vector<BigInt> dx(f.edges()), dy(f.edges()), got_dx(f.edges()), got_dy(f.edges());
   for (std::uint32_t e = 0; e < f.edges(); ++e) {
     const Transition& t = m.transition(out[e]);
-    ASSERT_EQ(f.id[e], out[e]) << "edge " << e;
-    ASSERT_EQ(f.from(e), t.from);
-    ASSERT_EQ(f.target(e), t.to);
-    ASSERT_EQ(f.parity(e), (mpz_odd_p(t.dx.get_mpz_t()) ? 1u : 0u) | (mpz_odd_p(t.dy.get_mpz_t()) ? 2u : 0u));
-    ASSERT_EQ(f.weight_x(e), t.dx);
-    ASSERT_EQ(f.weight_y(e), t.dy);
-    ASSERT_EQ(f.in_from[e], m.transition(in[e]).from);
+    id[e] = out[e], got_id[e] = f.id[e];
+    from[e] = t.from, got_from[e] = f.from(e);
+    to[e] = t.to, got_to[e] = f.target(e);
+    parity[e] = (mpz_odd_p(t.dx.get_mpz_t()) ? 1u : 0u) | (mpz_odd_p(t.dy.get_mpz_t()) ? 2u : 0u);
+    got_parity[e] = f.parity(e);
+    dx[e] = t.dx, got_dx[e] = f.weight_x(e);
+    dy[e] = t.dy, got_dy[e] = f.weight_y(e);
+    in_from[e] = m.transition(in[e]).from, got_in_from[e] = f.in_from[e];
   }
+  EXPECT_EQ(got_id, id);
+  EXPECT_EQ(got_from, from);
+  EXPECT_EQ(got_to, to);
+  EXPECT_EQ(got_parity, parity);
+  EXPECT_EQ(got_dx, dx);
+  EXPECT_EQ(got_dy, dy);
+  EXPECT_EQ(got_in_from, in_from);
   // The first edge of q: the number of transitions from (into) states below q.
   std::vector<std::size_t> out_count(m.state_count() + 1, 0), in_count(m.state_count() + 1, 0);
   for (const Transition& t : m.transitions()) ++out_count[t.from + 1], ++in_count[t.to + 1];
   std::partial_sum(out_count.begin(), out_count.end(), out_count.begin());
   std::partial_sum(in_count.begin(), in_count.end(), in_count.begin());
-  for (StateId q = 0; q <= m.state_count(); ++q) {
-    ASSERT_EQ(f.out_begin[q], out_count[q]) << "state " << q;
-    ASSERT_EQ(f.in_begin[q], in_count[q]) << "state " << q;
-  }
+  EXPECT_EQ(std::vector<std::size_t>(f.out_begin.begin(), f.out_begin.end()), out_count);
+  EXPECT_EQ(std::vector<std::size_t>(f.in_begin.begin(), f.in_begin.end()), in_count);
 }
 
 RandomUturnMachine random_machine(std::size_t states, std::size_t transitions, std::int64_t max_weight,
@@ -62,15 +74,26 @@ RandomUturnMachine random_machine(std::size_t states, std::size_t transitions, s
   return random_uturn_machine(spec, rng);
 }
 
-TEST(FlatMachine, OneWindowLayoutIsTheStableSortBySource) {
+TEST(FlatMachine, OneWindowLayoutGroupsTheEdgesBySource) {
   const RandomUturnMachine rm = random_machine(40, 300, 5, 1);
   expect_layout(rm.machine, FlatMachine(rm.machine));
 }
 
-TEST(FlatMachine, TwoLevelLayoutIsTheStableSortBySource) {
-  // About 40k edges over 3000 states: several windows of states.
+// The layout by the two-level sort (what machines above FlatMachine::direct_limit() get).
+FlatMachine two_level(const Machine& m) {
+  FlatMachine f;
+  f.rebuild(m, 0);
+  return f;
+}
+
+TEST(FlatMachine, TwoLevelLayoutGroupsTheEdgesBySource) {
+  // About 14 edges a state: a dozen windows of states.
   const RandomUturnMachine rm = random_machine(3000, 20000, 1'000'000, 2);
-  ASSERT_GT(rm.machine.transition_count(), 30000u);
+  expect_layout(rm.machine, two_level(rm.machine));
+}
+
+TEST(FlatMachine, DirectLayoutOfSeveralWindowsGroupsTheEdgesBySource) {
+  const RandomUturnMachine rm = random_machine(3000, 20000, 1'000'000, 2);
   expect_layout(rm.machine, FlatMachine(rm.machine));
 }
 
@@ -85,22 +108,26 @@ TEST(FlatMachine, SkewedDegreesAndIsolatedStates) {
   for (int i = 0; i < 30000; ++i) m.add_transition(i % 7 == 0 ? 4999 : 17, i % 11 - 5, i % 3, (i * 7919) % 5000);
   for (int i = 0; i < 5000; i += 97) m.add_transition(i, -i, i, 0);
   expect_layout(m, FlatMachine(m));
+  expect_layout(m, two_level(m));
 }
 
 TEST(FlatMachine, BigWeightsKeepTheMachineAsTheirStore) {
   RandomUturnMachine rm = random_machine(3000, 20000, 1000, 3);
   rm.machine.add_transition(5, BigInt(1) << 62, -(BigInt(1) << 70), 6);
   expect_layout(rm.machine, FlatMachine(rm.machine));
+  expect_layout(rm.machine, two_level(rm.machine));
 }
 
 TEST(FlatMachine, RebuildReusesTheLayoutForAnotherMachine) {
   const RandomUturnMachine large = random_machine(3000, 20000, 1'000'000, 4), small = random_machine(30, 50, 3, 5);
   FlatMachine f;
-  f.rebuild(large.machine);
+  f.rebuild(large.machine, 0);
   expect_layout(large.machine, f);
   f.rebuild(small.machine);
   expect_layout(small.machine, f);
   f.rebuild(large.machine);
+  expect_layout(large.machine, f);
+  f.rebuild(large.machine, 0);
   expect_layout(large.machine, f);
 }
 
