@@ -189,14 +189,14 @@ class CacheFlusher {
   std::vector<unsigned char> buffer_;
 };
 
-// `flat` is laid out again in every repetition, into the memory of the previous one (the first
-// repetition, which maps it, is a warm-up: its total is returned in `first`). With a flusher,
-// every repetition (and every scan) starts with the caches evicted.
+// `flat` is laid out again in every repetition, into the memory of the previous one. With
+// `first`, a first repetition (which maps that memory) is a warm-up, its total returned there.
+// With a flusher, every repetition (and every scan) starts with the caches evicted.
 PipelineTimes time_pipeline(const RandomUturnMachine& rm, FlatMachine& flat, int repetitions, CacheFlusher* flusher,
                             double* first = nullptr) {
   PipelineTimes best;
   long parity = 0;
-  for (int rep = 0; rep <= repetitions; ++rep) {
+  for (int rep = first ? 0 : 1; rep <= repetitions; ++rep) {
     if (flusher) flusher->flush();
     double t0 = thread_seconds();
     parity += scan_weights(rm.machine);
@@ -213,7 +213,7 @@ PipelineTimes time_pipeline(const RandomUturnMachine& rm, FlatMachine& flat, int
     best.universal = decide_universal(flat, 0).universal;
     const double decide = thread_seconds() - t0;
     if (rep == 0) {
-      if (first) *first = layout + check + decide;
+      *first = layout + check + decide;
       continue;
     }
     best.scan = std::min(best.scan, scan);
@@ -246,12 +246,13 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
     spec.transitions = sizes[k] / 2 - spec.states - spec.states / 2;
     spec.max_weight = 1'000'000;
     const RandomUturnMachine rm = random_uturn_machine(spec, rng);  // not timed
-    // Best of repetitions, at least ~3 million transitions' worth per size; cold: best of 5.
+    // Best of repetitions, at least ~3 million transitions' worth per size; cold: best of 3,
+    // in the memory the warm runs mapped.
     const int repetitions = static_cast<int>(std::max<std::size_t>(9, 3'000'000 / sizes[k]));
     FlatMachine flat;
     double first = 0;
     const PipelineTimes warm = time_pipeline(rm, flat, repetitions, nullptr, &first);
-    const PipelineTimes cold = time_pipeline(rm, flat, 5, &flusher);
+    const PipelineTimes cold = time_pipeline(rm, flat, 3, &flusher);
     const double m = static_cast<double>(rm.machine.transition_count());
     xs.push_back(m);
     ys.push_back(warm.total());
@@ -329,7 +330,7 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
                 "thread CPU time, best of at least 9 runs after a warm-up run, the layout rebuilt every run into the "
                 "memory of the previous one (the warm-up's time, which includes mapping fresh pages, is in the CSV). "
                 "Baseline: one scan reading the parity of both weights of every transition, timed the same way in "
-                "the same loop. The verdict uses these times. Beside them, for reference only: the same best of 5 "
+                "the same loop. The verdict uses these times. Beside them, for reference only: the same best of 3 "
                 "runs with the caches evicted before every run (every size then reads its input from memory) and the "
                 "spread of the scan alone, which shows how much of the growth the memory hierarchy makes.";
   return res;
