@@ -26,15 +26,16 @@ inline std::int64_t small_value(mpz_srcptr z, bool& fits) {
 }
 
 // Up to how many edges the direct placement (one pass, writes at one place per state) beats
-// the two-level sort: while the final arrays fit in a quarter of the last-level cache (measured
-// on a 32 MB L3: direct is faster up to 3*10^5 edges, the two-level sort from 10^6 on).
+// the two-level sort: while the final arrays fit in an eighth of the last-level cache, which
+// other processes share (measured on a 32 MB L3 under load: direct is faster at 10^5 edges,
+// the two-level sort from 3*10^5 on).
 }  // namespace
 
 std::size_t FlatMachine::direct_limit() {
   static const std::size_t limit = [] {
     const long cache = sysconf(_SC_LEVEL3_CACHE_SIZE);
     const std::size_t bytes = cache > 0 ? static_cast<std::size_t>(cache) : std::size_t(8) << 20;
-    return bytes / 4 / (sizeof(std::uint32_t) * 2 + sizeof(std::int64_t) * 2);
+    return bytes / 8 / (sizeof(std::uint32_t) * 2 + sizeof(std::int64_t) * 2);
   }();
   return limit;
 }

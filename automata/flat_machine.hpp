@@ -8,7 +8,7 @@
 // one pass counts the degrees; one pass over the machine (the only one that follows GMP's limb
 // pointers) scatters the edges into windows of consecutive source states, a window's edges
 // (about kWindowEdges of them) staying in the L2 cache; one pass per window places them at
-// their final positions. A machine that fits one window, or whose arrays fit in a quarter of the
+// their final positions. A machine that fits one window, or whose arrays fit in an eighth of the
 // last-level cache, is placed directly in the pass over it.
 #include <cstdint>
 #include <vector>
@@ -19,7 +19,7 @@ namespace footlab::automata {
 
 struct FlatMachine {
   // Up to this many edges the layout is placed directly, in one pass over the machine: while
-  // its arrays fit in a quarter of the last-level cache.
+  // its arrays fit in an eighth of the last-level cache.
   static std::size_t direct_limit();
 
   FlatMachine() = default;
