@@ -24,13 +24,12 @@ inline std::int64_t small_value(mpz_srcptr z, bool& fits) {
   const auto v = static_cast<std::int64_t>(limb & ((mp_limb_t(1) << 62) - 1));
   return size > 0 ? v : -v;
 }
+}  // namespace
 
 // Up to how many edges the direct placement (one pass, writes at one place per state) beats
 // the two-level sort: while the final arrays fit in an eighth of the last-level cache, which
 // other processes share (measured on a 32 MB L3 under load: direct is faster at 10^5 edges,
 // the two-level sort from 3*10^5 on).
-}  // namespace
-
 std::size_t FlatMachine::direct_limit() {
   static const std::size_t limit = [] {
     const long cache = sysconf(_SC_LEVEL3_CACHE_SIZE);
@@ -41,7 +40,6 @@ std::size_t FlatMachine::direct_limit() {
 }
 
 namespace {
-
 // log2 of the states per window: about kWindowEdges edges per window on average.
 unsigned window_shift(std::size_t states, std::size_t edges) {
   const std::size_t per_window = std::max<std::size_t>(1, kWindowEdges * states / std::max<std::size_t>(edges, 1));
