@@ -6,8 +6,6 @@
 #include <ctime>
 #include <map>
 
-#include <unistd.h>
-
 #include "automata/claims_ii.hpp"
 #include "automata/reach.hpp"
 #include "automata/universal.hpp"
@@ -174,13 +172,11 @@ struct PipelineTimes {
   double total() const { return layout + check + decide; }
 };
 
-// Evicts the caches: writes a buffer twice the size of the last-level cache.
+// Evicts the caches: writes a 64 MB buffer, twice the L3 of the reference machine (sysconf
+// reports 256 MB there, lscpu 32 MB: the size is not asked).
 class CacheFlusher {
  public:
-  CacheFlusher() {
-    const long l3 = sysconf(_SC_LEVEL3_CACHE_SIZE);
-    buffer_.assign(static_cast<std::size_t>(2 * (l3 > 0 ? l3 : 32L << 20)), 1);
-  }
+  CacheFlusher() : buffer_(std::size_t(64) << 20, 1) {}
   void flush() {
     for (std::size_t i = 0; i < buffer_.size(); i += 64) ++buffer_[i];
   }

@@ -3,14 +3,12 @@
 #include <algorithm>
 #include <limits>
 
-#include <unistd.h>
-
 #include "support/error.hpp"
 
 namespace footlab::automata {
 
 namespace {
-// Edges per window of the second level of the sort: the window's final arrays (4 + 4 + 8 + 8
+// Edges per window of the second level of the sort: the window's final arrays (4 + 4 + 16
 // bytes per edge) stay within half of a 512 kB L2 cache.
 constexpr std::size_t kWindowEdges = 8192;
 
@@ -27,17 +25,11 @@ inline std::int64_t small_value(mpz_srcptr z, bool& fits) {
 }  // namespace
 
 // Up to how many edges the direct placement (one pass, writes at one place per state) beats
-// the two-level sort: while the final arrays fit in an eighth of the last-level cache, which
-// other processes share (measured on a 32 MB L3 under load: direct is faster at 10^5 edges,
-// the two-level sort from 3*10^5 on).
-std::size_t FlatMachine::direct_limit() {
-  static const std::size_t limit = [] {
-    const long cache = sysconf(_SC_LEVEL3_CACHE_SIZE);
-    const std::size_t bytes = cache > 0 ? static_cast<std::size_t>(cache) : std::size_t(8) << 20;
-    return bytes / 8 / (sizeof(std::uint32_t) * 2 + sizeof(std::int64_t) * 2);
-  }();
-  return limit;
-}
+// the two-level sort: while the final arrays (3 MB) stay well inside the L3 cache that other
+// processes share. Measured on the reference machine (32 MB L3, loaded): direct is faster at
+// 10^5 edges, the two-level sort from 3*10^5 on. (sysconf reports a 256 MB L3 on this VM, so
+// the cache size is not asked.)
+std::size_t FlatMachine::direct_limit() { return std::size_t(1) << 17; }
 
 namespace {
 // log2 of the states per window: about kWindowEdges edges per window on average.
@@ -77,8 +69,7 @@ void FlatMachine::rebuild(const Machine& m, std::size_t direct_edges) {
   }
   head.resize(n);
   id.resize(n);
-  dx.resize(n);
-  dy.resize(n);
+  weights.resize(n);
   in_from.resize(n);
   small = true;
   // Second level: the next free edge of every state (forward and reverse).
@@ -91,8 +82,7 @@ void FlatMachine::rebuild(const Machine& m, std::size_t direct_edges) {
     const std::uint32_t e = cursor_[from]++;
     head[e] = packed;
     id[e] = t;
-    dx[e] = x;
-    dy[e] = y;
+    weights[e] = Weights{x, y};
   };
   auto place_in = [&](std::uint32_t to, std::uint32_t from) { in_from[cursor_[states + to]++] = from; };
   // The pass over the machine: source, packed target and parities, id, weights.
@@ -139,8 +129,7 @@ void FlatMachine::rebuild(const Machine& m, std::size_t direct_edges) {
     for (const InRecord& r : in_scratch_) place_in(r.to, r.from);
   }
   if (!small) {
-    std::vector<std::int64_t>().swap(dx);
-    std::vector<std::int64_t>().swap(dy);
+    std::vector<Weights>().swap(weights);
   }
 }
 
@@ -149,11 +138,11 @@ StateId FlatMachine::from(std::uint32_t edge) const {
 }
 
 BigInt FlatMachine::weight_x(std::uint32_t e) const {
-  return small ? BigInt(static_cast<long>(dx[e])) : machine->transition(id[e]).dx;
+  return small ? BigInt(static_cast<long>(weights[e].dx)) : machine->transition(id[e]).dx;
 }
 
 BigInt FlatMachine::weight_y(std::uint32_t e) const {
-  return small ? BigInt(static_cast<long>(dy[e])) : machine->transition(id[e]).dy;
+  return small ? BigInt(static_cast<long>(weights[e].dy)) : machine->transition(id[e]).dy;
 }
 
 long scan_weights(const Machine& m) {

@@ -8,8 +8,8 @@
 // one pass counts the degrees; one pass over the machine (the only one that follows GMP's limb
 // pointers) scatters the edges into windows of consecutive source states, a window's edges
 // (about kWindowEdges of them) staying in the L2 cache; one pass per window places them at
-// their final positions. A machine that fits one window, or whose arrays fit in an eighth of the
-// last-level cache, is placed directly in the pass over it.
+// their final positions. A machine that fits one window, or of at most direct_limit()
+// transitions (whose arrays stay in the L3 cache), is placed directly in the pass over it.
 #include <cstdint>
 #include <vector>
 
@@ -18,8 +18,7 @@
 namespace footlab::automata {
 
 struct FlatMachine {
-  // Up to this many edges the layout is placed directly, in one pass over the machine: while
-  // its arrays fit in an eighth of the last-level cache.
+  // Up to this many edges (2^17) the layout is placed directly, in one pass over the machine.
   static std::size_t direct_limit();
 
   FlatMachine() = default;
@@ -34,10 +33,13 @@ struct FlatMachine {
   // Edge e in [out_begin[q], out_begin[q + 1]) is the transition id[e] from q, to target(e);
   // the edges of a state keep the order of the transitions.
   std::vector<std::uint32_t> out_begin, head, id;
-  // Every weight fits in 62 bits: then dx[e], dy[e] hold them (otherwise they are empty and the
-  // weights are read from the machine).
+  // Every weight fits in 62 bits: then weights[e] holds them, both in one cache line (otherwise
+  // it is empty and the weights are read from the machine).
   bool small = true;
-  std::vector<std::int64_t> dx, dy;
+  struct Weights {
+    std::int64_t dx, dy;
+  };
+  std::vector<Weights> weights;
   // Reverse adjacency: the sources of the transitions into q, [in_begin[q], in_begin[q + 1]).
   std::vector<std::uint32_t> in_begin, in_from;
 

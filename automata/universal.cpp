@@ -179,8 +179,9 @@ class Divisibility {
   }
   bool divides(std::uint32_t e) const {
     if (fast_) {
-      const __int128 v = w_.sheared ? static_cast<__int128>(w_.f.dy[e]) - static_cast<__int128>(a_mod_) * w_.f.dx[e]
-                                    : static_cast<__int128>(w_.f.dx[e]);
+      const FlatMachine::Weights& wt = w_.f.weights[e];
+      const __int128 v = w_.sheared ? static_cast<__int128>(wt.dy) - static_cast<__int128>(a_mod_) * wt.dx
+                                    : static_cast<__int128>(wt.dx);
       return v % gs_ == 0;
     }
     const BigInt v = w_.value(e);

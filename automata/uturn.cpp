@@ -160,9 +160,9 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
   // of q (p1 if none).
   auto find_image = [&](std::uint32_t e, std::uint32_t p0, std::uint32_t p1) {
     const std::uint32_t to = image_of[f.target(e)];
-    const std::int64_t dx = -f.dx[e], dy = -f.dy[e];
+    const std::int64_t dx = -f.weights[e].dx, dy = -f.weights[e].dy;
     std::uint32_t u = p0;
-    while (u < p1 && !(f.target(u) == to && f.dx[u] == dx && f.dy[u] == dy)) ++u;
+    while (u < p1 && !(f.target(u) == to && f.weights[u].dx == dx && f.weights[u].dy == dy)) ++u;
     return u;
   };
   // The images of the edges of q among the edges of p = q^T, and (p != q) the other way round.
@@ -189,8 +189,8 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
   auto match_sorted = [&](std::uint32_t q0, std::uint32_t q1, std::uint32_t p0, std::uint32_t p1) {
     images.clear();
     edges.clear();
-    for (std::uint32_t e = q0; e < q1; ++e) images.push_back(Key{image_of[f.target(e)], -f.dx[e], -f.dy[e], e});
-    for (std::uint32_t e = p0; e < p1; ++e) edges.push_back(Key{f.target(e), f.dx[e], f.dy[e], e});
+    for (std::uint32_t e = q0; e < q1; ++e) images.push_back(Key{image_of[f.target(e)], -f.weights[e].dx, -f.weights[e].dy, e});
+    for (std::uint32_t e = p0; e < p1; ++e) edges.push_back(Key{f.target(e), f.weights[e].dx, f.weights[e].dy, e});
     std::sort(images.begin(), images.end(), before);
     std::sort(edges.begin(), edges.end(), before_or_first);
     std::size_t j = 0;
@@ -214,8 +214,7 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
         __builtin_prefetch(image_of.data() + f.target(e));
       const std::uint32_t e = f.out_begin[image_of[q + kAhead / 2]];
       __builtin_prefetch(f.head.data() + e);
-      __builtin_prefetch(f.dx.data() + e);
-      __builtin_prefetch(f.dy.data() + e);
+      __builtin_prefetch(f.weights.data() + e);
     }
     const std::uint32_t p = image_of[q];
     if (p < q) continue;  // the pair was checked at p
