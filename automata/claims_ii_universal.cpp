@@ -185,18 +185,18 @@ class CacheFlusher {
   std::vector<unsigned char> buffer_;
 };
 
-// `flat` is laid out again in every repetition, into the memory of the previous one. With
-// `first`, a first repetition (which maps that memory) is a warm-up, its total returned there.
-// With a flusher, every repetition (and every scan) starts with the caches evicted.
-PipelineTimes time_pipeline(const RandomUturnMachine& rm, FlatMachine& flat, int repetitions, CacheFlusher* flusher,
-                            double* first = nullptr) {
-  PipelineTimes best;
+// `runs` runs of the pipeline on `rm`, the best times kept in `best`; `flat` is laid out again
+// in every run, into the memory of the previous one. With a flusher, every run (and every
+// scan) starts with the caches evicted. Returns the total time of the last run.
+double time_runs(const RandomUturnMachine& rm, FlatMachine& flat, int runs, CacheFlusher* flusher,
+                 PipelineTimes& best) {
   long parity = 0;
-  for (int rep = first ? 0 : 1; rep <= repetitions; ++rep) {
+  double total = 0;
+  for (int run = 0; run < runs; ++run) {
     if (flusher) flusher->flush();
     double t0 = thread_seconds();
     parity += scan_weights(rm.machine);
-    const double scan = thread_seconds() - t0;
+    best.scan = std::min(best.scan, thread_seconds() - t0);
     if (flusher) flusher->flush();
     t0 = thread_seconds();
     flat.rebuild(rm.machine);
@@ -208,17 +208,13 @@ PipelineTimes time_pipeline(const RandomUturnMachine& rm, FlatMachine& flat, int
     t0 = thread_seconds();
     best.universal = decide_universal(flat, 0).universal;
     const double decide = thread_seconds() - t0;
-    if (rep == 0) {
-      *first = layout + check + decide;
-      continue;
-    }
-    best.scan = std::min(best.scan, scan);
     best.layout = std::min(best.layout, layout);
     best.check = std::min(best.check, check);
     best.decide = std::min(best.decide, decide);
+    total = layout + check + decide;
   }
   ensure(parity >= 0, "app-a-linear: scan");
-  return best;
+  return total;
 }
 
 double spread_of(const std::vector<double>& v) {
@@ -233,23 +229,40 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
                          "first_run_ns_per_transition", "cold_ns_per_transition", "cold_scan_ns_per_transition",
                          "universal"});
   std::vector<double> xs, ys, per, ratio, scan_per, cold_per, cold_ratio;
+  struct Size {
+    RandomUturnMachine rm;
+    FlatMachine flat;
+    int runs = 0;
+    double first = 0;
+    PipelineTimes warm, cold;
+  };
+  // The runs of every size interleaved in rounds, so that a busy spell of a shared machine falls
+  // on every size alike; in each size at least ~3 million transitions' worth of runs (and 9).
+  constexpr int kRounds = 9;
+  std::vector<Size> items(sizes.size());
   CacheFlusher flusher;
-  support::Progress progress("app-a-linear sizes", sizes.size(), ctx.progress);
+  support::Progress progress("app-a-linear rounds", kRounds + 2, ctx.progress);
   for (std::size_t k = 0; k < sizes.size(); ++k) {
     support::Rng rng(support::derive_seed(ctx.seed, k));
     RandomUturnSpec spec;
     spec.states = sizes[k] / 10;
     spec.transitions = sizes[k] / 2 - spec.states - spec.states / 2;
     spec.max_weight = 1'000'000;
-    const RandomUturnMachine rm = random_uturn_machine(spec, rng);  // not timed
-    // Best of repetitions, at least ~3 million transitions' worth per size; cold: best of 3,
-    // in the memory the warm runs mapped.
-    const int repetitions = static_cast<int>(std::max<std::size_t>(9, 3'000'000 / sizes[k]));
-    FlatMachine flat;
-    double first = 0;
-    const PipelineTimes warm = time_pipeline(rm, flat, repetitions, nullptr, &first);
-    const PipelineTimes cold = time_pipeline(rm, flat, 3, &flusher);
-    const double m = static_cast<double>(rm.machine.transition_count());
+    items[k].rm = random_uturn_machine(spec, rng);  // not timed
+    items[k].runs = static_cast<int>(std::max<std::size_t>(1, 3'000'000 / sizes[k] / kRounds));
+    PipelineTimes ignored;
+    items[k].first = time_runs(items[k].rm, items[k].flat, 1, nullptr, ignored);  // warm-up: maps the memory
+  }
+  progress.advance();
+  for (int round = 0; round < kRounds; ++round, progress.advance())
+    for (Size& item : items) time_runs(item.rm, item.flat, item.runs, nullptr, item.warm);
+  // Cold: best of 3, in the memory the warm runs mapped.
+  for (Size& item : items) time_runs(item.rm, item.flat, 3, &flusher, item.cold);
+  progress.advance();
+  for (const Size& item : items) {
+    const PipelineTimes& warm = item.warm;
+    const PipelineTimes& cold = item.cold;
+    const double m = static_cast<double>(item.rm.machine.transition_count());
     xs.push_back(m);
     ys.push_back(warm.total());
     per.push_back(warm.total() / m * 1e9);
@@ -257,10 +270,9 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
     scan_per.push_back(warm.scan / m * 1e9);
     cold_per.push_back(cold.total() / m * 1e9);
     cold_ratio.push_back(cold.total() / cold.scan);
-    csv.add_row({static_cast<long long>(m), static_cast<long long>(rm.machine.state_count()), warm.layout, warm.check,
-                 warm.decide, warm.total(), per.back(), warm.scan, ratio.back(), first / m * 1e9, cold_per.back(),
-                 cold.scan / m * 1e9, warm.universal ? "true" : "false"});
-    progress.advance();
+    csv.add_row({static_cast<long long>(m), static_cast<long long>(item.rm.machine.state_count()), warm.layout,
+                 warm.check, warm.decide, warm.total(), per.back(), warm.scan, ratio.back(), item.first / m * 1e9,
+                 cold_per.back(), cold.scan / m * 1e9, warm.universal ? "true" : "false"});
   }
   progress.finish();
   csv.write(ctx.artifact("linear-time.csv"));
@@ -323,8 +335,9 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
   res.details = "Random U-turn machines with weights up to 10^6, one tenth as many states as transitions. Timed: the "
                 "flat layout of the machine (compressed sparse rows, automata/flat_machine.hpp), the exact check of "
                 "conditions 1-2 of Def. 2.2.4 (direct scans pair by pair {q, q^T}) and the four steps of Appendix A; "
-                "thread CPU time, best of at least 9 runs after a warm-up run, the layout rebuilt every run into the "
-                "memory of the previous one (the warm-up's time, which includes mapping fresh pages, is in the CSV). "
+                "thread CPU time, best of at least 9 runs after a warm-up run, the runs of all sizes interleaved in 9 "
+                "rounds, the layout rebuilt every run into the memory of the previous one (the warm-up's time, which "
+                "includes mapping fresh pages, is in the CSV). "
                 "Baseline: one scan reading the parity of both weights of every transition, timed the same way in "
                 "the same loop. The verdict uses these times. Beside them, for reference only: the same best of 3 "
                 "runs with the caches evicted before every run (every size then reads its input from memory) and the "
