@@ -4,24 +4,17 @@
 // until the first step can start (thesis: under half a second), and whether every step was
 // final before the executor needed it (played faster than real time, a stricter test).
 #include <algorithm>
-#include <iomanip>
-#include <sstream>
 
 #include "planners/continuous/claims.hpp"
 #include "planners/continuous/room_goals.hpp"
 #include "support/csv.hpp"
 #include "support/figure.hpp"
 #include "support/progress.hpp"
+#include "support/text.hpp"
 
 namespace footlab::planners::continuous {
 
 namespace {
-
-std::string fixed(double v, int digits = 3) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
 
 support::ClaimResult run(const support::ClaimContext& ctx) {
   const std::size_t goal_count = ctx.quick() ? 2 : 8;
@@ -76,20 +69,21 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   plot.add("step duration (smoothed motion)", xs, durations, support::Series::Style::points);
   if (!xs.empty()) plot.save(ctx.artifact("ch6-online.png"));
 
+  using support::format_measured;
   support::ClaimResult r;
   r.artifacts = {"ch6-online.csv"};
   if (!xs.empty()) r.artifacts.push_back("ch6-online.png");
   r.comparisons = {
-      {"time until the first step can start (worst goal)", "< 0.5 s", fixed(worst_first) + " s"},
-      {"phases 2 + 3 per step / step duration (worst step)", "much less than 1", fixed(worst_ratio, 4)},
-      {"mean builder time per step", "-", steps ? fixed(sum_build / steps) + " s" : "-"},
-      {"mean step duration (smoothed)", "-", steps ? fixed(sum_duration / steps, 2) + " s" : "-"},
-      {"steps final after the executor needed them", "0", std::to_string(late) + " of " + std::to_string(steps) + " (played " + fixed(speed, 0) + "x real time)"},
-      {"smoothed / raw duration", "up to 3x faster", raw_total > 0 ? fixed(raw_total / final_total, 2) + "x faster" : "-"}};
+      {"time until the first step can start (worst goal)", "< 0.5 s", format_measured(worst_first) + " s"},
+      {"phases 2 + 3 per step / step duration (worst step)", "much less than 1", format_measured(worst_ratio)},
+      {"mean builder time per step", "-", steps ? format_measured(sum_build / steps) + " s" : "-"},
+      {"mean step duration (smoothed)", "-", steps ? format_measured(sum_duration / steps) + " s" : "-"},
+      {"steps final after the executor needed them", "0", std::to_string(late) + " of " + std::to_string(steps) + " (played " + format_measured(speed) + "x real time)"},
+      {"smoothed / raw duration", "up to 3x faster", raw_total > 0 ? format_measured(raw_total / final_total) + "x faster" : "-"}};
   r.measured = {{"goals", goal_count}, {"planned", planned}, {"steps", steps}, {"worst_first_step_s", worst_first},
                 {"worst_build_over_duration", worst_ratio}, {"late_steps", late}, {"incomplete", incomplete},
                 {"playback_speed", speed}, {"speedup", raw_total > 0 ? raw_total / final_total : 0}};
-  r.ours = "first step after " + fixed(worst_first) + " s (worst), builder/duration <= " + fixed(worst_ratio, 4) + ", " +
+  r.ours = "first step after " + format_measured(worst_first) + " s (worst), builder/duration <= " + format_measured(worst_ratio) + ", " +
            std::to_string(late) + " late steps of " + std::to_string(steps);
   const bool ok = planned == goal_count && incomplete == 0 && steps > 0 && worst_first < 0.5 && worst_ratio < 1 && late == 0;
   r.verdict = ok ? support::Verdict::reproduced : support::Verdict::deviates;
@@ -98,9 +92,9 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
                (worst_first >= 0.5 ? "the first step took 0.5 s or more; " : "") + (worst_ratio >= 1 ? "a step took longer to build than to play; " : "") +
                (late ? "some steps were late; " : "");
   r.details = "Builder and executor are two std::threads (planners/continuous/online.cpp). Step k is final when the overlaps up to the "
-              "one joining it to step k + 1 are set; the executor plays " + fixed(speed, 0) + " times faster than real time, so "
+              "one joining it to step k + 1 are set; the executor plays " + format_measured(speed) + " times faster than real time, so "
               "'ready before needed' is checked with that much less slack than on the robot. Raw steps are ∩-shaped half-steps "
-              "(T = " + fixed(raw.gait.T, 1) + " s); smoothing checks the real bodies against the room's boxes with FCL.";
+              "(T = " + format_measured(raw.gait.T) + " s); smoothing checks the real bodies against the room's boxes with FCL.";
   return r;
 }
 

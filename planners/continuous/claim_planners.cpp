@@ -3,9 +3,7 @@
 // number of steps per goal, goals sorted by difficulty. Runs through ompl::tools::Benchmark: the
 // OMPL logs and the Planner Arena database are artifacts.
 #include <algorithm>
-#include <iomanip>
 #include <numeric>
-#include <sstream>
 
 #include "planners/continuous/benchmark.hpp"
 #include "planners/continuous/claims.hpp"
@@ -13,6 +11,7 @@
 #include "support/csv.hpp"
 #include "support/figure.hpp"
 #include "support/progress.hpp"
+#include "support/text.hpp"
 
 namespace footlab::planners::continuous {
 
@@ -24,12 +23,6 @@ struct Cell {
   double mean_time = 0, success = 0, mean_steps = 0;
   std::size_t runs = 0, complete = 0;
 };
-
-std::string fixed(double v, int digits = 3) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << v;
-  return s.str();
-}
 
 support::ClaimResult run(const support::ClaimContext& ctx) {
   const unsigned runs = ctx.quick() ? 3 : 10;
@@ -114,28 +107,41 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   for (std::size_t g = 0; g < goals.size(); ++g) r.artifacts.push_back("ch6-planners-goal" + std::to_string(g + 1) + ".log");
   auto index = [](const std::string& n) { return std::find(kPlanners.begin(), kPlanners.end(), n) - kPlanners.begin(); };
   const std::size_t rc = index("rrtconnect"), kp = index("kpiece");
+  // Steps are compared on the goals where both planners completed some run: each planner's mean
+  // over its own solved goals would set KPIECE's easy goals against RRT-Connect's hard ones.
+  double paired_rc = 0, paired_kp = 0;
+  std::size_t paired = 0;
+  for (std::size_t g = 0; g < goals.size(); ++g)
+    if (table[g][rc].complete && table[g][kp].complete) paired_rc += table[g][rc].mean_steps, paired_kp += table[g][kp].mean_steps, ++paired;
+  if (paired) paired_rc /= paired, paired_kp /= paired;
+  using support::format_measured;
   for (std::size_t p = 0; p < kPlanners.size(); ++p) {
     r.comparisons.push_back({kPlanners[p] + ": mean phase-1 time over the goals", p == rc || p == kp ? "< 0.5 s" : "slower than RRT-Connect and KPIECE",
-                             fixed(mean_time[p]) + " s (success " + fixed(100 * success[p], 0) + " %)"});
-    r.comparisons.push_back({kPlanners[p] + ": mean number of steps", p == kp ? "more than RRT-Connect" : "-", fixed(mean_steps[p], 1)});
+                             format_measured(mean_time[p]) + " s (success " + format_measured(100 * success[p], 2) + " %)"});
+    r.comparisons.push_back({kPlanners[p] + ": mean number of steps (its solved goals)", "-", format_measured(mean_steps[p])});
     r.measured[kPlanners[p]] = {{"mean_phase1_s", mean_time[p]}, {"mean_steps", mean_steps[p]}, {"success", success[p]}};
   }
+  r.comparisons.push_back({"mean steps on the " + std::to_string(paired) + " goals both solved: KPIECE / RRT-Connect", "more than RRT-Connect",
+                           paired ? format_measured(paired_kp) + " / " + format_measured(paired_rc) : "no goal solved by both"});
+  r.measured["paired_goals"] = paired;
+  r.measured["paired_mean_steps"] = {{"rrtconnect", paired_rc}, {"kpiece", paired_kp}};
   r.measured["runs_per_goal"] = runs;
   r.measured["time_limit_s"] = time_limit;
   const bool fast = mean_time[rc] < 0.5 && mean_time[kp] < 0.5;
   const bool fastest = std::max(mean_time[rc], mean_time[kp]) <= std::min(mean_time[index("prm")], mean_time[index("sbl")]);
-  const bool more_steps = mean_steps[kp] > mean_steps[rc];
-  r.ours = "mean phase 1: RRT-Connect " + fixed(mean_time[rc]) + " s, KPIECE " + fixed(mean_time[kp]) + " s, PRM " +
-           fixed(mean_time[index("prm")]) + " s, SBL " + fixed(mean_time[index("sbl")]) + " s; steps RRT-Connect " +
-           fixed(mean_steps[rc], 1) + ", KPIECE " + fixed(mean_steps[kp], 1);
+  const bool more_steps = paired > 0 && paired_kp > paired_rc;
+  r.ours = "mean phase 1: RRT-Connect " + format_measured(mean_time[rc]) + " s, KPIECE " + format_measured(mean_time[kp]) + " s, PRM " +
+           format_measured(mean_time[index("prm")]) + " s, SBL " + format_measured(mean_time[index("sbl")]) + " s; steps on " +
+           std::to_string(paired) + " goals both solved: RRT-Connect " + format_measured(paired_rc) + ", KPIECE " + format_measured(paired_kp);
   r.verdict = fast && fastest && more_steps ? support::Verdict::reproduced : support::Verdict::deviates;
   if (r.verdict != support::Verdict::reproduced) {
     r.reason = std::string(fast ? "" : "RRT-Connect or KPIECE is not under 0.5 s on average; ") +
                (fastest ? "" : "RRT-Connect and KPIECE are not the two fastest; ") +
-               (more_steps ? "" : "KPIECE's paths do not lead to more steps than RRT-Connect's; ");
+               (more_steps ? "" : paired ? "KPIECE's paths do not lead to more steps than RRT-Connect's on the goals both solved; "
+                                       : "no goal was solved by both RRT-Connect and KPIECE; ");
   }
   r.details = "Room: examples/room.json, a reconstruction (Fig. 6.17 is missing from our copy). " + std::to_string(goals.size()) +
-              " consecutive random goals (seeded), " + std::to_string(runs) + " runs per goal and planner, time limit " + fixed(time_limit, 0) +
+              " consecutive random goals (seeded), " + std::to_string(runs) + " runs per goal and planner, time limit " + format_measured(time_limit) +
               " s per run (a failed run counts with the time it used). Phase 1 is timed by ompl::tools::Benchmark; phase 2 (Algorithm 4) "
               "runs after every solved run on the path simplified by OMPL and turned along its motion (§6.6: Φ's parts are thin across its axis, so raw planner paths give many tiny lateral steps), and gives the steps. The thesis's machine: two Intel i7 1.60 GHz CPUs.";
   return r;
