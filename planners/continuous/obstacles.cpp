@@ -10,12 +10,19 @@ std::vector<Vec2> Rect::corners() const {
   return {centre - u - v, centre + u - v, centre + u + v, centre - u + v};
 }
 
+OrientedRect::OrientedRect(Vec2 c, Vec2 dir, double hx, double hy) : centre(c), u(dir), v(geometry::perp_left(dir)), half_x(hx), half_y(hy) {}
+OrientedRect::OrientedRect(const Rect& r) : OrientedRect(r.centre, {std::cos(r.yaw), std::sin(r.yaw)}, r.half_x, r.half_y) {}
+
+std::array<Vec2, 4> OrientedRect::corners() const {
+  const Vec2 a = half_x * u, b = half_y * v;
+  return {centre - a - b, centre + a - b, centre + a + b, centre - a + b};
+}
+
 namespace {
 // Projections of the rectangle on a unit axis.
-std::pair<double, double> project(const Rect& r, Vec2 axis) {
+std::pair<double, double> project(const OrientedRect& r, Vec2 axis) {
   const double c = dot(r.centre, axis);
-  const double e = r.half_x * std::abs(dot(rotate({1, 0}, r.yaw), axis)) +
-                   r.half_y * std::abs(dot(rotate({0, 1}, r.yaw), axis));
+  const double e = r.half_x * std::abs(dot(r.u, axis)) + r.half_y * std::abs(dot(r.v, axis));
   return {c - e, c + e};
 }
 
@@ -37,32 +44,30 @@ bool inside_polygon(const std::vector<Vec2>& poly, Vec2 p) {  // even-odd rule
   return in;
 }
 
-bool inside_rect(const Rect& r, Vec2 p) {
-  const Vec2 q = rotate(p - r.centre, -r.yaw);
-  return std::abs(q.x) <= r.half_x && std::abs(q.y) <= r.half_y;
+bool inside_rect(const OrientedRect& r, Vec2 p) {
+  const Vec2 q = p - r.centre;
+  return std::abs(dot(q, r.u)) <= r.half_x && std::abs(dot(q, r.v)) <= r.half_y;
 }
 }  // namespace
 
-bool rects_overlap(const Rect& a, const Rect& b) {
-  for (const Rect* r : {&a, &b})
-    for (double angle : {r->yaw, r->yaw + M_PI / 2}) {
-      const Vec2 axis{std::cos(angle), std::sin(angle)};
-      const auto [a0, a1] = project(a, axis);
-      const auto [b0, b1] = project(b, axis);
-      if (a1 < b0 || b1 < a0) return false;
-    }
+bool rects_overlap(const OrientedRect& a, const OrientedRect& b) {
+  for (const Vec2 axis : {a.u, a.v, b.u, b.v}) {
+    const auto [a0, a1] = project(a, axis);
+    const auto [b0, b1] = project(b, axis);
+    if (a1 < b0 || b1 < a0) return false;
+  }
   return true;
 }
 
-bool rect_meets_polygon(const Rect& r, const std::vector<Vec2>& poly) {
-  const std::vector<Vec2> c = r.corners();
+bool rect_meets_polygon(const OrientedRect& r, const std::vector<Vec2>& poly) {
+  const std::array<Vec2, 4> c = r.corners();
   for (std::size_t i = 0; i < 4; ++i)
     for (std::size_t j = 0, k = poly.size() - 1; j < poly.size(); k = j++)
       if (segments_meet(c[i], c[(i + 1) % 4], poly[k], poly[j])) return true;
   return inside_polygon(poly, c[0]) || inside_rect(r, poly[0]);
 }
 
-bool rect_inside_bounds(const Rect& r, const Obstacles& o) {
+bool rect_inside_bounds(const OrientedRect& r, const Obstacles& o) {
   for (const Vec2& p : r.corners())
     if (p.x < o.xmin || p.x > o.xmax || p.y < o.ymin || p.y > o.ymax) return false;
   return true;

@@ -42,12 +42,13 @@ Validity::Validity(const ContinuousModel& model, const Obstacles& obstacles, con
     unit_left_.push_back(p);
     yaw_offsets_.push_back(model.phi.yaw_tolerance * (2 * halton(i, 5) - 1));
   }
+  for (double a : yaw_offsets_) offset_dirs_.push_back({std::cos(a), std::sin(a)});
   const double m = options.margin;
   fcl_->upper = std::make_shared<fcl::Boxd>(model.upper.length + 2 * m, model.upper.width + 2 * m,
                                             model.upper.top - model.h_m + 2 * m);
   for (std::size_t i = 0; i < obstacles.boxes.size(); ++i) {
     const ObstacleBox& b = obstacles.boxes[i];
-    if (b.bottom() < model.h_m) low_boxes_.push_back(i);
+    if (b.bottom() < model.h_m) low_rects_.emplace_back(footprint(b));
     if (b.top() <= model.h_m) continue;
     fcl_->boxes.push_back(std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z()));
     fcl::Transform3d tf = fcl::Transform3d::Identity();
@@ -88,14 +89,17 @@ Rect Validity::lower_rect(const FootPose& f) const {
           model_.lower.width / 2 + options_.margin};
 }
 
-bool Validity::lower_box_free(const FootPose& f) const {
-  const Rect r = lower_rect(f);
+bool Validity::lower_box_free(const FootPose& f) const { return lower_box_free(f.p, {std::cos(f.theta), std::sin(f.theta)}); }
+
+bool Validity::lower_box_free(Vec2 p, Vec2 dir) const {
+  // lower_rect without its trigonometry.
+  const OrientedRect r(p + model_.lower.centre_x * dir, dir, model_.lower.length / 2 + options_.margin,
+                       model_.lower.width / 2 + options_.margin);
   if (!rect_inside_bounds(r, obstacles_)) return false;
-  const double reach = std::hypot(r.half_x, r.half_y);
-  for (std::size_t i : low_boxes_) {
-    const ObstacleBox& b = obstacles_.boxes[i];
-    if (std::hypot(b.centre.x() - r.centre.x, b.centre.y() - r.centre.y) > reach + b.size.head<2>().norm() / 2) continue;
-    if (rects_overlap(r, footprint(b))) return false;
+  const double reach = r.reach();
+  for (const OrientedRect& b : low_rects_) {
+    if (distance(b.centre, r.centre) > reach + b.reach()) continue;
+    if (rects_overlap(r, b)) return false;
   }
   for (const auto& hole : obstacles_.holes)
     if (rect_meets_polygon(r, hole)) return false;
@@ -107,14 +111,20 @@ bool Validity::pose_in_part(const PhiConfig& c, Part part, const FootPose& f) co
          std::abs(angle_difference(f.theta, c.theta)) <= model_.phi.yaw_tolerance;
 }
 
-std::vector<FootPose> Validity::candidates(const PhiConfig& c, Part part) const {
+FootPose Validity::candidate(const PhiConfig& c, Vec2 phi_dir, Part part, std::size_t i, Vec2& dir) const {
   const double scale = part == Part::left ? 1 - c.delta : 1 + c.delta, side = part == Part::left ? 1 : -1;
+  const Vec2 u = scale * Vec2{unit_left_[i].x, side * unit_left_[i].y};
+  const Vec2 o{offset_dirs_[i].x, side * offset_dirs_[i].y};  // the offset's direction, mirrored for Φ_R
+  dir = {phi_dir.x * o.x - phi_dir.y * o.y, phi_dir.y * o.x + phi_dir.x * o.y};
+  return {c.c + Vec2{phi_dir.x * u.x - phi_dir.y * u.y, phi_dir.y * u.x + phi_dir.x * u.y}, c.theta + side * yaw_offsets_[i]};
+}
+
+std::vector<FootPose> Validity::candidates(const PhiConfig& c, Part part) const {
+  const Vec2 phi_dir{std::cos(c.theta), std::sin(c.theta)};
   std::vector<FootPose> out;
   out.reserve(unit_left_.size());
-  for (std::size_t i = 0; i < unit_left_.size(); ++i) {
-    const Vec2 u{unit_left_[i].x, side * unit_left_[i].y};
-    out.push_back({c.c + rotate(scale * u, c.theta), c.theta + side * yaw_offsets_[i]});
-  }
+  Vec2 dir;
+  for (std::size_t i = 0; i < unit_left_.size(); ++i) out.push_back(candidate(c, phi_dir, part, i, dir));
   return out;
 }
 
@@ -127,9 +137,12 @@ std::optional<FootPose> Validity::free_pose(const PhiConfig& c, Part part) const
         return f;
       }
   }
-  for (const FootPose& f : candidates(c, part)) {
+  const Vec2 phi_dir{std::cos(c.theta), std::sin(c.theta)};
+  for (std::size_t i = 0; i < unit_left_.size(); ++i) {
+    Vec2 dir;
+    const FootPose f = candidate(c, phi_dir, part, i, dir);
     ++sampled_;
-    if (!lower_box_free(f)) continue;
+    if (!lower_box_free(f.p, dir)) continue;
     if (options_.cache_size > 0) {
       std::lock_guard<std::mutex> lock(mutex_);
       auto& cache = cache_[index(part)];

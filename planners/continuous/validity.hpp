@@ -62,13 +62,18 @@ class Validity {
 
  private:
   std::optional<FootPose> free_pose(const PhiConfig& config, Part part) const;
+  // lower_box_free for a foot at p with the direction (cos yaw, sin yaw) already known.
+  bool lower_box_free(Vec2 p, Vec2 dir) const;
+  // Candidate i of the part: its pose, and its direction from Φ's (cos θ, sin θ) without trigonometry.
+  FootPose candidate(const PhiConfig& config, Vec2 phi_dir, Part part, std::size_t i, Vec2& dir) const;
 
   ContinuousModel model_;
   Obstacles obstacles_;
   ValidityOptions options_;
   std::vector<Vec2> unit_left_;   // candidates of Φ_L for Φ at the origin, θ = 0, δ = 0
   std::vector<double> yaw_offsets_;
-  std::vector<std::size_t> low_boxes_;  // indices of boxes that reach below h_m
+  std::vector<Vec2> offset_dirs_;       // (cos, sin) of the yaw offsets
+  std::vector<OrientedRect> low_rects_;  // footprints of the boxes that reach below h_m
   struct Fcl;
   std::unique_ptr<Fcl> fcl_;
   mutable std::mutex mutex_;
