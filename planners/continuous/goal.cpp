@@ -2,6 +2,8 @@
 #include "planners/continuous/phase_one.hpp"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cmath>
 
 namespace footlab::planners::continuous {
@@ -62,14 +64,46 @@ std::vector<PhiConfig> orient_along_motion(const Validity& v, const std::vector<
       dense.push_back({a.c + u * (b.c - a.c), a.theta + u * (b.theta - a.theta), a.delta + u * (b.delta - a.delta)});
     }
   }
-  for (std::size_t i = 1; i + 1 < dense.size(); ++i) {
+  // Each inner state is kept or turned to the direction of motion with δ = 0 (when that state is
+  // valid). A turned state next to a kept one often cannot be reached (the upper box sweeps its
+  // diagonal while Φ turns in place) although a run of turned states can: the choice is made for
+  // the whole path at once, by dynamic programming over {kept, turned} per state, an edge being
+  // allowed when its segment is valid (kept -> kept is the planner's own path), the fewest kept
+  // states the aim.
+  const std::size_t n = dense.size();
+  constexpr std::size_t kept = 0, turned = 1, none = 2;
+  std::vector<std::array<std::optional<PhiConfig>, 2>> option(n);
+  for (std::size_t i = 0; i < n; ++i) option[i][kept] = dense[i];
+  for (std::size_t i = 1; i + 1 < n; ++i) {
     const Vec2 d = dense[i + 1].c - dense[i - 1].c;
     if (norm(d) < 1e-9) continue;
-    const double heading = std::atan2(d.y, d.x);
-    PhiConfig turned{dense[i].c, dense[i - 1].theta + std::remainder(heading - dense[i - 1].theta, 2 * M_PI), 0};
-    if (v.valid(turned) && segment_valid(v, dense[i - 1], turned) && segment_valid(v, turned, dense[i + 1])) dense[i] = turned;
+    const PhiConfig t{dense[i].c, dense[i].theta + std::remainder(std::atan2(d.y, d.x) - dense[i].theta, 2 * M_PI), 0};
+    if (v.valid(t)) option[i][turned] = t;
   }
-  return dense;
+  auto shortest_turn = [](const PhiConfig& a, PhiConfig b) {
+    b.theta = a.theta + std::remainder(b.theta - a.theta, 2 * M_PI);
+    return b;
+  };
+  constexpr std::size_t kUnreachable = std::numeric_limits<std::size_t>::max();
+  std::vector<std::array<std::size_t, 2>> cost(n, {kUnreachable, kUnreachable}), from(n, {none, none});
+  cost[0][kept] = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    for (std::size_t s : {turned, kept}) {
+      if (!option[i][s]) continue;
+      for (std::size_t p : {turned, kept}) {
+        if (cost[i - 1][p] == kUnreachable) continue;
+        const std::size_t c = cost[i - 1][p] + (s == kept);
+        if (c >= cost[i][s]) continue;
+        if (!(p == kept && s == kept) && !segment_valid(v, *option[i - 1][p], shortest_turn(*option[i - 1][p], *option[i][s]))) continue;
+        cost[i][s] = c, from[i][s] = p;
+      }
+    }
+  std::vector<PhiConfig> out(n);
+  for (std::size_t i = n, s = kept; i-- > 0;) {
+    out[i] = *option[i][s];
+    s = from[i][s];
+  }
+  return unwrap(out);
 }
 
 }  // namespace footlab::planners::continuous

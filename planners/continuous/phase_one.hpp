@@ -38,9 +38,10 @@ PhaseOneResult plan_phase_one(const Validity& validity, const PhiConfig& start, 
 
 // §6.6 warns that lateral motions of Φ make many small steps: Φ's parts are bands (r - h) / 2
 // wide across its axis but a chord long along it. The planners ignore θ's role, so the path is
-// post-processed: split into pieces of at most `piece` metres, then every inner state turned to
-// the direction of motion with δ = 0 where the state and its two segments stay valid (checked at
-// 1 cm / 1° steps); start and goal states are kept.
+// post-processed: split into pieces of at most `piece` metres, then inner states turned to the
+// direction of motion with δ = 0 — as many as possible, chosen for the whole path by dynamic
+// programming so that every segment of the result stays valid (checked at 1 cm / 1° steps);
+// start and goal states are kept.
 std::vector<PhiConfig> orient_along_motion(const Validity& validity, const std::vector<PhiConfig>& path, double piece = 0.15);
 // The segment a -> b is valid at steps of at most 1 cm and 1° (and 0.01 in δ).
 bool segment_valid(const Validity& validity, const PhiConfig& a, const PhiConfig& b);
