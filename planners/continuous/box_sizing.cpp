@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <optional>
 
 #include "planners/robot/body.hpp"
 #include "planners/wpg/feasibility.hpp"
@@ -30,7 +31,28 @@ Vec2 uniform_in_part(const ContinuousModel& m, const geometry::PhiConfig& c, Par
 }
 }  // namespace
 
+namespace {
+// The interior test of an E set (geometry/phi.cpp's in_E_R for side = 1, in_E_L for side = -1)
+// in doubles, on the same cos/sin doubles that the exact test converts to rationals: the lateral
+// offset and r² - |q - a|² err by less than 1e-13 for coordinates of a room, so beyond 1e-9 of
+// a boundary the sign is the exact one. nullopt nearer a boundary: left to GMP.
+std::optional<bool> interior_of_E(const FootPose& from, Vec2 q, double side, double r, double h) {
+  const double ux = std::cos(from.theta), uy = std::sin(from.theta), dx = q.x - from.p.x, dy = q.y - from.p.y;
+  const double lateral = side * (uy * dx - ux * dy) - h * std::hypot(ux, uy), reach = r * r - (dx * dx + dy * dy);
+  constexpr double kUndecided = 1e-9;
+  if (lateral < -kUndecided || reach < -kUndecided) return false;
+  if (lateral > kUndecided && reach > kUndecided) return true;
+  return std::nullopt;
+}
+}  // namespace
+
 bool stance_admitted(const ContinuousModel& model, const Stance& stance) {
+  // A floating-point filter first (Algorithm 4 tests hundreds of candidate stances per step);
+  // the answer is always the exact one.
+  const std::optional<bool> right = interior_of_E(stance.left, stance.right.p, 1, model.phi.r, model.phi.h);
+  const std::optional<bool> left = interior_of_E(stance.right, stance.left.p, -1, model.phi.r, model.phi.h);
+  if ((right && !*right) || (left && !*left)) return false;
+  if (right && left) return true;
   geometry::SteppingModel sm;
   sm.params = model.phi.params();
   sm.interior = true;

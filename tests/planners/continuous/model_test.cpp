@@ -7,6 +7,7 @@
 #include "planners/continuous/box_sizing.hpp"
 #include "planners/continuous/model.hpp"
 #include "planners/robot/robot_model.hpp"
+#include "support/rng.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::continuous {
@@ -41,6 +42,35 @@ TEST(ContinuousModel, AdmittedPairsAreFeasibleSteps) {
   EXPECT_GE(v.worst_f_sigma, 0);
   EXPECT_GE(v.worst_raw_f_sigma, 0);
   EXPECT_TRUE(v.raw_kinematic);
+}
+
+// stance_admitted filters with doubles before GMP: it must give geometry's exact answer, also on
+// stances put on the boundaries of the E sets (lateral offset h, distance r) up to rounding.
+TEST(ContinuousModel, StanceAdmittedIsTheExactTest) {
+  const ContinuousModel& m = default_continuous_model();
+  geometry::SteppingModel exact;
+  exact.params = m.phi.params();
+  exact.interior = true;
+  support::Rng rng(11);
+  std::size_t admitted = 0, near_boundary = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const geometry::FootPose left{{rng.uniform(0, 4), rng.uniform(0, 4)}, rng.uniform(-M_PI, M_PI)};
+    const double yaw = left.theta + rng.uniform(-0.3, 0.3);
+    geometry::Vec2 offset{rng.uniform(-m.phi.r, m.phi.r), -rng.uniform(0, m.phi.r)};  // in the left foot's frame
+    if (i % 4 == 1) offset.y = -m.phi.h * (1 + rng.uniform(-1e-12, 1e-12)), ++near_boundary;
+    if (i % 4 == 2) {
+      const double a = rng.uniform(-M_PI, 0);
+      offset = {m.phi.r * (1 + rng.uniform(-1e-12, 1e-12)) * std::cos(a), m.phi.r * std::sin(a)};
+      ++near_boundary;
+    }
+    const geometry::FootPose right{left.p + geometry::rotate(offset, left.theta), yaw};
+    const geometry::Stance s{left, right};
+    const bool want = geometry::stance_acceptable(exact, s);
+    ASSERT_EQ(stance_admitted(m, s), want) << "stance " << i;
+    admitted += want;
+  }
+  EXPECT_GT(admitted, 1000u);
+  EXPECT_GT(near_boundary, 1000u);
 }
 
 TEST(ContinuousModel, BadSectionIsAnInputError) {
