@@ -44,11 +44,12 @@ Validity::Validity(const ContinuousModel& model, const Obstacles& obstacles, con
   }
   for (double a : yaw_offsets_) offset_dirs_.push_back({std::cos(a), std::sin(a)});
   const double m = options.margin;
+  lower_reach_ = std::hypot(model.lower.length / 2 + m, model.lower.width / 2 + m);
   fcl_->upper = std::make_shared<fcl::Boxd>(model.upper.length + 2 * m, model.upper.width + 2 * m,
                                             model.upper.top - model.h_m + 2 * m);
   for (std::size_t i = 0; i < obstacles.boxes.size(); ++i) {
     const ObstacleBox& b = obstacles.boxes[i];
-    if (b.bottom() < model.h_m) low_rects_.emplace_back(footprint(b));
+    if (b.bottom() < model.h_m) low_rects_.emplace_back(footprint(b)), low_reach_.push_back(low_rects_.back().reach());
     if (b.top() <= model.h_m) continue;
     fcl_->boxes.push_back(std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z()));
     fcl::Transform3d tf = fcl::Transform3d::Identity();
@@ -77,7 +78,8 @@ bool Validity::upper_box_free(const PhiConfig& c) const {
   for (std::size_t i = 0; i < fcl_->boxes.size(); ++i) {
     const Eigen::Vector3d& p = fcl_->poses[i].translation();
     const double other = fcl_->boxes[i]->side.head<2>().norm() / 2;
-    if (std::hypot(p.x() - centre.x, p.y() - centre.y) > reach + other) continue;
+    const double dx = p.x() - centre.x, dy = p.y() - centre.y, apart = reach + other;
+    if (dx * dx + dy * dy > apart * apart) continue;
     fcl::CollisionResultd result;
     if (fcl::collide(fcl_->upper.get(), tf, fcl_->boxes[i].get(), fcl_->poses[i], request, result) > 0) return false;
   }
@@ -96,10 +98,11 @@ bool Validity::lower_box_free(Vec2 p, Vec2 dir) const {
   const OrientedRect r(p + model_.lower.centre_x * dir, dir, model_.lower.length / 2 + options_.margin,
                        model_.lower.width / 2 + options_.margin);
   if (!rect_inside_bounds(r, obstacles_)) return false;
-  const double reach = r.reach();
-  for (const OrientedRect& b : low_rects_) {
-    if (distance(b.centre, r.centre) > reach + b.reach()) continue;
-    if (rects_overlap(r, b)) return false;
+  for (std::size_t i = 0; i < low_rects_.size(); ++i) {
+    const Vec2 d = low_rects_[i].centre - r.centre;
+    const double apart = lower_reach_ + low_reach_[i];
+    if (dot(d, d) > apart * apart) continue;  // too far apart to meet
+    if (rects_overlap(r, low_rects_[i])) return false;
   }
   for (const auto& hole : obstacles_.holes)
     if (rect_meets_polygon(r, hole)) return false;

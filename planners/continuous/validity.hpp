@@ -74,6 +74,8 @@ class Validity {
   std::vector<double> yaw_offsets_;
   std::vector<Vec2> offset_dirs_;       // (cos, sin) of the yaw offsets
   std::vector<OrientedRect> low_rects_;  // footprints of the boxes that reach below h_m
+  std::vector<double> low_reach_;        // their half diagonals
+  double lower_reach_ = 0;               // the lower box's half diagonal, grown by the margin
   struct Fcl;
   std::unique_ptr<Fcl> fcl_;
   mutable std::mutex mutex_;
