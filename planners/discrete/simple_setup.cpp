@@ -69,11 +69,22 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const scene::Scen
 
 SimpleSetup::SimpleSetup(const robot::Robot& robot, const scene::Scene& scene, TransitionModel model, LowerLegModel legs,
                          double point_spacing, int jobs)
-    : robot_(robot), scene_(scene), model_(std::move(model)), legs_(std::move(legs)),
+    : robot_(robot), scene_(scene), model_(std::move(model)), legs_(std::move(legs)), point_spacing_(point_spacing),
       points_(std::make_shared<ObstaclePoints>(scene::surface_points(scene, point_spacing))),
       upper_(std::make_shared<UpperBodyBoxes>(robot, scene, model_.left, kHrp2Height, 0, jobs)) {
+  make_lower_legs();
+}
+
+SimpleSetup::SimpleSetup(const SimpleSetup& other, const scene::Scene& scene)
+    : robot_(other.robot_), scene_(scene), model_(other.model_), legs_(other.legs_), point_spacing_(other.point_spacing_),
+      points_(std::make_shared<ObstaclePoints>(scene::surface_points(scene, point_spacing_))),
+      upper_(std::make_shared<UpperBodyBoxes>(*other.upper_, scene)) {
+  make_lower_legs();
+}
+
+void SimpleSetup::make_lower_legs() {
   if (legs_.mode == CollisionMode::mesh)
-    lower_ = std::make_shared<MeshLowerLegs>(*legs_.volumes, scene);
+    lower_ = std::make_shared<MeshLowerLegs>(*legs_.volumes, scene_);
   else
     lower_ = std::make_shared<PointLowerLegs>(points_, legs_.sign);
 }

@@ -58,19 +58,26 @@ class SimpleSetup {
   // upper-body boxes.
   SimpleSetup(const robot::Robot& robot, const scene::Scene& scene, TransitionModel model, LowerLegModel legs,
               double point_spacing, int jobs = 1);
+  // The same robot, transition model and lower-leg model on another scene: the transitions'
+  // upper-body boxes are reused, the scene's obstacle points and FCL boxes made anew (a repair of
+  // the replanner builds one per changed scene; nothing mutable is shared with `other`).
+  SimpleSetup(const SimpleSetup& other, const scene::Scene& scene);
   SolveResult solve(const std::string& planner, std::uint64_t seed, const Termination& termination,
                     const PlannerSettings& settings = {}) const;
   // A checker of this setup (fresh counts): to check a plan, or for a planner of one's own.
   std::unique_ptr<TransitionChecker> make_checker() const;
   const TransitionModel& model() const { return model_; }
+  const robot::Robot& robot() const { return robot_; }
   const ObstaclePoints& points() const { return *points_; }
   const scene::Scene& scene() const { return scene_; }
 
  private:
+  void make_lower_legs();
   const robot::Robot& robot_;
   const scene::Scene& scene_;
   TransitionModel model_;
   LowerLegModel legs_;
+  double point_spacing_;
   std::shared_ptr<const ObstaclePoints> points_;
   std::shared_ptr<const UpperBodyBoxes> upper_;
   std::shared_ptr<const LowerLegTest> lower_;

@@ -50,6 +50,15 @@ UpperBodyBoxes::UpperBodyBoxes(const robot::Robot& robot, const scene::Scene& sc
   if (dt <= 0) dt = robot.gait.sample_dt;
   support::parallel_for(left_model.size(), jobs,
                         [&](std::size_t i) { bounds_[i] = upper_body_bounds(robot, left_model[i], dt, height); });
+  make_shapes();
+}
+
+UpperBodyBoxes::UpperBodyBoxes(const UpperBodyBoxes& transitions, const scene::Scene& scene)
+    : bounds_(transitions.bounds_), boxes_(scene) {
+  make_shapes();
+}
+
+void UpperBodyBoxes::make_shapes() {
   for (const auto& b : bounds_) {
     const Eigen::Vector3d size = b[1] - b[0];
     shapes_.push_back(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));

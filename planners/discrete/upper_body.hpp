@@ -20,6 +20,9 @@ class UpperBodyBoxes {
   // One box per transition of `left_model` (sampled every `dt`; <= 0: the gait's sample_dt).
   UpperBodyBoxes(const robot::Robot& robot, const scene::Scene& scene, const std::vector<wpg::Placement>& left_model,
                  double height = kHrp2Height, double dt = 0, int jobs = 1);
+  // The boxes of `transitions` against another scene (nothing shared with it: FCL objects are
+  // made anew, so that the two can be used on different threads).
+  UpperBodyBoxes(const UpperBodyBoxes& transitions, const scene::Scene& scene);
   ~UpperBodyBoxes();
   // Does the box of transition `transition` from `support` meet a box of the scene?
   bool collides(const scene::Footprint& support, std::size_t transition) const;
@@ -27,6 +30,7 @@ class UpperBodyBoxes {
   const std::array<Eigen::Vector3d, 2>& bounds(std::size_t transition) const { return bounds_[transition]; }
 
  private:
+  void make_shapes();
   std::vector<std::array<Eigen::Vector3d, 2>> bounds_;
   std::vector<std::shared_ptr<fcl::Boxd>> shapes_;
   scene::BoxObstacles boxes_;

@@ -78,6 +78,25 @@ Side parse_side(const support::JsonField& field) {
   field.fail("expected \"left\" or \"right\", got \"" + s + "\"");
 }
 
+Box box_from_json(const support::JsonField& f) {
+  f.expect_object();
+  f.expect_keys({"centre", "size", "yaw_deg"});
+  Box box;
+  const std::vector<double> c = numbers(f["centre"], 3), s = numbers(f["size"], 3);
+  box.centre = {c[0], c[1], c[2]};
+  box.size = {s[0], s[1], s[2]};
+  for (int k = 0; k < 3; ++k)
+    if (!(s[k] > 0)) f["size"][k].fail("a box size must be positive");
+  if (auto yaw = f.find("yaw_deg")) box.yaw_deg = yaw->as_double();
+  return box;
+}
+
+Goal goal_from_json(const support::JsonField& goal) {
+  goal.expect_object();
+  goal.expect_keys({"x", "y", "radius"});
+  return {goal["x"].as_double(), goal["y"].as_double(), goal["radius"].as_double()};
+}
+
 Scene scene_from_json(const support::Json& json, const std::string& where, const robot::Robot& robot) {
   support::JsonField root(json, where);
   root.expect_object();
@@ -106,17 +125,7 @@ Scene scene_from_json(const support::Json& json, const std::string& where, const
   }
   if (auto boxes = root.find("boxes")) {
     for (std::size_t i = 0, n = boxes->expect_array(); i < n; ++i) {
-      const support::JsonField f = (*boxes)[i];
-      f.expect_object();
-      f.expect_keys({"centre", "size", "yaw_deg"});
-      Box box;
-      const std::vector<double> c = numbers(f["centre"], 3), s = numbers(f["size"], 3);
-      box.centre = {c[0], c[1], c[2]};
-      box.size = {s[0], s[1], s[2]};
-      for (int k = 0; k < 3; ++k)
-        if (!(s[k] > 0)) f["size"][k].fail("a box size must be positive");
-      if (auto yaw = f.find("yaw_deg")) box.yaw_deg = yaw->as_double();
-      scene.boxes.push_back(box);
+      scene.boxes.push_back(box_from_json((*boxes)[i]));
     }
   }
   const support::JsonField start = root["start"];
@@ -124,10 +133,7 @@ Scene scene_from_json(const support::Json& json, const std::string& where, const
   start.expect_keys({"support", "x", "y", "theta_deg"});
   scene.start = {parse_side(start["support"]), start["x"].as_double(), start["y"].as_double(),
                  start["theta_deg"].as_double()};
-  const support::JsonField goal = root["goal"];
-  goal.expect_object();
-  goal.expect_keys({"x", "y", "radius"});
-  scene.goal = {goal["x"].as_double(), goal["y"].as_double(), goal["radius"].as_double()};
+  scene.goal = goal_from_json(root["goal"]);
   validate_scene(scene, where, robot);
   return scene;
 }

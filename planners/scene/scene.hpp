@@ -97,6 +97,10 @@ void validate_scene(const Scene& scene, const std::string& where, const robot::R
 support::Json scene_to_json(const Scene& scene);
 
 Side parse_side(const support::JsonField& field);  // "left" or "right"
+// One box {"centre", "size", "yaw_deg"} and one goal {"x", "y", "radius"} of ENV.json (the
+// fields' own checks; the scene's checks are validate_scene's).
+Box box_from_json(const support::JsonField& field);
+Goal goal_from_json(const support::JsonField& field);
 
 // examples/<name> of the source tree (the reconstructed setups that claims and benchmarks use).
 std::filesystem::path example_path(const std::string& name);

@@ -138,26 +138,35 @@ double overlap_bound(const robot::Robot& robot, const Sequence& seq, std::size_t
   return s.delta;
 }
 
+OverlapSearch smooth_overlap(const robot::Robot& robot, Sequence& seq, std::size_t k, const TrajectoryCheck& check,
+                             const SmoothingOptions& options, double max_delta) {
+  if (!(max_delta > 0)) {  // the junction is too close to change
+    seq.set_overlap(k, 0);
+    return {};
+  }
+  const double bound = std::min(overlap_bound(robot, seq, k), max_delta);
+  Sequence trial = seq;
+  const OverlapSearch s = largest_acceptable_overlap(
+      bound,
+      [&](double d) {
+        trial.set_overlap(k, d);
+        const auto [a, b] = window(trial, k);
+        if (options.require_ground_contact && !ground_contact_acceptable(robot, trial)) return false;
+        if (options.require_zmp_support && !zmp_support_acceptable(robot, trial, a, b)) return false;
+        return !check || check(trial, a, b);
+      },
+      options.max_evaluations, options.stop);
+  seq.set_overlap(k, s.delta);
+  return s;
+}
+
 SmoothingResult smooth(const robot::Robot& robot, Sequence& seq, const TrajectoryCheck& check,
                        const SmoothingOptions& options) {
   SmoothingResult result;
   result.raw_duration = seq.duration();
   for (std::size_t k = 0; k + 1 < seq.size(); ++k) {
     if (options.stop && options.stop()) break;
-    const double bound = overlap_bound(robot, seq, k);
-    Sequence trial = seq;
-    const OverlapSearch s = largest_acceptable_overlap(
-        bound,
-        [&](double d) {
-          trial.set_overlap(k, d);
-          const auto [a, b] = window(trial, k);
-          if (options.require_ground_contact && !ground_contact_acceptable(robot, trial)) return false;
-          if (options.require_zmp_support && !zmp_support_acceptable(robot, trial, a, b)) return false;
-          return !check || check(trial, a, b);
-        },
-        options.max_evaluations, options.stop);
-    seq.set_overlap(k, s.delta);
-    result.searches.push_back(s);
+    result.searches.push_back(smooth_overlap(robot, seq, k, check, options));
   }
   result.smoothed_duration = seq.duration();
   return result;

@@ -2,6 +2,7 @@
 // Smoothing a sequence of half-steps by overlaps (§4.2.2): the bounds on each overlap Delta,
 // and the anytime dichotomy that finds a large acceptable Delta under a predicate.
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "planners/robot/body.hpp"
@@ -63,6 +64,14 @@ struct SmoothingResult {
   std::vector<OverlapSearch> searches;
   double raw_duration = 0, smoothed_duration = 0;
 };
+
+// One overlap of smooth(): Delta_k set to the largest acceptable value below min(its bound,
+// max_delta), the overlaps after k being those of `seq` (raw, in smooth()). The replanner
+// (§5.4) resmooths the overlaps a repair touched with it, max_delta keeping the change after
+// the time the new motion can reach the controller.
+OverlapSearch smooth_overlap(const robot::Robot& robot, Sequence& seq, std::size_t k, const TrajectoryCheck& check,
+                             const SmoothingOptions& options = {},
+                             double max_delta = std::numeric_limits<double>::infinity());
 
 // Sets the overlaps one by one, left to right (§4.2.2), each the largest acceptable under
 // `check` below its bound; the window checked is the part of the trajectory the overlap changes.
