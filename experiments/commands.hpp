@@ -19,5 +19,6 @@ void add_plan_continuous_commands(CLI::App& root);  // after the "plan" group (i
 void add_env_commands(CLI::App& root);
 void add_swept_commands(CLI::App& root);
 void add_plan_commands(CLI::App& root);  // `plan discrete`; the group is shared (cli_group.hpp)
+void add_replan_commands(CLI::App& root);  // `replan` (planners/replanning)
 
 }  // namespace footlab::experiments
