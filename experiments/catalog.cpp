@@ -12,6 +12,7 @@
 #include "planners/continuous/claims.hpp"
 #include "planners/discrete/planning_claims.hpp"
 #include "planners/discrete/swept_claims.hpp"
+#include "planners/replanning/claims.hpp"
 
 namespace footlab::experiments {
 
@@ -36,6 +37,7 @@ std::vector<support::Claim> all_claims() {
   append(claims, planners::continuous::claims());
   append(claims, planners::discrete::planning_claims());
   append(claims, planners::discrete::swept_claims());
+  append(claims, planners::replanning::claims());
   return claims;
 }
 

@@ -5,6 +5,7 @@
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
 #include "planners/discrete/swept_volume.hpp"
+#include "planners/replanning/collision_audit.hpp"
 #include "planners/replanning/run_files.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
@@ -44,7 +45,12 @@ void add_replan_commands(CLI::App& root) {
     options.realtime = o->realtime;
     options.seed = o->seed;
     const replanning::Run run = replanning::run_scenario(scenario, base, options);
-    const support::Json doc = replanning::run_json(run, scenario, options);
+    support::Json doc = replanning::run_json(run, scenario, options);
+    // The independent audit of the executed samples against the boxes as they were then.
+    const auto hits = replanning::audit_collisions(robot, scenario, run);
+    support::Json audit = support::Json::array();
+    for (const auto& h : hits) audit.push_back({{"t", h.t}, {"link", robot::link_name(h.link)}, {"box", h.box}});
+    doc["audit_collisions"] = audit;
     std::filesystem::path json = o->output;
     json.replace_extension(".json");
     replanning::write_run_csv(o->output, robot, run);
@@ -55,6 +61,9 @@ void add_replan_commands(CLI::App& root) {
     std::printf("%s: %s, %zu steps executed in %.2f s (%s clock)\n", scenario.scene.name.c_str(),
                 run.reached_goal ? "goal reached" : "goal NOT reached", run.final_motion.steps.size(), run.duration_s,
                 o->realtime ? "wall" : "simulated");
+    if (!hits.empty())
+      std::printf("  audit: %zu%s executed samples meet a box, the first at %.3f s (%s)\n", hits.size(),
+                  hits.size() >= 100 ? " or more" : "", hits[0].t, robot::link_name(hits[0].link));
     for (const auto& r : run.events) {
       std::printf("  event at %.2f s (%s): ", r.t, replanning::to_string(r.kind));
       if (!r.detected_t) std::printf("the motion stays free\n");

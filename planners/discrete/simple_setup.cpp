@@ -89,6 +89,11 @@ void SimpleSetup::make_lower_legs() {
     lower_ = std::make_shared<PointLowerLegs>(points_, legs_.sign);
 }
 
+std::uint64_t SimpleSetup::point_tests() const {
+  const auto* points = dynamic_cast<const PointLowerLegs*>(lower_.get());
+  return points ? points->point_tests() : 0;
+}
+
 std::unique_ptr<TransitionChecker> SimpleSetup::make_checker() const {
   return std::make_unique<TransitionChecker>(robot_, scene_, model_, lower_, upper_);
 }

@@ -68,6 +68,9 @@ class SimpleSetup {
   std::unique_ptr<TransitionChecker> make_checker() const;
   const TransitionModel& model() const { return model_; }
   const robot::Robot& robot() const { return robot_; }
+  // Point tests of the lower legs made so far by this setup's checkers (points and direct modes:
+  // the calls to the swept-volume sign, the bulk of the checking time; 0 in mesh mode).
+  std::uint64_t point_tests() const;
   const ObstaclePoints& points() const { return *points_; }
   const scene::Scene& scene() const { return scene_; }
 

@@ -74,10 +74,17 @@ Run simulate(const Scenario& scenario, const discrete::SimpleSetup& base, const 
   };
   std::optional<InFlight> flight;
   double planner_free = 0;
+  bool idle_job = false;  // the planner's current job is idle-time work, which an event interrupts
   for (std::size_t i = 0;; ++i) {
     const double t = static_cast<double>(i) * dt;
     if (t > options.max_time_s) break;
     for (std::size_t e : world.advance(t)) pending.push_back(e);
+    // An event stops idle-time work (the planners' termination flag): its result is dropped.
+    if (idle_job && !pending.empty() && planner_free > t) {
+      if (flight && !flight->event) flight.reset();
+      planner_free = t;
+      idle_job = false;
+    }
     if (flight && flight->ready <= t) {
       current = std::move(flight->h.motion);
       run.splices.push_back({flight->h.splice_t, flight->ready, flight->h.kind, flight->event.value_or(0)});
@@ -86,6 +93,7 @@ Run simulate(const Scenario& scenario, const discrete::SimpleSetup& base, const 
     }
     // The planner takes its next job when it is free: the next event, or else idle smoothing.
     while (!flight && planner_free <= t) {
+      idle_job = pending.empty();
       if (!pending.empty()) {
         const std::size_t e = pending.front();
         pending.pop_front();
@@ -112,8 +120,22 @@ Run simulate(const Scenario& scenario, const discrete::SimpleSetup& base, const 
         r.work = w;
         planner_free = now;
       } else {
+        // Idle: first try to shorten the rest of the path (once per set of steps: a repair
+        // brings new ones), then smooth the overlaps left raw.
         Work w;
-        auto h = planner.smooth_next(current, world.scene, t, w);
+        std::optional<Handover> h;
+        if (!current.improvement_tried) {
+          h = planner.improve(current, world.scene, t, w);
+          run.idle_work += w;
+          current.improvement_tried = true;
+          if (!h) {
+            planner_free = t + options.cost.seconds(w);
+            break;
+          }
+        } else {
+          h = planner.smooth_next(current, world.scene, t, w);
+          run.idle_work += w;
+        }
         if (!h) {
           planner_free = t + dt;
           break;
@@ -167,9 +189,19 @@ Run realtime(const Scenario& scenario, const discrete::SimpleSetup& base, const 
           h = planner.repair(current, scene, now(), w);
         }
       } else {
-        h = planner.smooth_next(current, scene, now(), w);
+        if (current.improvement_tried) {
+          h = planner.smooth_next(current, scene, now(), w);
+        } else {
+          h = planner.improve(current, scene, now(), w);
+          lock.lock();
+          // Tried on these steps, unless a hand-over changed them meanwhile.
+          if (run.final_motion.steps.size() == current.steps.size() && run.final_motion.duration() == current.duration())
+            run.final_motion.improvement_tried = true;
+          lock.unlock();
+        }
       }
       lock.lock();
+      if (!e) run.idle_work += w;
       if (e) {
         EventRecord& r = run.events[*e];
         r.work += w;

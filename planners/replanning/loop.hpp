@@ -47,6 +47,7 @@ struct Run {
   std::vector<EventRecord> events;
   std::vector<Splice> splices;
   Work initial_work;
+  Work idle_work;  // improving and smoothing when no event waits
   double duration_s = 0;
 };
 

@@ -24,6 +24,7 @@ struct Motion {
   std::vector<scene::Footprint> footprints;  // world, steps.size() + 1 (footprints[0]: start)
   wpg::Sequence seq;                      // 2 steps.size() + 1 half-steps
   std::size_t searched_overlaps = 0;      // overlaps 0 .. searched-1 went through a smoothing search
+  bool improvement_tried = false;         // the idle planner tried to shorten these steps
 
   std::size_t landing(std::size_t step) const { return 2 * step; }  // its half-step
   double duration() const { return seq.duration(); }

@@ -11,7 +11,7 @@
 namespace footlab::planners::replanning {
 
 Work& Work::operator+=(const Work& o) {
-  transition_checks += o.transition_checks, motion_samples += o.motion_samples, setups += o.setups;
+  transition_checks += o.transition_checks, search_checks += o.search_checks, point_tests += o.point_tests, motion_samples += o.motion_samples, setups += o.setups;
   wall_s += o.wall_s;
   return *this;
 }
@@ -65,17 +65,19 @@ Replanner::Replanner(const discrete::SimpleSetup& base, RepairSettings settings,
     : base_(base), settings_(std::move(settings)), seed_(seed) {}
 
 std::optional<scene::Plan> Replanner::plan_from(const discrete::SimpleSetup& setup, const scene::Scene& world,
-                                                const scene::Footprint& from, const scene::Goal& goal, Work& work) {
+                                                const scene::Footprint& from, const scene::Goal& goal, Work& work,
+                                                bool improver) {
   scene::Scene s = world;
   s.start = from;
   s.goal = goal;
   const discrete::SimpleSetup query(setup, s);
   ++work.setups;
   discrete::Termination termination;
-  termination.max_iterations = settings_.iterations;
-  const discrete::SolveResult r =
-      query.solve(settings_.planner, support::derive_seed(seed_, queries_++), termination);
-  work.transition_checks += r.counts.checks;
+  const std::string& name = improver ? settings_.improver : settings_.planner;
+  termination.max_iterations = improver ? settings_.improver_iterations : settings_.iterations;
+  const discrete::SolveResult r = query.solve(name, support::derive_seed(seed_, queries_++), termination);
+  (name == "astar" || name == "arastar" ? work.search_checks : work.transition_checks) += r.counts.checks;
+  work.point_tests += query.point_tests();
   if (!r.plan.found) return std::nullopt;
   return r.plan;
 }
@@ -83,12 +85,14 @@ std::optional<scene::Plan> Replanner::plan_from(const discrete::SimpleSetup& set
 bool Replanner::transitions_free(const discrete::SimpleSetup& setup, const std::vector<scene::Footprint>& footprints,
                                  const std::vector<scene::Step>& steps, std::size_t from, Work& work) {
   const auto checker = setup.make_checker();
+  const std::uint64_t tests_before = setup.point_tests();
   bool free = true;
   for (std::size_t k = from; k < steps.size() && free; ++k) {
     const auto i = transition_index(setup.model(), footprints[k].foot, steps[k]);
     free = i && checker->free(footprints[k], *i);
   }
   work.transition_checks += checker->counts().checks;
+  work.point_tests += setup.point_tests() - tests_before;
   return free;
 }
 
@@ -115,7 +119,8 @@ void Replanner::resmooth(Motion& m, const scene::Scene& world, std::size_t first
 
 std::optional<Motion> Replanner::initial(const scene::Scene& world, Work& work) {
   const WallTimer timer{work};
-  const auto plan = plan_from(base_, world, world.start, world.goal, work);
+  auto plan = plan_from(base_, world, world.start, world.goal, work, true);
+  if (!plan) plan = plan_from(base_, world, world.start, world.goal, work);
   if (!plan) return std::nullopt;
   Motion m = raw_motion(base_.robot(), world.start, plan->steps);
   resmooth(m, world, 0, m.seq.overlaps().size(), -std::numeric_limits<double>::infinity(), work);
@@ -126,39 +131,26 @@ bool Replanner::still_valid(const Motion& motion, const scene::Scene& world, dou
   const WallTimer timer{work};
   const scene::Footprint& last = motion.footprints.back();
   if (!world.reaches_goal(last.x, last.y)) return false;
+  return motion_free_after(motion, world, t, work);
+}
+
+bool Replanner::motion_free_after(const Motion& motion, const scene::Scene& world, double t, Work& work) {
+  // The real bodies along the motion still to be played (§5.4: "the localization information is
+  // read to check for potential collisions" along the planned trajectory): the obstacle points of
+  // the planners' checks are a sampling of the boxes' surfaces that a foot can slip between.
+  const robot::Robot& robot = base_.robot();
   scene::Scene ws = world;
   ws.start = motion.start;
-  const discrete::SimpleSetup setup(base_, ws);
-  ++work.setups;
-  // Raw steps not started: the planner's own transition check (the raw motion of a step is
-  // the model's transition). Steps under way are what they are.
-  const std::size_t current = motion.step_at(t);
-  if (!transitions_free(setup, motion.footprints, motion.steps, current + 1, work)) return false;
-  // The bodies on what smoothing changed (the windows of the overlaps set) and the closing
-  // half-step, from t on.
-  const robot::Robot& robot = base_.robot();
   const scene::RobotBoxCollision boxes(robot, ws);
-  const double dt = robot.gait.sample_dt;
-  auto free_on = [&](double a, double b) {
-    a = std::max(a, t);
-    if (b < a) return true;
-    work.motion_samples += static_cast<std::uint64_t>((b - a) / dt) + 1;
-    return discrete::motion_free(robot, ws, boxes, motion.seq, a, b);
-  };
-  const auto& overlaps = motion.seq.overlaps();
-  for (std::size_t j = 0; j < overlaps.size(); ++j)
-    if (overlaps[j] > 0 && !free_on(motion.seq.start(j), motion.seq.start(j + 1) + motion.seq.half_step(j + 1).duration()))
-      return false;
-  // The step under way (its raw transition was checked against other boxes) and the closing
-  // half-step (no transition of the model).
-  const std::size_t h = motion.landing(current), c = motion.seq.size() - 1;
-  const double end = h + 1 < c ? motion.seq.start(h + 1) + motion.seq.half_step(h + 1).duration() : motion.duration();
-  return free_on(motion.seq.start(h), end) && free_on(motion.seq.start(c), motion.duration());
+  ++work.setups;
+  const double end = motion.duration();
+  if (end < t) return true;
+  work.motion_samples += static_cast<std::uint64_t>((end - t) / robot.gait.sample_dt) + 1;
+  return discrete::motion_free(robot, ws, boxes, motion.seq, t, end);
 }
 
 std::optional<Handover> Replanner::repair(const Motion& motion, const scene::Scene& world, double t, Work& work) {
   const WallTimer timer{work};
-  const robot::Robot& robot = base_.robot();
   const double commit = t + settings_.commit_s;
   const std::size_t n = motion.steps.size();
   std::size_t keep = 0;
@@ -176,11 +168,13 @@ std::optional<Handover> Replanner::repair(const Motion& motion, const scene::Sce
   std::optional<std::size_t> last_bad;
   {
     const auto checker = setup.make_checker();
+    const std::uint64_t tests_before = setup.point_tests();
     for (std::size_t k = keep; k < n; ++k) {
       const auto i = transition_index(setup.model(), motion.footprints[k].foot, motion.steps[k]);
       if (!i || !checker->free(motion.footprints[k], *i)) last_bad = k;
     }
     work.transition_checks += checker->counts().checks;
+    work.point_tests += setup.point_tests() - tests_before;
   }
   struct Option {
     std::string kind;
@@ -211,28 +205,46 @@ std::optional<Handover> Replanner::repair(const Motion& motion, const scene::Sce
                    [](const Option& a, const Option& b) { return a.tail.size() < b.tail.size(); });
   options.push_back({"stop", {}});
 
-  const double dt = robot.gait.sample_dt;
-  const scene::RobotBoxCollision boxes(robot, ws);
-  for (const Option& option : options) {
-    Motion next = replace_steps(robot, motion, keep, option.tail);
-    const std::size_t horizon = keep == 0 ? 0 : 2 * keep - 1;
-    resmooth(next, ws, next.searched_overlaps, horizon + 2 * settings_.smooth_steps, commit, work);
-    // The closing half-step is no transition of the model: its bodies are checked here.
-    const std::size_t c = next.seq.size() - 1;
-    const double a = std::max(next.seq.start(c), commit);
-    work.motion_samples += static_cast<std::uint64_t>((next.duration() - a) / dt) + 1;
-    if (option.kind != "stop" && !discrete::motion_free(robot, ws, boxes, next.seq, a, next.duration())) continue;
-    const auto d = first_changed_half_step(motion, next);
-    Handover h;
-    h.splice_t = d ? splice_time(motion, next, *d) : std::numeric_limits<double>::infinity();
-    h.kind = option.kind;
-    h.first_step = keep;
-    h.replaced_steps = n - keep;
-    h.new_steps = option.tail.size();
-    h.motion = std::move(next);
-    return h;
-  }
+  for (const Option& option : options)
+    if (auto h = splice(motion, ws, keep, option.tail, option.kind, commit, option.kind != "stop", work)) return h;
   return std::nullopt;  // unreachable: "stop" is always accepted
+}
+
+std::optional<Handover> Replanner::splice(const Motion& motion, const scene::Scene& ws, std::size_t keep,
+                                          const std::vector<scene::Step>& tail, const std::string& kind,
+                                          double commit, bool check, Work& work) {
+  const robot::Robot& robot = base_.robot();
+  Motion next = replace_steps(robot, motion, keep, tail);
+  const std::size_t horizon = keep == 0 ? 0 : 2 * keep - 1;
+  resmooth(next, ws, next.searched_overlaps, horizon + 2 * settings_.smooth_steps, commit, work);
+  // The real bodies along everything that may have changed (the closing half-step is no
+  // transition of the model, and the planner's obstacle points sample the boxes' surfaces).
+  if (check && !motion_free_after(next, ws, commit, work)) return std::nullopt;
+  const auto d = first_changed_half_step(motion, next);
+  Handover h;
+  h.splice_t = d ? splice_time(motion, next, *d) : std::numeric_limits<double>::infinity();
+  h.kind = kind;
+  h.first_step = keep;
+  h.replaced_steps = motion.steps.size() - keep;
+  h.new_steps = tail.size();
+  h.motion = std::move(next);
+  return h;
+}
+
+std::optional<Handover> Replanner::improve(const Motion& motion, const scene::Scene& world, double t, Work& work) {
+  const WallTimer timer{work};
+  const double commit = t + settings_.improve_commit_s;
+  const std::size_t n = motion.steps.size();
+  std::size_t keep = 0;
+  while (keep <= n && motion.seq.start(motion.landing(keep)) < commit) ++keep;
+  if (keep >= n) return std::nullopt;  // nothing left to shorten
+  scene::Scene ws = world;
+  ws.start = motion.start;
+  const auto p = plan_from(base_, ws, motion.footprints[keep], world.goal, work, true);
+  if (!p || p->steps.size() >= n - keep) return std::nullopt;
+  auto h = splice(motion, ws, keep, p->steps, "improve", commit, true, work);
+  if (h) h->motion.improvement_tried = true;
+  return h;
 }
 
 std::optional<Handover> Replanner::smooth_next(const Motion& motion, const scene::Scene& world, double t, Work& work) {

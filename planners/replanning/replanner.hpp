@@ -19,7 +19,9 @@ namespace footlab::planners::replanning {
 
 // The work of one planner job, for the deterministic cost model of the simulated clock.
 struct Work {
-  std::uint64_t transition_checks = 0;  // transitions checked (planner and validation)
+  std::uint64_t transition_checks = 0;  // transitions checked by the RRT and the validations
+  std::uint64_t search_checks = 0;      // transitions checked by A* and ARA*
+  std::uint64_t point_tests = 0;        // obstacle points tested against the lower legs' sweeps
   std::uint64_t motion_samples = 0;     // samples of the real-body and kinematic checks
   std::uint64_t setups = 0;             // scenes prepared (obstacle points, FCL boxes)
   double wall_s = 0;                    // measured
@@ -27,11 +29,15 @@ struct Work {
 };
 
 // Simulated time charged for a job: a linear model of its counted work, so that a run does not
-// depend on the machine's load (measured on the build machine, docs/replanning.md).
+// depend on the machine's load. Fitted to the fastest measured wall times of jobs on the build
+// machine (the lower envelope: the machine is shared; docs/replanning.md); the lower legs' point tests (direct distances to the
+// bodies over a transition's samples) dominate near obstacles.
 struct CostModel {
-  double per_check_s = 1e-6, per_sample_s = 2e-6, per_setup_s = 1e-3;
+  double per_check_s = 5.5e-6, per_search_check_s = 5e-7, per_point_test_s = 1.5e-5, per_sample_s = 1.2e-6,
+         per_setup_s = 2e-3;
   double seconds(const Work& w) const {
-    return per_check_s * double(w.transition_checks) + per_sample_s * double(w.motion_samples) +
+    return per_check_s * double(w.transition_checks) + per_search_check_s * double(w.search_checks) +
+           per_point_test_s * double(w.point_tests) + per_sample_s * double(w.motion_samples) +
            per_setup_s * double(w.setups);
   }
 };
@@ -40,7 +46,7 @@ struct CostModel {
 struct Handover {
   Motion motion;
   double splice_t = 0;
-  std::string kind;  // "goal", "rejoin", "resmooth", "stop" (a repair) or "smooth" (idle time)
+  std::string kind;  // "goal", "rejoin", "resmooth", "stop" (a repair); "smooth", "improve" (idle)
   std::size_t first_step = 0;      // the first step replaced (repairs)
   std::size_t replaced_steps = 0;  // old steps from first_step on
   std::size_t new_steps = 0;       // steps from first_step on in the new motion
@@ -55,9 +61,7 @@ class Replanner {
   // The first plan, before the robot moves (not charged): planned and fully smoothed. Empty
   // when no plan reaches the goal.
   std::optional<Motion> initial(const scene::Scene& world, Work& work);
-  // Is the part of `motion` after t free in `world`, and does it reach the goal? The planner's
-  // transition checks on the steps not started, the real bodies on the smoothed windows and the
-  // closing half-step.
+  // Is the part of `motion` after t free in `world` (its real bodies), and does it reach the goal?
   bool still_valid(const Motion& motion, const scene::Scene& world, double t, Work& work);
   // A repair of `motion` at time t, changing nothing before t + commit_s; a "stop" handover
   // (the changeable steps dropped, the robot stopping in double support) when no plan is found;
@@ -66,13 +70,23 @@ class Replanner {
   // Idle time: the next overlap not searched yet, smoothed (changing nothing before
   // t + commit_s). Empty when every overlap has been searched.
   std::optional<Handover> smooth_next(const Motion& motion, const scene::Scene& world, double t, Work& work);
+  // Idle time, every overlap searched: the rest of the path planned again by the improver from
+  // the first step starting after t + improve_commit_s; a handover if it has fewer steps.
+  std::optional<Handover> improve(const Motion& motion, const scene::Scene& world, double t, Work& work);
 
   const RepairSettings& settings() const { return settings_; }
 
  private:
   struct Candidate;
   std::optional<scene::Plan> plan_from(const discrete::SimpleSetup& setup, const scene::Scene& world,
-                                       const scene::Footprint& from, const scene::Goal& goal, Work& work);
+                                       const scene::Footprint& from, const scene::Goal& goal, Work& work,
+                                       bool improver = false);
+  // `motion` with its steps from `keep` replaced by `tail`, the first overlaps from the change
+  // resmoothed; empty if (when `check`) its bodies meet a box after `commit`.
+  std::optional<Handover> splice(const Motion& motion, const scene::Scene& ws, std::size_t keep,
+                                 const std::vector<scene::Step>& tail, const std::string& kind, double commit,
+                                 bool check, Work& work);
+  bool motion_free_after(const Motion& motion, const scene::Scene& world, double t, Work& work);
   bool transitions_free(const discrete::SimpleSetup& setup, const std::vector<scene::Footprint>& footprints,
                         const std::vector<scene::Step>& steps, std::size_t from, Work& work);
   // Smooths overlaps [first, last) of `m` in order, none moving a half-step before `commit`.

@@ -24,7 +24,8 @@ support::Json footprint_json(const scene::Footprint& f) {
 support::Json optional_number(const std::optional<double>& v) { return v ? support::Json(*v) : support::Json(nullptr); }
 
 support::Json work_json(const Work& w, const CostModel& cost) {
-  return {{"transition_checks", w.transition_checks}, {"motion_samples", w.motion_samples}, {"setups", w.setups},
+  return {{"transition_checks", w.transition_checks}, {"search_checks", w.search_checks},
+          {"point_tests", w.point_tests}, {"motion_samples", w.motion_samples}, {"setups", w.setups},
           {"charged_s", cost.seconds(w)}, {"wall_s", w.wall_s}};
 }
 
@@ -67,7 +68,9 @@ support::Json run_json(const Run& run, const Scenario& scenario, const RunOption
           {"events", events},
           {"splices", splices},
           {"initial_plan", work_json(run.initial_work, options.cost)},
-          {"cost_model", {{"per_check_s", options.cost.per_check_s}, {"per_sample_s", options.cost.per_sample_s},
+          {"idle", work_json(run.idle_work, options.cost)},
+          {"cost_model", {{"per_check_s", options.cost.per_check_s}, {"per_search_check_s", options.cost.per_search_check_s},
+                          {"per_point_test_s", options.cost.per_point_test_s}, {"per_sample_s", options.cost.per_sample_s},
                           {"per_setup_s", options.cost.per_setup_s}}}};
 }
 

@@ -33,7 +33,7 @@ double positive(const support::JsonField& f) {
 
 RepairSettings settings_from_json(const support::JsonField& f) {
   f.expect_object();
-  f.expect_keys({"name", "iterations", "commit_s", "rejoin_radius", "rejoin_yaw_deg", "smooth_steps", "point_spacing"});
+  f.expect_keys({"name", "iterations", "improver", "improver_iterations", "improve_commit_s", "commit_s", "rejoin_radius", "rejoin_yaw_deg", "smooth_steps", "point_spacing"});
   RepairSettings s;
   if (auto name = f.find("name")) {
     s.planner = name->as_string();
@@ -46,6 +46,18 @@ RepairSettings settings_from_json(const support::JsonField& f) {
     if (n <= 0) it->fail("must be positive");
     s.iterations = static_cast<std::uint64_t>(n);
   }
+  if (auto name = f.find("improver")) {
+    s.improver = name->as_string();
+    if (std::find(discrete::kPlannerNames.begin(), discrete::kPlannerNames.end(), s.improver) ==
+        discrete::kPlannerNames.end())
+      name->fail("unknown planner '" + s.improver + "' (rrt, rrt-global, astar, arastar)");
+  }
+  if (auto it = f.find("improver_iterations")) {
+    const std::int64_t n = it->as_int64();
+    if (n <= 0) it->fail("must be positive");
+    s.improver_iterations = static_cast<std::uint64_t>(n);
+  }
+  if (auto c = f.find("improve_commit_s")) s.improve_commit_s = positive(*c);
   if (auto c = f.find("commit_s")) s.commit_s = positive(*c);
   if (auto r = f.find("rejoin_radius")) s.rejoin_radius = positive(*r);
   if (auto y = f.find("rejoin_yaw_deg")) s.rejoin_yaw_deg = positive(*y);
@@ -156,6 +168,8 @@ support::Json scenario_to_json(const Scenario& scenario) {
   doc["events"] = events;
   const RepairSettings& s = scenario.settings;
   doc["planner"] = {{"name", s.planner},         {"iterations", s.iterations},
+                    {"improver", s.improver},    {"improver_iterations", s.improver_iterations},
+                    {"improve_commit_s", s.improve_commit_s},
                     {"commit_s", s.commit_s},    {"rejoin_radius", s.rejoin_radius},
                     {"rejoin_yaw_deg", s.rejoin_yaw_deg}, {"smooth_steps", s.smooth_steps},
                     {"point_spacing", s.point_spacing}};

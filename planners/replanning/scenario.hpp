@@ -25,13 +25,16 @@ struct Event {
 const char* to_string(Event::Kind kind);
 
 struct RepairSettings {
-  std::string planner = "rrt";        // a planner of planners/discrete (kPlannerNames)
-  std::uint64_t iterations = 20000;  // per query (RRT iterations or expansions): deterministic
-  double commit_s = 0.6;  // the planner keeps every half-step starting before now + commit_s
+  std::string planner = "rrt";       // repairs: a planner of planners/discrete (kPlannerNames)
+  std::uint64_t iterations = 20000;  // per repair query (RRT iterations or expansions): deterministic
+  std::string improver = "arastar";  // the first plan, and improving the rest of the path when idle
+  std::uint64_t improver_iterations = 600;  // expansions
+  double improve_commit_s = 2.4;     // an improvement changes nothing before now + this
+  double commit_s = 0.3;  // a repair keeps every half-step starting before now + commit_s
   double rejoin_radius = 0.05;       // m: a repair joins the old plan at a footprint this close
   double rejoin_yaw_deg = 7.5;       // and turned at most this much from it (the lattice cell)
   std::size_t smooth_steps = 2;      // steps resmoothed at once by a repair (the rest when idle)
-  double point_spacing = 0.1;        // m, of the obstacle points
+  double point_spacing = 0.05;       // m, of the obstacle points (the planners' check)
 };
 
 struct Scenario {
