@@ -134,7 +134,7 @@ void write_run_html(const std::filesystem::path& path, const robot::Robot& robot
     j["com"] = {rounded(c.x()), rounded(c.y())};
     for (int side = 0; side < 2; ++side) {
       const Eigen::Vector2d p = to_world(start, s.foot[side].head<2>());
-      j[side == 0 ? "lf" : "rf"] = {rounded(p.x()), rounded(p.y()), rounded(s.foot[side].z()),
+      j[side == static_cast<int>(Side::left) ? "lf" : "rf"] = {rounded(p.x()), rounded(p.y()), rounded(s.foot[side].z()),
                                     rounded(s.foot[side].w() + start.theta_deg * std::numbers::pi / 180)};
     }
     frames.push_back(j);
@@ -161,7 +161,7 @@ void write_run_html(const std::filesystem::path& path, const robot::Robot& robot
   std::string html = R"(<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>footlab replan</title>
 <style>body{font-family:sans-serif;margin:1em;max-width:960px}svg{border:1px solid #999;background:#fafaf5;width:100%;height:auto}
-#bar{width:100%}.hole{fill:#555;fill-opacity:.5}.box{fill:#c84;fill-opacity:.6;stroke:#642}.bar{fill:#c84;fill-opacity:.3;stroke:#642;stroke-dasharray:4 2}
+#bar{width:100%}.hole{fill:#555;fill-opacity:.5}.box{fill:#c84;fill-opacity:.6;stroke:#642;stroke-width:.005}.bar{fill:#c84;fill-opacity:.3;stroke:#642;stroke-width:.005;stroke-dasharray:.03 .015}
 .fp{fill:none;stroke-width:.006}.left{stroke:#36c}.right{stroke:#c33}.swing{fill-opacity:.35}.com{fill:#2a2}.path{fill:none;stroke:#2a2;stroke-width:.006}</style></head>
 <body><h2>footlab replan: replay seen from above</h2>
 <p>Footprints executed (left blue, right red), the boxes as they are at the time shown (bars above the floor dashed),
@@ -193,7 +193,7 @@ function draw(i) {
   el('polyline', {points: pts(path), class: 'path'});
   for (const [key, cls] of [['lf', 'left'], ['rf', 'right']]) {
     const q = f[key], s = sole(q[0], q[1], q[3], 'fp ' + cls + (q[2] > 0.001 ? ' swing' : ''));
-    s.setAttribute('fill', q[2] > 0.001 ? (cls == 'left' ? '#36c' : '#c33') : 'none');
+    if (q[2] > 0.001) s.style.fill = cls == 'left' ? '#36c' : '#c33';
   }
   el('circle', {cx: f.com[0], cy: -f.com[1], r: .02, class: 'com'});
   const z = Math.max(f.lf[2], f.rf[2]);
