@@ -64,10 +64,17 @@ bool PointLowerLegs::free(const scene::Footprint& support, std::size_t transitio
   near.clear();
   const Box3 left = sign_->bounds(transition);
   points_->query(support, support.foot == Side::left ? left : left.mirrored(), near);
+  std::uint64_t tests = 0;
+  bool free = true;
   for (const Eigen::Vector3d& p : near) {
-    if (sign_->inside(transition, to_left_frame(p, support.foot))) return false;
+    ++tests;
+    if (sign_->inside(transition, to_left_frame(p, support.foot))) {
+      free = false;
+      break;
+    }
   }
-  return true;
+  point_tests_.fetch_add(tests, std::memory_order_relaxed);
+  return free;
 }
 
 struct MeshLowerLegs::Meshes {

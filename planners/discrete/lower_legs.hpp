@@ -6,6 +6,7 @@
 //    bodies at every sample, minus the margin), the thesis's "normal evaluation";
 //  - mesh: the zero-level meshes of the approximations against the boxes with FCL's BVH
 //    collision (the PQP variant of §5.4).
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -81,10 +82,13 @@ class PointLowerLegs : public LowerLegTest {
   const char* name() const override { return sign_->name(); }
   // Thread-safe: one PointLowerLegs serves the checkers of every thread.
   bool free(const scene::Footprint& support, std::size_t transition) const override;
+  // Point tests made so far (calls to the sign), by every thread.
+  std::uint64_t point_tests() const { return point_tests_.load(std::memory_order_relaxed); }
 
  private:
   std::shared_ptr<const ObstaclePoints> points_;
   std::shared_ptr<const SweptSign> sign_;
+  mutable std::atomic<std::uint64_t> point_tests_{0};
 };
 
 class MeshLowerLegs : public LowerLegTest {
