@@ -149,12 +149,23 @@ bool Replanner::motion_free_after(const Motion& motion, const scene::Scene& worl
   return discrete::motion_free(robot, ws, boxes, motion.seq, t, end);
 }
 
+namespace {
+
+// The first step whose landing half-step starts at `commit` or later (steps.size() + 1 if none:
+// even the closing half-step has started); the steps before it are kept as they are.
+std::size_t first_changeable(const Motion& motion, double commit) {
+  std::size_t keep = 0;
+  while (keep <= motion.steps.size() && motion.seq.start(motion.landing(keep)) < commit) ++keep;
+  return keep;
+}
+
+}  // namespace
+
 std::optional<Handover> Replanner::repair(const Motion& motion, const scene::Scene& world, double t, Work& work) {
   const WallTimer timer{work};
   const double commit = t + settings_.commit_s;
   const std::size_t n = motion.steps.size();
-  std::size_t keep = 0;
-  while (keep <= n && motion.seq.start(motion.landing(keep)) < commit) ++keep;
+  const std::size_t keep = first_changeable(motion, commit);
   if (keep > n) return std::nullopt;  // even the closing half-step has started
   scene::Scene ws = world;
   ws.start = motion.start;
@@ -235,8 +246,7 @@ std::optional<Handover> Replanner::improve(const Motion& motion, const scene::Sc
   const WallTimer timer{work};
   const double commit = t + settings_.improve_commit_s;
   const std::size_t n = motion.steps.size();
-  std::size_t keep = 0;
-  while (keep <= n && motion.seq.start(motion.landing(keep)) < commit) ++keep;
+  const std::size_t keep = first_changeable(motion, commit);
   if (keep >= n) return std::nullopt;  // nothing left to shorten
   scene::Scene ws = world;
   ws.start = motion.start;
