@@ -46,4 +46,16 @@ void parallel_for(std::size_t count, int jobs, const std::function<void(std::siz
   if (first_error) std::rethrow_exception(first_error);
 }
 
+ItemDistributor thread_distributor(int jobs) {
+  return [jobs](const std::vector<std::size_t>& todo, const ItemCompute& compute, const ItemAccept& accept) {
+    std::mutex mutex;
+    parallel_for(todo.size(), jobs, [&](std::size_t k) {
+      std::string bytes = compute(todo[k]);
+      const std::lock_guard lock(mutex);
+      accept(todo[k], bytes);
+    });
+    return true;
+  };
+}
+
 }  // namespace footlab::support

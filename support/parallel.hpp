@@ -23,4 +23,7 @@ using ItemAccept = std::function<void(std::size_t, const std::string&)>;
 using ItemDistributor =
     std::function<bool(const std::vector<std::size_t>& todo, const ItemCompute& compute, const ItemAccept& accept)>;
 
+// The distributor of this process: compute on `jobs` threads (parallel_for), accept under a lock.
+ItemDistributor thread_distributor(int jobs);
+
 }  // namespace footlab::support

@@ -1,6 +1,5 @@
 #include "planners/discrete/swept_volume.hpp"
 
-#include <mutex>
 #include <numbers>
 #include <sstream>
 
@@ -86,39 +85,28 @@ SweptVolumes SweptVolumes::build(const robot::Robot& robot, const std::vector<wp
   support::Progress bar("swept volumes", left_model.size(), options.progress);
   bar.advance(done);
   out.resumed_ = done;
-  std::mutex mutex;
   // Bad input (a transition out of reach) stops the build: its journal, made for these very
   // inputs, cannot serve again and is removed. A kill leaves it for the next run.
-  const auto build_one = [&](std::size_t i) {
-    return build_volume(robot, left_model[i], options, support::derive_seed(options.seed, i),
-                        options.model_name + ": left[" + std::to_string(i) + "]");
-  };
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < built.size(); ++i)
+    if (!built[i]) todo.push_back(i);
+  const support::ItemDistributor distribute =
+      options.distributor ? options.distributor : support::thread_distributor(options.jobs);
   try {
-    if (options.distributor) {
-      std::vector<std::size_t> todo;
-      for (std::size_t i = 0; i < built.size(); ++i)
-        if (!built[i]) todo.push_back(i);
-      const bool holds_results = options.distributor(
-          todo, [&](std::size_t i) { return serialise_volume(build_one(i)); },
-          [&](std::size_t i, const std::string& bytes) {
-            if (journal) journal->append(i, bytes);
-            built[i] = deserialise_volume(bytes, "the volume of transition " + std::to_string(i));
-            bar.advance();
-          });
-      if (!holds_results) return SweptVolumes{};
-    } else {
-      support::parallel_for(left_model.size(), options.jobs, [&](std::size_t i) {
-        if (built[i]) return;
-        SweptVolume v = build_one(i);
-        if (journal) {
-          const std::string bytes = serialise_volume(v);
-          std::lock_guard lock(mutex);
-          journal->append(i, bytes);
-        }
-        built[i] = std::move(v);
-        bar.advance();
-      });
-    }
+    // A volume travels as the bytes of its journal entry, so the journal, the threads and the
+    // ranks of an MPI job all see the same volume.
+    const bool holds_results = distribute(
+        todo,
+        [&](std::size_t i) {
+          return serialise_volume(build_volume(robot, left_model[i], options, support::derive_seed(options.seed, i),
+                                               options.model_name + ": left[" + std::to_string(i) + "]"));
+        },
+        [&](std::size_t i, const std::string& bytes) {
+          if (journal) journal->append(i, bytes);
+          built[i] = deserialise_volume(bytes, "the volume of transition " + std::to_string(i));
+          bar.advance();
+        });
+    if (!holds_results) return SweptVolumes{};
   } catch (...) {
     if (journal) journal->remove();
     throw;
