@@ -48,6 +48,9 @@ struct DecisionRow {
   double seconds = 0;
   std::string error;
 };
+// A row travels between the ranks of `footlab reproduce` under mpirun (support::map_items).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(DecisionRow, states, transitions, app_b_case, ours, bfs, replayed, d_obs, d_delta,
+                                   radius, delta, seconds, error)
 
 DecisionRow decide_one(std::uint64_t seed) {
   support::Rng rng(seed);
@@ -151,10 +154,8 @@ DecisionRow decide_one(std::uint64_t seed) {
 
 support::ClaimResult run_decision_claim(const support::ClaimContext& ctx) {
   const std::size_t n = ctx.quick() ? 100 : 500;
-  std::vector<DecisionRow> rows(n);
-  support::for_each_item(ctx, "thm-2.3.2 machines", n, [&](std::size_t i) {
-    rows[i] = decide_one(support::derive_seed(ctx.seed, i));
-  });
+  const std::vector<DecisionRow> rows = support::map_items<DecisionRow>(
+      ctx, "thm-2.3.2 machines", n, [&](std::size_t i) { return decide_one(support::derive_seed(ctx.seed, i)); });
   support::CsvTable csv({"machine", "states", "transitions", "app_b_case", "fourvec", "bfs_4R", "witness_replayed",
                          "d_obs", "d_delta", "delta", "radius", "seconds"});
   std::size_t missed = 0, reachable = 0, beyond_box = 0, replayed = 0, errors = 0;

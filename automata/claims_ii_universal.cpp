@@ -63,6 +63,9 @@ struct Row {
   int witnesses = 0, witnesses_replayed = 0;
   std::string error;
 };
+// A row travels between the ranks of `footlab reproduce` under mpirun (support::map_items).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Row, states, transitions, obstruction, ours, reference, involution_found, step,
+                                   ours_seconds, reference_seconds, queries, witnesses, witnesses_replayed, error)
 
 Row run_one(std::uint64_t seed) {
   const UniversalTrial trial = universal_trial(seed);
@@ -99,10 +102,8 @@ Row run_one(std::uint64_t seed) {
 
 support::ClaimResult run_universal_claim(const support::ClaimContext& ctx) {
   const std::size_t n = ctx.quick() ? 300 : 2000;
-  std::vector<Row> rows(n);
-  support::for_each_item(ctx, "thm-2.2.2 machines", n, [&](std::size_t i) {
-    rows[i] = run_one(support::derive_seed(ctx.seed, i));
-  });
+  const std::vector<Row> rows = support::map_items<Row>(
+      ctx, "thm-2.2.2 machines", n, [&](std::size_t i) { return run_one(support::derive_seed(ctx.seed, i)); });
   support::CsvTable csv({"machine", "states", "transitions", "planted", "appendix_a", "nine_queries", "failed_step",
                          "appendix_a_seconds", "queries_seconds", "queries", "witnesses", "replayed"});
   std::size_t agree = 0, universal = 0, witnesses = 0, replayed = 0, found = 0;

@@ -3,10 +3,12 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <numbers>
 
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/mpi_items.hpp"
 #include "planners/approx/format.hpp"
 #include "planners/feasibility/build.hpp"
 #include "planners/feasibility/figures.hpp"
@@ -129,15 +131,23 @@ void add_build(CLI::App& group) {
     if (o->b.samples < 1 || o->b.samples > 100'000'000) throw InputError("--samples", "must lie in 1..10^8");
     if (o->b.jobs < 1) throw InputError("--jobs", "must be at least 1");
     if (!o->no_journal) o->b.journal = o->journal.empty() ? o->output + ".journal" : o->journal;
-    o->b.progress = !o->json;
+    // Under mpirun every rank runs the algorithm and the samples of each visit are shared over
+    // the ranks (experiments/mpi_items.hpp); rank 0 keeps the journal, prints and writes the file.
+    std::unique_ptr<MpiSession> mpi;
+    if (launched_by_mpi()) mpi = std::make_unique<MpiSession>();
+    const bool root = !mpi || mpi->root();
+    if (mpi) o->b.replicas = mpi->replicas(o->b.jobs);
+    o->b.progress = !o->json && root;
     const robot::Robot r = robot::load_robot(o->robot);
     const feasibility::StepEvaluator evaluator(r);
     const feasibility::BuildResult b = feasibility::build_approximation(evaluator, o->b);
+    if (!root) return;
     approx::save(b.approximation, o->output);
     support::Json doc = b.stats.to_json();
     doc["output"] = o->output;
     doc["journal"] = o->b.journal.string();
     doc["seed"] = o->b.seed;
+    doc["mpi_ranks"] = mpi ? mpi->ranks() : 0;
     doc["box"] = approx::format_box(feasibility::parameter_box());
     doc["leaves"] = b.approximation.data().leaf_count();
     doc["depth"] = b.approximation.depth();

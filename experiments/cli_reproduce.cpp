@@ -1,10 +1,16 @@
 // footlab reproduce [--scale quick|full] [--only ID...] [--out DIR] [--jobs N] [--seed S] [--list]
+// (also as `mpirun -np N footlab reproduce ...`)
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "experiments/catalog.hpp"
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/mpi_items.hpp"
 #include "experiments/reproduce.hpp"
 #include "support/parallel.hpp"
 
@@ -48,6 +54,19 @@ void add_reproduce_command(CLI::App& root) {
     options.jobs = flags->jobs;
     options.seed = flags->seed;
     options.progress = !flags->quiet;
+    // Under mpirun every rank runs every claim and the claims share their independent items
+    // (support::share_items); rank 0 writes the report, the others work in a scratch folder.
+    std::unique_ptr<MpiSession> mpi;
+    if (launched_by_mpi()) mpi = std::make_unique<MpiSession>();
+    if (mpi) options.replicas = mpi->replicas(options.jobs);
+    if (mpi && !mpi->root()) {
+      options.out = std::filesystem::temp_directory_path() /
+                    ("footlab-reproduce-rank" + std::to_string(mpi->rank()) + "-" + std::to_string(::getpid()));
+      options.progress = false;
+      reproduce(claims, options);
+      std::filesystem::remove_all(options.out);
+      return;
+    }
     const ReproduceSummary summary = reproduce(claims, options);
     std::cout << "footlab reproduce: " << summary.count(support::Verdict::reproduced) << " reproduced, "
               << summary.count(support::Verdict::deviates) << " deviate, " << summary.count(support::Verdict::failed)

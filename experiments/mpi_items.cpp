@@ -1,5 +1,6 @@
 #include "experiments/mpi_items.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -26,6 +27,7 @@ MpiSession::MpiSession() {
 }
 MpiSession::~MpiSession() = default;
 support::ItemDistributor MpiSession::distributor() const { return {}; }
+support::Replicas MpiSession::replicas(int jobs) const { return support::local_replicas(jobs); }
 
 #else
 
@@ -93,6 +95,57 @@ void compute_given(const support::ItemCompute& compute) {
   }
 }
 
+// `text` of rank 0 on every rank (in pieces below MPI's int count).
+void broadcast(std::string& text) {
+  unsigned long long size = text.size();
+  PMPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  text.resize(size);
+  constexpr unsigned long long piece = 1ull << 30;
+  for (unsigned long long at = 0; at < size; at += piece)
+    PMPI_Bcast(text.data() + at, static_cast<int>(std::min(piece, size - at)), MPI_CHAR, 0, MPI_COMM_WORLD);
+}
+
+// Every rank passes through the same broadcasts in the same order; each one starts with what
+// rank 0 is doing, which the other ranks compare with what they are doing.
+std::string broadcast_from_root(int rank, const std::string& what, const std::string& bytes) {
+  std::string text = rank == 0 ? what + '\n' + bytes : std::string();
+  broadcast(text);
+  const std::size_t end = text.find('\n');
+  if (text.compare(0, end, what) != 0) {
+    std::cerr << "footlab: error: rank " << rank << " reached '" << what << "' while rank 0 reached '"
+              << text.substr(0, end) << "': the ranks do not run the same program\n";
+    PMPI_Abort(MPI_COMM_WORLD, 2);
+  }
+  return text.substr(end + 1);
+}
+
+std::string pack_indices(const std::vector<std::size_t>& indices) {
+  std::string text;
+  for (std::size_t i : indices) text += std::to_string(i) + ' ';
+  return text;
+}
+
+std::vector<std::size_t> unpack_indices(const std::string& text) {
+  std::vector<std::size_t> indices;
+  for (std::size_t at = 0, end; (end = text.find(' ', at)) != std::string::npos; at = end + 1)
+    indices.push_back(std::stoull(text.substr(at, end - at)));
+  return indices;
+}
+
+// Results as "index length bytes" one after the other.
+void append_result(std::string& packed, std::size_t index, const std::string& bytes) {
+  packed += std::to_string(index) + ' ' + std::to_string(bytes.size()) + ' ' + bytes;
+}
+
+void accept_packed(const std::string& packed, const support::ItemAccept& accept) {
+  for (std::size_t at = 0; at < packed.size();) {
+    const std::size_t a = packed.find(' ', at), b = packed.find(' ', a + 1);
+    const std::size_t index = std::stoull(packed.substr(at, a - at)), length = std::stoull(packed.substr(a + 1, b - a - 1));
+    accept(index, packed.substr(b + 1, length));
+    at = b + 1 + length;
+  }
+}
+
 }  // namespace
 
 MpiSession::MpiSession() {
@@ -119,6 +172,29 @@ support::ItemDistributor MpiSession::distributor() const {
     compute_given(compute);
     return false;
   };
+}
+
+support::Replicas MpiSession::replicas(int jobs) const {
+  if (ranks_ == 1) return support::local_replicas(jobs);
+  support::Replicas r;
+  r.root = rank_ == 0;
+  r.from_root = [rank = rank_](const std::string& bytes) { return broadcast_from_root(rank, "bytes", bytes); };
+  r.share = [rank = rank_, ranks = ranks_](const std::string& label, const std::vector<std::size_t>& todo,
+                                           const support::ItemCompute& compute, const support::ItemAccept& accept) {
+    const std::vector<std::size_t> items = unpack_indices(broadcast_from_root(rank, "items " + label, pack_indices(todo)));
+    std::string packed;
+    if (rank == 0) {
+      serve(items, [&](std::size_t i, const std::string& bytes) {
+        accept(i, bytes);
+        append_result(packed, i, bytes);
+      }, ranks);
+    } else {
+      compute_given(compute);
+    }
+    packed = broadcast_from_root(rank, "results " + label, packed);
+    if (rank != 0) accept_packed(packed, accept);
+  };
+  return r;
 }
 
 #endif

@@ -2,8 +2,9 @@
 // Independent items over the ranks of an MPI job: rank 0 hands out one item at a time to
 // whichever rank asks and accepts each result as it arrives; ranks 1..N-1 compute. With one rank,
 // rank 0 computes them itself. Used by `footlab sweep` and the offline builds (`footlab swept
-// build`) when started under mpirun. Built without MPI, starting an MpiSession is refused with
-// one line.
+// build`) when started under mpirun; replicas() serves the programs whose ranks all go on with
+// the results (`footlab reproduce`, `footlab feasibility build`). Built without MPI, starting an
+// MpiSession is refused with one line.
 #include <memory>
 
 #include "support/parallel.hpp"
@@ -27,6 +28,11 @@ class MpiSession {
   // text to rank 0, which prints it and ends the job with exit code 2. Rank 0 must call it even
   // with nothing to do (an empty todo), so that the workers are released.
   support::ItemDistributor distributor() const;
+  // The ranks as copies of one program (support::Replicas): rank 0 is the root; shared items are
+  // handed out as by distributor() and every result is then broadcast to every rank. A rank that
+  // reaches another set of items than rank 0 (another label) ends the job with exit code 2.
+  // With one rank: this process on `jobs` threads.
+  support::Replicas replicas(int jobs) const;
 
  private:
   int rank_ = 0, ranks_ = 1;

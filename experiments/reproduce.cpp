@@ -73,6 +73,7 @@ ReproduceSummary reproduce(const std::vector<support::Claim>& claims, const Repr
     ctx.seed = options.seed;
     ctx.jobs = options.jobs;
     ctx.progress = options.progress;
+    ctx.replicas = options.replicas;
     std::error_code ec;
     std::filesystem::remove_all(ctx.dir, ec);  // no stale artifact survives a new run
     support::make_directories(ctx.dir);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "support/claim.hpp"
+#include "support/parallel.hpp"
 
 namespace footlab::experiments {
 
@@ -17,6 +18,7 @@ struct ReproduceOptions {
   int jobs = 1;
   std::uint64_t seed = 1;
   bool progress = true;
+  support::Replicas replicas;  // the ranks under mpirun (ClaimContext::replicas); unset: this process
 };
 
 struct ClaimRecord {

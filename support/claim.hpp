@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "support/json.hpp"
+#include "support/parallel.hpp"
 
 namespace footlab::support {
 
@@ -25,6 +26,9 @@ struct ClaimContext {
   std::uint64_t seed = 1;     // every random choice of the claim derives from it
   int jobs = 1;               // worker threads the claim may use (results must not depend on it)
   bool progress = true;       // show live progress bars on stderr
+  // The copies of this run that share items (share_items): under mpirun, the ranks; unset
+  // (empty functions), this process on `jobs` threads.
+  Replicas replicas;
 
   bool quick() const { return scale == Scale::quick; }
   std::filesystem::path artifact(const std::string& name) const { return dir / name; }
@@ -60,5 +64,30 @@ struct Claim {
 // so the results do not depend on the thread count.
 void for_each_item(const ClaimContext& ctx, const std::string& label, std::size_t count,
                    const std::function<void(std::size_t)>& body);
+
+// for_each_item for items whose results every copy of the run needs (ctx.replicas; under mpirun
+// the items are spread over the ranks): compute(i) returns item i's result, and accept(i, result)
+// receives it on every copy, one call at a time. Results always travel as CBOR, with threads
+// too, so that a one-process run exercises the encoding the ranks depend on. An item that
+// throws does not stop the others; afterwards the error of the lowest failing index is thrown
+// (as std::runtime_error with its text) on every copy.
+void share_items(const ClaimContext& ctx, const std::string& label, std::size_t count,
+                 const std::function<Json(std::size_t)>& compute,
+                 const std::function<void(std::size_t, const Json&)>& accept);
+
+// The distributor of ctx's copies for builds that take one (a swept-volume build): items
+// shared as by share_items, under `label`, every copy holding every result.
+ItemDistributor shared_distributor(const ClaimContext& ctx, const std::string& label);
+
+// share_items with results of a type that converts to and from Json (to_json and from_json
+// found by argument-dependent lookup), collected in index order.
+template <class T, class F>
+std::vector<T> map_items(const ClaimContext& ctx, const std::string& label, std::size_t count, F&& item) {
+  std::vector<T> results(count);
+  share_items(
+      ctx, label, count, [&](std::size_t i) { return Json(item(i)); },
+      [&](std::size_t i, const Json& j) { results[i] = j.template get<T>(); });
+  return results;
+}
 
 }  // namespace footlab::support

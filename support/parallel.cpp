@@ -58,4 +58,14 @@ ItemDistributor thread_distributor(int jobs) {
   };
 }
 
+Replicas local_replicas(int jobs) {
+  Replicas r;
+  r.share = [distribute = thread_distributor(jobs)](const std::string&, const std::vector<std::size_t>& todo,
+                                                     const ItemCompute& compute, const ItemAccept& accept) {
+    distribute(todo, compute, accept);
+  };
+  r.from_root = [](const std::string& bytes) { return bytes; };
+  return r;
+}
+
 }  // namespace footlab::support

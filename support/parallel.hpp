@@ -26,4 +26,22 @@ using ItemDistributor =
 // The distributor of this process: compute on `jobs` threads (parallel_for), accept under a lock.
 ItemDistributor thread_distributor(int jobs);
 
+// The copies of one program that run side by side and go on with the same data: the ranks of
+// `footlab reproduce` or `footlab feasibility build` under mpirun (experiments/mpi_items.hpp),
+// or this process alone. Each copy runs everything; the expensive independent items are shared.
+struct Replicas {
+  // Computes compute(i) for every i of the root's `todo` somewhere, then calls accept(i, bytes)
+  // for each of them on every copy, one call at a time (the `todo` of the other copies is
+  // ignored). `label` names the set: every copy must reach the same labels in the same order.
+  std::function<void(const std::string& label, const std::vector<std::size_t>& todo, const ItemCompute& compute,
+                     const ItemAccept& accept)>
+      share;
+  // The root's `bytes`, returned on every copy.
+  std::function<std::string(const std::string& bytes)> from_root;
+  bool root = true;  // the copy that writes the outputs
+};
+
+// This process alone: shared items computed on `jobs` threads.
+Replicas local_replicas(int jobs);
+
 }  // namespace footlab::support

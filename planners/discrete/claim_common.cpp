@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 
+#include "planners/discrete/solve_result_json.hpp"
 #include "support/rng.hpp"
 
 namespace footlab::planners::discrete {
@@ -24,6 +25,7 @@ std::shared_ptr<const SweptVolumes> claim_volumes(const support::ClaimContext& c
     options.seed = ctx.seed;
     options.jobs = ctx.jobs;
     options.progress = ctx.progress;
+    options.distributor = support::shared_distributor(ctx, "swept volumes of the planning claims");
     entry.first = std::make_shared<const SweptVolumes>(
         SweptVolumes::build(robot, default_transition_model(robot, ctx.jobs), options));
     entry.second = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -66,11 +68,9 @@ TrialSummary summarise(const std::vector<SolveResult>& runs) {
 std::vector<SolveResult> run_trials(const support::ClaimContext& ctx, const SimpleSetup& setup,
                                     const std::string& planner, std::size_t count, const Termination& termination,
                                     const std::string& label, const PlannerSettings& settings) {
-  std::vector<SolveResult> runs(count);
-  support::for_each_item(ctx, label, count, [&](std::size_t i) {
-    runs[i] = setup.solve(planner, support::derive_seed(ctx.seed, i), termination, settings);
+  return support::map_items<SolveResult>(ctx, label, count, [&](std::size_t i) {
+    return setup.solve(planner, support::derive_seed(ctx.seed, i), termination, settings);
   });
-  return runs;
 }
 
 support::CsvTable runs_table() {

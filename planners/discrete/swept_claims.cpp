@@ -67,6 +67,9 @@ struct Agreement {
     contact_false_free += o.contact_false_free, uniform += o.uniform, uniform_wrong += o.uniform_wrong;
   }
 };
+// Shared between the ranks of `footlab reproduce` under mpirun (support::map_items).
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Agreement, near, near_agree, near_colliding, false_free, near_free, false_collision,
+                                   contact, contact_false_free, uniform, uniform_wrong)
 
 Agreement measure_agreement(const SweptVolume& v, const SweptDistance& C, std::size_t near_points,
                             std::size_t other_points, std::uint64_t seed) {
@@ -113,15 +116,16 @@ ClaimResult run_query(const ClaimContext& ctx) {
   options.seed = ctx.seed;
   options.jobs = ctx.jobs;
   options.progress = ctx.progress;
+  options.distributor = support::shared_distributor(ctx, "swept-volume-query build");
   const SweptVolumes volumes = SweptVolumes::build(robot, subset, options);
 
   // Accuracy against the direct C_z, volume by volume on ctx.jobs threads.
   const std::size_t near_points = ctx.quick() ? 4000 : 10000, other_points = ctx.quick() ? 2000 : 5000;
-  std::vector<Agreement> per(volumes.size());
-  support::for_each_item(ctx, "swept-volume-query accuracy", volumes.size(), [&](std::size_t i) {
-    per[i] = measure_agreement(volumes.volume(i), volumes.direct(robot, i), near_points, other_points,
-                               support::derive_seed(ctx.seed, 1000 + i));
-  });
+  const std::vector<Agreement> per =
+      support::map_items<Agreement>(ctx, "swept-volume-query accuracy", volumes.size(), [&](std::size_t i) {
+        return measure_agreement(volumes.volume(i), volumes.direct(robot, i), near_points, other_points,
+                                 support::derive_seed(ctx.seed, 1000 + i));
+      });
   Agreement total;
   for (const Agreement& a : per) total.add(a);
 
@@ -240,14 +244,16 @@ ClaimResult run_offline(const ClaimContext& ctx) {
   options.seed = ctx.seed;
   options.jobs = ctx.jobs;
   options.progress = ctx.progress;
+  options.distributor = support::shared_distributor(ctx, "swept-volume-offline build");
   const auto start = std::chrono::steady_clock::now();
   const SweptVolumes volumes = SweptVolumes::build(robot, model, options);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  std::vector<Agreement> per(volumes.size());
-  support::for_each_item(ctx, "swept-volume-offline accuracy", volumes.size(), [&](std::size_t i) {
-    per[i] = measure_agreement(volumes.volume(i), volumes.direct(robot, i), 0, 1000, support::derive_seed(ctx.seed, 2000 + i));
-  });
+  const std::vector<Agreement> per =
+      support::map_items<Agreement>(ctx, "swept-volume-offline accuracy", volumes.size(), [&](std::size_t i) {
+        return measure_agreement(volumes.volume(i), volumes.direct(robot, i), 0, 1000,
+                                 support::derive_seed(ctx.seed, 2000 + i));
+      });
   Agreement total;
   for (const Agreement& a : per) total.add(a);
   support::CsvTable csv({"transition", "x_m", "y_m", "theta_deg", "samples", "leaves", "mesh_triangles", "cpu_seconds",

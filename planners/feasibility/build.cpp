@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <memory>
+#include <sstream>
+#include <string>
 
 #include "planners/approx/approximator.hpp"
 #include "planners/feasibility/journal.hpp"
@@ -21,30 +23,42 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
   const std::size_t m = box.dimension();
   auto sign = [&](const double* x) { return sign_of(evaluator.evaluate(step_of(x)).f_sigma); };
   approx::Approximator a(box, sign, approx::Basis::affine(m), p);
+  const support::Replicas replicas = o.replicas.share ? o.replicas : support::local_replicas(o.jobs);
   std::unique_ptr<EvaluationJournal> journal;
-  if (!o.journal.empty()) {
+  if (!o.journal.empty() && replicas.root) {
     const support::Json parameters = {{"box", approx::format_box(box)}, {"seed", o.seed}, {"N", o.samples_per_visit},
                                       {"N_max", o.max_samples_per_fit}, {"function", "sign(f_sigma)"},
                                       {"robot", evaluator.robot().source}};
     journal = std::make_unique<EvaluationJournal>(o.journal, m, parameters.dump());
   }
   BuildStats r;
+  // The root replays what its journal holds and tells the other copies ("index value" lines);
+  // the rest is shared, and every value of the visit ends up on every copy.
   a.set_batch_function([&](const double* xs, std::size_t count, double* out) {
+    std::string replayed;
+    for (std::size_t s = 0; journal && s < count; ++s) {
+      double value = 0;
+      if (!journal->replay(xs + s * m, value)) break;
+      replayed += std::to_string(s) + ' ' + std::to_string(value) + '\n';
+    }
+    std::istringstream lines(replicas.from_root(replayed));
     std::vector<char> missing(count, 1);
-    for (std::size_t s = 0; journal && s < count; ++s)
-      if (journal->replay(xs + s * m, out[s])) missing[s] = 0, ++r.replayed;
-    support::parallel_for(count, o.jobs, [&](std::size_t s) {
-      if (missing[s]) out[s] = sign(xs + s * m);
-    });
-    for (std::size_t s = 0; s < count; ++s)
-      if (missing[s]) {
-        ++r.evaluated;
-        if (journal) journal->append(xs + s * m, out[s]);
-      }
+    std::size_t s = 0;
+    for (double value = 0; lines >> s >> value;) out[s] = value, missing[s] = 0, ++r.replayed;
+    std::vector<std::size_t> todo;
+    for (std::size_t k = 0; k < count; ++k)
+      if (missing[k]) todo.push_back(k);
+    replicas.share("feasibility build: f_sigma", todo,
+                   [&](std::size_t k) { return std::string(sign(xs + k * m) > 0 ? "+" : "-"); },
+                   [&](std::size_t k, const std::string& bytes) { out[k] = bytes == "+" ? 1.0 : -1.0; });
+    for (std::size_t k : todo) {
+      ++r.evaluated;
+      if (journal) journal->append(xs + k * m, out[k]);
+    }
   });
   const auto start = std::chrono::steady_clock::now();
   {
-    support::Progress progress("feasibility build", o.samples, o.progress);
+    support::Progress progress("feasibility build", o.samples, o.progress && replicas.root);
     while (a.sample_count() < o.samples) {
       const std::size_t before = a.sample_count();
       a.iterate();

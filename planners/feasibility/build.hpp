@@ -1,14 +1,15 @@
 #pragma once
 // The offline approximation of §3.5.1: Algorithms 1-2 (planners/approx) on sign(f_sigma) over
 // the 4-parameter box, affine local fits, the samples of each visit evaluated on `jobs` threads
-// (the same values whatever the thread count, hence the same approximation), resumable through
-// an evaluation journal.
+// or over the ranks of an MPI job (the same values whatever the thread or rank count, hence the
+// same approximation), resumable through an evaluation journal.
 #include <cstdint>
 #include <filesystem>
 
 #include "planners/approx/compiled.hpp"
 #include "planners/feasibility/isolated_step.hpp"
 #include "support/json.hpp"
+#include "support/parallel.hpp"
 
 namespace footlab::planners::feasibility {
 
@@ -17,8 +18,11 @@ struct BuildOptions {
   std::uint64_t seed = 1;
   std::size_t samples_per_visit = 10, max_samples_per_fit = 50;  // N, N_max (planners/approx defaults)
   int jobs = 1;
-  std::filesystem::path journal;  // empty: none
+  std::filesystem::path journal;  // empty: none (under replicas: kept by the root alone)
   bool progress = true;
+  // The copies of the build (the ranks under mpirun): every copy runs Algorithms 1-2, the
+  // samples of each visit are shared among them. Unset: this process on `jobs` threads.
+  support::Replicas replicas;
 };
 
 struct BuildStats {

@@ -56,6 +56,7 @@ const BuildResult& shared_build(const ClaimContext& ctx) {
     o.seed = ctx.seed;
     o.jobs = ctx.jobs;
     o.progress = ctx.progress;
+    o.replicas = ctx.replicas;
     slot = std::make_unique<BuildResult>(build_approximation(evaluator(), o));
   }
   return *slot;
@@ -66,9 +67,9 @@ ClaimResult run_accuracy(const ClaimContext& ctx) {
   approx::save(b.approximation, ctx.artifact("FEAS.bin"));
   const std::size_t n = test_points(ctx);
   const std::vector<double> pts = approx::uniform_points(parameter_box(), n, support::derive_seed(ctx.seed, 77));
-  std::vector<double> truth(n);
-  support::for_each_item(ctx, "feasibility-approx: f_sigma", n,
-                         [&](std::size_t i) { truth[i] = sign_of(evaluator().evaluate(step_of(&pts[4 * i])).f_sigma); });
+  const std::vector<double> truth = support::map_items<double>(ctx, "feasibility-approx: f_sigma", n, [&](std::size_t i) {
+    return sign_of(evaluator().evaluate(step_of(&pts[4 * i])).f_sigma);
+  });
   approx::SignAccuracy acc;
   for (std::size_t i = 0; i < n; ++i) acc.add(truth[i], b.approximation.evaluate(&pts[4 * i]));
   const double ppv = acc.positive_predictive_value(), npv = acc.negative_predictive_value();
@@ -182,9 +183,9 @@ ClaimResult run_region(const ClaimContext& ctx) {
     const Eigen::Vector2d a = R.uniform_point(rng), c = R.uniform_point(rng);
     pts[4 * i] = a.x(), pts[4 * i + 1] = a.y(), pts[4 * i + 2] = c.x(), pts[4 * i + 3] = c.y();
   }
-  std::vector<double> f(n);
-  support::for_each_item(ctx, "feasibility-region: f_sigma", n,
-                         [&](std::size_t i) { f[i] = evaluator().evaluate(step_of(&pts[4 * i])).f_sigma; });
+  const std::vector<double> f = support::map_items<double>(ctx, "feasibility-region: f_sigma", n, [&](std::size_t i) {
+    return evaluator().evaluate(step_of(&pts[4 * i])).f_sigma;
+  });
   std::size_t feasible = 0;
   double worst = std::numeric_limits<double>::infinity();
   for (double v : f) feasible += v > 0, worst = std::min(worst, v);

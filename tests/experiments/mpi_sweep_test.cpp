@@ -12,9 +12,11 @@
 #include "support/rng.hpp"
 #include "support/files.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/experiments/mpirun.hpp"
 
 namespace fs = std::filesystem;
 using footlab::support::Json;
+using footlab::testing::mpirun;
 
 namespace {
 
@@ -27,14 +29,6 @@ fs::path fresh(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-int mpirun(int ranks, const std::string& arguments) {
-  // CI runs as root; OpenMPI refuses that unless told twice.
-  const std::string command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np " +
-                              std::to_string(ranks) + " " + FOOTLAB_CLI + " " + arguments + " >/dev/null 2>&1 </dev/null";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 std::map<std::string, Json> metrics_by_key(const fs::path& dir) {
