@@ -9,6 +9,7 @@
 #include "experiments/commands.hpp"
 #include "planners/approx/format.hpp"
 #include "planners/feasibility/build.hpp"
+#include "planners/feasibility/executed_walk.hpp"
 #include "planners/feasibility/figures.hpp"
 #include "planners/feasibility/parameter_space.hpp"
 #include "planners/feasibility/region.hpp"
@@ -182,7 +183,8 @@ void add_region(CLI::App& group) {
 void add_steer(CLI::App& group) {
   auto* cmd = group.add_subcommand("steer", "the gamepad experiment of §3.5.3: requests filtered by FEAS.bin, the walk by preview control");
   struct Options {
-    std::string robot = robot::default_robot_path().string(), stream, output, approximation;
+    std::string robot = robot::default_robot_path().string(), stream, output, approximation, mechanism = "verified";
+    long long budget = static_cast<long long>(feasibility::SteerOptions{}.budget);
     int jobs = support::hardware_jobs();
     bool json = false;
   };
@@ -191,24 +193,37 @@ void add_steer(CLI::App& group) {
   cmd->add_option("stream", o->stream, "STREAM.json: {period_s, step_period_s, requests: [[x, y, theta_deg], ...]}")->required();
   cmd->add_option("--approximation", o->approximation, "FEAS.bin (feasibility build)")->required();
   cmd->add_option("-o,--output", o->output, "WALK.csv to write (the columns of wpg preview; WALK.json beside it)")->required();
+  cmd->add_option("--mechanism", o->mechanism,
+                  "verified: the candidate verified by f_sigma at the boundary, else earlier requests, else stand; "
+                  "thesis: the last request judged feasible (Fig. 3.9)")
+      ->capture_default_str();
+  cmd->add_option("--budget", o->budget, "verified: f_sigma evaluations per step boundary")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "worker threads for the f_sigma checks")->capture_default_str();
   cmd->add_flag("--json", o->json, "print the summary as JSON");
   cmd->callback([o] {
+    feasibility::SteerOptions options;
+    options.mechanism = feasibility::parse_mechanism(o->mechanism, "--mechanism");
+    if (o->budget < 1 || o->budget > static_cast<long long>(feasibility::kMaxBudget))
+      throw InputError("--budget", "must lie in 1.." + std::to_string(feasibility::kMaxBudget));
+    if (o->jobs < 1) throw InputError("--jobs", "must be at least 1");
+    options.budget = static_cast<std::size_t>(o->budget);
+    options.jobs = o->jobs;
     const feasibility::Stream stream = feasibility::read_stream(o->stream);
     const approx::CompiledApproximation c = approx::load(o->approximation);
     if (c.dimension() != 4) throw InputError(o->approximation, "not a 4-parameter feasibility approximation");
     const robot::Robot r = robot::load_robot(o->robot);
     const feasibility::StepEvaluator evaluator(r);
-    const feasibility::SteerResult s = feasibility::steer(c, evaluator, stream, o->jobs);
-    if (s.steps.empty()) throw InputError(o->stream, "no request was judged feasible: no walk to write");
-    wpg::StepsFile steps;
-    steps.first_support = robot::Side::right;  // the left foot swings first (Fig. 3.5)
-    for (const feasibility::ExecutedStep& e : s.steps) steps.steps.push_back(e.request);
+    const feasibility::SteerResult s = feasibility::steer(c, evaluator, stream, options);
+    if (s.steps.empty()) throw InputError(o->stream, "no step was executed: no walk to write");
     const preview::PreviewGenerator generator(r);
-    const preview::PreviewWalk walk = generator.generate(preview::plan_from_steps(r, steps.first_support, steps.steps));
+    const preview::PreviewWalk walk = feasibility::executed_walk(r, generator, s);
     preview::write_trajectory_csv(o->output, r, walk);
+    // The independent check: the steps read back from the walk's samples, f_sigma again.
+    const feasibility::WalkCheck walked = feasibility::check_walk(evaluator, walk.samples, o->jobs);
     support::Json doc = s.to_json();
-    doc["walk"] = preview::trajectory_json(r, generator, steps, walk);
+    doc["as_walked"] = walked.to_json();
+    doc["as_walked"]["largest_difference_from_executed"] = feasibility::largest_difference(walked.steps, s.steps);
+    doc["walk"] = preview::trajectory_json(r, generator, feasibility::executed_steps(s), walk);
     doc["walk"]["csv"] = o->output;
     doc["walk"]["f_sigma_of_the_whole_walk"] =
         wpg::evaluate_feasibility(r, robot::SelfCollision(r), preview::with_reference_zmp(walk), evaluator.margins()).to_json();
@@ -219,9 +234,14 @@ void add_steer(CLI::App& group) {
       doc.erase("steps");
       return print_json(doc);
     }
-    std::cout << s.requests << " requests, " << s.judged_feasible << " judged feasible, " << s.steps.size()
-              << " steps executed (" << s.infeasible_executed() << " infeasible by f_sigma), " << s.idle_periods
-              << " idle step periods -> " << o->output << ", " << json_path.string() << "\n";
+    std::cout << feasibility::mechanism_name(s.mechanism) << " mechanism: " << s.requests << " requests, "
+              << s.judged_feasible << " judged feasible, " << s.steps.size() << " steps executed ("
+              << walked.infeasible << " of the " << walked.steps.size() << " walked infeasible by f_sigma), "
+              << s.idle_periods << " idle step periods";
+    if (s.mechanism == feasibility::Mechanism::verified)
+      std::cout << " (" << s.verification.vetoed_candidates << " candidates vetoed, " << s.verification.fallbacks_used
+                << " fallbacks, at most " << s.verification.max_evaluations << " f_sigma per boundary)";
+    std::cout << " -> " << o->output << ", " << json_path.string() << "\n";
   });
 }
 

@@ -9,6 +9,7 @@
 #include "planners/approx/accuracy.hpp"
 #include "planners/approx/format.hpp"
 #include "planners/feasibility/build.hpp"
+#include "planners/feasibility/executed_walk.hpp"
 #include "planners/feasibility/figures.hpp"
 #include "planners/feasibility/parameter_space.hpp"
 #include "planners/feasibility/region.hpp"
@@ -210,27 +211,99 @@ ClaimResult run_region(const ClaimContext& ctx) {
   return r;
 }
 
+// One steering mechanism on the claim's stream, and the independent check of what it executed:
+// the steps read back from the samples of its walk (executed_walk.hpp), f_sigma evaluated again.
+struct SteeringRun {
+  SteerResult result;
+  WalkCheck walked;
+  double difference = 0;  // between the walked steps and the mechanism's list
+  support::Json to_json() const {
+    support::Json doc = result.to_json();
+    doc.erase("steps");
+    doc["as_walked"] = walked.to_json();
+    doc["as_walked"]["largest_difference_from_executed"] = difference;
+    return doc;
+  }
+};
+
+SteeringRun run_steering(const ClaimContext& ctx, const approx::CompiledApproximation& f, const Stream& stream,
+                         Mechanism mechanism) {
+  SteerOptions o;
+  o.mechanism = mechanism;
+  o.jobs = ctx.jobs;
+  SteeringRun run;
+  run.result = steer(f, evaluator(), stream, o);
+  if (run.result.steps.empty()) return run;
+  const robot::Robot& robot = evaluator().robot();
+  const preview::PreviewGenerator generator(robot);
+  const preview::PreviewWalk walk = executed_walk(robot, generator, run.result);
+  run.walked = check_walk(evaluator(), walk.samples, ctx.jobs);
+  run.difference = largest_difference(run.walked.steps, run.result.steps);
+  support::Json doc = run.result.to_json();
+  doc["as_walked"] = run.walked.to_json();
+  support::write_file_atomic(ctx.artifact(std::string("steer-") + mechanism_name(mechanism) + ".json"), doc.dump(1) + "\n");
+  return run;
+}
+
+std::string pair_text(std::size_t thesis, std::size_t verified) {
+  return std::to_string(thesis) + " / " + std::to_string(verified);
+}
+
 ClaimResult run_gamepad(const ClaimContext& ctx) {
   const BuildResult& b = shared_build(ctx);
   const Stream stream = scripted_stream(steer_seconds(ctx), support::derive_seed(ctx.seed, 33));
-  const SteerResult s = steer(b.approximation, evaluator(), stream, ctx.jobs);
   support::write_file_atomic(ctx.artifact("STREAM.json"), stream_json(stream).dump() + "\n");
-  support::write_file_atomic(ctx.artifact("steer.json"), s.to_json().dump(1) + "\n");
+  const SteeringRun t = run_steering(ctx, b.approximation, stream, Mechanism::thesis);
+  const SteeringRun v = run_steering(ctx, b.approximation, stream, Mechanism::verified);
+  const SteerResult &ts = t.result, &vs = v.result;
+  const VerificationStats& vv = vs.verification;
+  const double mean_evaluations =
+      static_cast<double>(vv.evaluations) / static_cast<double>(std::max<std::size_t>(vv.boundaries_with_candidate, 1));
   ClaimResult r;
-  r.artifacts = {"STREAM.json", "steer.json"};
-  r.measured = s.to_json();
-  r.measured.erase("steps");
-  const std::size_t bad = s.infeasible_executed();
-  r.comparisons = {{"requests filtered (every 20 ms)", "minutes of teleoperation", std::to_string(s.requests)},
-                   {"judged feasible", "-", std::to_string(s.judged_feasible)},
-                   {"steps executed", "-", std::to_string(s.steps.size())},
-                   {"executed steps infeasible by f_sigma", "not measured (the robot fell sometimes)", std::to_string(bad)}};
-  r.ours = std::to_string(s.steps.size()) + " steps executed from " + std::to_string(s.requests) + " requests, " +
-           std::to_string(bad) + " infeasible by f_sigma";
-  r.verdict = bad == 0 && !s.steps.empty() ? Verdict::reproduced : Verdict::deviates;
-  if (r.verdict != Verdict::reproduced)
-    r.reason = s.steps.empty() ? "no step executed" : "some executed steps are infeasible by the true f_sigma";
-  r.details = "Executed steps carry their orientations (within +-5 degrees), which the approximation ignores (§3.4.2).";
+  r.artifacts = {"STREAM.json"};
+  for (const SteeringRun* run : {&t, &v})
+    if (!run->result.steps.empty()) r.artifacts.push_back(std::string("steer-") + mechanism_name(run->result.mechanism) + ".json");
+  r.measured = {{"thesis", t.to_json()}, {"verified", v.to_json()}};
+  r.comparisons = {
+      {"requests filtered (every 20 ms)", "minutes of teleoperation", std::to_string(ts.requests)},
+      {"judged feasible (thesis's mechanism / verified)", "-", pair_text(ts.judged_feasible, vs.judged_feasible)},
+      {"steps executed (thesis's / verified)", "-", pair_text(ts.steps.size(), vs.steps.size())},
+      {"idle step periods (thesis's / verified)", "-", pair_text(ts.idle_periods, vs.idle_periods)},
+      {"executed steps infeasible by f_sigma, re-checked on the walk (thesis's / verified)",
+       "not measured (the robot fell sometimes)", pair_text(t.walked.infeasible, v.walked.infeasible)},
+      {"verified: candidates vetoed / fallbacks used / stood", "-",
+       std::to_string(vv.vetoed_candidates) + " / " + std::to_string(vv.fallbacks_used) + " / " + std::to_string(vv.all_rejected)},
+      {"verified: f_sigma per boundary (max, mean; budget)", "-",
+       std::to_string(vv.max_evaluations) + ", " + num(mean_evaluations, 3) + "; " + std::to_string(vv.budget)},
+      {"verified: time per boundary (max CPU, max wall) vs the step period", "-",
+       num(1e3 * vv.max_cpu_seconds, 3) + " ms, " + num(1e3 * vv.max_wall_seconds, 3) + " ms of " +
+           num(1e3 * vs.step_period, 3) + " ms"}};
+  r.ours = "verified: " + std::to_string(vs.steps.size()) + " steps, " + std::to_string(v.walked.infeasible) +
+           " infeasible by f_sigma; thesis's mechanism: " + std::to_string(ts.steps.size()) + " steps, " +
+           std::to_string(t.walked.infeasible) + " infeasible";
+  // The verdict is on the verified mechanism, from the check of its walk; that check must have
+  // found the very steps the mechanism executed.
+  const bool consistent = v.walked.steps.size() == vs.steps.size() && v.difference <= 1e-9;
+  if (vs.steps.empty()) {
+    r.verdict = Verdict::failed;
+    r.reason = "the verified mechanism executed no step";
+  } else if (!consistent) {
+    r.verdict = Verdict::failed;
+    r.reason = "the steps read back from the walk are not the executed ones";
+  } else if (v.walked.infeasible > 0) {
+    r.verdict = Verdict::failed;
+    r.reason = std::to_string(v.walked.infeasible) + " steps executed by the verified mechanism are infeasible by f_sigma";
+  } else {
+    r.verdict = Verdict::reproduced;
+  }
+  r.details =
+      "Both mechanisms filter every request by the approximation. The thesis's (Fig. 3.9) executes the last request "
+      "judged feasible at each boundary; footlab's verified mechanism first verifies it by the true f_sigma of its "
+      "isolated step with its orientations (which the approximation ignores, §3.4.2), and if it fails walks back "
+      "through the period's earlier requests judged feasible, most recent first, within " +
+      std::to_string(vv.budget) +
+      " f_sigma evaluations, else stands. The count of infeasible steps is not the mechanisms' own: the steps are read "
+      "back from the footprints of the generated walk's 5 ms samples and f_sigma is evaluated again.";
   return r;
 }
 

@@ -1,12 +1,15 @@
 // f_sigma of an isolated step (target <= 1 ms) and the compiled feasibility query (target <=
-// 50 ns) with its ratio to f_sigma, measured side by side in this binary.
+// 50 ns) with its ratio to f_sigma, measured side by side in this binary; the worst boundary of
+// the verified steering mechanism (its whole f_sigma budget spent) beside them.
 #include <benchmark/benchmark.h>
 
 #include <time.h>
 
 #include "planners/approx/accuracy.hpp"
+#include "planners/approx/approximator.hpp"
 #include "planners/feasibility/build.hpp"
 #include "planners/feasibility/parameter_space.hpp"
+#include "planners/feasibility/steer.hpp"
 #include "support/cpu_time.hpp"
 
 namespace {
@@ -54,5 +57,28 @@ void BM_FeasibilityQuery(benchmark::State& state) {
   state.counters["depth"] = static_cast<double>(f.depth());
 }
 BENCHMARK(BM_FeasibilityQuery)->Unit(benchmark::kNanosecond);
+
+// One 0.8 s period of 40 distinct requests, all judged feasible by an approximation of the
+// constant +1 and all infeasible by f_sigma (a narrow stance turned in by 20-40 degrees): the
+// verified mechanism spends its whole budget (8 evaluations) at the boundary and stands. The
+// time per iteration is that of the worst boundary; compare with 8 x BM_FSigmaIsolatedStep.
+void BM_SteerWorstBoundary(benchmark::State& state) {
+  static const approx::CompiledApproximation permissive = [] {
+    approx::Approximator a(feasibility::parameter_box(), [](const double*) { return 1.0; }, approx::Basis::affine(4),
+                           approx::Parameters{});
+    a.run_until(40);
+    return approx::compile(a, approx::Provenance{"+1"});
+  }();
+  feasibility::Stream stream;
+  for (int k = 0; k < 40; ++k) stream.requests.push_back({0.0, 0.165, -(20 + 0.5 * k) * 3.141592653589793 / 180});
+  std::size_t evaluations = 0, steps = 0;
+  for (auto _ : state) {
+    const feasibility::SteerResult r = feasibility::steer(permissive, E(), stream, feasibility::SteerOptions{});
+    evaluations = r.verification.max_evaluations, steps = r.steps.size();
+  }
+  state.counters["f_sigma_per_boundary"] = static_cast<double>(evaluations);
+  state.counters["steps"] = static_cast<double>(steps);
+}
+BENCHMARK(BM_SteerWorstBoundary)->Unit(benchmark::kMillisecond);
 
 }  // namespace

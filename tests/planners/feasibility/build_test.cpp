@@ -96,10 +96,13 @@ TEST(Region, SymmetricConvexAndPositiveOnRandomPairs) {
   }
 }
 
-TEST(Steer, ExecutesTheLastRequestJudgedFeasibleAtEachBoundary) {
+TEST(Steer, TheThesisMechanismExecutesTheLastRequestJudgedFeasibleAtEachBoundary) {
   const approx::CompiledApproximation& f = small_build().approximation;
   Stream s = scripted_stream(16, 5);
-  const SteerResult r = steer(f, E(), s, 2);
+  SteerOptions o;
+  o.mechanism = Mechanism::thesis;
+  o.jobs = 2;
+  const SteerResult r = steer(f, E(), s, o);
   EXPECT_EQ(r.requests, s.requests.size());
   EXPECT_EQ(r.steps.size() + r.idle_periods, s.requests.size() / 40);
   // Replay of Fig. 3.9 from the executed steps: at each boundary, the last request of the
@@ -120,6 +123,30 @@ TEST(Steer, ExecutesTheLastRequestJudgedFeasibleAtEachBoundary) {
     ++k;
   }
   EXPECT_EQ(k, r.steps.size());
+}
+
+}  // namespace
+}  // namespace footlab::planners::feasibility
+
+namespace footlab::planners::feasibility {
+namespace {
+
+TEST(Steer, TheVerifiedMechanismExecutesOnlyStepsFeasibleByFSigma) {
+  const approx::CompiledApproximation& f = small_build().approximation;
+  const Stream s = scripted_stream(16, 5);
+  const SteerResult r = steer(f, E(), s, SteerOptions{});
+  EXPECT_GE(r.steps.size(), 3u);
+  EXPECT_EQ(r.steps.size() + r.idle_periods, s.requests.size() / 40);
+  EXPECT_EQ(r.idle_periods, r.idle_no_candidate + r.verification.all_rejected);
+  EXPECT_LE(r.verification.max_evaluations, r.verification.budget);
+  for (const ExecutedStep& e : r.steps) {
+    EXPECT_GT(E().evaluate(e.step).f_sigma, 0);
+    // Each executed request was judged feasible from the posture it starts from.
+    const Request& q = s.requests[e.request_index];
+    const double x[4] = {e.step.from.x, e.step.from.y, q.x, q.y};
+    EXPECT_GT(f.evaluate(x), 0);
+    EXPECT_EQ(e.request_index / 40 + 1, static_cast<std::size_t>(std::lround(e.t / 0.8)));
+  }
 }
 
 }  // namespace

@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <sstream>
 
+#include "planners/approx/format.hpp"
 #include "support/files.hpp"
 #include "support/json.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/planners/feasibility/permissive_approximation.hpp"
 
 namespace footlab::planners::feasibility {
 namespace {
@@ -106,6 +108,47 @@ TEST(Cli, RegionAndSteer) {
   const auto bad = testing::run_cli("feasibility steer " + stream.string() + " --approximation " + bin.string() + " -o " + walk.string());
   EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
   EXPECT_NE(bad.err.find("period_s"), std::string::npos);
+}
+
+TEST(Cli, SteerMechanisms) {
+  const fs::path bin = scratch("PERMISSIVE.bin"), stream = scratch("STREAM2.json"), walk = scratch("WALK2.csv");
+  approx::save(permissive_approximation(), bin);
+  // One period: 20 steps in place, then 20 requests of a narrow stance turned in by 20 degrees.
+  std::string text = R"({"period_s": 0.02, "step_period_s": 0.8, "requests": [)";
+  for (int i = 0; i < 40; ++i) text += std::string(i ? "," : "") + (i < 20 ? "[0.0, 0.19, 0]" : "[0.0, 0.175, -20]");
+  support::write_file_atomic(stream, text + "]}");
+  const std::string command = "feasibility steer " + stream.string() + " --approximation " + bin.string() + " -o " + walk.string();
+  const auto thesis = testing::run_cli(command + " --mechanism thesis --json");
+  ASSERT_EQ(thesis.exit_code, 0) << thesis.err;
+  const support::Json t = support::Json::parse(thesis.out);
+  EXPECT_EQ(t["mechanism"].get<std::string>(), "thesis");
+  EXPECT_EQ(t["steps_executed"].get<int>(), 1);
+  EXPECT_EQ(t["as_walked"]["steps_walked"].get<int>(), 1);
+  EXPECT_EQ(t["as_walked"]["infeasible_by_f_sigma"].get<int>(), 1);
+  EXPECT_FALSE(t.contains("verification"));
+  const auto verified = testing::run_cli(command + " --json");  // the default
+  ASSERT_EQ(verified.exit_code, 0) << verified.err;
+  const support::Json v = support::Json::parse(verified.out);
+  EXPECT_EQ(v["mechanism"].get<std::string>(), "verified");
+  EXPECT_EQ(v["steps_executed"].get<int>(), 1);
+  EXPECT_EQ(v["as_walked"]["infeasible_by_f_sigma"].get<int>(), 0);
+  EXPECT_LE(v["as_walked"]["largest_difference_from_executed"].get<double>(), 1e-12);
+  EXPECT_EQ(v["verification"]["vetoed_candidates"].get<int>(), 1);
+  EXPECT_EQ(v["verification"]["fallbacks_used"].get<int>(), 1);
+  EXPECT_EQ(v["verification"]["f_sigma_evaluations"]["max_per_boundary"].get<int>(), 2);
+  const support::Json file = support::read_json_file(scratch("WALK2.json"));
+  EXPECT_EQ(file["steps"][0]["request_index"].get<int>(), 19);
+  EXPECT_EQ(file["steps"][0]["fallback"].get<int>(), 20);
+  // Budget 1: the candidate is vetoed and nothing else may be tried: no step, no walk.
+  fs::remove(walk);
+  const auto none = testing::run_cli(command + " --budget 1");
+  EXPECT_TRUE(testing::is_one_line_input_error(none)) << none.err;
+  EXPECT_FALSE(fs::exists(walk));
+  for (const std::string flag : {"--mechanism fast", "--mechanism", "--budget 0", "--budget 1001", "--budget two", "--jobs 0"}) {
+    const auto bad = testing::run_cli(command + " " + flag);
+    EXPECT_TRUE(testing::is_one_line_input_error(bad)) << flag << ": " << bad.err;
+    EXPECT_NE(bad.err.find(flag.substr(0, flag.find(' '))), std::string::npos) << flag << ": " << bad.err;
+  }
 }
 
 }  // namespace
