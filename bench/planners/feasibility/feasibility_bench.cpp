@@ -58,10 +58,27 @@ void BM_FeasibilityQuery(benchmark::State& state) {
 }
 BENCHMARK(BM_FeasibilityQuery)->Unit(benchmark::kNanosecond);
 
-// One 0.8 s period of 40 distinct requests, all judged feasible by an approximation of the
-// constant +1 and all infeasible by f_sigma (a narrow stance turned in by 20-40 degrees): the
-// verified mechanism spends its whole budget (8 evaluations) at the boundary and stands. The
-// time per iteration is that of the worst boundary; compare with 8 x BM_FSigmaIsolatedStep.
+// A narrow stance (0.165 m) with the left foot turned in by 20-39.5 degrees from the start
+// posture: the feet interpenetrate, every step infeasible by f_sigma.
+std::vector<feasibility::Request> turned_narrow_requests() {
+  std::vector<feasibility::Request> r;
+  for (int k = 0; k < 40; ++k) r.push_back({0.0, 0.165, -(20 + 0.5 * k) * 3.141592653589793 / 180});
+  return r;
+}
+
+void BM_FSigmaTurnedNarrowStep(benchmark::State& state) {
+  const std::vector<feasibility::Request> q = turned_narrow_requests();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const feasibility::Request& r = q[i++ % q.size()];
+    benchmark::DoNotOptimize(E().evaluate({{0, 0.19, 0}, {r.x, r.y, r.yaw}}));
+  }
+}
+BENCHMARK(BM_FSigmaTurnedNarrowStep)->Unit(benchmark::kMicrosecond);
+
+// One 0.8 s period of those 40 requests, all judged feasible by an approximation of the
+// constant +1: the verified mechanism spends its whole budget (8 evaluations) at the boundary
+// and stands. The time per iteration is that of the worst boundary.
 void BM_SteerWorstBoundary(benchmark::State& state) {
   static const approx::CompiledApproximation permissive = [] {
     approx::Approximator a(feasibility::parameter_box(), [](const double*) { return 1.0; }, approx::Basis::affine(4),
@@ -70,7 +87,7 @@ void BM_SteerWorstBoundary(benchmark::State& state) {
     return approx::compile(a, approx::Provenance{"+1"});
   }();
   feasibility::Stream stream;
-  for (int k = 0; k < 40; ++k) stream.requests.push_back({0.0, 0.165, -(20 + 0.5 * k) * 3.141592653589793 / 180});
+  stream.requests = turned_narrow_requests();
   std::size_t evaluations = 0, steps = 0;
   for (auto _ : state) {
     const feasibility::SteerResult r = feasibility::steer(permissive, E(), stream, feasibility::SteerOptions{});
