@@ -103,6 +103,8 @@ TEST(Steer, TheThesisMechanismExecutesTheLastRequestJudgedFeasibleAtEachBoundary
   o.mechanism = Mechanism::thesis;
   o.jobs = 2;
   const SteerResult r = steer(f, E(), s, o);
+  o.jobs = 1;
+  EXPECT_EQ(steer(f, E(), s, o).to_json(), r.to_json());  // the same whatever the thread count
   EXPECT_EQ(r.requests, s.requests.size());
   EXPECT_EQ(r.steps.size() + r.idle_periods, s.requests.size() / 40);
   // Replay of Fig. 3.9 from the executed steps: at each boundary, the last request of the
