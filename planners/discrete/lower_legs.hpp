@@ -67,7 +67,7 @@ class DirectSign : public SweptSign {
   const char* name() const override { return "points (direct distance to the bodies)"; }
   Box3 bounds(std::size_t transition) const override { return bounds_[transition]; }
   bool inside(std::size_t transition, const Eigen::Vector3d& p) const override {
-    return distances_[transition](p) <= 0;
+    return distances_[transition].within_margin(p);
   }
 
  private:

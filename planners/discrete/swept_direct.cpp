@@ -138,6 +138,23 @@ double SweptDistance::operator()(const Eigen::Vector3d& p) const {
   return best - margin_;
 }
 
+bool SweptDistance::within_margin(const Eigen::Vector3d& p) const {
+  // min_body d - margin <= 0 (operator()) holds iff some body has d <= margin (the subtraction of
+  // two doubles keeps the sign of their difference), and a run whose sphere bound |p - c| - R
+  // exceeds the margin holds no such body.
+  for (const Run& r : runs_) {
+    if ((p - r.centre).norm() - r.radius > margin_) continue;
+    if (r.capsule) {
+      for (std::uint32_t i = r.first; i < r.first + r.count; ++i)
+        if (signed_distance(sweep_.shins[i], p) <= margin_) return true;
+    } else {
+      for (std::uint32_t i = r.first; i < r.first + r.count; ++i)
+        if (signed_distance(sweep_.feet[i], p) <= margin_) return true;
+    }
+  }
+  return false;
+}
+
 double SweptDistance::brute_force(const Eigen::Vector3d& p) const {
   double best = std::numeric_limits<double>::infinity();
   for (const auto& c : sweep_.shins) best = std::min(best, signed_distance(c, p));

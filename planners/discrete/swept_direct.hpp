@@ -77,6 +77,11 @@ class SweptDistance {
   double operator()(const double* p) const { return (*this)(Eigen::Vector3d(p[0], p[1], p[2])); }
   // The same for the mirrored transition of a `support` foot, p in that foot's frame.
   double value(const Eigen::Vector3d& p, Side support) const { return (*this)(to_left_frame(p, support)); }
+  // The sign alone, C_z(p) <= 0, exactly (the same answer as operator()): some body within the
+  // margin of p. Only the runs whose sphere comes within the margin are evaluated, and the first
+  // body found ends the test, so that a point far from every run costs one pass over the spheres
+  // (the planners' lower-leg test, which needs nothing but the sign, §5.1.2).
+  bool within_margin(const Eigen::Vector3d& p) const;
   // min over the bodies of the signed distance, without pruning (the reference of the tests).
   double brute_force(const Eigen::Vector3d& p) const;
 

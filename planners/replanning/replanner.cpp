@@ -66,7 +66,9 @@ Replanner::Replanner(const discrete::SimpleSetup& base, RepairSettings settings,
 
 std::optional<scene::Plan> Replanner::plan_from(const discrete::SimpleSetup& setup, const scene::Scene& world,
                                                 const scene::Footprint& from, const scene::Goal& goal, Work& work,
-                                                bool improver) {
+                                                bool improver, std::uint64_t* iterations,
+                                                std::optional<std::uint64_t> max_iterations,
+                                                std::optional<std::uint64_t> query_index) {
   scene::Scene s = world;
   s.start = from;
   s.goal = goal;
@@ -74,10 +76,13 @@ std::optional<scene::Plan> Replanner::plan_from(const discrete::SimpleSetup& set
   ++work.setups;
   discrete::Termination termination;
   const std::string& name = improver ? settings_.improver : settings_.planner;
-  termination.max_iterations = improver ? settings_.improver_iterations : settings_.iterations;
-  const discrete::SolveResult r = query.solve(name, support::derive_seed(seed_, queries_++), termination);
+  termination.max_iterations = max_iterations ? *max_iterations
+                                 : improver  ? settings_.improver_iterations
+                                             : settings_.iterations;
+  const discrete::SolveResult r = query.solve(name, support::derive_seed(seed_, query_index ? *query_index : queries_++), termination);
   (name == "astar" || name == "arastar" ? work.search_checks : work.transition_checks) += r.counts.checks;
   work.point_tests += query.point_tests();
+  if (iterations) *iterations = r.iterations;
   if (!r.plan.found) return std::nullopt;
   return r.plan;
 }
@@ -194,11 +199,25 @@ std::optional<Handover> Replanner::repair(const Motion& motion, const scene::Sce
   std::vector<Option> options;
   const std::vector<scene::Step> old_tail(motion.steps.begin() + static_cast<std::ptrdiff_t>(keep), motion.steps.end());
   if (reaches && !last_bad) options.push_back({"resmooth", old_tail});
-  if (reaches && last_bad && *last_bad + 2 <= n) {
+  // To the goal first: its effort bounds the rejoin query's, and its length tells whether a
+  // rejoin can still win. The queries keep their seeds (the rejoin's first when it is possible).
+  const bool rejoin_possible = reaches && last_bad && *last_bad + 2 <= n;
+  const std::uint64_t rejoin_query = rejoin_possible ? queries_++ : 0;
+  std::uint64_t goal_iterations = 0;
+  const std::optional<scene::Plan> to_goal = plan_from(setup, ws, from, world.goal, work, false, &goal_iterations);
+  if (rejoin_possible) {
     // Back onto the old plan after the collision: one footprint past the last colliding step.
+    // Its tail has at least n - m steps and wins only with no more steps than the goal plan
+    // (ties go to the rejoin), so it is not searched when n - m exceeds them; and it gets at most
+    // the iterations the goal query used (all of them when that one failed): the two queries
+    // of §5.4 with the same effort, the latency of the repair bounded by twice the goal query's.
     const std::size_t m = *last_bad + 2;
     const scene::Footprint& target = motion.footprints[m];
-    if (const auto p = plan_from(setup, ws, from, {target.x, target.y, settings_.rejoin_radius}, work)) {
+    const bool can_win = !to_goal || n - m <= to_goal->steps.size();
+    const std::uint64_t budget = to_goal ? goal_iterations : settings_.iterations;
+    if (const auto p = can_win ? plan_from(setup, ws, from, {target.x, target.y, settings_.rejoin_radius}, work, false,
+                                           nullptr, budget, rejoin_query)
+                               : std::nullopt) {
       const scene::Footprint& g = p->footprints.back();
       if (g.foot == target.foot && std::abs(wrap_degrees(g.theta_deg - target.theta_deg)) <= settings_.rejoin_yaw_deg) {
         std::vector<scene::Step> tail = p->steps;
@@ -211,7 +230,7 @@ std::optional<Handover> Replanner::repair(const Motion& motion, const scene::Sce
       }
     }
   }
-  if (const auto p = plan_from(setup, ws, from, world.goal, work)) options.push_back({"goal", p->steps});
+  if (to_goal) options.push_back({"goal", to_goal->steps});
   std::stable_sort(options.begin(), options.end(),
                    [](const Option& a, const Option& b) { return a.tail.size() < b.tail.size(); });
   options.push_back({"stop", {}});

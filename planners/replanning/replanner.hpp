@@ -31,9 +31,11 @@ struct Work {
 // Simulated time charged for a job: a linear model of its counted work, so that a run does not
 // depend on the machine's load. Fitted to the fastest measured wall times of jobs on the build
 // machine (the lower envelope: the machine is shared; docs/replanning.md); the lower legs' point tests (direct distances to the
-// bodies over a transition's samples) dominate near obstacles.
+// bodies over a transition's samples) dominate near obstacles. The point test's constant was
+// rescaled (15 -> 5.2 us) by the measured ratio of the sign test that stops at the first body
+// within the margin to the exact minimum it replaced (bench_planners_replanning sign_test/*).
 struct CostModel {
-  double per_check_s = 5.5e-6, per_search_check_s = 5e-7, per_point_test_s = 1.5e-5, per_sample_s = 1.2e-6,
+  double per_check_s = 5.5e-6, per_search_check_s = 5e-7, per_point_test_s = 5.2e-6, per_sample_s = 1.2e-6,
          per_setup_s = 2e-3;
   double seconds(const Work& w) const {
     return per_check_s * double(w.transition_checks) + per_search_check_s * double(w.search_checks) +
@@ -78,9 +80,14 @@ class Replanner {
 
  private:
   struct Candidate;
+  // One query from `from` to `goal`: the improver or the repair planner, with its iterations
+  // reported in `iterations`, a budget other than the settings' (`max_iterations`) and the seed of
+  // query number `query_index` instead of the next one.
   std::optional<scene::Plan> plan_from(const discrete::SimpleSetup& setup, const scene::Scene& world,
                                        const scene::Footprint& from, const scene::Goal& goal, Work& work,
-                                       bool improver = false);
+                                       bool improver = false, std::uint64_t* iterations = nullptr,
+                                       std::optional<std::uint64_t> max_iterations = std::nullopt,
+                                       std::optional<std::uint64_t> query_index = std::nullopt);
   // `motion` with its steps from `keep` replaced by `tail`, the first overlaps from the change
   // resmoothed; empty if (when `check`) its bodies meet a box after `commit`.
   std::optional<Handover> splice(const Motion& motion, const scene::Scene& ws, std::size_t keep,

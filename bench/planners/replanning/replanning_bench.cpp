@@ -5,8 +5,10 @@
 // A step of our gait lasts 2.4 to 4.8 s (docs/replanning.md); the target is 100 ms.
 #include <benchmark/benchmark.h>
 
+#include "planners/discrete/swept_direct.hpp"
 #include "planners/discrete/swept_volume.hpp"
 #include "planners/replanning/replanner.hpp"
+#include "planners/scene/surface_points.hpp"
 
 namespace {
 
@@ -101,6 +103,52 @@ void replan_from_scratch(benchmark::State& state, const Case& c) {
   }
 }
 
+// The lower-leg sign test of the planners' checks (the direct C_z <= 0 at an obstacle point,
+// §5.1.2), on the points a check of every transition from every footprint of the bar case's
+// first motion meets in the moved scene: the exact minimum compared with 0 (before) beside the
+// sign test that stops at the first body within the margin (within_margin, the same answers).
+// Its ratio rescales the cost model's per-point constant (docs/replanning.md).
+struct SignCase {
+  std::vector<discrete::SweptDistance> distances;  // per transition of the left model
+  std::vector<std::pair<std::size_t, Eigen::Vector3d>> tests;  // transition, point (left frame)
+};
+
+const SignCase& sign_case() {
+  static const SignCase c = [] {
+    SignCase s;
+    for (const auto& step : model().left) s.distances.emplace_back(R(), step);
+    const discrete::ObstaclePoints points(scene::surface_points(bar().moved, bar().scenario.settings.point_spacing));
+    std::vector<Eigen::Vector3d> near;
+    for (const scene::Footprint& f : bar().motion.footprints)
+      for (std::size_t i = 0; i < s.distances.size(); ++i) {
+        const auto b = s.distances[i].sweep().bounds();
+        const double m = s.distances[i].margin();
+        const discrete::Box3 left{b[0] - Eigen::Vector3d::Constant(m), b[1] + Eigen::Vector3d::Constant(m)};
+        near.clear();
+        points.query(f, f.foot == robot::Side::left ? left : left.mirrored(), near);
+        for (const auto& p : near) s.tests.emplace_back(i, discrete::to_left_frame(p, f.foot));
+      }
+    return s;
+  }();
+  return c;
+}
+
+void sign_test(benchmark::State& state, bool early_exit) {
+  const SignCase& c = sign_case();
+  std::size_t inside = 0;
+  for (auto _ : state) {
+    inside = 0;
+    for (const auto& [i, p] : c.tests) inside += early_exit ? c.distances[i].within_margin(p) : c.distances[i](p) <= 0;
+    benchmark::DoNotOptimize(inside);
+  }
+  state.counters["points"] = double(c.tests.size());
+  state.counters["inside"] = double(inside);
+  state.counters["per_point"] = benchmark::Counter(double(c.tests.size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                                               benchmark::Counter::kInvert);
+}
+
+BENCHMARK_CAPTURE(sign_test, exact_minimum, false)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK_CAPTURE(sign_test, within_margin, true)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(repair, bar, bar())->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(replan_from_scratch, bar, bar())->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK_CAPTURE(repair, setup1, setup1())->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);

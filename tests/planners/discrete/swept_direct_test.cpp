@@ -37,6 +37,29 @@ TEST(SweptDirect, PrunedEvaluationIsTheExactMinimum) {
   }
 }
 
+TEST(SweptDirect, TheSignTestIsTheSignOfTheExactMinimum) {
+  const SweptDistance C(robot::default_robot(), kStep);
+  support::Rng rng(9);
+  const auto box = C.sweep().bounds();
+  int inside = 0, near = 0;
+  for (int i = 0; i < 3000; ++i) {
+    Eigen::Vector3d p = random_point(rng, box, 0.1);
+    // Every third point on the margin's boundary of a body (up to rounding): the hard case.
+    if (i % 3 == 0) {
+      const auto& c = C.sweep().shins[rng.below(C.sweep().shins.size())];
+      const Eigen::Vector3d axis = c.b - c.a, radial = axis.unitOrthogonal();
+      p = c.a + rng.uniform(0, 1) * axis + (c.radius + C.margin() + rng.uniform(-1e-9, 1e-9)) * radial;
+      ++near;
+    }
+    const bool in = C.brute_force(p) <= 0;
+    inside += in;
+    EXPECT_EQ(C.within_margin(p), in) << p.transpose();
+    EXPECT_EQ(C.within_margin(p), C(p) <= 0) << p.transpose();
+  }
+  EXPECT_GT(inside, 0);
+  EXPECT_LT(inside, 3000 - near);
+}
+
 TEST(SweptDirect, FclBaselinesGiveTheSameDistanceOutsideAndTheSameSign) {
   const SweptDistance C(robot::default_robot(), kStep);
   const ThesisDirectDistance thesis(C.sweep());
