@@ -205,39 +205,44 @@ std::optional<Handover> Replanner::repair(const Motion& motion, const scene::Sce
   const std::uint64_t rejoin_query = rejoin_possible ? queries_++ : 0;
   std::uint64_t goal_iterations = 0;
   const std::optional<scene::Plan> to_goal = plan_from(setup, ws, from, world.goal, work, false, &goal_iterations);
-  if (rejoin_possible) {
-    // Back onto the old plan after the collision: one footprint past the last colliding step.
-    // Its tail has at least n - m steps and wins only with no more steps than the goal plan
-    // (ties go to the rejoin), so it is not searched when n - m exceeds them; and it gets at most
-    // the iterations the goal query used (all of them when that one failed): the two queries
-    // of §5.4 with the same effort, the latency of the repair bounded by twice the goal query's.
+  // Back onto the old plan after the collision: one footprint past the last colliding step. It
+  // gets at most the iterations the goal query used (all of them when that one failed): the two
+  // queries of §5.4 with the same effort, the latency of the repair bounded by twice the goal
+  // query's.
+  auto rejoin = [&]() -> std::optional<Option> {
     const std::size_t m = *last_bad + 2;
     const scene::Footprint& target = motion.footprints[m];
-    const bool can_win = !to_goal || n - m <= to_goal->steps.size();
     const std::uint64_t budget = to_goal ? goal_iterations : settings_.iterations;
-    if (const auto p = can_win ? plan_from(setup, ws, from, {target.x, target.y, settings_.rejoin_radius}, work, false,
-                                           nullptr, budget, rejoin_query)
-                               : std::nullopt) {
-      const scene::Footprint& g = p->footprints.back();
-      if (g.foot == target.foot && std::abs(wrap_degrees(g.theta_deg - target.theta_deg)) <= settings_.rejoin_yaw_deg) {
-        std::vector<scene::Step> tail = p->steps;
-        tail.insert(tail.end(), motion.steps.begin() + static_cast<std::ptrdiff_t>(m), motion.steps.end());
-        const std::vector<scene::Footprint> fps = scene::footprints_of(g, {tail.begin() + static_cast<std::ptrdiff_t>(p->steps.size()), tail.end()});
-        // The old steps from the rejoining footprint, checked again where they now land.
-        std::vector<scene::Step> rest(tail.begin() + static_cast<std::ptrdiff_t>(p->steps.size()), tail.end());
-        if (world.reaches_goal(fps.back().x, fps.back().y) && transitions_free(setup, fps, rest, 0, work))
-          options.push_back({"rejoin", std::move(tail)});
-      }
-    }
-  }
+    const auto p = plan_from(setup, ws, from, {target.x, target.y, settings_.rejoin_radius}, work, false, nullptr,
+                             budget, rejoin_query);
+    if (!p) return std::nullopt;
+    const scene::Footprint& g = p->footprints.back();
+    if (g.foot != target.foot || std::abs(wrap_degrees(g.theta_deg - target.theta_deg)) > settings_.rejoin_yaw_deg)
+      return std::nullopt;
+    std::vector<scene::Step> tail = p->steps;
+    tail.insert(tail.end(), motion.steps.begin() + static_cast<std::ptrdiff_t>(m), motion.steps.end());
+    // The old steps from the rejoining footprint, checked again where they now land.
+    const std::vector<scene::Step> rest(tail.begin() + static_cast<std::ptrdiff_t>(p->steps.size()), tail.end());
+    const std::vector<scene::Footprint> fps = scene::footprints_of(g, rest);
+    if (!world.reaches_goal(fps.back().x, fps.back().y) || !transitions_free(setup, fps, rest, 0, work))
+      return std::nullopt;
+    return Option{"rejoin", std::move(tail)};
+  };
+  // A rejoin keeps at least the n - m old steps after its footprint and wins only with no more
+  // steps than the goal plan (ties go to it): when they alone outnumber the goal plan's steps it
+  // can only be the fallback of a goal plan that fails the real-body check, and is planned then.
+  const bool rejoin_first = rejoin_possible && (!to_goal || n - (*last_bad + 2) <= to_goal->steps.size());
+  if (rejoin_first)
+    if (auto o = rejoin()) options.push_back(std::move(*o));
   if (to_goal) options.push_back({"goal", to_goal->steps});
   std::stable_sort(options.begin(), options.end(),
                    [](const Option& a, const Option& b) { return a.tail.size() < b.tail.size(); });
-  options.push_back({"stop", {}});
-
   for (const Option& option : options)
-    if (auto h = splice(motion, ws, keep, option.tail, option.kind, commit, option.kind != "stop", work)) return h;
-  return std::nullopt;  // unreachable: "stop" is always accepted
+    if (auto h = splice(motion, ws, keep, option.tail, option.kind, commit, true, work)) return h;
+  if (rejoin_possible && !rejoin_first)
+    if (const auto o = rejoin())
+      if (auto h = splice(motion, ws, keep, o->tail, o->kind, commit, true, work)) return h;
+  return splice(motion, ws, keep, {}, "stop", commit, false, work);  // always accepted
 }
 
 std::optional<Handover> Replanner::splice(const Motion& motion, const scene::Scene& ws, std::size_t keep,
