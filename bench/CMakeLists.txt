@@ -10,3 +10,8 @@ footlab_benchmark(planners/feasibility DEPENDS footlab_planners_feasibility)
 footlab_benchmark(planners/discrete DEPENDS footlab_planners_discrete)
 footlab_benchmark(planners/continuous DEPENDS footlab_planners_continuous footlab_planners_discrete)
 footlab_benchmark(planners/replanning DEPENDS footlab_planners_replanning)
+# The sampling and f_sigma of commit 068dd43, the baseline bench_planners_wpg measures the
+# current code against (also compared bit for bit by tests/planners/wpg).
+if(TARGET bench_planners_wpg)
+  target_sources(bench_planners_wpg PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/planners/wpg/baseline/wpg_baseline.cpp)
+endif()

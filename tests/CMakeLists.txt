@@ -8,6 +8,9 @@ footlab_test_suite(reductions DEPENDS footlab_reductions)
 footlab_test_suite(geometry DEPENDS footlab_geometry)
 footlab_test_suite(planners/robot DEPENDS footlab_planners_robot)
 footlab_test_suite(planners/wpg DEPENDS footlab_planners_wpg)
+# The frozen sampling and f_sigma of commit 068dd43 (bench/planners/wpg/baseline), the reference
+# the current ones must equal.
+target_sources(test_planners_wpg PRIVATE ${PROJECT_SOURCE_DIR}/bench/planners/wpg/baseline/wpg_baseline.cpp)
 footlab_test_suite(planners/preview DEPENDS footlab_planners_preview)
 footlab_test_suite(planners/feasibility DEPENDS footlab_planners_feasibility)
 footlab_test_suite(planners/scene DEPENDS footlab_planners_scene)

@@ -29,15 +29,15 @@ void set_leg_angles(JointVector& q, Side side, const LegAngles& leg) {
 BodyFrames body_frames(const Robot& robot, const Pose& waist, const JointVector& q) {
   BodyFrames f;
   f.link[Link::waist] = waist;
-  const LegFrames r = leg_frames(robot, Side::right, waist, leg_angles(q, Side::right));
-  const LegFrames l = leg_frames(robot, Side::left, waist, leg_angles(q, Side::left));
-  f.link[right_thigh] = r.thigh;
-  f.link[right_shin] = r.shin;
-  f.link[right_foot] = r.foot;
-  f.link[left_thigh] = l.thigh;
-  f.link[left_shin] = l.shin;
-  f.link[left_foot] = l.foot;
+  for (Side side : {Side::right, Side::left}) set_leg_frames(f, side, leg_frames(robot, side, waist, leg_angles(q, side)));
   return f;
+}
+
+void set_leg_frames(BodyFrames& f, Side side, const LegFrames& leg) {
+  const int thigh = side == Side::right ? right_thigh : left_thigh;
+  f.link[thigh] = leg.thigh;
+  f.link[thigh + 1] = leg.shin;
+  f.link[thigh + 2] = leg.foot;
 }
 
 MassPoints mass_points(const Robot& robot, const BodyFrames& frames) {
@@ -162,11 +162,45 @@ double SelfCollision::distance_lower_bound(const BodyFrames& frames, int a, int 
 double SelfCollision::min_distance(const BodyFrames& frames, double bound) const {
   // A pair can lower the minimum only if its distance is below the current one; its lower
   // bound (less a slack that covers rounding and FCL's tolerance) tells when it cannot.
-  constexpr double slack = 1e-5;  // m
   double best = bound;
   for (const auto& [a, b] : pairs_) {
-    if (distance_lower_bound(frames, a, b) - slack >= best) continue;
+    if (distance_lower_bound(frames, a, b) - kSlack >= best) continue;
     best = std::min(best, pair_distance(frames, a, b));
+  }
+  return best;
+}
+
+SelfCollision::Sweep::Sweep(const SelfCollision& collision)
+    : collision_(&collision), lower_(collision.pairs().size(), -std::numeric_limits<double>::infinity()) {}
+
+double SelfCollision::Sweep::min_distance(const BodyFrames& frames, double bound) {
+  const Shapes& S = *collision_->shapes_;
+  // How far any point of each link's shape moved since the previous configuration: the centre
+  // moved by |c' - c| and a point at most r from it by at most that plus |(R' - R) y| <=
+  // |R' - R|_F r (the shape's axes are the link's).
+  std::array<double, kLinks> moved;
+  for (int k = 0; k < kLinks; ++k) {
+    const Eigen::Vector3d c = frames.link[k].apply(S.offset[k].p);
+    const Eigen::Matrix3d& R = frames.link[k].R;
+    moved[k] = started_ ? (c - centre_[k]).norm() + (R - rotation_[k]).norm() * S.sphere_radius[k]
+                        : std::numeric_limits<double>::infinity();
+    centre_[k] = c, rotation_[k] = R;
+  }
+  started_ = true;
+  double best = bound;
+  const auto& pairs = collision_->pairs_;
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const auto [a, b] = pairs[i];
+    double& lower = lower_[i];
+    lower -= moved[a] + moved[b];  // -infinity for the first configuration
+    if (lower - kSlack >= best) continue;
+    lower = std::max(lower, collision_->distance_lower_bound(frames, a, b));
+    if (lower - kSlack >= best) continue;
+    const double d = collision_->pair_distance(frames, a, b);
+    best = std::min(best, d);
+    // FCL's distance is within its tolerance (< kSlack) of the true one: d - kSlack is a lower
+    // bound. Not for intersecting pairs, whose value may be EPA's fallback 0.
+    if (d > 0) lower = std::max(lower, d - kSlack);
   }
   return best;
 }

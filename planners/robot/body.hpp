@@ -21,6 +21,7 @@ struct BodyFrames {
 };
 
 BodyFrames body_frames(const Robot& robot, const Pose& waist, const JointVector& q);
+void set_leg_frames(BodyFrames& frames, Side side, const LegFrames& leg);  // that leg's 3 links
 LegAngles leg_angles(const JointVector& q, Side side);
 void set_leg_angles(JointVector& q, Side side, const LegAngles& leg);
 
@@ -51,8 +52,32 @@ class SelfCollision {
   // A cheap lower bound of pair_distance: bounding spheres and separating axes.
   double distance_lower_bound(const BodyFrames& frames, int a, int b) const;
 
+  // min_distance over the configurations of one motion, in order (the samples of a trajectory),
+  // with a third bound that needs no geometry per pair: a pair's lower bound at the previous
+  // configuration minus the most any point of either link moved since (|c' - c| + r |R' - R|_F
+  // for a shape of centre c, rotation R and bounding radius r), which stays a lower bound of
+  // the distance (each point moved by at most that much). Only pairs that bound fails for get
+  // distance_lower_bound, and only pairs that one fails for get FCL; the result is the same as
+  // min_distance's at every configuration.
+  class Sweep {
+   public:
+    explicit Sweep(const SelfCollision& collision);
+    // min(bound, the distances of this configuration's pairs), as min_distance(frames, bound).
+    double min_distance(const BodyFrames& frames, double bound);
+
+   private:
+    const SelfCollision* collision_;
+    bool started_ = false;
+    std::array<Eigen::Vector3d, kLinks> centre_;   // shape centres at the previous configuration
+    std::array<Eigen::Matrix3d, kLinks> rotation_;
+    std::vector<double> lower_;  // per pair: a lower bound of its distance at the previous one
+  };
+
  private:
   struct Shapes;
+  // Below the lower bound by more than this, a pair is provably not the minimum (rounding and
+  // FCL's tolerance).
+  static constexpr double kSlack = 1e-5;  // m
   std::unique_ptr<Shapes> shapes_;
   std::vector<std::pair<int, int>> pairs_;
 };

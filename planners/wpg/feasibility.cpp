@@ -1,15 +1,44 @@
 #include "planners/wpg/feasibility.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
 namespace footlab::planners::wpg {
 
+namespace {
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+bool same_waist(const State& a, const State& b) {
+  return same_bits(a.com.x(), b.com.x()) && same_bits(a.com.y(), b.com.y()) && same_bits(a.waist_yaw, b.waist_yaw);
+}
+bool same_leg(const robot::JointVector& a, const robot::JointVector& b, Side side) {
+  for (int j = 0; j < robot::kLegJoints; ++j)
+    if (!same_bits(a[robot::joint_index(side, j)], b[robot::joint_index(side, j)])) return false;
+  return true;
+}
+}  // namespace
+
 std::vector<robot::BodyFrames> body_frames(const robot::Robot& robot, const std::vector<Sample>& samples) {
+  // The frames are a function of the waist pose and the joint angles: a sample whose waist
+  // is the previous sample's (bit for bit) keeps the previous frames of the waist and of every
+  // leg whose angles did not change (a support leg while the other foot swings, both legs
+  // while the CoM rests between two ZMP shifts): the same bits as robot::body_frames.
   std::vector<robot::BodyFrames> frames;
   frames.reserve(samples.size());
-  for (const Sample& s : samples) frames.push_back(robot::body_frames(robot, waist_pose(robot, s.state), s.q));
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Sample& s = samples[i];
+    if (i == 0 || !same_waist(s.state, samples[i - 1].state)) {
+      frames.push_back(robot::body_frames(robot, waist_pose(robot, s.state), s.q));
+      continue;
+    }
+    robot::BodyFrames f = frames.back();
+    for (Side side : {Side::right, Side::left})
+      if (!same_leg(s.q, samples[i - 1].q, side))
+        robot::set_leg_frames(f, side, robot::leg_frames(robot, side, f.link[robot::waist], robot::leg_angles(s.q, side)));
+    frames.push_back(f);
+  }
   return frames;
 }
 
@@ -49,6 +78,7 @@ template <class Frames>
 KinematicSummary summarise(const robot::Robot& robot, const robot::SelfCollision& collision,
                            const std::vector<Sample>& samples, bool stop_at_violation, Frames frames_of) {
   KinematicSummary k;
+  robot::SelfCollision::Sweep sweep(collision);  // the samples in order: one motion
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const Sample& s = samples[i];
     if (!s.reachable) {
@@ -57,7 +87,7 @@ KinematicSummary summarise(const robot::Robot& robot, const robot::SelfCollision
       continue;
     }
     k.min_joint_margin = std::min(k.min_joint_margin, robot::joint_limit_distance(robot, s.q));
-    k.min_self_distance = collision.min_distance(frames_of(i), k.min_self_distance);
+    k.min_self_distance = sweep.min_distance(frames_of(i), k.min_self_distance);
     if (stop_at_violation && !k.feasible()) return k;
   }
   return k;

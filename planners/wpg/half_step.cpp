@@ -93,28 +93,60 @@ HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, P
     // down and the CoM shifts, [t1, t2] (assumed).
     waist_yaw_ = {0, ground.yaw, G.t1, G.t2()};
   }
+  swing_shares_span_ = swing_y_.same_span(swing_x_) && swing_yaw_.same_span(swing_x_);
+}
+
+int HalfStep::constant_piece(double t) const {
+  if (!com_x_.is_at_rest() || !com_y_.is_at_rest()) return -1;
+  const CubicShift& shift = com_x_.zmp_shift();
+  const CubicShift& shift_y = com_y_.zmp_shift();
+  if (shift_y.t1 != shift.t1 || shift_y.t2 != shift.t2) return -1;
+  if (t > shift.t1 && t < shift.t2) return -1;
+  // at() reads the value and the first derivative of the ramps: between equal ends they are a
+  // and +0 (b - a = +0, B >= 0 and B' >= 0) whatever t.
+  int id = t <= shift.t1 ? 0 : 2;
+  for (const SmoothRamp* r : {&waist_yaw_, &swing_x_, &swing_y_, &swing_yaw_, &swing_z_}) {
+    const int region = t <= r->t_begin ? 0 : (t >= r->t_end ? 2 : 1);
+    if (region == 1 && r->a != r->b) return -1;
+    id = 3 * id + region;
+  }
+  return id;
 }
 
 State HalfStep::at(double t) const {
+  State st;
+  at(t, st);
+  return st;
+}
+
+void HalfStep::at(double t, State& st) const {
   const double c = cos_yaw_, s = sin_yaw_;
   auto rotate = [&](double x, double y) { return Eigen::Vector2d(c * x - s * y, s * x + c * y); };
   const Eigen::Vector2d origin(support_pose_.x, support_pose_.y);
-  State st;
-  // Both axes share w and the phase times (§4.2.1): one exp for the two (4.4).
-  const ComAxis::Hyperbolic hy = com_x_.hyperbolic(t);
-  const Jet cx = com_x_.com(t, hy), cy = com_y_.same_phases(com_x_) ? com_y_.com(t, hy) : com_y_.com(t), px = com_x_.zmp(t), py = com_y_.zmp(t);
+  // Both axes share w and the phase times (§4.2.1): one exp (at rest one septic S, for the CoM
+  // and the ZMP) for the two (4.4).
+  const ComAxis::Basis bx = com_x_.basis(t), by = com_y_.same_phases(com_x_) ? bx : com_y_.basis(t);
+  const Jet cx = com_x_.com(t, bx), cy = com_y_.com(t, by), px = com_x_.zmp(t, bx), py = com_y_.zmp(t, by);
   st.com = origin + rotate(cx.v, cy.v);
   st.com_velocity = rotate(cx.d, cy.d);
   st.com_acceleration = rotate(cx.dd, cy.dd);
   st.zmp = origin + rotate(px.v, py.v);
   st.waist_yaw = support_pose_.yaw + waist_yaw_.at(t).v;
-  const Jet fx = swing_x_.at(t), fy = swing_y_.at(t), fz = swing_z_.at(t), fyaw = swing_yaw_.at(t);
+  // The swing foot's x, y and yaw ramps share their span: one B for the three.
+  Jet fx, fy, fyaw;
+  if (swing_shares_span_) {
+    const Jet b = t > swing_x_.t_begin && t < swing_x_.t_end ? swing_x_.profile(t) : Jet{};
+    fx = swing_x_.at(t, b), fy = swing_y_.at(t, b), fyaw = swing_yaw_.at(t, b);
+  } else {
+    fx = swing_x_.at(t), fy = swing_y_.at(t), fyaw = swing_yaw_.at(t);
+  }
+  const Jet fz = swing_z_.at(t);
   const int sw = static_cast<int>(robot::other(support_)), su = static_cast<int>(support_);
   const Eigen::Vector2d p = origin + rotate(fx.v, fy.v), v = rotate(fx.d, fy.d);
   st.foot[sw] << p.x(), p.y(), fz.v, support_pose_.yaw + fyaw.v;
   st.foot_velocity[sw] << v.x(), v.y(), fz.d, fyaw.d;
   st.foot[su] << support_pose_.x, support_pose_.y, 0, support_pose_.yaw;
-  return st;
+  st.foot_velocity[su].setZero();
 }
 
 }  // namespace footlab::planners::wpg

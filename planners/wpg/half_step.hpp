@@ -68,6 +68,12 @@ class HalfStep {
 
   // The world-frame state at t in [0, T].
   State at(double t) const;
+  void at(double t, State& out) const;  // the same into `out` (every field written)
+  // A piece of [0, T] on which at(t) is the same State bit for bit (no time function moves:
+  // each is before or after its ramp, or a ramp between equal ends, and the CoM at rest before
+  // or after its shift): its id >= 0, the same for every t of the piece; -1 if something moves
+  // at t (and always in the thesis's form, whose CoM never rests).
+  int constant_piece(double t) const;
   // The swing foot leaves the ground at lift_off() (upward) or touches it at landing()
   // (downward); it moves horizontally only on [horizontal_begin(), horizontal_end()], where it
   // is at least h_clear above the floor.
@@ -83,6 +89,7 @@ class HalfStep {
   double T_, cos_yaw_ = 1, sin_yaw_ = 0;
   ComAxis com_x_, com_y_;
   SmoothRamp waist_yaw_, swing_x_, swing_y_, swing_yaw_, swing_z_;
+  bool swing_shares_span_ = false;  // swing_x_, swing_y_, swing_yaw_: one B per sample
 };
 
 }  // namespace footlab::planners::wpg

@@ -39,17 +39,31 @@ ComAxis::ComAxis(Pendulum pendulum, CubicShift zmp, double T, double v0)
   }
 }
 
-ComAxis::Hyperbolic ComAxis::hyperbolic(double t) const {
+namespace {
+// S(u) and its derivatives (Horner).
+ComAxis::Septic septic(double u) {
+  return {u * u * u * u * (35 + u * (-84 + u * (70 - 20 * u))),
+          u * u * u * (140 + u * (-420 + u * (420 - 140 * u))),
+          u * u * (420 + u * (-1680 + u * (2100 - 840 * u))),
+          u * (840 + u * (-5040 + u * (8400 - 4200 * u))),
+          840 + u * (-10080 + u * (25200 - 16800 * u))};
+}
+}  // namespace
+
+ComAxis::Basis ComAxis::basis(double t) const {
   const int phase = t < zmp_.t1 ? 0 : (t < zmp_.t2 ? 1 : 2);
-  if (at_rest_) return {phase, 1, 0};  // no exponential in the at-rest form
+  if (at_rest_) {  // no exponential in the at-rest form; S only inside the shift
+    if (t <= zmp_.t1 || t >= zmp_.t2) return {phase, 1, 0, {}};
+    return {phase, 1, 0, septic((t - zmp_.t1) * inv_tau_)};
+  }
   const double e = std::exp(omega_ * (t - phase_start_[phase])), ei = 1 / e;
-  return {phase, 0.5 * (e + ei), 0.5 * (e - ei)};
+  return {phase, 0.5 * (e + ei), 0.5 * (e - ei), {}};
 }
 
-Jet ComAxis::com(double t) const { return com(t, hyperbolic(t)); }
+Jet ComAxis::com(double t) const { return com(t, basis(t)); }
 
-Jet ComAxis::com(double t, const Hyperbolic& hy) const {
-  if (at_rest_) return rest_com(t);
+Jet ComAxis::com(double t, const Basis& hy) const {
+  if (at_rest_) return rest_com(t, hy.septic);
   const int phase = hy.phase;
   const double w = omega_, c = hy.cosh, sh = hy.sinh;
   const double h = h_[phase] * c + hd_[phase] * sh;
@@ -81,20 +95,6 @@ ComAxis ComAxis::dichotomy(Pendulum pendulum, CubicShift zmp, double T, int* ite
   return ComAxis(pendulum, zmp, T, v);
 }
 
-namespace {
-// S(u) = 35u^4 - 84u^5 + 70u^6 - 20u^7 and its derivatives S' .. S'''' (Horner).
-struct Septic {
-  double s, d1, d2, d3, d4;
-};
-Septic septic(double u) {
-  return {u * u * u * u * (35 + u * (-84 + u * (70 - 20 * u))),
-          u * u * u * (140 + u * (-420 + u * (420 - 140 * u))),
-          u * u * (420 + u * (-1680 + u * (2100 - 840 * u))),
-          u * (840 + u * (-5040 + u * (8400 - 4200 * u))),
-          840 + u * (-10080 + u * (25200 - 16800 * u))};
-}
-}  // namespace
-
 ComAxis ComAxis::at_rest(Pendulum pendulum, CubicShift zmp, double T) {
   ensure(0 < zmp.t1 && zmp.t1 < zmp.t2 && zmp.t2 < T, "ComAxis: phases must satisfy 0 < t1 < t2 < T");
   ComAxis c;
@@ -109,19 +109,17 @@ ComAxis ComAxis::at_rest(Pendulum pendulum, CubicShift zmp, double T) {
   return c;
 }
 
-Jet ComAxis::rest_com(double t) const {
+Jet ComAxis::rest_com(double t, const Septic& s) const {
   if (t <= zmp_.t1) return {zmp_.a, 0, 0};
   if (t >= zmp_.t2) return {zmp_.b, 0, 0};
-  const Septic s = septic((t - zmp_.t1) * inv_tau_);
   const double h = zmp_.b - zmp_.a, k = inv_tau_;
   return {zmp_.a + h * s.s, h * s.d1 * k, h * s.d2 * (k * k)};
 }
 
-Jet ComAxis::rest_zmp(double t) const {
+Jet ComAxis::rest_zmp(double t, const Septic& s) const {
   if (t <= zmp_.t1) return {zmp_.a, 0, 0};
   if (t >= zmp_.t2) return {zmp_.b, 0, 0};
   // p = x - x''/w^2 (4.1), and its derivatives from those of x.
-  const Septic s = septic((t - zmp_.t1) * inv_tau_);
   const double h = zmp_.b - zmp_.a, k = inv_tau_, k2 = k * k, c = inv_w2_ * k2;
   return {zmp_.a + h * (s.s - c * s.d2), h * k * (s.d1 - c * s.d3), h * k2 * (s.d2 - c * s.d4)};
 }

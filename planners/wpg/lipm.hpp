@@ -47,23 +47,33 @@ class ComAxis {
   double initial_velocity() const { return v0_; }
   double duration() const { return T_; }
   Jet com(double t) const;  // t in [0, T]
-  // The phase containing t and cosh, sinh of w (t - phase start): the same for two axes with
-  // the same pendulum and phase times, so one exp serves both (HalfStep::at).
-  struct Hyperbolic {
+  // S(u) = 35u^4 - 84u^5 + 70u^6 - 20u^7 and its derivatives S' .. S'''' (the at-rest form).
+  struct Septic {
+    double s = 0, d1 = 0, d2 = 0, d3 = 0, d4 = 0;
+  };
+  // What the CoM and ZMP at t take from t alone: the phase containing t and cosh, sinh of
+  // w (t - phase start), or at rest S and its derivatives at u (t1 < t < t2). The same for two
+  // axes with the same pendulum and phase times, so one exp (or one S) serves both, and at rest
+  // the same S serves the CoM and the ZMP (HalfStep::at).
+  struct Basis {
     int phase;
     double cosh, sinh;
+    Septic septic;
   };
-  Hyperbolic hyperbolic(double t) const;
-  Jet com(double t, const Hyperbolic& h) const;
-  bool same_phases(const ComAxis& o) const { return omega_ == o.omega_ && phase_start_ == o.phase_start_; }
-  Jet zmp(double t) const { return at_rest_ ? rest_zmp(t) : zmp_.at(t); }
+  Basis basis(double t) const;
+  Jet com(double t, const Basis& b) const;
+  Jet zmp(double t, const Basis& b) const { return at_rest_ ? rest_zmp(t, b.septic) : zmp_.at(t); }
+  bool same_phases(const ComAxis& o) const {
+    return omega_ == o.omega_ && phase_start_ == o.phase_start_ && at_rest_ == o.at_rest_ && inv_tau_ == o.inv_tau_;
+  }
+  Jet zmp(double t) const { return zmp(t, basis(t)); }
   // The thesis's cubic from a to b on [t1, t2] (in the at-rest form: its end points only).
   const CubicShift& zmp_shift() const { return zmp_; }
 
  private:
   ComAxis() = default;
-  Jet rest_com(double t) const;
-  Jet rest_zmp(double t) const;
+  Jet rest_com(double t, const Septic& s) const;
+  Jet rest_zmp(double t, const Septic& s) const;
   Pendulum pendulum_;
   CubicShift zmp_;
   double T_ = 0, v0_ = 0, omega_ = 0, inv_w2_ = 0;  // inv_w2_ = 1 / w^2, once for all samples

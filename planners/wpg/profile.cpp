@@ -42,12 +42,6 @@ double inverse_smooth_profile(double c) {
   return u;
 }
 
-Jet SmoothRamp::inside(double t) const {
-  const Jet s = smooth_profile((t - t_begin) * inv_span);
-  const double h = b - a;
-  return {a + h * s.v, h * s.d * inv_span, h * s.dd * (inv_span * inv_span)};
-}
-
 CubicShift::CubicShift(double a_, double b_, double t1_, double t2_)
     : a(a_), b(b_), t1(t1_), t2(t2_), inv_tau(1 / (t2_ - t1_)) {
   const double tau = t2 - t1;

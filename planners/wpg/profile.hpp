@@ -27,7 +27,20 @@ struct SmoothRamp {
     if (t >= t_end) return {b, 0, 0};
     return inside(t);
   }
-  Jet inside(double t) const;  // t_begin < t < t_end
+  Jet inside(double t) const { return from_profile(profile(t)); }  // t_begin < t < t_end
+  // B and its derivatives at t's point of the span, and the ramp from them: ramps with the same
+  // span (same_span) share one B at each t, with the same bits as at(t).
+  Jet profile(double t) const { return smooth_profile((t - t_begin) * inv_span); }
+  Jet from_profile(const Jet& s) const {
+    const double h = b - a;
+    return {a + h * s.v, h * s.d * inv_span, h * s.dd * (inv_span * inv_span)};
+  }
+  Jet at(double t, const Jet& shared_profile) const {  // shared_profile: profile(t) of a same_span ramp
+    if (t <= t_begin) return {a, 0, 0};
+    if (t >= t_end) return {b, 0, 0};
+    return from_profile(shared_profile);
+  }
+  bool same_span(const SmoothRamp& o) const { return t_begin == o.t_begin && t_end == o.t_end; }
 
  private:
   double inv_span = 1;  // 1 / (t_end - t_begin), once for all samples

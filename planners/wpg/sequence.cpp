@@ -10,7 +10,11 @@ Sequence::Sequence(std::vector<HalfStep> half_steps) : steps_(std::move(half_ste
   ensure(!steps_.empty(), "Sequence: no half-steps");
   overlaps_.assign(steps_.size() - 1, 0.0);
   initial_.reserve(steps_.size());
-  for (const HalfStep& h : steps_) initial_.push_back(h.at(0).values_only());
+  final_.reserve(steps_.size());
+  for (const HalfStep& h : steps_) {
+    initial_.push_back(h.at(0).values_only());
+    final_.push_back(h.at(h.duration()).values_only());
+  }
   update();
 }
 
@@ -27,7 +31,7 @@ void Sequence::update() {
   for (std::size_t k = 1; k < steps_.size(); ++k) {
     starts_[k] = starts_[k - 1] + steps_[k - 1].duration() - overlaps_[k - 1];
     base_[k] = base_[k - 1];
-    base_[k] += steps_[k - 1].at(steps_[k - 1].duration()).values_only();
+    base_[k] += final_[k - 1];
     base_[k] -= initial_[k - 1];
   }
 }
@@ -35,16 +39,41 @@ void Sequence::update() {
 double Sequence::duration() const { return starts_.back() + steps_.back().duration(); }
 
 State Sequence::at(double t) const {
+  State s, scratch;
+  at(t, s, scratch);
+  return s;
+}
+
+void Sequence::at(double t, State& s, State& scratch) const {
   // The first half-step still running at t; every earlier one is held at its final value.
   std::size_t first = 0;
   while (first + 1 < steps_.size() && t > starts_[first] + steps_[first].duration()) ++first;
-  State s = base_[first];
+  s = base_[first];
   for (std::size_t k = first; k < steps_.size() && starts_[k] <= t; ++k) {
     const double T = steps_[k].duration();
     const double local = std::min(t - starts_[k], T);
-    s.add_difference(local >= T ? steps_[k].at(T).values_only() : steps_[k].at(local), initial_[k]);
+    if (local >= T) {
+      s.add_difference(final_[k], initial_[k]);
+    } else {
+      steps_[k].at(local, scratch);
+      s.add_difference(scratch, initial_[k]);
+    }
   }
-  return s;
+}
+
+Sequence::PieceKey Sequence::piece_key(double t) const {
+  PieceKey key;
+  // The same half-steps as at(t).
+  while (key.first + 1 < steps_.size() && t > starts_[key.first] + steps_[key.first].duration()) ++key.first;
+  for (std::size_t k = key.first; k < steps_.size() && starts_[k] <= t; ++k) {
+    if (key.count == key.piece.size()) return key;  // not constant
+    const double T = steps_[k].duration(), local = std::min(t - starts_[k], T);
+    const int piece = local >= T ? 1000 : steps_[k].constant_piece(local);  // 1000: final_[k]
+    if (piece < 0) return key;
+    key.piece[key.count++] = piece;
+  }
+  key.constant = true;
+  return key;
 }
 
 std::vector<double> Sequence::breakpoints() const {

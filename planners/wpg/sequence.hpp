@@ -6,6 +6,7 @@
 // constant f_1(0) that (4.22) leaves out by taking f_1(T) = f_2(0) = 0 as origin), and for
 // more half-steps the same operators applied pair by pair. Z is linear, so the ZMP of the sum
 // is the sum of the ZMPs (4.23).
+#include <array>
 #include <vector>
 
 #include "planners/wpg/half_step.hpp"
@@ -26,6 +27,21 @@ class Sequence {
   double duration() const;
 
   State at(double t) const;
+  // The same into `out`, with `scratch` for the half-steps' states (no allocation, no State
+  // built per call: the sampling loop, sampling.cpp).
+  void at(double t, State& out, State& scratch) const;
+  // Which half-steps run at t and which constant piece each is in (HalfStep::constant_piece;
+  // ended ones are held at their final value): two times with equal keys, both `constant`,
+  // have the same at(t) bit for bit.
+  struct PieceKey {
+    std::size_t first = 0, count = 0;
+    std::array<int, 4> piece{};
+    bool constant = false;
+    bool same_constant_piece(const PieceKey& o) const {
+      return constant && o.constant && first == o.first && count == o.count && piece == o.piece;
+    }
+  };
+  PieceKey piece_key(double t) const;
   // Times where some half-step begins or ends. In the thesis's form x' jumps there (x'(0),
   // x'(T) are not zero, §4.2.1), so Z holds only on each open piece between them; at rest the
   // sequence is C^2 across them.
@@ -37,6 +53,7 @@ class Sequence {
   std::vector<double> overlaps_, starts_;
   std::vector<State> base_;  // f_1(0) + sum_{j<k} (f_j(T) - f_j(0)), values only
   std::vector<State> initial_;  // f_k(0), values only
+  std::vector<State> final_;  // f_k(T), values only
 };
 
 // A walk: transitions <Q_s, (x, y, theta), Q_s'> (§5.1.1), each a downward half-step followed by

@@ -1,14 +1,15 @@
 // Benchmarks of the walking pattern generator, each beside its baseline in the same binary:
 // half-step generation (at rest, and the thesis's form by closed form, vs the thesis's
-// dichotomy), a transition sampled at 5 ms with IK (analytic vs numeric IK; and the same work
-// with the timing and form used before the at-rest half-steps, T = 1.0 s, t1 = 0.35 s), f_sigma
-// of one transition (lower-bound pruning vs every FCL pair at every sample), one leg IK
-// (analytic vs Newton).
+// dichotomy), a transition sampled at 5 ms with IK and f_sigma of one transition (both vs the
+// frozen code of commit 068dd43, baseline/wpg_baseline.hpp; besides, numeric IK, every FCL pair
+// at every sample, and the timing and form used before the at-rest half-steps, T = 1.0 s,
+// t1 = 0.35 s), one leg IK (analytic vs Newton).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
 #include <functional>
 
+#include "bench/planners/wpg/baseline/wpg_baseline.hpp"
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/gait_cost.hpp"
 #include "planners/wpg/sampling.hpp"
@@ -44,8 +45,8 @@ void BM_HalfStep(benchmark::State& state) {
 }
 BENCHMARK(BM_HalfStep)->Unit(benchmark::kMicrosecond);
 
-// The transition sampled at 5 ms; the baseline replaces the analytic IK by Newton-Raphson
-// warm-started from the previous sample.
+// The transition sampled at 5 ms. Besides the frozen baseline: the analytic IK replaced by
+// Newton-Raphson warm-started from the previous sample.
 std::vector<wpg::Sample> sample_with_numeric_ik(const wpg::Sequence& seq) {
   const double dt = R().gait.sample_dt;
   std::vector<wpg::Sample> out;
@@ -71,11 +72,15 @@ void BM_TransitionSampledWithIK(benchmark::State& state) {
     benchmark::DoNotOptimize(wpg::sample(R(), seq, R().gait.sample_dt));
   };
   const auto baseline = [] {
-    const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
-    benchmark::DoNotOptimize(sample_with_numeric_ik(seq));
+    const wpg::baseline::Sequence seq = wpg::baseline::make_walk(R(), robot::Side::left, {kStep});
+    benchmark::DoNotOptimize(wpg::baseline::sample(R(), seq, R().gait.sample_dt));
   };
   for (auto _ : state) ours();
   report_against(state, ours, baseline);
+  state.counters["numeric_ik_ns"] = footlab::support::mean_thread_cpu_ns([] {
+    const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
+    benchmark::DoNotOptimize(sample_with_numeric_ik(seq));
+  });
   const double samples = static_cast<double>(wpg::sample(R(), wpg::make_walk(R(), robot::Side::left, {kStep}),
                                                          R().gait.sample_dt).size());
   state.counters["samples"] = samples;
@@ -101,8 +106,13 @@ void BM_FSigma(benchmark::State& state) {
     const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
     benchmark::DoNotOptimize(wpg::evaluate_feasibility(R(), collision, wpg::sample(R(), seq, R().gait.sample_dt)));
   };
-  // Baseline: the same f_sigma with every non-adjacent pair's FCL distance at every sample.
   const auto baseline = [&] {
+    const wpg::baseline::Sequence seq = wpg::baseline::make_walk(R(), robot::Side::left, {kStep});
+    benchmark::DoNotOptimize(
+        wpg::baseline::evaluate_feasibility(R(), collision, wpg::baseline::sample(R(), seq, R().gait.sample_dt)));
+  };
+  // Besides: the same f_sigma with every non-adjacent pair's FCL distance at every sample.
+  const auto all_pairs = [&] {
     const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
     const auto samples = wpg::sample(R(), seq, R().gait.sample_dt);
     double sc = 1e9;
@@ -115,6 +125,7 @@ void BM_FSigma(benchmark::State& state) {
   };
   for (auto _ : state) ours();
   report_against(state, ours, baseline);
+  state.counters["all_pairs_ns"] = footlab::support::mean_thread_cpu_ns(all_pairs);
   const robot::Robot before = wpg::with_timing(R(), 1.0, 0.35);
   state.counters["previous_gait_ns"] = footlab::support::mean_thread_cpu_ns([&] {
     const wpg::Sequence seq = wpg::make_walk(before, robot::Side::left, {kStep}, wpg::BoundarySolve::closed_form);
