@@ -44,8 +44,12 @@ bench: build
 	done
 
 FUZZ_SECONDS ?= 60
+# -O1 with line tables only: the ASan build of the readers compiles about twice as fast as -O2 -g
+# and its reports keep file and line; without NDEBUG, so that the assertions of nlohmann::json,
+# Eigen and CGAL report what the input broke.
 fuzz: deps
-	CC=clang CXX=clang++ cmake -S . -B build-fuzz $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOOTLAB_FUZZ=ON -DFOOTLAB_BENCH=OFF
+	CC=clang CXX=clang++ cmake -S . -B build-fuzz $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DFOOTLAB_FUZZ=ON -DFOOTLAB_BENCH=OFF
 	cmake --build build-fuzz -j $(JOBS) --target fuzz-all
 	bash scripts/fuzz.sh build-fuzz $(FUZZ_SECONDS)
 

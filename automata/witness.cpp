@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "support/error.hpp"
+#include "support/json.hpp"
 
 namespace footlab::automata {
 
@@ -123,6 +124,12 @@ Witness witness_from_json(const Machine& m, const support::JsonField& f) {
                                       c["repeat"].as_bigint()});
   }
   return w;
+}
+
+Witness read_witness(const Machine& m, const std::filesystem::path& path) {
+  const support::Json doc = support::read_json_file(path);
+  const support::JsonField root(doc, support::json_root_name(path));
+  return witness_from_json(m, root.has("walk") ? root : root["witness"]);
 }
 
 }  // namespace footlab::automata

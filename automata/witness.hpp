@@ -17,6 +17,7 @@
 // paths of Def. 2.2.4 and the closed walks of App. A are built that way, so that a witness
 // for a target 2^256 away has a size polynomial in the machine and in the target's bits.
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -62,5 +63,8 @@ std::vector<TransitionId> expand(const Witness& witness, std::uint64_t max_lengt
 support::Json witness_to_json(const Machine& machine, const Witness& witness);
 support::Json walk_to_json(const Machine& machine, const std::vector<TransitionId>& walk);  // [[from, x, y, to], ...]
 Witness witness_from_json(const Machine& machine, const support::JsonField& field);
+// A witness file of `2cm check --witness`: a bare witness, or the output of `2cm reach --json`
+// (its "witness" field). InputError naming the file and the JSON path.
+Witness read_witness(const Machine& machine, const std::filesystem::path& path);
 
 }  // namespace footlab::automata

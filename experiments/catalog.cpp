@@ -41,11 +41,4 @@ std::vector<support::Claim> all_claims() {
   return claims;
 }
 
-std::vector<support::Experiment> all_experiments() {
-  std::vector<support::Experiment> experiments;
-  append(experiments, bounds::experiments());
-  append(experiments, reductions::subset_sum_experiments());
-  return experiments;
-}
-
 }  // namespace footlab::experiments

@@ -79,11 +79,7 @@ void run_check(const CheckOptions& o) {
   const automata::Machine m = automata::read_machine(o.machine);
   const auto source = automata::parse_configuration(m, o.from, "--from");
   const auto target = automata::parse_configuration(m, o.to, "--to");
-  const support::Json doc = support::read_json_file(o.witness);
-  support::JsonField root(doc, o.witness);
-  // Accepts a bare witness or the output of `2cm reach --json` (its "witness" field).
-  const support::JsonField field = root.has("walk") ? root : root["witness"];
-  const automata::Witness w = automata::witness_from_json(m, field);
+  const automata::Witness w = automata::read_witness(m, o.witness);
   const automata::WitnessCheck check = automata::check_witness(m, source, target, w);
   if (o.json) return print_json({{"valid", check.ok}, {"failure", check.failure}});
   std::cout << (check.ok ? "valid witness" : "invalid witness: " + check.failure) << "\n";

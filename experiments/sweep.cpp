@@ -198,7 +198,7 @@ std::vector<Json> read_runs(const std::filesystem::path& dir) {
     Json record;
     try {
       record = Json::parse(line);
-    } catch (const Json::parse_error&) {
+    } catch (const Json::exception&) {  // parse_error, or out_of_range for a number like 1e999
       // Only the last line can be torn (a kill during the write); anything else is corruption.
       if (!in.eof() && in.peek() != EOF)
         throw InputError(path.string() + ": line " + std::to_string(number), "not a JSON run record");
@@ -318,6 +318,19 @@ std::size_t merge_sweeps(const std::vector<std::filesystem::path>& dirs, const s
   return runs.size();
 }
 
+namespace {
+
+// A parameter of a run (read_runs made params an object), null if the run has no such key: a
+// record of another sweep, or edited by hand. Such a parameter varies and shows an empty cell.
+const Json& parameter(const Json& run, const std::string& key) {
+  static const Json missing;
+  const Json& params = run["params"];
+  const auto it = params.find(key);
+  return it == params.end() ? missing : *it;
+}
+
+}  // namespace
+
 void write_summary(const std::vector<Json>& runs_in, const std::filesystem::path& path) {
   std::vector<Json> runs = runs_in;
   std::sort(runs.begin(), runs.end(), [](const Json& a, const Json& b) { return a.value("index", 0) < b.value("index", 0); });
@@ -326,7 +339,7 @@ void write_summary(const std::vector<Json>& runs_in, const std::filesystem::path
   if (!runs.empty())
     for (auto it = runs[0]["params"].begin(); it != runs[0]["params"].end(); ++it)
       for (const auto& r : runs)
-        if (r["params"][it.key()] != it.value()) {
+        if (parameter(r, it.key()) != it.value()) {
           varying.push_back(it.key());
           break;
         }
@@ -351,11 +364,11 @@ void write_summary(const std::vector<Json>& runs_in, const std::filesystem::path
     const auto& members = groups[point];
     std::vector<support::CsvTable::Cell> row;
     for (const auto& k : varying) {
-      const Json& v = (*members[0])["params"][k];
+      const Json& v = parameter(*members[0], k);
       if (v.is_number())
         row.push_back(v.get<double>());
       else
-        row.push_back(v.is_string() ? v.get<std::string>() : v.dump());
+        row.push_back(v.is_string() ? v.get<std::string>() : v.is_null() ? std::string() : v.dump());
     }
     row.push_back(static_cast<long long>(members.size()));
     for (const auto& m : metrics) {

@@ -10,7 +10,8 @@ namespace footlab::support {
 Json parse_json(const std::string& text, const std::string& where) {
   try {
     return Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range (406) for a number beyond a double (1e999): both bad input.
     throw InputError(where, std::string("malformed JSON: ") + e.what());
   }
 }

@@ -48,9 +48,11 @@ EvaluationJournal::~EvaluationJournal() {
 
 bool EvaluationJournal::replay(const double* x, double& value) {
   if (cursor_ >= values_.size()) return false;
+  // The parameters line matched, so a record for another point is a file edited or damaged by
+  // hand (or written by another version of footlab): bad input, named, not a broken invariant.
   if (std::memcmp(&points_[cursor_ * m_], x, m_ * sizeof(double)) != 0)
-    throw InternalError(path_.string() + ": record " + std::to_string(cursor_) +
-                        " is not the point this build asks for (edited file, or another version of footlab)");
+    throw InputError(path_.string() + ": record " + std::to_string(cursor_),
+                     "not the point this build asks for (edited file, or another version of footlab); remove the journal");
   value = values_[cursor_++];
   return true;
 }

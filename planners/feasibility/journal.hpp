@@ -24,8 +24,8 @@ class EvaluationJournal {
 
   std::size_t logged() const { return values_.size(); }    // records in the file
   std::size_t replayed() const { return cursor_; }         // records handed back so far
-  // The next logged value if a record is left (InternalError if its point differs from x:
-  // the file was edited or the code changed), else false.
+  // The next logged value if a record is left (InputError naming the record if its point
+  // differs from x: the file was edited or the code changed), else false.
   bool replay(const double* x, double& value);
   void append(const double* x, double value);
 

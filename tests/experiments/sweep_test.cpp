@@ -204,3 +204,14 @@ TEST(Sweep, HugeGridsAndMalformedLogsAreBadInput) {
   EXPECT_THROW(read_runs(dir), InputError);
   fs::remove_all(dir);
 }
+
+// Found by the fuzz target `runs` (tests/fuzz/corpus/runs/missing-parameter.jsonl): a run without
+// a parameter that the first run has used to read past the end of its params.
+TEST(Sweep, SummaryOfRunsWithDifferentParameters) {
+  const fs::path dir = fresh("missing-param");
+  write_summary({Json::parse(R"({"index": 0, "params": {"a": 1, "mode": "x"}, "metrics": {"v": 1}})"),
+                 Json::parse(R"({"index": 1, "params": {"mode": "x"}, "metrics": {"v": 3}})")},
+                dir / "summary.csv");
+  EXPECT_EQ(support::read_file(dir / "summary.csv"), "a,runs,v_median,v_min,v_max\n1,1,1,1,1\n,1,3,3,3\n");
+  fs::remove_all(dir);
+}

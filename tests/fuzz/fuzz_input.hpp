@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -15,20 +17,38 @@
 
 namespace footlab::fuzz {
 
+// A folder of this process for the input file and whatever the reader writes next to it
+// (`sweep merge` writes a folder, the journals are truncated and appended to).
+inline const std::filesystem::path& scratch_dir() {
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() / ("footlab-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// The bytes as scratch_dir()/file_name (the name the reader expects, e.g. runs.jsonl), then the
+// reader on that path; InputError is the documented answer to bad input, anything else escapes.
 template <class Reader>
-int read_as_file(const std::uint8_t* data, std::size_t size, const char* extension, Reader&& reader) {
-  static const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / ("footlab-fuzz-" + std::to_string(::getpid()) + extension);
+int read_as_file(const std::uint8_t* data, std::size_t size, const char* file_name, Reader&& reader) {
+  const std::filesystem::path file = scratch_dir() / file_name;
   {
     std::ofstream out(file, std::ios::binary | std::ios::trunc);
     out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
     reader(file);
-  } catch (const InputError&) {
-    // The documented answer to bad input.
+  } catch (const InputError& e) {
+    // The documented answer to bad input; FOOTLAB_FUZZ_VERBOSE=1 prints it (to see which seeds
+    // of a corpus a reader accepts).
+    if (std::getenv("FOOTLAB_FUZZ_VERBOSE")) std::fprintf(stderr, "refused: %s\n", e.what());
   }
   return 0;
 }
+
+// A file of the source tree (the fixtures that a format is read against: the machine of a
+// witness, of an involution).
+inline std::filesystem::path source_file(const char* relative) { return std::filesystem::path(FOOTLAB_SOURCE_DIR) / relative; }
 
 }  // namespace footlab::fuzz

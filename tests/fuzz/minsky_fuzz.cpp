@@ -3,6 +3,6 @@
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return footlab::fuzz::read_as_file(data, size, ".json",
+  return footlab::fuzz::read_as_file(data, size, "input.json",
                                      [](const std::filesystem::path& path) { footlab::automata::read_minsky(path); });
 }

@@ -5,7 +5,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const auto experiments = footlab::experiments::all_experiments();
-  return footlab::fuzz::read_as_file(data, size, ".yaml", [](const std::filesystem::path& path) {
+  return footlab::fuzz::read_as_file(data, size, "input.yaml", [](const std::filesystem::path& path) {
     footlab::experiments::plan_sweep(path, experiments);
   });
 }

@@ -4,7 +4,7 @@
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return footlab::fuzz::read_as_file(data, size, ".bin", [](const std::filesystem::path& path) {
+  return footlab::fuzz::read_as_file(data, size, "input.bin", [](const std::filesystem::path& path) {
     footlab::planners::discrete::SweptVolumes::load(path);
   });
 }

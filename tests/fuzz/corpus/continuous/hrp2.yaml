@@ -1,0 +1,90 @@
+# HRP-2-like lower body and the gait parameters of the half-step walking pattern generator.
+# Units: metres, degrees, kilograms, seconds. Every value carries its provenance in a comment:
+#   published  - a documented HRP-2 figure (source named)
+#   assumed    - our choice, of HRP-2's order of magnitude; not a measured HRP-2 value
+name: HRP-2-like lower body
+
+legs:
+  hip_offset_y: 0.06      # waist origin -> hip joint centre, lateral. assumed (HRP-2 model order, 6 cm)
+  hip_offset_z: 0.0       # waist origin -> hip joint centre, vertical. assumed
+  thigh_length: 0.30      # hip -> knee. published (Kaneko et al. 2004, HRP-2: 300 mm)
+  shin_length: 0.30       # knee -> ankle. published (Kaneko et al. 2004, HRP-2: 300 mm)
+  ankle_height: 0.105     # ankle joint -> sole. assumed (HRP-2 model order, 10.5 cm)
+  foot_length: 0.24       # sole size. assumed (HRP-2 order: 24 cm x 14 cm)
+  foot_width: 0.14        # assumed
+
+# Joint order of one leg (q0..q5 right leg, q6..q11 left leg): hip yaw, hip roll, hip pitch,
+# knee pitch, ankle pitch, ankle roll. Limits of the LEFT leg in degrees; the right leg's are
+# mirrored (roll and yaw negated and swapped). All limits: assumed (of the order of the OpenHRP
+# HRP-2 model's; not checked against the real robot).
+joints:
+  - {name: hip_yaw,     lower: -30,  upper: 45}
+  - {name: hip_roll,    lower: -20,  upper: 35}
+  - {name: hip_pitch,   lower: -125, upper: 42}
+  - {name: knee,        lower: -2,   upper: 150}
+  - {name: ankle_pitch, lower: -75,  upper: 42}
+  - {name: ankle_roll,  lower: -35,  upper: 20}
+
+# Point masses for the multibody ZMP. HRP-2 weighs 58 kg (published, Kaneko et al. 2004); the
+# split below is assumed. "com" is the centre of mass in the link's frame (waist frame for the
+# waist; frame at the link's proximal joint, z down the link, for thigh and shin; sole frame for
+# the foot).
+masses:
+  waist: {mass: 36.0, com: [0.0, 0.0, 0.30]}   # waist + lumped upper body. assumed
+  thigh: {mass: 5.5,  com: [0.0, 0.0, -0.12]}  # assumed
+  shin:  {mass: 2.5,  com: [0.0, 0.0, -0.12]}  # assumed
+  foot:  {mass: 1.5,  com: [0.01, 0.0, 0.05]}  # assumed
+
+# Collision shapes (all assumed). Capsules run along the link from `from` to `to` (distances
+# down the link from its proximal joint); boxes are centred at `centre` in the link's frame.
+collision:
+  waist: {box: [0.20, 0.26, 0.16], centre: [0.0, 0.0, 0.12]}
+  thigh: {capsule_radius: 0.045, from: 0.09, to: 0.26}
+  shin:  {capsule_radius: 0.040, from: 0.05, to: 0.25}
+  foot:  {box: [0.24, 0.14, 0.06], centre: [0.01, 0.0, 0.03]}
+
+# Gait parameters of the half-step generator (Ch. 4.2). All assumed unless stated.
+# Timing, with the pendulum's time constant 1/w = sqrt(z_c/g) = 0.286 s in view: a half-step is
+# [0, t1] still, [t1, t2] the ZMP shift (the whole CoM motion, at rest at both ends), [t2, T]
+# the swing (upward; the time reverse downward), t2 = T - t1. The ZMP of a rest-to-rest shift
+# of duration tau must leave the segment between the feet by 0.53 of its length for
+# tau = 3.5/w = 1.0 s, 0.35 for tau = 4.2/w = 1.2 s (ours), 0.87 for 0.8 s (planners/wpg/lipm.hpp):
+# with feet 0.19-0.25 m apart, 0.35 puts it 3.3-4.4 cm beyond the support foot's centre, inside
+# the 7 cm half-width of the sole with the 1 cm margin below; 1.0 s leaves 0.4 cm and shorter
+# shifts put it off the sole. The swing t1 = 0.6 s: the foot rises to h_clear in 0.15 s, travels
+# for 0.45 s. Measured costs (raw and smoothed durations, transitions kept, ZMP margins) of other
+# choices: docs/wpg.md, "The gait".
+gait:
+  waist_height: 0.62      # waist origin above the ground. assumed (HRP-2 half-sitting order; lowered
+                          # from 0.6487: at rest the feet land with the CoM above the other foot)
+  z_c: 0.80               # CoM height of the linear inverted pendulum. assumed (HRP-2: ~0.8 m)
+  g: 9.81                 # m/s^2
+  T: 2.4                  # half-step duration. assumed (see above)
+  t1: 0.6                 # end of the first phase; t2 = T - t1 (§4.2.1). assumed (see above)
+  via_y: 0.19             # |SF_y(T)|: lateral foot distance at the via-point postures. assumed
+  via_z: 0.10             # SF_z(T): swing foot height at the via-point postures. assumed
+  h_clear: 0.05           # the swing foot moves horizontally only this high or higher. assumed
+  rise_fraction: 0.5      # the swing foot rises to via_z over this share of the swing. assumed
+  min_zmp_shift_gap: 0.8  # least time between two ZMP shifts under smoothing (Fig. 5.7): the single
+                          # support of a smoothed step, which bounds the swing foot's speed. assumed
+  zmp_margin: 0.01        # the ZMP stays this far inside the support polygon. assumed
+  max_swing_speed: 2.0    # bound on the swing foot speed under smoothing (m/s). assumed
+  sample_dt: 0.005        # sampling step of trajectories (5 ms, §5.1.1 "discretized")
+
+# The continuous planner of Ch. 6 (planners/continuous, docs/continuous.md): Φ, the two-level
+# hybrid bounding box of §6.7 and the ∩-shaped raw steps. The box sizes are measured from the
+# bodies above over sampled raw steps (`footlab plan continuous-model`) and recorded here, rounded
+# up with 1-2 cm to spare; a test re-measures them.
+continuous:
+  h_m: 0.20               # highest obstacle stepped over. published (§6.7: 20 cm for HRP-2)
+  phi: {r: 0.24, h: 0.20, delta_max: 0.5, yaw_tolerance_deg: 7}  # chosen by sampling admitted pairs
+  # (f_sigma >= 0 with both gaits, 1000 pairs): r = 0.25, 0.26 fail the raw gait's 3° joint margin (rear foot
+  # lifted: ankle pitch); r = 0.22-0.24 with 10° (feet 20° apart) fail self-collision, with 8° the joint margin
+  raw_step: {via_z: 0.205, clearance: 0.0, T: 3.0, t1: 0.9}   # ∩ swing: via-point height, clearance over h_m,
+  # half-steps: a 1.2 s ZMP shift as the robot's gait (T - 2 t1; shorter moves the ZMP off the sole), a 0.9 s
+  # swing; via_z 0.22 fails the 3° joint margin on wide lateral steps with the 0.62 m waist. assumed
+  margins: {planning: 0.03, construction: 0.01}   # §6.7.2: planning margin > construction margin. assumed
+  upper_body: {length: 0.355, width: 0.621}  # HRP-2 depth x width. published (Kaneko et al. 2004: 355 x 621 mm)
+  lower_box: {length: 0.28, width: 0.19, centre_x: 0.02}              # measured up to 0.255 x 0.172, centre 0.017
+  upper_box: {length: 0.68, width: 1.04, centre_x: 0.03, top: 1.539}  # measured up to 0.635 x 1.008, centre 0.028 (1000 pairs);
+  # top: HRP-2's height, published (1539 mm)
