@@ -10,8 +10,20 @@
 namespace footlab::support {
 
 namespace {
+// yaml-cpp passes any bytes through, nlohmann::json stores them but refuses to write a string
+// that is not UTF-8 (type_error 316: a sweep's run key, any output): refused here, where the
+// line is known, as malformed YAML.
+std::string utf8_text(const YAML::Node& node, std::string text) {
+  try {
+    (void)Json(text).dump();
+  } catch (const Json::type_error&) {
+    throw YAML::ParserException(node.Mark(), "not UTF-8 text");
+  }
+  return text;
+}
+
 Json scalar_to_json(const YAML::Node& node) {
-  const std::string s = node.Scalar();
+  const std::string s = utf8_text(node, node.Scalar());
   if (node.Tag() == "!") return s;  // quoted in the source: keep it a string
   if (s == "true" || s == "True") return true;
   if (s == "false" || s == "False") return false;
@@ -36,7 +48,7 @@ Json to_json(const YAML::Node& node) {
     }
     case YAML::NodeType::Map: {
       Json object = Json::object();
-      for (const auto& kv : node) object[kv.first.as<std::string>()] = to_json(kv.second);
+      for (const auto& kv : node) object[utf8_text(kv.first, kv.first.as<std::string>())] = to_json(kv.second);
       return object;
     }
     default: return nullptr;
