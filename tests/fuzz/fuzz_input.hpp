@@ -19,13 +19,18 @@ namespace footlab::fuzz {
 
 // A folder of this process for the input file and whatever the reader writes next to it
 // (`sweep merge` writes a folder, the journals are truncated and appended to).
+// Removed when the process exits (CTest runs the replays in every build).
 inline const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("footlab-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Scratch {
+    std::filesystem::path dir = std::filesystem::temp_directory_path() / ("footlab-fuzz-" + std::to_string(::getpid()));
+    Scratch() { std::filesystem::create_directories(dir); }
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  };
+  static const Scratch scratch;
+  return scratch.dir;
 }
 
 // The bytes as scratch_dir()/file_name (the name the reader expects, e.g. runs.jsonl), then the
