@@ -24,10 +24,11 @@ fs::path fresh(const std::string& name) {
   return dir;
 }
 
-// The worker ranks' scratch folders in the temporary directory.
-std::set<fs::path> scratch_folders() {
+// The worker ranks' scratch folders in the temporary directory `tmp` (TMPDIR of the job: the
+// tests run side by side, and an aborted job leaves its ranks' folders).
+std::set<fs::path> scratch_folders(const fs::path& tmp) {
   std::set<fs::path> found;
-  for (const auto& entry : fs::directory_iterator(fs::temp_directory_path()))
+  for (const auto& entry : fs::directory_iterator(tmp))
     if (entry.path().filename().string().rfind("footlab-reproduce-rank", 0) == 0) found.insert(entry.path());
   return found;
 }
@@ -42,10 +43,10 @@ TEST(MpiReproduce, ThreeRanksGiveTheClaimsOfOneProcess) {
   for (const char* id : claims) args += std::string(" --only ") + id;
   const auto serial = footlab::testing::run_cli(args + " --jobs 2 --out " + (dir / "serial").string());
   ASSERT_EQ(serial.exit_code, 0) << serial.err;
-  const std::set<fs::path> scratch_before = scratch_folders();
-  ASSERT_EQ(mpirun(3, args + " --jobs 1 --out " + (dir / "mpi").string()), 0);
+  fs::create_directories(dir / "tmp");
+  ASSERT_EQ(mpirun(3, args + " --jobs 1 --out " + (dir / "mpi").string(), "TMPDIR=" + (dir / "tmp").string()), 0);
   footlab::testing::expect_same_claims(dir / "serial", dir / "mpi", std::size(claims));
-  EXPECT_EQ(scratch_folders(), scratch_before) << "a worker rank left its scratch folder";
+  EXPECT_TRUE(scratch_folders(dir / "tmp").empty()) << "a worker rank left its scratch folder";
   fs::remove_all(dir);
 }
 
@@ -71,7 +72,10 @@ TEST(MpiReproduce, RanksThatRunDifferentClaimsStopTheJob) {
   // MPMD launch: rank 0 runs one claim, ranks 1-2 another; the first shared items differ.
   const fs::path dir = fresh("disagree");
   const std::string out = " --quiet --jobs 1 --out " + (dir / "report").string();
-  EXPECT_EQ(mpirun(1, "reproduce --only thm-2.3.2" + out + " : -np 2 " + FOOTLAB_CLI + " reproduce --only thm-2.2.2" + out), 2);
+  fs::create_directories(dir / "tmp");
+  EXPECT_EQ(mpirun(1, "reproduce --only thm-2.3.2" + out + " : -np 2 " + FOOTLAB_CLI + " reproduce --only thm-2.2.2" + out,
+                   "TMPDIR=" + (dir / "tmp").string()),
+            2);
   EXPECT_FALSE(fs::exists(dir / "report" / "claims.json"));
   fs::remove_all(dir);
 }
