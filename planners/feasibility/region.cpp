@@ -66,6 +66,11 @@ Region read_region(const std::string& path) {
     v.push_back({vs[i][0].as_double(), vs[i][1].as_double()});
   }
   Region r = region_from_vertices(v);
+  // A repeated vertex gives an edge without a direction, coordinates near the largest double one
+  // whose normal overflows: either way a row of A·x <= b would be 0 or NaN.
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(r.normals[i].squaredNorm() > 0.5) || !std::isfinite(r.offsets[i]))
+      vs[i].fail("the edge to the next vertex has no direction (a repeated vertex) or does not fit in a double");
   if (!(r.area() > 0)) vs.fail("the vertices must be counter-clockwise and enclose a positive area");
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j)

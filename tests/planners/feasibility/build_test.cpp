@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "planners/feasibility/region.hpp"
 #include "planners/feasibility/steer.hpp"
 #include "support/error.hpp"
+#include "support/files.hpp"
 #include "support/rng.hpp"
 
 namespace footlab::planners::feasibility {
@@ -94,6 +96,19 @@ TEST(Region, SymmetricConvexAndPositiveOnRandomPairs) {
     const double x[4] = {a.x(), a.y(), b.x(), b.y()};
     ASSERT_GT(f.evaluate(x), 0) << a.transpose() << " -> " << b.transpose();
   }
+}
+
+TEST(Region, RepeatedOrHugeVerticesAreBadInput) {
+  const fs::path dir = fs::temp_directory_path() / ("footlab-region-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto read = [&](const std::string& vertices) {
+    footlab::support::write_file_atomic(dir / "REGION.json", "{\"vertices\": " + vertices + "}");
+    return read_region((dir / "REGION.json").string());
+  };
+  EXPECT_EQ(read("[[-0.05, 0.18], [0.05, 0.18], [0.08, 0.29], [-0.08, 0.29]]").vertices.size(), 4u);
+  EXPECT_THROW(read("[[-0.05, 0.18], [0.05, 0.18], [0.05, 0.18], [0.08, 0.29], [-0.08, 0.29]]"), footlab::InputError);
+  EXPECT_THROW(read("[[-1e308, 0.18], [1e308, 0.18], [1e308, 1e308], [-1e308, 1e308]]"), footlab::InputError);
+  fs::remove_all(dir);
 }
 
 TEST(Steer, TheThesisMechanismExecutesTheLastRequestJudgedFeasibleAtEachBoundary) {
