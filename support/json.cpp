@@ -84,6 +84,18 @@ double JsonField::as_double() const {
   return v;
 }
 
+std::uint64_t JsonField::as_uint64() const {
+  if (value_->is_number_unsigned()) return value_->get<std::uint64_t>();
+  if (value_->is_number_integer()) fail("must not be negative");
+  if (value_->is_string()) {
+    const BigInt v = as_bigint();
+    if (v < 0) fail("must not be negative");
+    if (v > BigInt("18446744073709551615")) fail("integer does not fit in 64 bits");
+    return std::stoull(v.get_str());
+  }
+  fail("expected an integer, found " + std::string(value_->is_number() ? "a non-integer number" : value_->type_name()));
+}
+
 std::int64_t JsonField::as_int64() const {
   if (value_->is_number_integer()) {
     if (value_->is_number_unsigned() && value_->get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))

@@ -40,6 +40,7 @@ class JsonField {
 
   double as_double() const;
   std::int64_t as_int64() const;
+  std::uint64_t as_uint64() const;  // a non-negative integer below 2^64 (seeds, counts)
   std::string as_string() const;
   bool as_bool() const;
   // An integer given as a JSON number or as a decimal string of any length.

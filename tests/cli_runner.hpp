@@ -41,6 +41,14 @@ inline CliResult run_cli(const std::string& arguments) {
   return result;
 }
 
+// An empty folder for one test: <temp>/footlab-test-<name>-<pid>, emptied if it exists.
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("footlab-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // The one-line error contract: exit code 2, one line on stderr starting "footlab: error: ".
 inline bool is_one_line_input_error(const CliResult& r) {
   return r.exit_code == 2 && r.err.rfind("footlab: error: ", 0) == 0 && r.err.find('\n') == r.err.size() - 1;

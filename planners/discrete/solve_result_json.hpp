@@ -1,7 +1,7 @@
 #pragma once
 // A solve result as JSON and back, every number exactly as computed: the form in which trials
-// travel between the ranks of `footlab reproduce` under mpirun (support::map_items). PLAN.json
-// (planners/scene/plan.hpp) is the file format, with rounded decimals and its own checks.
+// travel between the ranks of `footlab reproduce` under mpirun (support::map_items). The plan
+// itself travels as PLAN.json's object (planners/scene/plan.hpp), checked again when read.
 #include "planners/discrete/simple_setup.hpp"
 #include "support/json.hpp"
 

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <memory>
-#include <sstream>
 #include <string>
 
 #include "planners/approx/approximator.hpp"
@@ -32,25 +31,23 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
     journal = std::make_unique<EvaluationJournal>(o.journal, m, parameters.dump());
   }
   BuildStats r;
-  // The root replays what its journal holds and tells the other copies ("index value" lines);
-  // the rest is shared, and every value of the visit ends up on every copy.
+  // A value (a sign) travels as one character. The root replays what its journal holds, which
+  // is a prefix of the visit, and tells the other copies; the rest is shared, and every value of
+  // the visit ends up on every copy.
+  const auto encode = [](double value) { return value > 0 ? '+' : '-'; };
+  const auto decode = [](char c) { return c == '+' ? 1.0 : -1.0; };
   a.set_batch_function([&](const double* xs, std::size_t count, double* out) {
     std::string replayed;
-    for (std::size_t s = 0; journal && s < count; ++s) {
-      double value = 0;
-      if (!journal->replay(xs + s * m, value)) break;
-      replayed += std::to_string(s) + ' ' + std::to_string(value) + '\n';
-    }
-    std::istringstream lines(replicas.from_root(replayed));
-    std::vector<char> missing(count, 1);
-    std::size_t s = 0;
-    for (double value = 0; lines >> s >> value;) out[s] = value, missing[s] = 0, ++r.replayed;
+    for (double value = 0; journal && replayed.size() < count && journal->replay(xs + replayed.size() * m, value);)
+      replayed += encode(value);
+    replayed = replicas.from_root(replayed);
+    for (std::size_t k = 0; k < replayed.size(); ++k) out[k] = decode(replayed[k]);
+    r.replayed += replayed.size();
     std::vector<std::size_t> todo;
-    for (std::size_t k = 0; k < count; ++k)
-      if (missing[k]) todo.push_back(k);
+    for (std::size_t k = replayed.size(); k < count; ++k) todo.push_back(k);
     replicas.share("feasibility build: f_sigma", todo,
-                   [&](std::size_t k) { return std::string(sign(xs + k * m) > 0 ? "+" : "-"); },
-                   [&](std::size_t k, const std::string& bytes) { out[k] = bytes == "+" ? 1.0 : -1.0; });
+                   [&](std::size_t k) { return std::string(1, encode(sign(xs + k * m))); },
+                   [&](std::size_t k, const std::string& bytes) { out[k] = decode(bytes.at(0)); });
     for (std::size_t k : todo) {
       ++r.evaluated;
       if (journal) journal->append(xs + k * m, out[k]);

@@ -29,14 +29,6 @@ support::Json plan_to_json(const Plan& plan) {
           {"cost", plan.cost ? support::Json(*plan.cost) : support::Json(nullptr)}};
 }
 
-namespace {
-std::uint64_t count(const support::JsonField& f) {
-  const std::int64_t v = f.as_int64();
-  if (v < 0) f.fail("must not be negative");
-  return static_cast<std::uint64_t>(v);
-}
-}  // namespace
-
 Plan plan_from_json(const support::Json& json, const std::string& where) {
   support::JsonField root(json, where);
   root.expect_object();
@@ -45,10 +37,10 @@ Plan plan_from_json(const support::Json& json, const std::string& where) {
   Plan plan;
   plan.found = root["found"].as_bool();
   plan.planner = root["planner"].as_string();
-  plan.seed = count(root["seed"]);
+  plan.seed = root["seed"].as_uint64();
   plan.time_s = root["time_s"].as_double();
-  plan.collision_checks = count(root["collision_checks"]);
-  plan.tree_nodes = count(root["tree_nodes"]);
+  plan.collision_checks = root["collision_checks"].as_uint64();
+  plan.tree_nodes = root["tree_nodes"].as_uint64();
   plan.first_support = parse_side(root["first_support"]);
   const support::JsonField steps = root["steps"];
   for (std::size_t i = 0, n = steps.expect_array(); i < n; ++i) {

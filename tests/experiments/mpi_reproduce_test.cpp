@@ -2,7 +2,6 @@
 // rank runs the program, the independent items are shared over the ranks, and the results are
 // those of one process (timings aside).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <set>
@@ -16,13 +15,6 @@ namespace fs = std::filesystem;
 using footlab::testing::mpirun;
 
 namespace {
-
-fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("footlab-mpi-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // The worker ranks' scratch folders in the temporary directory `tmp` (TMPDIR of the job: the
 // tests run side by side, and an aborted job leaves its ranks' folders).
@@ -38,7 +30,7 @@ std::set<fs::path> scratch_folders(const fs::path& tmp) {
 TEST(MpiReproduce, ThreeRanksGiveTheClaimsOfOneProcess) {
   // Two claims whose machines are shared items (support::map_items) and one without any.
   const char* claims[] = {"thm-2.3.2", "thm-2.2.2", "thm-2.3.3"};
-  const fs::path dir = fresh("reproduce");
+  const fs::path dir = footlab::testing::fresh_dir("mpi-reproduce");
   std::string args = "reproduce --scale quick --seed 7 --quiet";
   for (const char* id : claims) args += std::string(" --only ") + id;
   const auto serial = footlab::testing::run_cli(args + " --jobs 2 --out " + (dir / "serial").string());
@@ -51,7 +43,7 @@ TEST(MpiReproduce, ThreeRanksGiveTheClaimsOfOneProcess) {
 }
 
 TEST(MpiFeasibilityBuild, ThreeRanksBuildTheApproximationOfOneProcessAndResume) {
-  const fs::path dir = fresh("feasibility");
+  const fs::path dir = footlab::testing::fresh_dir("mpi-feasibility");
   const std::string build = "feasibility build --samples 240 --json -o ";
   const auto serial = footlab::testing::run_cli(build + (dir / "serial.bin").string() + " --jobs 1 --no-journal");
   ASSERT_EQ(serial.exit_code, 0) << serial.err;
@@ -70,7 +62,7 @@ TEST(MpiFeasibilityBuild, ThreeRanksBuildTheApproximationOfOneProcessAndResume) 
 
 TEST(MpiReproduce, RanksThatRunDifferentClaimsStopTheJob) {
   // MPMD launch: rank 0 runs one claim, ranks 1-2 another; the first shared items differ.
-  const fs::path dir = fresh("disagree");
+  const fs::path dir = footlab::testing::fresh_dir("mpi-disagree");
   const std::string out = " --quiet --jobs 1 --out " + (dir / "report").string();
   fs::create_directories(dir / "tmp");
   EXPECT_EQ(mpirun(1, "reproduce --only thm-2.3.2" + out + " : -np 2 " + FOOTLAB_CLI + " reproduce --only thm-2.2.2" + out,

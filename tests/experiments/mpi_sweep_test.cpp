@@ -2,7 +2,6 @@
 // gives the same runs and a byte-identical summary as a one-process sweep, and resumes a
 // half-finished log; an offline build (`swept build`) on 3 ranks gives the one-process volumes.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <map>
@@ -24,13 +23,6 @@ const char* kConfig =
     "experiment: bounds.covering\nseeds: 2\ngrid:\n  lambda_max: [2.0943951023931957, 2.617993877991494]\n"
     "  points: [1000, 100000, 10000000]\n  variant: [proof, printed]\n";
 
-fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("footlab-mpi-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 std::map<std::string, Json> metrics_by_key(const fs::path& dir) {
   std::map<std::string, Json> out;
   for (const auto& r : footlab::experiments::read_runs(dir)) out[r["key"]] = r["metrics"];
@@ -40,7 +32,7 @@ std::map<std::string, Json> metrics_by_key(const fs::path& dir) {
 }  // namespace
 
 TEST(MpiSweep, ThreeRanksGiveTheOneProcessResult) {
-  const fs::path dir = fresh("three");
+  const fs::path dir = footlab::testing::fresh_dir("mpi-three");
   footlab::support::write_file_atomic(dir / "config.yaml", kConfig);
   const std::string config = (dir / "config.yaml").string();
   const auto serial = footlab::testing::run_cli("sweep " + config + " --out " + (dir / "serial").string() + " --quiet");
@@ -53,7 +45,7 @@ TEST(MpiSweep, ThreeRanksGiveTheOneProcessResult) {
 }
 
 TEST(MpiSweep, ResumesAHalfFinishedLogAndRefusesToOverwrite) {
-  const fs::path dir = fresh("resume");
+  const fs::path dir = footlab::testing::fresh_dir("mpi-resume");
   footlab::support::write_file_atomic(dir / "config.yaml", kConfig);
   const std::string config = (dir / "config.yaml").string();
   ASSERT_EQ(footlab::testing::run_cli("sweep " + config + " --out " + (dir / "serial").string() + " --quiet").exit_code, 0);
@@ -74,7 +66,7 @@ TEST(MpiSweep, ResumesAHalfFinishedLogAndRefusesToOverwrite) {
 }
 
 TEST(MpiSweptBuild, ThreeRanksBuildTheVolumesOfOneProcess) {
-  const fs::path dir = fresh("swept");
+  const fs::path dir = footlab::testing::fresh_dir("mpi-swept");
   footlab::support::write_file_atomic(dir / "model.json",
                                       "{\"left\": [[-0.2, -0.27, -15], [-0.15, -0.27, -15], [-0.1, -0.27, -15], [0.0, -0.22, 0]]}");
   const std::string build = "swept build --model " + (dir / "model.json").string() + " --samples 400 --no-mesh --json -o ";

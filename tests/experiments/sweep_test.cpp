@@ -12,6 +12,7 @@
 #include "support/error.hpp"
 #include "support/files.hpp"
 #include "support/rng.hpp"
+#include "tests/cli_runner.hpp"
 
 namespace fs = std::filesystem;
 using namespace footlab;
@@ -35,13 +36,6 @@ support::Experiment slow_experiment(int millis) {
   return e;
 }
 
-fs::path fresh(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("footlab-sweep-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 fs::path write_config(const fs::path& dir, const std::string& text) {
   support::write_file_atomic(dir / "config.yaml", text);
   return dir / "config.yaml";
@@ -61,7 +55,7 @@ const char* kConfig = "experiment: test.slow\nseeds: 4\ngrid:\n  a: [1, 2, 3]\n 
 }  // namespace
 
 TEST(Sweep, PlanIsTheGridTimesTheSeeds) {
-  const fs::path dir = fresh("plan");
+  const fs::path dir = footlab::testing::fresh_dir("sweep-plan");
   const auto plan = plan_sweep(write_config(dir, kConfig), {slow_experiment(0)});
   ASSERT_EQ(plan.runs.size(), 3u * 2u * 4u);
   EXPECT_EQ(plan.grid_keys, (std::vector<std::string>{"a", "mode"}));
@@ -73,7 +67,7 @@ TEST(Sweep, PlanIsTheGridTimesTheSeeds) {
 }
 
 TEST(Sweep, ConfigErrorsNameFileAndField) {
-  const fs::path dir = fresh("errors");
+  const fs::path dir = footlab::testing::fresh_dir("sweep-errors");
   auto message = [&](const std::string& text) {
     try {
       plan_sweep(write_config(dir, text), {slow_experiment(0)});
@@ -92,7 +86,7 @@ TEST(Sweep, ConfigErrorsNameFileAndField) {
 }
 
 TEST(Sweep, KilledSweepResumesToTheSameResults) {
-  const fs::path dir = fresh("kill");
+  const fs::path dir = footlab::testing::fresh_dir("sweep-kill");
   const auto experiment = slow_experiment(40);
   const auto plan = plan_sweep(write_config(dir, kConfig), {experiment});
 
@@ -135,7 +129,7 @@ TEST(Sweep, KilledSweepResumesToTheSameResults) {
 }
 
 TEST(Sweep, ShardsAreDisjointAndMergeToTheWhole) {
-  const fs::path dir = fresh("shards");
+  const fs::path dir = footlab::testing::fresh_dir("sweep-shards");
   const auto experiment = slow_experiment(0);
   const auto plan = plan_sweep(write_config(dir, kConfig), {experiment});
   std::vector<fs::path> parts;
@@ -188,7 +182,7 @@ TEST(Sweep, SlurmArrayTasksNumberTheShards) {
 }
 
 TEST(Sweep, HugeGridsAndMalformedLogsAreBadInput) {
-  const fs::path dir = fresh("limits");
+  const fs::path dir = footlab::testing::fresh_dir("sweep-limits");
   const auto experiment = slow_experiment(0);
   std::string grid = "experiment: test.slow\nseeds: 100\ngrid:\n  a: [";
   for (int i = 0; i < 200; ++i) grid += (i ? ", " : "") + std::to_string(i);
@@ -208,7 +202,7 @@ TEST(Sweep, HugeGridsAndMalformedLogsAreBadInput) {
 // Found by the fuzz target `runs` (tests/fuzz/corpus/runs/missing-parameter.jsonl): a run without
 // a parameter that the first run has used to read past the end of its params.
 TEST(Sweep, SummaryOfRunsWithDifferentParameters) {
-  const fs::path dir = fresh("missing-param");
+  const fs::path dir = footlab::testing::fresh_dir("sweep-missing-param");
   write_summary({Json::parse(R"({"index": 0, "params": {"a": 1, "mode": "x"}, "metrics": {"v": 1}})"),
                  Json::parse(R"({"index": 1, "params": {"mode": "x"}, "metrics": {"v": 3}})")},
                 dir / "summary.csv");

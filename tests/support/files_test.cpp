@@ -6,18 +6,12 @@
 #include "support/error.hpp"
 #include "support/files.hpp"
 #include "support/yaml.hpp"
+#include "tests/cli_runner.hpp"
 
 namespace fs = std::filesystem;
 using namespace footlab::support;
 
-namespace {
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("footlab-test-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-}  // namespace
+using footlab::testing::fresh_dir;
 
 TEST(Files, AtomicWriteLeavesOnlyTheFinalFile) {
   const fs::path dir = fresh_dir("atomic");

@@ -39,6 +39,16 @@ TEST(JsonField, ReadsBigIntegersFromStringsAndNumbers) {
   EXPECT_NE(error_of([&] { root["a"].as_int64(); }).find("64 bits"), std::string::npos);
 }
 
+TEST(JsonField, ReadsUnsignedIntegersUpTo2To64) {
+  const Json doc = Json::parse(
+      R"({"seed": 18446744073709551615, "text": "18446744073709551615", "over": "18446744073709551616", "neg": -1})");
+  const JsonField root(doc, "p.json");
+  EXPECT_EQ(root["seed"].as_uint64(), 18446744073709551615ull);
+  EXPECT_EQ(root["text"].as_uint64(), 18446744073709551615ull);
+  EXPECT_EQ(error_of([&] { root["over"].as_uint64(); }), "p.json: over: integer does not fit in 64 bits");
+  EXPECT_EQ(error_of([&] { root["neg"].as_uint64(); }), "p.json: neg: must not be negative");
+}
+
 TEST(JsonField, RejectsUnknownKeys) {
   const Json doc = Json::parse(R"({"start": [0, 0], "gaol": [1, 1]})");
   EXPECT_EQ(error_of([&] { JsonField(doc, "e.json").expect_keys({"start", "goal"}); }), "e.json: gaol: unknown field");

@@ -81,13 +81,14 @@ TEST(PlanJson, RoundTripAndReplayOfDelta) {
   Plan p;
   p.found = true;
   p.planner = "rrt";
-  p.seed = 7;
+  p.seed = 0xF000000000000007ull;  // derived seeds use all 64 bits
   p.first_support = Side::left;
   p.steps = {{0.2, -0.19, 10}, {0.25, 0.19, -5}};
   p.footprints = footprints_of({Side::left, 0.1, 0.2, 30}, p.steps);
   p.cost = 2;
   const Plan q = plan_from_json(plan_to_json(p), "PLAN.json");
   ASSERT_EQ(q.footprints.size(), 3u);
+  EXPECT_EQ(q.seed, p.seed);
   EXPECT_EQ(q.footprints[2].foot, Side::left);
   EXPECT_DOUBLE_EQ(q.footprints[2].x, p.footprints[2].x);
   support::Json bad = plan_to_json(p);
