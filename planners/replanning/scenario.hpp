@@ -30,7 +30,7 @@ struct RepairSettings {
   std::string improver = "arastar";  // the first plan, and improving the rest of the path when idle
   std::uint64_t improver_iterations = 600;  // expansions
   double improve_commit_s = 2.4;     // an improvement changes nothing before now + this
-  double commit_s = 0.3;  // a repair keeps every half-step starting before now + commit_s
+  double commit_s = 0.1;  // a repair keeps every half-step starting before now + commit_s
   double rejoin_radius = 0.05;       // m: a repair joins the old plan at a footprint this close
   double rejoin_yaw_deg = 7.5;       // and turned at most this much from it (the lattice cell)
   std::size_t smooth_steps = 2;      // steps resmoothed at once by a repair (the rest when idle)
