@@ -10,7 +10,7 @@
 #include "planners/continuous/room_goals.hpp"
 #include "support/csv.hpp"
 #include "support/figure.hpp"
-#include "support/progress.hpp"
+#include "support/files.hpp"
 #include "support/text.hpp"
 
 namespace footlab::planners::continuous {
@@ -33,36 +33,48 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   seed_ompl(ctx.seed);
   const std::vector<RoomGoal> goals = random_goals(checkers, room, 8, ctx.seed);
 
-  // table[g][p]
+  // table[g][p]. The goals are shared with the other copies of the run under mpirun (one
+  // thread: the runs are timed): a goal's runs and its OMPL log travel to every copy, and the
+  // copy that writes the report writes the log.
   std::vector<std::vector<Cell>> table(goals.size(), std::vector<Cell>(kPlanners.size()));
   std::vector<std::filesystem::path> logs;
-  support::Progress bar("ch6-planners goals", goals.size(), ctx.progress);
-  for (std::size_t g = 0; g < goals.size(); ++g) {
+  for (std::size_t g = 0; g < goals.size(); ++g)
+    logs.push_back(ctx.artifact("ch6-planners-goal" + std::to_string(g + 1) + ".log"));
+  support::ClaimContext serial = ctx;
+  serial.jobs = 1;
+  auto compute = [&](std::size_t g) {
     BenchmarkRequest req;
     req.experiment = "room goal " + std::to_string(g + 1);
     req.planners = kPlanners;
     req.runs = runs;
     req.time_limit = time_limit;
-    const auto log = ctx.artifact("ch6-planners-goal" + std::to_string(g + 1) + ".log");
-    const BenchmarkExperiment e = run_benchmark(checkers, goals[g].start_config, goals[g].start, goals[g].goal, req, log);
-    logs.push_back(log);
-    bar.advance();
+    const BenchmarkExperiment e = run_benchmark(checkers, goals[g].start_config, goals[g].start, goals[g].goal, req, logs[g]);
+    support::Json by_planner = support::Json::object();
+    for (const auto& [name, rs] : e.runs) {
+      support::Json list = support::Json::array();
+      for (const BenchmarkRun& r : rs) list.push_back({r.solved, r.steps_complete, r.time_s, r.phase_two_s, r.steps});
+      by_planner[name] = list;
+    }
+    return support::Json{{"runs", by_planner}, {"log", support::read_file(logs[g])}};
+  };
+  auto accept = [&](std::size_t g, const support::Json& j) {
+    support::write_file_atomic(logs[g], j.at("log").get<std::string>());
     for (std::size_t p = 0; p < kPlanners.size(); ++p) {
       Cell& c = table[g][p];
-      const auto& rs = e.runs.at(kPlanners[p]);
+      const support::Json& rs = j.at("runs").at(kPlanners[p]);
       double t = 0, steps = 0, solved = 0;
-      for (const BenchmarkRun& r : rs) {
-        t += r.time_s;  // a failed run counts with the time it used (the limit)
-        solved += r.solved;
-        if (r.steps_complete) steps += r.steps, ++c.complete;
+      for (const support::Json& r : rs) {
+        t += r[2].get<double>();  // a failed run counts with the time it used (the limit)
+        solved += r[0].get<bool>();
+        if (r[1].get<bool>()) steps += r[4].get<double>(), ++c.complete;
       }
       c.runs = rs.size();
-      c.mean_time = t / rs.size();
-      c.success = solved / rs.size();
-      c.mean_steps = c.complete ? steps / c.complete : 0;
+      c.mean_time = t / double(rs.size());
+      c.success = solved / double(rs.size());
+      c.mean_steps = c.complete ? steps / double(c.complete) : 0;
     }
-  }
-  bar.finish();
+  };
+  support::share_items(serial, "ch6-planners goals", goals.size(), compute, accept);
   write_planner_arena_db(logs, ctx.artifact("ch6-planners.db"));
 
   // Goals by increasing difficulty: the mean phase-1 time over the planners.

@@ -12,6 +12,7 @@
 
 #include "planners/discrete/swept_volume.hpp"
 #include "planners/replanning/collision_audit.hpp"
+#include "planners/replanning/run_summary.hpp"
 #include "planners/replanning/random_scenarios.hpp"
 #include "planners/replanning/run_files.hpp"
 #include "support/csv.hpp"
@@ -50,18 +51,25 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     scenarios.push_back(random_scenario(base, seeds.back()));
   }
 
-  // One thread: the trials share the transition model's sweeps (read-only), and the planners'
-  // own objects are made per query; the results do not depend on the thread count either way.
+  // The Fig. 5.11-like run whole (its figures need the motion), then the random runs as
+  // summaries, shared with the other copies of the run under mpirun (run_summary.hpp). One
+  // thread each: the trials share the transition model's sweeps (read-only) and the planners'
+  // own objects are made per query, so the results do not depend on the thread count either way.
   support::ClaimContext serial = ctx;
   serial.jobs = 1;
-  std::vector<Run> runs(scenarios.size());
-  std::vector<std::size_t> hits(scenarios.size());
-  support::for_each_item(serial, "replanning runs", scenarios.size(), [&](std::size_t i) {
+  auto run_one = [&](std::size_t i) {
     RunOptions options;
     options.seed = seeds[i];
-    runs[i] = run_scenario(scenarios[i], base, options);
-    hits[i] = audit_collisions(robot, scenarios[i], runs[i]).size();
-  });
+    return run_scenario(scenarios[i], base, options);
+  };
+  const Run bar_run = run_one(0);
+  std::vector<RunSummary> runs{summarize(bar_run, audit_collisions(robot, bar, bar_run).size())};
+  const std::vector<RunSummary> random_runs =
+      support::map_items<RunSummary>(serial, "replanning runs", count, [&](std::size_t k) {
+        const Run r = run_one(k + 1);
+        return summarize(r, audit_collisions(robot, scenarios[k + 1], r).size());
+      });
+  runs.insert(runs.end(), random_runs.begin(), random_runs.end());
 
   support::CsvTable events({"scenario", "t", "kind", "detected_t", "ready_t", "steps_after_current", "repair",
                             "first_step", "replaced_steps", "new_steps", "planner_charged_s", "planner_wall_s"});
@@ -72,7 +80,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   std::vector<double> reaction_s, wall_s;
   const CostModel cost;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const Run& r = runs[i];
+    const RunSummary& r = runs[i];
     const std::string name = i == 0 ? "bar (Fig. 5.11)" : scenarios[i].scene.name;
     std::size_t run_repairs = 0;
     for (const EventRecord& e : r.events) {
@@ -98,11 +106,11 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     }
     planned += r.planned;
     reached += r.reached_goal;
-    collisions += hits[i];
+    collisions += r.collisions;
     table.add_row({name, static_cast<long long>(r.planned), static_cast<long long>(r.reached_goal),
-                   static_cast<long long>(r.final_motion.steps.size()), r.duration_s,
+                   static_cast<long long>(r.steps), r.duration_s,
                    static_cast<long long>(r.events.size()), static_cast<long long>(run_repairs),
-                   static_cast<long long>(hits[i])});
+                   static_cast<long long>(r.collisions)});
   }
   events.write(ctx.artifact("events.csv"));
   // Every scenario as a SCENARIO.json, to replay one with `footlab replan`.
@@ -111,8 +119,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     support::write_file_atomic(ctx.artifact("scenarios") / ("random-" + std::to_string(i) + ".json"),
                                scenario_to_json(scenarios[i]).dump(1) + "\n");
   table.write(ctx.artifact("runs.csv"));
-  write_run_svg(ctx.artifact("bar.svg"), robot, runs[0], bar);
-  write_run_html(ctx.artifact("bar.html"), robot, runs[0], bar);
+  write_run_svg(ctx.artifact("bar.svg"), robot, bar_run, bar);
+  write_run_html(ctx.artifact("bar.html"), robot, bar_run, bar);
   support::BarChart chart;
   chart.title = "repairs by steps after the current one";
   chart.y_label = "repairs";
