@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
+#include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/sampling.hpp"
 #include "support/files.hpp"
 
@@ -26,11 +28,17 @@ wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan) {
 }
 
 bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
-                 const wpg::Sequence& seq, double t_begin, double t_end) {
+                 const wpg::Sequence& seq, double t_begin, double t_end, const robot::SelfCollision* self) {
   const double dt = robot.gait.sample_dt;
   const scene::Footprint& start = scene.start;
   const double yaw0 = start.theta_deg * std::numbers::pi / 180, c = std::cos(yaw0), s = std::sin(yaw0);
-  for (const wpg::Sample& sample : wpg::sample(robot, seq, dt, std::ceil(t_begin / dt - 1e-9) * dt, t_end)) {
+  scene::RobotBoxCollision::Sweep sweep(robot, boxes);  // consecutive samples: carried bounds
+  std::optional<wpg::KinematicScan> kinematic;
+  if (self) kinematic.emplace(robot, *self);
+  const std::vector<wpg::Sample> samples = wpg::sample(robot, seq, dt, std::ceil(t_begin / dt - 1e-9) * dt, t_end);
+  robot::BodyFrames frames;  // of the sample, in the walk's frame
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const wpg::Sample& sample = samples[i];
     if (!sample.reachable) return false;
     for (Side side : {Side::left, Side::right}) {
       const Eigen::Vector4d& f = sample.state.foot[static_cast<int>(side)];
@@ -39,8 +47,13 @@ bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const sce
                                    start.theta_deg + f.w() * 180 / std::numbers::pi};
       if (!scene::sole_free(scene, robot, world)) return false;
     }
-    const robot::BodyFrames frames = robot::body_frames(robot, wpg::waist_pose(robot, sample.state), sample.q);
-    if (boxes.collides(scene::to_world(start, frames))) return false;
+    if (i == 0) frames = robot::body_frames(robot, wpg::waist_pose(robot, sample.state), sample.q);
+    else wpg::next_body_frames(robot, samples[i - 1], sample, frames);  // only what changed
+    if (sweep.collides(scene::to_world(start, frames))) return false;
+    if (kinematic) {
+      kinematic->add(sample, frames);
+      if (!kinematic->summary().feasible()) return false;
+    }
   }
   return true;
 }

@@ -25,8 +25,11 @@ wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan);
 // (sampled on the global grid of the gait's sample_dt, as wpg::kinematic_check): no link meets a
 // box, and every foot on the floor (height below 1 mm) has its sole free of the holes and inside
 // the bounds.
+// With `self`, also the kinematic check (wpg::kinematic_check) on the same samples, in one pass:
+// motion_free(..., nullptr) && wpg::kinematic_check(robot, *self)(seq, t_begin, t_end), each
+// sample's IK and body frames computed once.
 bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
-                 const wpg::Sequence& seq, double t_begin, double t_end);
+                 const wpg::Sequence& seq, double t_begin, double t_end, const robot::SelfCollision* self = nullptr);
 
 struct PlanSmoothing {
   wpg::SmoothingResult result;

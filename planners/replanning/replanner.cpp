@@ -107,11 +107,10 @@ void Replanner::resmooth(Motion& m, const scene::Scene& world, std::size_t first
   const robot::SelfCollision self(robot);
   const scene::RobotBoxCollision boxes(robot, world);
   ++work.setups;
-  const wpg::TrajectoryCheck kinematic = wpg::kinematic_check(robot, self);
   const double dt = robot.gait.sample_dt;
   const wpg::TrajectoryCheck check = [&](const wpg::Sequence& s, double a, double b) {
     work.motion_samples += static_cast<std::uint64_t>(std::max(0.0, (b - a) / dt)) + 1;
-    return discrete::motion_free(robot, world, boxes, s, a, b) && kinematic(s, a, b);
+    return discrete::motion_free(robot, world, boxes, s, a, b, &self);  // and the kinematic check
   };
   last = std::min(last, m.seq.overlaps().size());
   for (std::size_t j = first; j < last; ++j) {

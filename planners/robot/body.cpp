@@ -78,18 +78,18 @@ double support_extent(const Eigen::Matrix3d& R, const Eigen::Vector3d& half_exte
 }
 }  // namespace
 
-SelfCollision::SelfCollision(const Robot& robot) : shapes_(std::make_unique<Shapes>()) {
+SelfCollision::SelfCollision(const Robot& robot) : robot_(&robot), shapes_(std::make_unique<Shapes>()) {
   auto box_shape = [&](int link, const Box& b) {
     shapes_->geometry[link] = link_geometry(robot, link);
     shapes_->offset[link] = link_geometry_offset(robot, link);
-    shapes_->sphere_radius[link] = b.size.norm() / 2;
+    shapes_->sphere_radius[link] = link_bounding_radius(robot, link);
     shapes_->half_extent[link] = b.size / 2;
     shapes_->radius[link] = 0;
   };
   auto capsule_shape = [&](int link, const Capsule& c) {
     shapes_->geometry[link] = link_geometry(robot, link);
     shapes_->offset[link] = link_geometry_offset(robot, link);
-    shapes_->sphere_radius[link] = (c.to - c.from) / 2 + c.radius;
+    shapes_->sphere_radius[link] = link_bounding_radius(robot, link);
     shapes_->half_extent[link] = {0, 0, (c.to - c.from) / 2};
     shapes_->radius[link] = c.radius;
   };
@@ -170,23 +170,28 @@ double SelfCollision::min_distance(const BodyFrames& frames, double bound) const
   return best;
 }
 
-SelfCollision::Sweep::Sweep(const SelfCollision& collision)
-    : collision_(&collision), lower_(collision.pairs().size(), -std::numeric_limits<double>::infinity()) {}
+LinkTravel::LinkTravel(const Robot& robot) {
+  for (int k = 0; k < kLinks; ++k) offset_[k] = link_geometry_offset(robot, k).p, radius_[k] = link_bounding_radius(robot, k);
+}
 
-double SelfCollision::Sweep::min_distance(const BodyFrames& frames, double bound) {
-  const Shapes& S = *collision_->shapes_;
-  // How far any point of each link's shape moved since the previous configuration: the centre
-  // moved by |c' - c| and a point at most r from it by at most that plus |(R' - R) y| <=
-  // |R' - R|_F r (the shape's axes are the link's).
-  std::array<double, kLinks> moved;
+const std::array<double, kLinks>& LinkTravel::next(const BodyFrames& frames) {
   for (int k = 0; k < kLinks; ++k) {
-    const Eigen::Vector3d c = frames.link[k].apply(S.offset[k].p);
-    const Eigen::Matrix3d& R = frames.link[k].R;
-    moved[k] = started_ ? (c - centre_[k]).norm() + (R - rotation_[k]).norm() * S.sphere_radius[k]
-                        : std::numeric_limits<double>::infinity();
+    const Eigen::Vector3d c = frames.link[k].apply(offset_[k]);
+    const Eigen::Matrix3d& R = frames.link[k].R;  // the shape's axes are the link's
+    moved_[k] = started_ ? (c - centre_[k]).norm() + (R - rotation_[k]).norm() * radius_[k]
+                         : std::numeric_limits<double>::infinity();
     centre_[k] = c, rotation_[k] = R;
   }
   started_ = true;
+  return moved_;
+}
+
+SelfCollision::Sweep::Sweep(const SelfCollision& collision)
+    : collision_(&collision), travel_(*collision.robot_),
+      lower_(collision.pairs().size(), -std::numeric_limits<double>::infinity()) {}
+
+double SelfCollision::Sweep::min_distance(const BodyFrames& frames, double bound) {
+  const std::array<double, kLinks>& moved = travel_.next(frames);
   double best = bound;
   const auto& pairs = collision_->pairs_;
   for (std::size_t i = 0; i < pairs.size(); ++i) {

@@ -35,6 +35,30 @@ MassPoints mass_points(const Robot& robot, const BodyFrames& frames);
 // Signed distance to the nearest joint limit over q0..q11 (negative beyond a limit): JL of §3.1.
 double joint_limit_distance(const Robot& robot, const JointVector& q);
 
+// How far any point of each link's collision shape (link_geometry) moved between consecutive
+// configurations of one motion: for a shape of centre c, rotation R and bounding radius r, at
+// most |c' - c| + r |R' - R|_F (a point y of the shape moves by (c' - c) + (R' - R)(y - c), and
+// |(R' - R) v| <= |R' - R|_F |v|). A lower bound of a distance to the link, less that much, stays
+// a lower bound at the next configuration: the carried bounds of SelfCollision::Sweep and of
+// scene::RobotBoxCollision::Sweep.
+class LinkTravel {
+ public:
+  explicit LinkTravel(const Robot& robot);
+  // The configuration after the previous one: each link's bound (+infinity at the first).
+  const std::array<double, kLinks>& next(const BodyFrames& frames);
+  // The shape's centre at the last configuration, and its bounding radius.
+  const Eigen::Vector3d& centre(int link) const { return centre_[link]; }
+  double radius(int link) const { return radius_[link]; }
+
+ private:
+  std::array<Eigen::Vector3d, kLinks> offset_;  // shape centre in the link frame
+  std::array<double, kLinks> radius_;
+  bool started_ = false;
+  std::array<Eigen::Vector3d, kLinks> centre_;
+  std::array<Eigen::Matrix3d, kLinks> rotation_;
+  std::array<double, kLinks> moved_;
+};
+
 // Self-collision distances between the non-adjacent link pairs, with FCL.
 class SelfCollision {
  public:
@@ -54,11 +78,10 @@ class SelfCollision {
 
   // min_distance over the configurations of one motion, in order (the samples of a trajectory),
   // with a third bound that needs no geometry per pair: a pair's lower bound at the previous
-  // configuration minus the most any point of either link moved since (|c' - c| + r |R' - R|_F
-  // for a shape of centre c, rotation R and bounding radius r), which stays a lower bound of
-  // the distance (each point moved by at most that much). Only pairs that bound fails for get
-  // distance_lower_bound, and only pairs that one fails for get FCL; the result is the same as
-  // min_distance's at every configuration.
+  // configuration minus the most any point of either link moved since (LinkTravel), which stays
+  // a lower bound of the distance. Only pairs that bound fails for get distance_lower_bound, and
+  // only pairs that one fails for get FCL; the result is the same as min_distance's at every
+  // configuration.
   class Sweep {
    public:
     explicit Sweep(const SelfCollision& collision);
@@ -67,14 +90,13 @@ class SelfCollision {
 
    private:
     const SelfCollision* collision_;
-    bool started_ = false;
-    std::array<Eigen::Vector3d, kLinks> centre_;   // shape centres at the previous configuration
-    std::array<Eigen::Matrix3d, kLinks> rotation_;
+    LinkTravel travel_;
     std::vector<double> lower_;  // per pair: a lower bound of its distance at the previous one
   };
 
  private:
   struct Shapes;
+  const Robot* robot_;
   // Below the lower bound by more than this, a pair is provably not the minimum (rounding and
   // FCL's tolerance).
   static constexpr double kSlack = 1e-5;  // m

@@ -28,4 +28,10 @@ Pose link_geometry_offset(const Robot& robot, int link) {
   return {Eigen::Matrix3d::Identity(), {0, 0, -(c.from + c.to) / 2}};
 }
 
+double link_bounding_radius(const Robot& robot, int link) {
+  if (is_box(link)) return box_of(robot, link).size.norm() / 2;
+  const Capsule& c = capsule_of(robot, link);
+  return (c.to - c.from) / 2 + c.radius;
+}
+
 }  // namespace footlab::planners::robot

@@ -1,5 +1,6 @@
 #include "planners/scene/box_collision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -25,6 +26,8 @@ BoxObstacles::BoxObstacles(const Scene& scene) {
     poses_.push_back(to_fcl(robot::yaw_pose(b.centre.x(), b.centre.y(), b.centre.z(), b.yaw_deg * std::numbers::pi / 180)));
     centres_.push_back(b.centre);
     radii_.push_back(b.size.norm() / 2);
+    rotations_.push_back(poses_.back().linear());
+    half_sizes_.push_back(b.size / 2);
   }
 }
 
@@ -36,14 +39,23 @@ bool spheres_apart(const fcl::CollisionGeometryd& geometry, const fcl::Transform
 }
 }  // namespace
 
+bool BoxObstacles::collides(std::size_t i, const fcl::CollisionGeometryd& geometry, const fcl::Transform3d& pose) const {
+  if (spheres_apart(geometry, pose, centres_[i], radii_[i])) return false;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(&geometry, pose, shapes_[i].get(), poses_[i], request, result) > 0;
+}
+
 bool BoxObstacles::collides(const fcl::CollisionGeometryd& geometry, const fcl::Transform3d& pose) const {
-  for (std::size_t i = 0; i < shapes_.size(); ++i) {
-    if (spheres_apart(geometry, pose, centres_[i], radii_[i])) continue;
-    fcl::CollisionRequestd request;
-    fcl::CollisionResultd result;
-    if (fcl::collide(&geometry, pose, shapes_[i].get(), poses_[i], request, result) > 0) return true;
-  }
+  for (std::size_t i = 0; i < shapes_.size(); ++i)
+    if (collides(i, geometry, pose)) return true;
   return false;
+}
+
+double BoxObstacles::lower_bound(std::size_t i, const Eigen::Vector3d& c, double r) const {
+  // c in the box's frame, and its distance to the box [-h, h] (0 inside).
+  const Eigen::Vector3d local = rotations_[i].transpose() * (c - centres_[i]);
+  return (local.cwiseAbs() - half_sizes_[i]).cwiseMax(0.0).norm() - r;
 }
 
 double BoxObstacles::distance(const fcl::CollisionGeometryd& geometry, const fcl::Transform3d& pose) const {
@@ -74,6 +86,40 @@ bool RobotBoxCollision::collides(const robot::BodyFrames& frames, const std::vec
   }
   for (int link : links)
     if (test(link)) return true;
+  return false;
+}
+
+namespace {
+// Rounding in the carried bounds and FCL's tolerance: a pair whose bound exceeds this is apart.
+constexpr double kSlack = 1e-5;  // m
+}  // namespace
+
+RobotBoxCollision::Sweep::Sweep(const robot::Robot& robot, const RobotBoxCollision& collision)
+    : collision_(&collision), travel_(robot),
+      lower_(robot::kLinks * collision.boxes_.size(), -std::numeric_limits<double>::infinity()) {}
+
+bool RobotBoxCollision::Sweep::collides(const robot::BodyFrames& frames) {
+  const BoxObstacles& boxes = collision_->boxes_;
+  const std::size_t n = boxes.size();
+  if (n == 0) return false;
+  const std::array<double, robot::kLinks>& moved = travel_.next(frames);
+  if (stale_) std::fill(lower_.begin(), lower_.end(), -std::numeric_limits<double>::infinity()), stale_ = false;
+  for (int link = 0; link < robot::kLinks; ++link) {
+    double* lower = lower_.data() + static_cast<std::size_t>(link) * n;
+    bool placed = false;
+    fcl::Transform3d pose;
+    for (std::size_t i = 0; i < n; ++i) {
+      lower[i] -= moved[link];  // -infinity for the first configuration
+      if (lower[i] > kSlack) continue;
+      lower[i] = boxes.lower_bound(i, travel_.centre(link), travel_.radius(link));
+      if (lower[i] > kSlack) continue;
+      if (!placed) pose = to_fcl(frames.link[link] * collision_->offset_[link]), placed = true;
+      if (boxes.collides(i, *collision_->geometry_[link], pose)) {
+        stale_ = true;  // the bounds of the pairs not reached were not carried
+        return true;
+      }
+    }
+  }
   return false;
 }
 

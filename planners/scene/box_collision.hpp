@@ -25,6 +25,11 @@ class BoxObstacles {
   // Does `geometry` placed at `pose` meet a box (touching counts)? FCL narrowphase after a
   // bounding-sphere test; `geometry` must have its local AABB computed (computeLocalAABB()).
   bool collides(const fcl::CollisionGeometryd& geometry, const fcl::Transform3d& pose) const;
+  // The same against box i alone.
+  bool collides(std::size_t i, const fcl::CollisionGeometryd& geometry, const fcl::Transform3d& pose) const;
+  // A lower bound of the distance from box i to a shape inside the ball of centre c and radius r:
+  // the distance from c to the box, less r (negative when they may meet).
+  double lower_bound(std::size_t i, const Eigen::Vector3d& c, double r) const;
   // The smallest distance from `geometry` at `pose` to a box (0 when they meet; +inf: no box).
   double distance(const fcl::CollisionGeometryd& geometry, const fcl::Transform3d& pose) const;
 
@@ -33,6 +38,8 @@ class BoxObstacles {
   std::vector<fcl::Transform3d> poses_;
   std::vector<Eigen::Vector3d> centres_;
   std::vector<double> radii_;  // bounding spheres
+  std::vector<Eigen::Matrix3d> rotations_;
+  std::vector<Eigen::Vector3d> half_sizes_;
 };
 
 // The links of the lower body against the boxes.
@@ -42,6 +49,24 @@ class RobotBoxCollision {
   const BoxObstacles& boxes() const { return boxes_; }
   // Does one of `links` (robot::Link values; empty: every link) meet a box in `frames`?
   bool collides(const robot::BodyFrames& frames, const std::vector<int>& links = {}) const;
+
+  // collides(frames) over the configurations of one motion, in order, with a lower bound of each
+  // (link, box) distance carried from one configuration to the next, less the most the link
+  // moved since (robot::LinkTravel); a pair whose carried bound fails gets the bound of the
+  // link's ball against the box, and only a pair that one fails for gets FCL (as collides). The
+  // answer is collides(frames)'s at every configuration: a pair provably kSlack apart is not
+  // touching for FCL either.
+  class Sweep {
+   public:
+    Sweep(const robot::Robot& robot, const RobotBoxCollision& collision);
+    bool collides(const robot::BodyFrames& frames);
+
+   private:
+    const RobotBoxCollision* collision_;
+    robot::LinkTravel travel_;
+    std::vector<double> lower_;  // [link * boxes + box]: a lower bound at the previous configuration
+    bool stale_ = false;         // a collision ended the previous call
+  };
 
  private:
   BoxObstacles boxes_;

@@ -28,18 +28,24 @@ std::vector<robot::BodyFrames> body_frames(const robot::Robot& robot, const std:
   std::vector<robot::BodyFrames> frames;
   frames.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Sample& s = samples[i];
-    if (i == 0 || !same_waist(s.state, samples[i - 1].state)) {
-      frames.push_back(robot::body_frames(robot, waist_pose(robot, s.state), s.q));
+    if (i == 0) {
+      frames.push_back(robot::body_frames(robot, waist_pose(robot, samples[0].state), samples[0].q));
       continue;
     }
-    robot::BodyFrames f = frames.back();
-    for (Side side : {Side::right, Side::left})
-      if (!same_leg(s.q, samples[i - 1].q, side))
-        robot::set_leg_frames(f, side, robot::leg_frames(robot, side, f.link[robot::waist], robot::leg_angles(s.q, side)));
-    frames.push_back(f);
+    frames.push_back(frames.back());
+    next_body_frames(robot, samples[i - 1], samples[i], frames.back());
   }
   return frames;
+}
+
+void next_body_frames(const robot::Robot& robot, const Sample& previous, const Sample& s, robot::BodyFrames& frames) {
+  if (!same_waist(s.state, previous.state)) {
+    frames = robot::body_frames(robot, waist_pose(robot, s.state), s.q);
+    return;
+  }
+  for (Side side : {Side::right, Side::left})
+    if (!same_leg(s.q, previous.q, side))
+      robot::set_leg_frames(frames, side, robot::leg_frames(robot, side, frames.link[robot::waist], robot::leg_angles(s.q, side)));
 }
 
 std::vector<Eigen::Vector2d> multibody_zmp(const robot::Robot& robot, const std::vector<Sample>& samples) {
@@ -77,20 +83,13 @@ namespace {
 template <class Frames>
 KinematicSummary summarise(const robot::Robot& robot, const robot::SelfCollision& collision,
                            const std::vector<Sample>& samples, bool stop_at_violation, Frames frames_of) {
-  KinematicSummary k;
-  robot::SelfCollision::Sweep sweep(collision);  // the samples in order: one motion
+  KinematicScan scan(robot, collision);  // the samples in order: one motion
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Sample& s = samples[i];
-    if (!s.reachable) {
-      k.reachable = false;
-      if (stop_at_violation) return k;
-      continue;
-    }
-    k.min_joint_margin = std::min(k.min_joint_margin, robot::joint_limit_distance(robot, s.q));
-    k.min_self_distance = sweep.min_distance(frames_of(i), k.min_self_distance);
-    if (stop_at_violation && !k.feasible()) return k;
+    if (samples[i].reachable) scan.add(samples[i], frames_of(i));
+    else scan.add(samples[i], robot::BodyFrames{});
+    if (stop_at_violation && !scan.summary().feasible()) return scan.summary();
   }
-  return k;
+  return scan.summary();
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 //   f = min( SC_min - sigma_SC, JL_min - sigma_JL, sigma_ZD - max ZD, sigma_VZ - (1/T) int ZD^2 )
 // with SC the FCL distance between non-adjacent links, JL the distance to the joint limits,
 // and ZD the distance between the reference ZMP and the multibody ZMP of the point masses.
+#include <algorithm>
 #include <vector>
 
 #include "planners/robot/body.hpp"
@@ -25,6 +26,9 @@ std::vector<Eigen::Vector2d> multibody_zmp(const robot::Robot& robot, const std:
 std::vector<Eigen::Vector2d> multibody_zmp(const robot::Robot& robot, const std::vector<Sample>& samples,
                                            const std::vector<robot::BodyFrames>& frames);
 std::vector<robot::BodyFrames> body_frames(const robot::Robot& robot, const std::vector<Sample>& samples);
+// `frames`, those of `previous`, made those of `s` (the next sample): recomputed only where the
+// input changed, the same bits as robot::body_frames (see body_frames above).
+void next_body_frames(const robot::Robot& robot, const Sample& previous, const Sample& s, robot::BodyFrames& frames);
 
 struct Feasibility {
   bool reachable = true;  // IK found at every sample (otherwise every term below is meaningless)
@@ -47,5 +51,27 @@ struct KinematicSummary {
 };
 KinematicSummary kinematic_summary(const robot::Robot& robot, const robot::SelfCollision& collision,
                                    const std::vector<Sample>& samples, bool stop_at_violation);
+
+// kinematic_summary's scan, one sample at a time (the samples of one motion in order), for a
+// check that computes the body frames for other tests too.
+class KinematicScan {
+ public:
+  KinematicScan(const robot::Robot& robot, const robot::SelfCollision& collision) : robot_(&robot), sweep_(collision) {}
+  // `frames` (those of s) are read only when s is reachable.
+  void add(const Sample& s, const robot::BodyFrames& frames) {
+    if (!s.reachable) {
+      summary_.reachable = false;
+      return;
+    }
+    summary_.min_joint_margin = std::min(summary_.min_joint_margin, robot::joint_limit_distance(*robot_, s.q));
+    summary_.min_self_distance = sweep_.min_distance(frames, summary_.min_self_distance);
+  }
+  const KinematicSummary& summary() const { return summary_; }
+
+ private:
+  const robot::Robot* robot_;
+  robot::SelfCollision::Sweep sweep_;
+  KinematicSummary summary_;
+};
 
 }  // namespace footlab::planners::wpg
