@@ -111,9 +111,9 @@ void add_check(CLI::App& group) {
 }
 
 void add_build(CLI::App& group) {
-  auto* cmd = group.add_subcommand("build", "Algorithms 1-2 on sign(f_sigma) over the 4-parameter box (§3.5.1), resumable");
+  auto* cmd = group.add_subcommand("build", "Algorithms 1-2 on f_sigma as a bounded margin (or its sign, --target sign) over the 4-parameter box (§3.5.1), resumable");
   struct Options {
-    std::string robot = robot::default_robot_path().string(), output, journal;
+    std::string robot = robot::default_robot_path().string(), output, journal, target = "margin";
     feasibility::BuildOptions b;
     bool json = false, no_journal = false;
   };
@@ -123,6 +123,9 @@ void add_build(CLI::App& group) {
   cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
   cmd->add_option("-o,--output", o->output, "FEAS.bin to write (the format of approx eval/test)")->required();
   cmd->add_option("--samples", o->b.samples, "total samples of f_sigma")->capture_default_str();
+  cmd->add_option("--target", o->target,
+                  "what is learnt: margin (f_sigma's terms in units of their margins, clamped to [-1, 1]) or sign (sign(f_sigma), the thesis's)")
+      ->capture_default_str();
   cmd->add_option("--jobs", o->b.jobs, "worker threads for the samples of a visit")->capture_default_str();
   cmd->add_option("--journal", o->journal, "evaluation journal (default: OUTPUT.journal); a rerun resumes from it");
   cmd->add_flag("--no-journal", o->no_journal, "do not keep a journal");
@@ -131,6 +134,7 @@ void add_build(CLI::App& group) {
   cmd->callback([o] {
     if (o->b.samples < 1 || o->b.samples > 100'000'000) throw InputError("--samples", "must lie in 1..10^8");
     if (o->b.jobs < 1) throw InputError("--jobs", "must be at least 1");
+    o->b.target = feasibility::parse_target(o->target, "--target");
     if (!o->no_journal) o->b.journal = o->journal.empty() ? o->output + ".journal" : o->journal;
     // Under mpirun every rank runs the algorithm and the samples of each visit are shared over
     // the ranks (experiments/mpi_items.hpp); rank 0 keeps the journal, prints and writes the file.
@@ -148,6 +152,7 @@ void add_build(CLI::App& group) {
     doc["output"] = o->output;
     doc["journal"] = o->b.journal.string();
     doc["seed"] = o->b.seed;
+    doc["target"] = feasibility::function_name(o->b.target);
     doc["mpi_ranks"] = mpi ? mpi->ranks() : 0;
     doc["box"] = approx::format_box(feasibility::parameter_box());
     doc["leaves"] = b.approximation.data().leaf_count();

@@ -1,16 +1,27 @@
 #include "planners/feasibility/build.hpp"
 
 #include <chrono>
+#include <ctime>
+#include <cstring>
 #include <memory>
 #include <string>
 
 #include "planners/approx/approximator.hpp"
 #include "planners/feasibility/journal.hpp"
 #include "planners/feasibility/parameter_space.hpp"
+#include "support/error.hpp"
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
 
 namespace footlab::planners::feasibility {
+
+std::string function_name(BuildTarget t) {
+  switch (t) {
+    case BuildTarget::sign: return "sign(f_sigma)";
+    case BuildTarget::margin: return "max(min_k(term_k / sigma_k), -1) of f_sigma";
+  }
+  return "?";
+}
 
 BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptions& o) {
   approx::Parameters p;
@@ -20,40 +31,52 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
   approx::validate(p, "build parameters");
   const approx::Box box = parameter_box();
   const std::size_t m = box.dimension();
-  auto sign = [&](const double* x) { return sign_of(evaluator.evaluate(step_of(x)).f_sigma); };
-  approx::Approximator a(box, sign, approx::Basis::affine(m), p);
+  const auto value = [&](const double* x) {
+    return target_value(o.target, evaluator.evaluate(step_of(x)), evaluator.margins());
+  };
+  approx::Approximator a(box, value, approx::Basis::affine(m), p);
   const support::Replicas replicas = o.replicas.share ? o.replicas : support::local_replicas(o.jobs);
   std::unique_ptr<EvaluationJournal> journal;
   if (!o.journal.empty() && replicas.root) {
     const support::Json parameters = {{"box", approx::format_box(box)}, {"seed", o.seed}, {"N", o.samples_per_visit},
-                                      {"N_max", o.max_samples_per_fit}, {"function", "sign(f_sigma)"},
+                                      {"N_max", o.max_samples_per_fit}, {"function", function_name(o.target)},
                                       {"robot", evaluator.robot().source}};
     journal = std::make_unique<EvaluationJournal>(o.journal, m, parameters.dump());
   }
   BuildStats r;
-  // A value (a sign) travels as one character. The root replays what its journal holds, which
-  // is a prefix of the visit, and tells the other copies; the rest is shared, and every value of
-  // the visit ends up on every copy.
-  const auto encode = [](double value) { return value > 0 ? '+' : '-'; };
-  const auto decode = [](char c) { return c == '+' ? 1.0 : -1.0; };
+  // A value travels as its 8 bytes (every copy runs on the same kind of machine), so that every
+  // copy holds the same doubles. The root replays what its journal holds, which is a prefix of
+  // the visit, and tells the other copies; the rest is shared, and every value of the visit
+  // ends up on every copy.
+  constexpr std::size_t kBytes = sizeof(double);
+  const auto encode = [](double v) { return std::string(reinterpret_cast<const char*>(&v), kBytes); };
+  const auto decode = [](const char* bytes) {
+    double v = 0;
+    std::memcpy(&v, bytes, kBytes);
+    return v;
+  };
   a.set_batch_function([&](const double* xs, std::size_t count, double* out) {
     std::string replayed;
-    for (double value = 0; journal && replayed.size() < count && journal->replay(xs + replayed.size() * m, value);)
-      replayed += encode(value);
+    for (double v = 0; journal && replayed.size() < count * kBytes && journal->replay(xs + replayed.size() / kBytes * m, v);)
+      replayed += encode(v);
     replayed = replicas.from_root(replayed);
-    for (std::size_t k = 0; k < replayed.size(); ++k) out[k] = decode(replayed[k]);
-    r.replayed += replayed.size();
+    const std::size_t done = replayed.size() / kBytes;
+    for (std::size_t k = 0; k < done; ++k) out[k] = decode(replayed.data() + k * kBytes);
+    r.replayed += done;
     std::vector<std::size_t> todo;
-    for (std::size_t k = replayed.size(); k < count; ++k) todo.push_back(k);
-    replicas.share("feasibility build: f_sigma", todo,
-                   [&](std::size_t k) { return std::string(1, encode(sign(xs + k * m))); },
-                   [&](std::size_t k, const std::string& bytes) { out[k] = decode(bytes.at(0)); });
+    for (std::size_t k = done; k < count; ++k) todo.push_back(k);
+    replicas.share("feasibility build: f_sigma", todo, [&](std::size_t k) { return encode(value(xs + k * m)); },
+                   [&](std::size_t k, const std::string& bytes) {
+                     ensure(bytes.size() == kBytes, "feasibility build: a value is not 8 bytes");
+                     out[k] = decode(bytes.data());
+                   });
     for (std::size_t k : todo) {
       ++r.evaluated;
       if (journal) journal->append(xs + k * m, out[k]);
     }
   });
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   {
     support::Progress progress("feasibility build", o.samples, o.progress && replicas.root);
     while (a.sample_count() < o.samples) {
@@ -64,6 +87,7 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
     progress.finish();
   }
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   r.samples = a.sample_count();
   r.iterations = a.iterations();
   r.positive_leaves = a.leaf_count(approx::LeafKind::positive);
@@ -73,7 +97,7 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
   for (double v : a.sample_values()) positive += v > 0;
   r.positive_share = static_cast<double>(positive) / static_cast<double>(r.samples);
   approx::Provenance prov;
-  prov.function = "sign(f_sigma) of isolated steps (footlab feasibility)";
+  prov.function = function_name(o.target) + " of isolated steps (footlab feasibility)";
   return {approx::compile(a, prov), r};
 }
 
@@ -86,7 +110,8 @@ support::Json BuildStats::to_json() const {
           {"negative_leaves", negative_leaves},
           {"frontier_leaves", frontier_leaves},
           {"positive_share_of_samples", positive_share},
-          {"seconds", seconds}};
+          {"seconds", seconds},
+          {"cpu_seconds", cpu_seconds}};
 }
 
 }  // namespace footlab::planners::feasibility

@@ -1,13 +1,16 @@
 #pragma once
-// The offline approximation of §3.5.1: Algorithms 1-2 (planners/approx) on sign(f_sigma) over
-// the 4-parameter box, affine local fits, the samples of each visit evaluated on `jobs` threads
+// The offline approximation of §3.5.1: Algorithms 1-2 (planners/approx) on f_sigma as a bounded
+// margin (BuildTarget::margin, the default) or on its sign (the thesis's form) over the
+// 4-parameter box, affine local fits, the samples of each visit evaluated on `jobs` threads
 // or over the ranks of an MPI job (the same values whatever the thread or rank count, hence the
 // same approximation), resumable through an evaluation journal.
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 #include "planners/approx/compiled.hpp"
 #include "planners/feasibility/isolated_step.hpp"
+#include "planners/feasibility/parameter_space.hpp"
 #include "support/json.hpp"
 #include "support/parallel.hpp"
 
@@ -16,6 +19,7 @@ namespace footlab::planners::feasibility {
 struct BuildOptions {
   std::size_t samples = 20000;
   std::uint64_t seed = 1;
+  BuildTarget target = BuildTarget::margin;
   std::size_t samples_per_visit = 10, max_samples_per_fit = 50;  // N, N_max (planners/approx defaults)
   int jobs = 1;
   std::filesystem::path journal;  // empty: none (under replicas: kept by the root alone)
@@ -30,6 +34,7 @@ struct BuildStats {
   std::uint64_t iterations = 0;
   std::size_t positive_leaves = 0, negative_leaves = 0, frontier_leaves = 0;
   double seconds = 0;       // wall time of this run
+  double cpu_seconds = 0;   // CPU time of this process (all its threads) during the run
   double positive_share = 0;  // of the samples
   support::Json to_json() const;
 };
@@ -39,6 +44,8 @@ struct BuildResult {
   BuildStats stats;
 };
 
+// The function the build learns, as its journal and FEAS.bin's provenance name it.
+std::string function_name(BuildTarget t);
 BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptions& options);
 
 }  // namespace footlab::planners::feasibility

@@ -27,7 +27,9 @@ using support::ClaimResult;
 using support::Verdict;
 
 // The scales: quick runs in well under a minute on 2 cores, full is the issue's.
-std::size_t build_samples(const ClaimContext& c) { return c.quick() ? 8000 : 300000; }
+// Full: what fits in 10 minutes on 2 cores (0.48 ms of CPU per sample, 2026-12-17: about
+// 960 s of CPU, 480 s on two idle cores; docs/feasibility.md).
+std::size_t build_samples(const ClaimContext& c) { return c.quick() ? 8000 : 2000000; }
 std::size_t test_points(const ClaimContext& c) { return c.quick() ? 20000 : 349559; }
 std::size_t region_pairs(const ClaimContext& c) { return c.quick() ? 2000 : 10000; }
 double steer_seconds(const ClaimContext& c) { return c.quick() ? 60 : 600; }
@@ -90,6 +92,7 @@ ClaimResult run_accuracy(const ClaimContext& ctx) {
   r.measured["orientations"] = study.to_json();
   r.measured["build"] = b.stats.to_json();
   r.measured["recall"] = recall;
+  r.measured["function"] = function_name(BuildOptions{}.target);
   r.comparisons = {
       {"test points", "349,559", std::to_string(n)},
       {"truly feasible / infeasible", "8,607 / 340,952",
@@ -101,6 +104,7 @@ ClaimResult run_accuracy(const ClaimContext& ctx) {
       {"correct when \"infeasible\" (NPV)", "99.9%", percent(npv)},
       {"recall", "96.2% (not discussed)", percent(recall)},
       {"build samples", "2,672,928", std::to_string(b.stats.samples)},
+      {"function learnt", "sign(f_sigma)", function_name(BuildOptions{}.target)},
       {"landing area change for orientations in [-5, 5] deg (Fig. 3.6)", "slight",
        num(1e4 * worst_difference, 3) + " of " + num(1e4 * study.area[0], 3) + " cm^2 at most"}};
   r.ours = "PPV " + percent(ppv) + ", NPV " + percent(npv) + ", recall " + percent(recall) + " on " + std::to_string(n) +
@@ -156,11 +160,14 @@ ClaimResult run_offline(const ClaimContext& ctx) {
   r.measured["seconds_per_sample"] = b.stats.seconds / static_cast<double>(b.stats.samples);
   r.comparisons = {{"samples", "2,672,928", std::to_string(b.stats.samples)},
                    {"build time", "11 days (Pentium 3.4 GHz)", num(b.stats.seconds, 4) + " s on " + std::to_string(ctx.jobs) + " threads"},
+                   {"build CPU time", "-", num(b.stats.cpu_seconds, 4) + " s (this process, all threads)"},
                    {"time per sample", "0.36 s", num(1e3 * b.stats.seconds / static_cast<double>(b.stats.samples), 3) + " ms"},
                    {"leaves", "-", std::to_string(b.approximation.data().leaf_count())}};
   r.ours = std::to_string(b.stats.samples) + " samples in " + num(b.stats.seconds, 4) + " s";
   r.verdict = b.stats.seconds <= 600 ? Verdict::reproduced : Verdict::deviates;
-  if (r.verdict != Verdict::reproduced) r.reason = "the build took longer than our 10-minute goal";
+  if (r.verdict != Verdict::reproduced)
+    r.reason = "the build took longer than our 10-minute goal in wall time (" + num(b.stats.cpu_seconds, 4) +
+               " s of CPU on " + std::to_string(ctx.jobs) + " threads; the machine may be shared)";
   r.details = "Resumable: `footlab feasibility build` keeps an evaluation journal; a rerun replays it.";
   return r;
 }

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 
 #include "planners/approx/format.hpp"
@@ -49,10 +51,49 @@ TEST(Build, TheSameApproximationWhateverTheThreadCount) {
   EXPECT_EQ(approx::serialise(one.approximation), approx::serialise(two.approximation));
   EXPECT_EQ(one.stats.samples, 200u);
   EXPECT_EQ(one.stats.evaluated, 200u);
-  // The signs stored are those of f_sigma at the samples.
+  // The values stored are the margins of f_sigma at the samples: its sign, in [-1, 1].
   const auto& pts = one.approximation.data().sample_points;
   const auto& vals = one.approximation.data().sample_values;
-  for (std::size_t k = 0; k < 20; ++k) EXPECT_EQ(vals[k], sign_of(E().evaluate(step_of(&pts[4 * k])).f_sigma));
+  std::size_t inside = 0;
+  for (std::size_t k = 0; k < vals.size(); ++k) {
+    const wpg::Feasibility f = E().evaluate(step_of(&pts[4 * k]));
+    EXPECT_EQ(vals[k], target_value(BuildTarget::margin, f, E().margins()));
+    EXPECT_EQ(vals[k] > 0, f.f_sigma > 0);
+    EXPECT_LE(std::abs(vals[k]), 1.0);
+    inside += std::abs(vals[k]) < 1;
+  }
+  EXPECT_GT(inside, vals.size() / 2);  // continuous, not a sign
+}
+
+TEST(Build, TheSignTargetIsTheThesisForm) {
+  BuildOptions o = options(200, 2);
+  o.target = BuildTarget::sign;
+  const BuildResult b = build_approximation(E(), o);
+  const auto& pts = b.approximation.data().sample_points;
+  const auto& vals = b.approximation.data().sample_values;
+  for (std::size_t k = 0; k < vals.size(); ++k) EXPECT_EQ(vals[k], sign_of(E().evaluate(step_of(&pts[4 * k])).f_sigma));
+  EXPECT_NE(approx::serialise(b.approximation), approx::serialise(build_approximation(E(), options(200, 2)).approximation));
+}
+
+TEST(Build, TheMarginIsDimensionlessBoundedAndHasTheSignOfFSigma) {
+  const wpg::Margins m;
+  wpg::Feasibility f;
+  auto margin = [&](double sc, double jl, double zd, double vz) {
+    f.sc_term = sc, f.jl_term = jl, f.zd_term = zd, f.vz_term = vz;
+    f.f_sigma = std::min({sc, jl, zd, vz});
+    return target_value(BuildTarget::margin, f, m);
+  };
+  // The term nearest its limit in units of its own margin, not in its own unit.
+  EXPECT_DOUBLE_EQ(margin(0.5 * m.sc, 1.0, m.zd, 0.9 * m.vz), 0.5);
+  EXPECT_DOUBLE_EQ(margin(0.01, 1.0, -0.25 * m.zd, 0.0009), -0.25);
+  EXPECT_EQ(margin(0.01, 1.0, -3 * m.zd, 0.0009), -1.0);  // clamped
+  EXPECT_EQ(margin(0.0, 1.0, m.zd, m.vz), 0.0);            // f_sigma = 0: not positive
+  f.reachable = false;
+  f.f_sigma = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(target_value(BuildTarget::margin, f, m), -1.0);
+  EXPECT_EQ(target_value(BuildTarget::sign, f, m), -1.0);
+  EXPECT_EQ(parse_target("sign", "t"), BuildTarget::sign);
+  EXPECT_THROW(parse_target("step", "t"), footlab::InputError);
 }
 
 TEST(Build, ResumesFromATornJournal) {
@@ -69,9 +110,12 @@ TEST(Build, ResumesFromATornJournal) {
   EXPECT_EQ(resumed.stats.evaluated, 160u);
   EXPECT_EQ(approx::serialise(resumed.approximation), approx::serialise(whole.approximation));
   EXPECT_EQ(fs::file_size(journal), size);
-  // Another seed does not reuse it.
+  // Another seed, or the other target, does not reuse it.
   BuildOptions other = options(300, 1, journal);
   other.seed = 8;
+  EXPECT_THROW(build_approximation(E(), other), footlab::InputError);
+  other = options(300, 1, journal);
+  other.target = BuildTarget::sign;
   EXPECT_THROW(build_approximation(E(), other), footlab::InputError);
 }
 

@@ -73,6 +73,15 @@ TEST(Cli, BuildWritesTheApproxFormatAndResumes) {
   EXPECT_EQ(std::count(eval.out.begin(), eval.out.end(), '\n'), 2);
   const auto bad = testing::run_cli("feasibility build --samples 0 -o " + bin.string());
   EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
+  // The thesis's sign-only form on request; an unknown target is bad input.
+  const auto sign = testing::run_cli("feasibility build --samples 100 --target sign --no-journal --json -o " + bin.string());
+  ASSERT_EQ(sign.exit_code, 0) << sign.err;
+  EXPECT_EQ(support::Json::parse(sign.out)["target"].get<std::string>(), "sign(f_sigma)");
+  const approx::CompiledApproximation signs = approx::load(bin);
+  for (double v : signs.data().sample_values) EXPECT_TRUE(v == 1.0 || v == -1.0) << v;
+  const auto target = testing::run_cli("feasibility build --samples 100 --target step -o " + bin.string());
+  EXPECT_TRUE(testing::is_one_line_input_error(target)) << target.err;
+  EXPECT_NE(target.err.find("--target"), std::string::npos);
 }
 
 TEST(Cli, RegionAndSteer) {
