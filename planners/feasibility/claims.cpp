@@ -110,11 +110,14 @@ ClaimResult run_accuracy(const ClaimContext& ctx) {
   r.ours = "PPV " + percent(ppv) + ", NPV " + percent(npv) + ", recall " + percent(recall) + " on " + std::to_string(n) +
            " points, " + std::to_string(b.stats.samples) + " samples";
   const bool thesis_level = ppv >= 0.988 && npv >= 0.999;
-  const bool goal = ppv >= 0.995 && npv >= 0.9995 && recall >= 0.98;
   r.verdict = thesis_level ? Verdict::reproduced : Verdict::deviates;
-  if (!thesis_level) r.reason = "the rates are below the thesis's 98.8% / 99.9% at this sample budget";
-  r.details = std::string("Our goals (PPV >= 99.5%, NPV >= 99.95%, recall >= 98%): ") + (goal ? "met." : "not met.") +
-              " The box is x in [-0.25, 0.25] m, y in [0.16, 0.29] m for both the start and the landing; " +
+  if (!thesis_level)
+    r.reason = "below the thesis's rates at this sample budget: correct when \"feasible\" " + percent(ppv) +
+               " (thesis 98.8%), when \"infeasible\" " + percent(npv) + " (thesis 99.9%)";
+  const auto met = [](bool ok) { return std::string(ok ? "met" : "not met"); };
+  r.details = "Our goals: PPV >= 99.5% " + met(ppv >= 0.995) + ", NPV >= 99.95% " + met(npv >= 0.9995) +
+              ", recall >= 98% " + met(recall >= 0.98) +
+              ". The box is x in [-0.25, 0.25] m, y in [0.16, 0.29] m for both the start and the landing; " +
               percent(b.stats.positive_share) + " of the build's samples are feasible (thesis: 2.5% of its test points).";
   return r;
 }
