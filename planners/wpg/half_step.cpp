@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "support/error.hpp"
+
 namespace footlab::planners::wpg {
 
 Placement compose(const Placement& f, const Placement& l) {
@@ -147,6 +149,63 @@ void HalfStep::at(double t, State& st) const {
   st.foot_velocity[sw] << v.x(), v.y(), fz.d, fyaw.d;
   st.foot[su] << support_pose_.x, support_pose_.y, 0, support_pose_.yaw;
   st.foot_velocity[su].setZero();
+}
+
+[[gnu::target_clones("avx2", "default")]] void HalfStep::at_each(const double* t, int m, StateBlock& out) const {
+  if (m > StateBlock::kSize) throw InternalError("HalfStep::at_each: too many samples");
+  constexpr int K = StateBlock::kSize;
+  // The CoM and ZMP in the support foot's frame (as at(t)).
+  alignas(64) double cxv[K], cxd[K], cxdd[K], pxv[K], cyv[K], cyd[K], cydd[K], pyv[K];
+  if (com_x_.is_at_rest() && com_y_.is_at_rest()) {
+    com_x_.rest_at_each(t, m, cxv, cxd, cxdd, pxv);
+    com_y_.rest_at_each(t, m, cyv, cyd, cydd, pyv);
+  } else {
+    for (int i = 0; i < m; ++i) {
+      const ComAxis::Basis bx = com_x_.basis(t[i]), by = com_y_.same_phases(com_x_) ? bx : com_y_.basis(t[i]);
+      const Jet cx = com_x_.com(t[i], bx), cy = com_y_.com(t[i], by);
+      cxv[i] = cx.v, cxd[i] = cx.d, cxdd[i] = cx.dd, pxv[i] = com_x_.zmp(t[i], bx).v;
+      cyv[i] = cy.v, cyd[i] = cy.d, cydd[i] = cy.dd, pyv[i] = com_y_.zmp(t[i], by).v;
+    }
+  }
+  const double c = cos_yaw_, s = sin_yaw_, ox = support_pose_.x, oy = support_pose_.y, yaw = support_pose_.yaw;
+  // origin + rotate(x, y), rotate(x, y) = (c x - s y, s x + c y), field by field.
+  auto rotate_into = [&](const double* x, const double* y, double ox_, double oy_, int fx, int fy) {
+    double *u = out.f[fx], *w = out.f[fy];
+    for (int i = 0; i < m; ++i) u[i] = ox_ + (c * x[i] - s * y[i]), w[i] = oy_ + (s * x[i] + c * y[i]);
+  };
+  auto rotate_vector_into = [&](const double* x, const double* y, int fx, int fy) {
+    double *u = out.f[fx], *w = out.f[fy];
+    for (int i = 0; i < m; ++i) u[i] = c * x[i] - s * y[i], w[i] = s * x[i] + c * y[i];
+  };
+  rotate_into(cxv, cyv, ox, oy, field::com_x, field::com_y);
+  rotate_vector_into(cxd, cyd, field::com_vx, field::com_vy);
+  rotate_vector_into(cxdd, cydd, field::com_ax, field::com_ay);
+  rotate_into(pxv, pyv, ox, oy, field::zmp_x, field::zmp_y);
+  // The waist yaw and the swing foot's ramps (the x, y and yaw ramps share one B per sample
+  // when they share their span); cxd, cxdd, ... are reused as scratch.
+  double *rv = cxv, *rd = cxd, *pv = cxdd, *pd = pxv;
+  waist_yaw_.at_each(t, m, rv, rd);
+  for (int i = 0; i < m; ++i) out.f[field::waist_yaw][i] = yaw + rv[i];
+  const int sw = static_cast<int>(robot::other(support_)), su = static_cast<int>(support_);
+  const int foot = field::foot + 4 * sw, velocity = field::foot_velocity + 4 * sw;
+  double *xv = cyv, *xd = cyd, *yv = cydd, *yd = pyv;
+  if (swing_shares_span_) {
+    swing_x_.at_each(t, m, xv, xd, pv, pd);
+    swing_y_.at_each_from_profile(t, m, pv, pd, yv, yd);
+    swing_yaw_.at_each_from_profile(t, m, pv, pd, rv, rd);
+  } else {
+    swing_x_.at_each(t, m, xv, xd);
+    swing_y_.at_each(t, m, yv, yd);
+    swing_yaw_.at_each(t, m, rv, rd);
+  }
+  rotate_into(xv, yv, ox, oy, foot, foot + 1);
+  rotate_vector_into(xd, yd, velocity, velocity + 1);
+  for (int i = 0; i < m; ++i) out.f[foot + 3][i] = yaw + rv[i], out.f[velocity + 3][i] = rd[i];
+  swing_z_.at_each(t, m, out.f[foot + 2], out.f[velocity + 2]);
+  const int support_foot = field::foot + 4 * su, support_velocity = field::foot_velocity + 4 * su;
+  const double support[4] = {support_pose_.x, support_pose_.y, 0, yaw};
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < m; ++i) out.f[support_foot + j][i] = support[j], out.f[support_velocity + j][i] = 0;
 }
 
 }  // namespace footlab::planners::wpg

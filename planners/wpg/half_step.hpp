@@ -10,6 +10,7 @@
 
 #include "planners/robot/robot_model.hpp"
 #include "planners/wpg/lipm.hpp"
+#include "planners/wpg/state_fields.hpp"
 
 namespace footlab::planners::wpg {
 
@@ -69,6 +70,10 @@ class HalfStep {
   // The world-frame state at t in [0, T].
   State at(double t) const;
   void at(double t, State& out) const;  // the same into `out` (every field written)
+  // at(t[i]) for the nondecreasing times t[0..m) of [0, T], m <= StateBlock::kSize, into
+  // out.f[field][i]: the same bits, each time function evaluated over all m samples in a loop
+  // (before, in and after its ramp or shift) that the compiler vectorises.
+  void at_each(const double* t, int m, StateBlock& out) const;
   // A piece of [0, T] on which at(t) is the same State bit for bit (no time function moves:
   // each is before or after its ramp, or a ramp between equal ends, and the CoM at rest before
   // or after its shift): its id >= 0, the same for every t of the piece; -1 if something moves

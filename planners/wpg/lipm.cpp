@@ -41,7 +41,7 @@ ComAxis::ComAxis(Pendulum pendulum, CubicShift zmp, double T, double v0)
 
 namespace {
 // S(u) and its derivatives (Horner).
-ComAxis::Septic septic(double u) {
+[[gnu::always_inline]] inline ComAxis::Septic septic(double u) {
   return {u * u * u * u * (35 + u * (-84 + u * (70 - 20 * u))),
           u * u * u * (140 + u * (-420 + u * (420 - 140 * u))),
           u * u * (420 + u * (-1680 + u * (2100 - 840 * u))),
@@ -112,16 +112,43 @@ ComAxis ComAxis::at_rest(Pendulum pendulum, CubicShift zmp, double T) {
 Jet ComAxis::rest_com(double t, const Septic& s) const {
   if (t <= zmp_.t1) return {zmp_.a, 0, 0};
   if (t >= zmp_.t2) return {zmp_.b, 0, 0};
-  const double h = zmp_.b - zmp_.a, k = inv_tau_;
-  return {zmp_.a + h * s.s, h * s.d1 * k, h * s.d2 * (k * k)};
+  return rest_com_inside(s);
 }
 
 Jet ComAxis::rest_zmp(double t, const Septic& s) const {
   if (t <= zmp_.t1) return {zmp_.a, 0, 0};
   if (t >= zmp_.t2) return {zmp_.b, 0, 0};
+  return rest_zmp_inside(s);
+}
+
+[[gnu::always_inline]] inline Jet ComAxis::rest_com_inside(const Septic& s) const {
+  const double h = zmp_.b - zmp_.a, k = inv_tau_;
+  return {zmp_.a + h * s.s, h * s.d1 * k, h * s.d2 * (k * k)};
+}
+
+[[gnu::always_inline]] inline Jet ComAxis::rest_zmp_inside(const Septic& s) const {
   // p = x - x''/w^2 (4.1), and its derivatives from those of x.
   const double h = zmp_.b - zmp_.a, k = inv_tau_, k2 = k * k, c = inv_w2_ * k2;
   return {zmp_.a + h * (s.s - c * s.d2), h * k * (s.d1 - c * s.d3), h * k2 * (s.d2 - c * s.d4)};
+}
+
+[[gnu::target_clones("avx2", "default")]] void ComAxis::rest_at_each(const double* t, int m, double* v, double* d, double* dd, double* p) const {
+  if (!at_rest_) throw InternalError("ComAxis::rest_at_each: not at rest");
+  // basis(t) and rest_com, rest_zmp: a for t <= t1, b for t >= t2, S((t - t1)/(t2 - t1)) between.
+  int begin = 0;
+  while (begin < m && t[begin] <= zmp_.t1) ++begin;
+  int end = begin;
+  while (end < m && t[end] < zmp_.t2) ++end;
+  // A copy of *this: the stores below cannot alias its members, so the loop vectorises.
+  const ComAxis axis = *this;
+  const double a = zmp_.a, b = zmp_.b, t1 = zmp_.t1, k = inv_tau_;
+  for (int i = 0; i < begin; ++i) v[i] = a, d[i] = 0, dd[i] = 0, p[i] = a;
+  for (int i = begin; i < end; ++i) {
+    const Septic s = septic((t[i] - t1) * k);
+    const Jet c = axis.rest_com_inside(s);
+    v[i] = c.v, d[i] = c.d, dd[i] = c.dd, p[i] = axis.rest_zmp_inside(s).v;
+  }
+  for (int i = end; i < m; ++i) v[i] = b, d[i] = 0, dd[i] = 0, p[i] = b;
 }
 
 }  // namespace footlab::planners::wpg

@@ -67,6 +67,9 @@ class ComAxis {
     return omega_ == o.omega_ && phase_start_ == o.phase_start_ && at_rest_ == o.at_rest_ && inv_tau_ == o.inv_tau_;
   }
   Jet zmp(double t) const { return zmp(t, basis(t)); }
+  // At rest only: com(t) into v, d, dd and zmp(t).v into p for the nondecreasing times t[0..m),
+  // the same bits; over the shift a loop over S that vectorises.
+  void rest_at_each(const double* t, int m, double* v, double* d, double* dd, double* p) const;
   // The thesis's cubic from a to b on [t1, t2] (in the at-rest form: its end points only).
   const CubicShift& zmp_shift() const { return zmp_; }
 
@@ -74,6 +77,8 @@ class ComAxis {
   ComAxis() = default;
   Jet rest_com(double t, const Septic& s) const;
   Jet rest_zmp(double t, const Septic& s) const;
+  Jet rest_com_inside(const Septic& s) const;  // t1 < t < t2
+  Jet rest_zmp_inside(const Septic& s) const;
   Pendulum pendulum_;
   CubicShift zmp_;
   double T_ = 0, v0_ = 0, omega_ = 0, inv_w2_ = 0;  // inv_w2_ = 1 / w^2, once for all samples

@@ -5,25 +5,6 @@
 
 namespace footlab::planners::wpg {
 
-Jet smooth_profile(double u) {
-  if (u <= 0) return {0, 0, 0};
-  if (u >= 1) return {1, 0, 0};
-  // v = 3u in [0, 3]; B(v) = v^3/6, 1/2 - v^3/3 + 3v^2/2 - 3v/2, 1 - (3 - v)^3/6.
-  const double v = 3 * u;
-  Jet j;
-  if (v < 1) {
-    j = {v * v * v / 6, v * v / 2, v};
-  } else if (v < 2) {
-    j = {0.5 - v * v * v / 3 + 1.5 * v * v - 1.5 * v, -v * v + 3 * v - 1.5, -2 * v + 3};
-  } else {
-    const double w = 3 - v;
-    j = {1 - w * w * w / 6, w * w / 2, -w};
-  }
-  j.d *= 3;   // d/du = 3 d/dv
-  j.dd *= 9;
-  return j;
-}
-
 double inverse_smooth_profile(double c) {
   if (c <= 0) return 0;
   if (c >= 1) return 1;
@@ -52,6 +33,62 @@ Jet CubicShift::polynomial(double t) const {
   const double u = (t - t1) * inv_tau, h = b - a;
   return {a + h * (3 * u * u - 2 * u * u * u), h * (6 * u - 6 * u * u) * inv_tau,
           h * (6 - 12 * u) * (inv_tau * inv_tau)};
+}
+
+}  // namespace footlab::planners::wpg
+
+namespace footlab::planners::wpg {
+
+namespace {
+// For nondecreasing t[0..m): the first index with t > x, and the first from `from` on with t >= x.
+int first_after(const double* t, int m, double x) {
+  int i = 0;
+  while (i < m && t[i] <= x) ++i;
+  return i;
+}
+int first_not_before(const double* t, int from, int m, double x) {
+  while (from < m && t[from] < x) ++from;
+  return from;
+}
+}  // namespace
+
+[[gnu::target_clones("avx2", "default")]] void SmoothRamp::at_each(const double* t, int m, double* v, double* d, double* profile_v, double* profile_d) const {
+  // at(t): a for t <= t_begin, b for t >= t_end, from_profile(profile(t)) between. From a copy
+  // of *this, which the stores cannot alias (so that the loops vectorise).
+  const SmoothRamp r = *this;
+  const int begin = first_after(t, m, r.t_begin), end = first_not_before(t, begin, m, r.t_end);
+  for (int i = 0; i < begin; ++i) v[i] = r.a, d[i] = 0;
+  const double h = r.b - r.a;
+  if (h == 0 && !profile_v && std::isfinite(r.inv_span)) {
+    // Between equal ends (the waist yaw of an upward half-step, a swing without turn): with
+    // h = +-0 and B, B' >= +0 finite, h B = h and h B' / span = h, so from_profile gives a + h
+    // and h whatever B is.
+    for (int i = begin; i < end; ++i) v[i] = r.a + h, d[i] = h;
+  } else if (profile_v) {
+    for (int i = begin; i < end; ++i) {
+      const Jet s = r.profile(t[i]), j = r.from_profile(s);
+      profile_v[i] = s.v, profile_d[i] = s.d, v[i] = j.v, d[i] = j.d;
+    }
+  } else {
+    for (int i = begin; i < end; ++i) {
+      const Jet j = r.from_profile(r.profile(t[i]));
+      v[i] = j.v, d[i] = j.d;
+    }
+  }
+  for (int i = end; i < m; ++i) v[i] = r.b, d[i] = 0;
+}
+
+[[gnu::target_clones("avx2", "default")]] void SmoothRamp::at_each_from_profile(const double* t, int m, const double* profile_v, const double* profile_d,
+                                      double* v, double* d) const {
+  // at(t, profile(t)) of a same_span ramp.
+  const SmoothRamp r = *this;
+  const int begin = first_after(t, m, r.t_begin), end = first_not_before(t, begin, m, r.t_end);
+  for (int i = 0; i < begin; ++i) v[i] = r.a, d[i] = 0;
+  for (int i = begin; i < end; ++i) {
+    const Jet j = r.from_profile({profile_v[i], profile_d[i], 0});
+    v[i] = j.v, d[i] = j.d;
+  }
+  for (int i = end; i < m; ++i) v[i] = r.b, d[i] = 0;
 }
 
 }  // namespace footlab::planners::wpg

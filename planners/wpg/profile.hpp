@@ -9,8 +9,23 @@ struct Jet {
 
 // The normalised profile B: [0, 1] -> [0, 1], the integral of the uniform quadratic B-spline
 // on the knots 0, 1/3, 2/3, 1. A C^2 piecewise cubic with B(0) = 0, B(1) = 1, B' = B'' = 0 at
-// both ends, monotone, and B(u) + B(1 - u) = 1. Constant outside [0, 1].
-Jet smooth_profile(double u);
+// both ends, monotone, and B(u) + B(1 - u) = 1. Constant outside [0, 1]. Inline, and only
+// selects besides arithmetic (every piece computed, one kept: the same bits as branching on
+// the piece), so that a loop of calls over samples vectorises (SmoothRamp::at_each).
+inline Jet smooth_profile(double u) {
+  // v = 3u in [0, 3]; B(v) = v^3/6, 1/2 - v^3/3 + 3v^2/2 - 3v/2, 1 - (3 - v)^3/6.
+  const double v = 3 * u, w = 3 - v;
+  const Jet first{v * v * v / 6, v * v / 2, v};
+  const Jet middle{0.5 - v * v * v / 3 + 1.5 * v * v - 1.5 * v, -v * v + 3 * v - 1.5, -2 * v + 3};
+  const Jet last{1 - w * w * w / 6, w * w / 2, -w};
+  const bool in_first = v < 1, in_middle = v < 2;
+  Jet j{in_first ? first.v : (in_middle ? middle.v : last.v), in_first ? first.d : (in_middle ? middle.d : last.d),
+        in_first ? first.dd : (in_middle ? middle.dd : last.dd)};
+  j.d *= 3;  // d/du = 3 d/dv
+  j.dd *= 9;
+  const bool below = u <= 0, above = u >= 1;
+  return {below ? 0.0 : (above ? 1.0 : j.v), below || above ? 0.0 : j.d, below || above ? 0.0 : j.dd};
+}
 // The u in [0, 1] with B(u) = c, for c in [0, 1] (B is increasing).
 double inverse_smooth_profile(double c);
 
@@ -41,6 +56,15 @@ struct SmoothRamp {
     return from_profile(shared_profile);
   }
   bool same_span(const SmoothRamp& o) const { return t_begin == o.t_begin && t_end == o.t_end; }
+  // at(t[i]).v and .d for the nondecreasing times t[0..m) into v and d, the same bits: the
+  // samples before the span, in it (a loop over B that vectorises) and after it. `profile_v`
+  // and `profile_d`, when given, receive B and B' inside the span (for a same_span ramp:
+  // at_each_from_profile).
+  void at_each(const double* t, int m, double* v, double* d, double* profile_v = nullptr,
+               double* profile_d = nullptr) const;
+  // The same from the B and B' that at_each of a same_span ramp stored for the same times.
+  void at_each_from_profile(const double* t, int m, const double* profile_v, const double* profile_d, double* v,
+                            double* d) const;
 
  private:
   double inv_span = 1;  // 1 / (t_end - t_begin), once for all samples

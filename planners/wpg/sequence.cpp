@@ -14,6 +14,10 @@ Sequence::Sequence(std::vector<HalfStep> half_steps) : steps_(std::move(half_ste
   for (const HalfStep& h : steps_) {
     initial_.push_back(h.at(0).values_only());
     final_.push_back(h.at(h.duration()).values_only());
+    const StateFields a = to_fields(initial_.back()), b = to_fields(final_.back());
+    initial_fields_.push_back(a);
+    StateFields& d = final_difference_.emplace_back();
+    for (int f = 0; f < field::count; ++f) d[f] = b[f] - a[f];  // as add_difference(final, initial)
   }
   update();
 }
@@ -34,6 +38,8 @@ void Sequence::update() {
     base_[k] += final_[k - 1];
     base_[k] -= initial_[k - 1];
   }
+  base_fields_.resize(steps_.size());
+  for (std::size_t k = 0; k < steps_.size(); ++k) base_fields_[k] = to_fields(base_[k]);
 }
 
 double Sequence::duration() const { return starts_.back() + steps_.back().duration(); }
@@ -57,6 +63,59 @@ void Sequence::at(double t, State& s, State& scratch) const {
     } else {
       steps_[k].at(local, scratch);
       s.add_difference(scratch, initial_[k]);
+    }
+  }
+}
+
+[[gnu::target_clones("avx2", "default")]] void Sequence::at(std::span<const double> times, StateColumns& out) const {
+  // As at(t) for each time: s = base_[first] and, in order, for each half-step k running at t,
+  // s += f_k(local) - f_k(0), or s += f_k(T) - f_k(0) once it has ended; here field by field
+  // over a block of samples, half-step by half-step in the same order.
+  constexpr int K = StateBlock::kSize;
+  out.resize(times.size());
+  StateBlock block;
+  double local[K];
+  std::size_t first[K];
+  std::size_t f = 0;  // the first running half-step: nondecreasing in t
+  for (std::size_t begin = 0; begin < times.size(); begin += K) {
+    const int m = static_cast<int>(std::min<std::size_t>(K, times.size() - begin));
+    const double* t = times.data() + begin;
+    for (int i = 0; i < m; ++i) {
+      if (begin + i > 0 && !(t[i] >= times[begin + i - 1])) throw InternalError("Sequence::at: times must be nondecreasing");
+      while (f + 1 < steps_.size() && t[i] > starts_[f] + steps_[f].duration()) ++f;
+      first[i] = f;
+    }
+    // s = base_[first], run by run of equal first.
+    for (int i0 = 0; i0 < m;) {
+      int i1 = i0;
+      while (i1 < m && first[i1] == first[i0]) ++i1;
+      const StateFields& base = base_fields_[first[i0]];
+      for (int c = 0; c < field::count; ++c) std::fill(out[c] + begin + i0, out[c] + begin + i1, base[c]);
+      i0 = i1;
+    }
+    // Half-step k runs at the samples with first <= k (a prefix) and starts_[k] <= t (a suffix).
+    for (std::size_t k = first[0]; k < steps_.size() && starts_[k] <= t[m - 1]; ++k) {
+      int lo = 0, hi = m;
+      while (lo < m && starts_[k] > t[lo]) ++lo;
+      while (hi > lo && first[hi - 1] > k) --hi;
+      const double T = steps_[k].duration();
+      int ended = lo;  // local >= T from `ended` on (local is nondecreasing)
+      for (int i = lo; i < hi; ++i) local[i] = std::min(t[i] - starts_[k], T);
+      while (ended < hi && local[ended] < T) ++ended;
+      if (ended > lo) {
+        steps_[k].at_each(local + lo, ended - lo, block);
+        const StateFields& initial = initial_fields_[k];
+        for (int c = 0; c < field::count; ++c) {
+          double* o = out[c] + begin;
+          const double* v = block.f[c];
+          for (int i = lo; i < ended; ++i) o[i] += v[i - lo] - initial[c];
+        }
+      }
+      const StateFields& difference = final_difference_[k];
+      for (int c = 0; c < field::count; ++c) {
+        double* o = out[c] + begin;
+        for (int i = ended; i < hi; ++i) o[i] += difference[c];
+      }
     }
   }
 }

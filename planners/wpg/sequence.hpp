@@ -7,6 +7,7 @@
 // more half-steps the same operators applied pair by pair. Z is linear, so the ZMP of the sum
 // is the sum of the ZMPs (4.23).
 #include <array>
+#include <span>
 #include <vector>
 
 #include "planners/wpg/half_step.hpp"
@@ -30,6 +31,9 @@ class Sequence {
   // The same into `out`, with `scratch` for the half-steps' states (no allocation, no State
   // built per call: the sampling loop, sampling.cpp).
   void at(double t, State& out, State& scratch) const;
+  // at(times[i]) for nondecreasing times, into the columns of `out` (resized): the same bits,
+  // each half-step's terms evaluated over blocks of samples (HalfStep::at_each).
+  void at(std::span<const double> times, StateColumns& out) const;
   // Which half-steps run at t and which constant piece each is in (HalfStep::constant_piece;
   // ended ones are held at their final value): two times with equal keys, both `constant`,
   // have the same at(t) bit for bit.
@@ -54,6 +58,8 @@ class Sequence {
   std::vector<State> base_;  // f_1(0) + sum_{j<k} (f_j(T) - f_j(0)), values only
   std::vector<State> initial_;  // f_k(0), values only
   std::vector<State> final_;  // f_k(T), values only
+  // The same as fields, for the batch form: base_, initial_ and final_ - initial_.
+  std::vector<StateFields> base_fields_, initial_fields_, final_difference_;
 };
 
 // A walk: transitions <Q_s, (x, y, theta), Q_s'> (§5.1.1), each a downward half-step followed by
