@@ -189,22 +189,31 @@ void flat_leg_ik_baseline(const Robot& robot, Side side, std::span<const YawPose
                                                std::span<const YawPose> feet, std::span<std::optional<LegAngles>> out) {
   flat_leg_ik_blocks(robot, side, waists, feet, out);
 }
+[[gnu::target("avx512f")]] void flat_leg_ik_avx512(const Robot& robot, Side side, std::span<const YawPose> waists,
+                                                     std::span<const YawPose> feet,
+                                                     std::span<std::optional<LegAngles>> out) {
+  flat_leg_ik_blocks(robot, side, waists, feet, out);
+}
 void cos_sin_baseline(std::span<YawPose> poses) { cos_sin_blocks(poses); }
 [[gnu::target("avx2")]] void cos_sin_avx2(std::span<YawPose> poses) { cos_sin_blocks(poses); }
+[[gnu::target("avx512f")]] void cos_sin_avx512(std::span<YawPose> poses) { cos_sin_blocks(poses); }
 
 }  // namespace
 
 void set_cos_sin(std::span<YawPose> poses, Isa isa) {
-  if (isa == Isa::best && has_avx2()) cos_sin_avx2(poses);
+  if (isa == Isa::best && has_avx512()) cos_sin_avx512(poses);
+  else if (isa == Isa::best && has_avx2()) cos_sin_avx2(poses);
   else cos_sin_baseline(poses);
 }
 
 bool has_avx2() { return __builtin_cpu_supports("avx2"); }
+bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
 
 void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
                  std::span<std::optional<LegAngles>> out, Isa isa) {
   if (waists.size() != out.size() || feet.size() != out.size()) throw InternalError("flat_leg_ik: sizes differ");
-  if (isa == Isa::best && has_avx2()) flat_leg_ik_avx2(robot, side, waists, feet, out);
+  if (isa == Isa::best && has_avx512()) flat_leg_ik_avx512(robot, side, waists, feet, out);
+  else if (isa == Isa::best && has_avx2()) flat_leg_ik_avx2(robot, side, waists, feet, out);
   else flat_leg_ik_baseline(robot, side, waists, feet, out);
 }
 

@@ -64,6 +64,7 @@ enum class Isa { best, baseline };
 void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
                  std::span<std::optional<LegAngles>> out, Isa isa = Isa::best);
 bool has_avx2();  // does the CPU have AVX2 (Isa::best then uses it)?
+bool has_avx512();  // AVX-512F (Isa::best then uses it, 8 poses per instruction: the same bits)
 // cos_yaw and sin_yaw of every pose from its yaw (polynomial_sincos, as YawPose::at), vectorised
 // across poses like flat_leg_ik.
 void set_cos_sin(std::span<YawPose> poses, Isa isa = Isa::best);

@@ -1,5 +1,6 @@
 #include "planners/wpg/sampling.hpp"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -24,59 +25,93 @@ struct YawRuns {
   std::vector<robot::YawPose> pose;  // yaw, cos_yaw, sin_yaw of each run
   std::vector<std::uint32_t> run;
 };
-YawRuns yaw_runs(const double* yaw, std::size_t n) {
-  YawRuns r;
-  r.run.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (r.pose.empty() || !same_bits(yaw[i], r.pose.back().yaw)) r.pose.emplace_back().yaw = yaw[i];
+void yaw_runs(const StateColumns& s, int f, YawRuns& r) {
+  r.run.resize(s.n);
+  r.pose.clear();
+  for (std::size_t i = 0; i < s.n; ++i) {
+    const double yaw = s.value(i, f);
+    if (r.pose.empty() || !same_bits(yaw, r.pose.back().yaw)) r.pose.emplace_back().yaw = yaw;
     r.run[i] = static_cast<std::uint32_t>(r.pose.size() - 1);
   }
   robot::set_cos_sin(r.pose);
-  return r;
 }
 
-// The joint angles of out[i] from the state in column i of `s`.
-void solve_ik(const robot::Robot& robot, const StateColumns& s, std::vector<Sample>& out) {
+// The IK of one leg at every sample of `s`: sample i takes legs[solved[i]].
+struct LegSolutions {
+  std::vector<std::optional<robot::LegAngles>> legs;
+  std::vector<std::uint32_t> solved;
+};
+
+// The buffers of one thread's sampling, kept from call to call: a transition's columns and IK
+// inputs are about 300 kB, which, allocated and freed at every call, made glibc's malloc return
+// the top of its heap to the system and fault it in again each time (measured: ~130 page
+// faults per transition).
+struct Scratch {
+  std::vector<double> times;
+  StateColumns states;
+  YawRuns waist_yaw, foot_yaw;
+  std::vector<robot::YawPose> waists, feet;
+  std::array<LegSolutions, 2> legs;
+};
+Scratch& scratch() {
+  thread_local Scratch s;
+  return s;
+}
+
+// Into scratch().legs.
+const std::array<LegSolutions, 2>& solve_ik(const robot::Robot& robot, const StateColumns& s) {
   // Per leg, the IK runs only on the samples whose input (waist x, y, yaw; that foot's pose)
   // differs from the previous sample's, bit for bit (a leg stands still while only the other
   // foot swings, and both while the CoM rests between two ZMP shifts): the IK is a function of
   // its input, so a repeated input repeats its angles bit for bit. Over those samples: the
   // waist and foot poses, then the IK of all of them at once, vectorised across poses. The
   // waist height is the robot's constant.
-  const std::size_t n = out.size();
-  const YawRuns waist_yaw = yaw_runs(s[field::waist_yaw], n);
-  std::vector<robot::YawPose> waists, feet;
-  std::vector<std::optional<robot::LegAngles>> legs;
-  waists.reserve(n), feet.reserve(n), legs.reserve(n);
-  std::vector<std::uint32_t> solved(n);  // sample i takes legs[solved[i]]
-  const double *cx = s[field::com_x], *cy = s[field::com_y], *wyaw = s[field::waist_yaw];
+  const std::size_t n = s.n;
+  Scratch& buffers = scratch();
+  const YawRuns& waist_yaw = buffers.waist_yaw;
+  yaw_runs(s, field::waist_yaw, buffers.waist_yaw);
+  std::vector<robot::YawPose>&waists = buffers.waists, &feet = buffers.feet;
+  std::array<LegSolutions, 2>& out = buffers.legs;
   for (Side side : {Side::right, Side::left}) {
     const int foot = field::foot + 4 * static_cast<int>(side);
-    const double *fx = s[foot], *fy = s[foot + 1], *fz = s[foot + 2], *fyaw = s[foot + 3];
-    const YawRuns foot_yaw = yaw_runs(fyaw, n);
+    const YawRuns& foot_yaw = buffers.foot_yaw;
+    yaw_runs(s, foot + 3, buffers.foot_yaw);
+    LegSolutions& leg = out[static_cast<int>(side)];
+    leg.solved.resize(n);
     waists.clear(), feet.clear();
+    constexpr std::size_t K = StateColumns::K;
     for (std::size_t i = 0; i < n; ++i) {
-      const std::size_t p = i == 0 ? 0 : i - 1;
-      const bool same = i > 0 && same_bits(cx[i], cx[p]) && same_bits(cy[i], cy[p]) && same_bits(wyaw[i], wyaw[p]) &&
-                        same_bits(fx[i], fx[p]) && same_bits(fy[i], fy[p]) && same_bits(fz[i], fz[p]) &&
-                        same_bits(fyaw[i], fyaw[p]);
+      const double *x = s.sample(i), *p = i == 0 ? x : s.sample(i - 1);
+      auto same_field = [&](int f) { return same_bits(x[f * K], p[f * K]); };
+      const bool same = i > 0 && same_field(field::com_x) && same_field(field::com_y) && same_field(field::waist_yaw) &&
+                        same_field(foot) && same_field(foot + 1) && same_field(foot + 2) && same_field(foot + 3);
       if (!same) {
-        robot::YawPose w = waist_yaw.pose[waist_yaw.run[i]], f = foot_yaw.pose[foot_yaw.run[i]];
-        w.p = {cx[i], cy[i], robot.gait.waist_height};
-        f.p = {fx[i], fy[i], fz[i]};
-        waists.push_back(w), feet.push_back(f);
+        robot::YawPose& w = waists.emplace_back(waist_yaw.pose[waist_yaw.run[i]]);
+        robot::YawPose& f = feet.emplace_back(foot_yaw.pose[foot_yaw.run[i]]);
+        w.p = {x[field::com_x * K], x[field::com_y * K], robot.gait.waist_height};
+        f.p = {x[foot * K], x[(foot + 1) * K], x[(foot + 2) * K]};
       }
-      solved[i] = static_cast<std::uint32_t>(waists.size() - 1);
+      leg.solved[i] = static_cast<std::uint32_t>(waists.size() - 1);
     }
-    legs.resize(waists.size());
-    robot::flat_leg_ik(robot, side, waists, feet, legs);
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::optional<robot::LegAngles>& q = legs[solved[i]];
-      if (q) robot::set_leg_angles(out[i].q, side, *q);
-      else out[i].reachable = false;
+    leg.legs.resize(waists.size());
+    robot::flat_leg_ik(robot, side, waists, feet, leg.legs);
+  }
+  return out;
+}
+
+// The joint angles of sample i from both legs' solutions (`reachable` cleared if one has none).
+void set_angles(const std::array<LegSolutions, 2>& legs, std::size_t i, Sample& out) {
+  for (Side side : {Side::right, Side::left}) {
+    const LegSolutions& leg = legs[static_cast<int>(side)];
+    const std::optional<robot::LegAngles>& q = leg.legs[leg.solved[i]];
+    if (q) {
+      for (int j = 0; j < robot::kLegJoints; ++j) out.q[robot::joint_index(side, j)] = (*q)[j];  // set_leg_angles
+    } else {
+      out.reachable = false;
     }
   }
 }
+
 }  // namespace
 
 std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, double dt, double t_begin,
@@ -85,26 +120,33 @@ std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, doubl
   const std::size_t n = static_cast<std::size_t>(std::floor((t_end - t_begin) / dt + 1e-9));
   // t_begin + i dt for i = 0..n, and t_end unless the last of them is already there.
   const double last = t_begin + static_cast<double>(n) * dt;
-  std::vector<double> times(t_end - last < 1e-9 * dt ? n + 1 : n + 2);
+  std::vector<double>& times = scratch().times;
+  times.resize(t_end - last < 1e-9 * dt ? n + 1 : n + 2);
   for (std::size_t i = 0; i < times.size(); ++i) times[i] = i <= n ? t_begin + static_cast<double>(i) * dt : t_end;
-  // The time functions of all samples at once, field by field (Sequence::at over the times).
-  StateColumns states;
+  // The time functions of all samples at once, field by field (Sequence::at over the times),
+  // then the IK of both legs over them; each Sample is written once.
+  StateColumns& states = scratch().states;
   seq.at(times, states);
+  const std::array<LegSolutions, 2>& legs = solve_ik(robot, states);
   // Copies of one default Sample (a Sample built in place is zeroed by `rep stos`, slow to start).
   std::vector<Sample> out(times.size(), Sample{});
-  for (std::size_t i = 0; i < out.size(); ++i) out[i].t = times[i], states.get(i, out[i].state);
-  solve_ik(robot, states, out);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].t = times[i];
+    states.get(i, out[i].state);
+    set_angles(legs, i, out[i]);
+  }
   return out;
 }
 
 void solve_ik(const robot::Robot& robot, std::vector<Sample>& out) {
-  StateColumns states;
+  StateColumns& states = scratch().states;
   states.resize(out.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     const StateFields x = to_fields(out[i].state);
-    for (int f = 0; f < field::count; ++f) states[f][i] = x[f];
+    for (int f = 0; f < field::count; ++f) states.sample(i)[f * StateColumns::K] = x[f];
   }
-  solve_ik(robot, states, out);
+  const std::array<LegSolutions, 2>& legs = solve_ik(robot, states);
+  for (std::size_t i = 0; i < out.size(); ++i) set_angles(legs, i, out[i]);
 }
 
 }  // namespace footlab::planners::wpg

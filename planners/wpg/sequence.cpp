@@ -80,6 +80,7 @@ void Sequence::at(double t, State& s, State& scratch) const {
   for (std::size_t begin = 0; begin < times.size(); begin += K) {
     const int m = static_cast<int>(std::min<std::size_t>(K, times.size() - begin));
     const double* t = times.data() + begin;
+    const std::size_t b = begin / K;
     for (int i = 0; i < m; ++i) {
       if (begin + i > 0 && !(t[i] >= times[begin + i - 1])) throw InternalError("Sequence::at: times must be nondecreasing");
       while (f + 1 < steps_.size() && t[i] > starts_[f] + steps_[f].duration()) ++f;
@@ -90,7 +91,7 @@ void Sequence::at(double t, State& s, State& scratch) const {
       int i1 = i0;
       while (i1 < m && first[i1] == first[i0]) ++i1;
       const StateFields& base = base_fields_[first[i0]];
-      for (int c = 0; c < field::count; ++c) std::fill(out[c] + begin + i0, out[c] + begin + i1, base[c]);
+      for (int c = 0; c < field::count; ++c) std::fill(out.block(b, c) + i0, out.block(b, c) + i1, base[c]);
       i0 = i1;
     }
     // Half-step k runs at the samples with first <= k (a prefix) and starts_[k] <= t (a suffix).
@@ -106,14 +107,14 @@ void Sequence::at(double t, State& s, State& scratch) const {
         steps_[k].at_each(local + lo, ended - lo, block);
         const StateFields& initial = initial_fields_[k];
         for (int c = 0; c < field::count; ++c) {
-          double* o = out[c] + begin;
+          double* o = out.block(b, c);
           const double* v = block.f[c];
           for (int i = lo; i < ended; ++i) o[i] += v[i - lo] - initial[c];
         }
       }
       const StateFields& difference = final_difference_[k];
       for (int c = 0; c < field::count; ++c) {
-        double* o = out[c] + begin;
+        double* o = out.block(b, c);
         for (int i = ended; i < hi; ++i) o[i] += difference[c];
       }
     }

@@ -22,21 +22,43 @@ enum : int {
 
 using StateFields = std::array<double, field::count>;
 StateFields to_fields(const State& s);
-// Field f of the State is x[f * stride].
-void from_fields(const double* x, std::size_t stride, State& s);
+// Field f of the State is x[f * stride]. Inline (a template only because State, in
+// half_step.hpp, needs this header): it runs once per sample.
+template <class StateType>
+void from_fields(const double* x, std::size_t stride, StateType& s) {
+  auto at = [&](int f) { return x[static_cast<std::size_t>(f) * stride]; };
+  s.com = {at(field::com_x), at(field::com_y)};
+  s.com_velocity = {at(field::com_vx), at(field::com_vy)};
+  s.com_acceleration = {at(field::com_ax), at(field::com_ay)};
+  s.zmp = {at(field::zmp_x), at(field::zmp_y)};
+  s.waist_yaw = at(field::waist_yaw);
+  for (int side = 0; side < 2; ++side)
+    for (int j = 0; j < 4; ++j)
+      s.foot[side][j] = at(field::foot + 4 * side + j), s.foot_velocity[side][j] = at(field::foot_velocity + 4 * side + j);
+}
 
 struct StateBlock {
   static constexpr int kSize = 64;
   alignas(64) double f[field::count][kSize];
 };
 
+// The states of n samples by blocks of StateBlock::kSize samples, each block field by field:
+// field f of sample i at data[(i / kSize * field::count + f) * kSize + i % kSize]. Within a
+// block a field is contiguous (the loops over samples vectorise), and the fields of one sample
+// are at fixed offsets f * kSize from its first (a State is read without index arithmetic).
 struct StateColumns {
+  static constexpr std::size_t K = StateBlock::kSize;
   std::size_t n = 0;
-  std::vector<double> data;  // field f of sample i at data[f * n + i]
-  void resize(std::size_t samples) { n = samples, data.resize(field::count * n); }
-  double* operator[](int f) { return data.data() + static_cast<std::size_t>(f) * n; }
-  const double* operator[](int f) const { return data.data() + static_cast<std::size_t>(f) * n; }
-  void get(std::size_t i, State& s) const { from_fields(data.data() + i, n, s); }
+  std::vector<double> data;
+  void resize(std::size_t samples) { n = samples, data.resize((n + K - 1) / K * field::count * K); }
+  double* block(std::size_t b, int f) { return data.data() + (b * field::count + f) * K; }  // samples b K ...
+  const double* sample(std::size_t i) const { return data.data() + i / K * field::count * K + i % K; }
+  double* sample(std::size_t i) { return data.data() + i / K * field::count * K + i % K; }
+  double value(std::size_t i, int f) const { return sample(i)[f * K]; }
+  template <class StateType>
+  void get(std::size_t i, StateType& s) const {
+    from_fields(sample(i), K, s);
+  }
 };
 
 }  // namespace footlab::planners::wpg
