@@ -177,10 +177,10 @@ namespace {
   }
 }
 
-// The same code compiled twice, for the x86-64 baseline (SSE2: 2 poses per instruction) and for
-// AVX2 (4 poses), chosen at run time. The same operations in the same order (no FMA: AVX2 does
-// not enable it, and kinematics.cpp is compiled with -ffp-contract=off), hence the same bits
-// (tests/planners/robot/kinematics_test.cpp runs both).
+// The same code compiled three times, for the x86-64 baseline (SSE2: 2 poses per instruction),
+// for AVX2 (4 poses) and for AVX-512F (8 poses), chosen at run time. The same operations in the
+// same order (no FMA: kinematics.cpp is compiled with -ffp-contract=off), hence the same bits
+// (tests/planners/robot/kinematics_test.cpp runs the best one against the baseline).
 void flat_leg_ik_baseline(const Robot& robot, Side side, std::span<const YawPose> waists,
                           std::span<const YawPose> feet, std::span<std::optional<LegAngles>> out) {
   flat_leg_ik_blocks(robot, side, waists, feet, out);

@@ -58,8 +58,8 @@ struct YawPose {
 // leg_ik of the same poses up to rounding.
 std::optional<LegAngles> flat_leg_ik(const Robot& robot, Side side, const YawPose& waist, const YawPose& foot);
 // The same for many poses (the samples of a trajectory): out[i] for waists[i] and feet[i],
-// vectorised across poses with the best instruction set of the CPU (AVX2 where it has it) or
-// with the x86-64 baseline (SSE2); both give the same bits.
+// vectorised across poses with the best instruction set of the CPU (AVX-512F or AVX2 where it
+// has them) or with the x86-64 baseline (SSE2); all give the same bits.
 enum class Isa { best, baseline };
 void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
                  std::span<std::optional<LegAngles>> out, Isa isa = Isa::best);

@@ -98,23 +98,6 @@ HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, P
   swing_shares_span_ = swing_y_.same_span(swing_x_) && swing_yaw_.same_span(swing_x_);
 }
 
-int HalfStep::constant_piece(double t) const {
-  if (!com_x_.is_at_rest() || !com_y_.is_at_rest()) return -1;
-  const CubicShift& shift = com_x_.zmp_shift();
-  const CubicShift& shift_y = com_y_.zmp_shift();
-  if (shift_y.t1 != shift.t1 || shift_y.t2 != shift.t2) return -1;
-  if (t > shift.t1 && t < shift.t2) return -1;
-  // at() reads the value and the first derivative of the ramps: between equal ends they are a
-  // and +0 (b - a = +0, B >= 0 and B' >= 0) whatever t.
-  int id = t <= shift.t1 ? 0 : 2;
-  for (const SmoothRamp* r : {&waist_yaw_, &swing_x_, &swing_y_, &swing_yaw_, &swing_z_}) {
-    const int region = t <= r->t_begin ? 0 : (t >= r->t_end ? 2 : 1);
-    if (region == 1 && r->a != r->b) return -1;
-    id = 3 * id + region;
-  }
-  return id;
-}
-
 State HalfStep::at(double t) const {
   State st;
   at(t, st);

@@ -74,11 +74,6 @@ class HalfStep {
   // out.f[field][i]: the same bits, each time function evaluated over all m samples in a loop
   // (before, in and after its ramp or shift) that the compiler vectorises.
   void at_each(const double* t, int m, StateBlock& out) const;
-  // A piece of [0, T] on which at(t) is the same State bit for bit (no time function moves:
-  // each is before or after its ramp, or a ramp between equal ends, and the CoM at rest before
-  // or after its shift): its id >= 0, the same for every t of the piece; -1 if something moves
-  // at t (and always in the thesis's form, whose CoM never rests).
-  int constant_piece(double t) const;
   // The swing foot leaves the ground at lift_off() (upward) or touches it at landing()
   // (downward); it moves horizontally only on [horizontal_begin(), horizontal_end()], where it
   // is at least h_clear above the floor.

@@ -42,10 +42,7 @@ struct LegSolutions {
   std::vector<std::uint32_t> solved;
 };
 
-// The buffers of one thread's sampling, kept from call to call: a transition's columns and IK
-// inputs are about 300 kB, which, allocated and freed at every call, made glibc's malloc return
-// the top of its heap to the system and fault it in again each time (measured: ~130 page
-// faults per transition).
+// The buffers of one sampling (columns, IK inputs).
 struct Scratch {
   std::vector<double> times;
   StateColumns states;
@@ -53,13 +50,9 @@ struct Scratch {
   std::vector<robot::YawPose> waists, feet;
   std::array<LegSolutions, 2> legs;
 };
-Scratch& scratch() {
-  thread_local Scratch s;
-  return s;
-}
 
-// Into scratch().legs.
-const std::array<LegSolutions, 2>& solve_ik(const robot::Robot& robot, const StateColumns& s) {
+// Into buffers.legs.
+const std::array<LegSolutions, 2>& solve_ik(const robot::Robot& robot, const StateColumns& s, Scratch& buffers) {
   // Per leg, the IK runs only on the samples whose input (waist x, y, yaw; that foot's pose)
   // differs from the previous sample's, bit for bit (a leg stands still while only the other
   // foot swings, and both while the CoM rests between two ZMP shifts): the IK is a function of
@@ -67,7 +60,6 @@ const std::array<LegSolutions, 2>& solve_ik(const robot::Robot& robot, const Sta
   // waist and foot poses, then the IK of all of them at once, vectorised across poses. The
   // waist height is the robot's constant.
   const std::size_t n = s.n;
-  Scratch& buffers = scratch();
   const YawRuns& waist_yaw = buffers.waist_yaw;
   yaw_runs(s, field::waist_yaw, buffers.waist_yaw);
   std::vector<robot::YawPose>&waists = buffers.waists, &feet = buffers.feet;
@@ -120,14 +112,15 @@ std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, doubl
   const std::size_t n = static_cast<std::size_t>(std::floor((t_end - t_begin) / dt + 1e-9));
   // t_begin + i dt for i = 0..n, and t_end unless the last of them is already there.
   const double last = t_begin + static_cast<double>(n) * dt;
-  std::vector<double>& times = scratch().times;
+  Scratch buffers;
+  std::vector<double>& times = buffers.times;
   times.resize(t_end - last < 1e-9 * dt ? n + 1 : n + 2);
   for (std::size_t i = 0; i < times.size(); ++i) times[i] = i <= n ? t_begin + static_cast<double>(i) * dt : t_end;
   // The time functions of all samples at once, field by field (Sequence::at over the times),
   // then the IK of both legs over them; each Sample is written once.
-  StateColumns& states = scratch().states;
+  StateColumns& states = buffers.states;
   seq.at(times, states);
-  const std::array<LegSolutions, 2>& legs = solve_ik(robot, states);
+  const std::array<LegSolutions, 2>& legs = solve_ik(robot, states, buffers);
   // Copies of one default Sample (a Sample built in place is zeroed by `rep stos`, slow to start).
   std::vector<Sample> out(times.size(), Sample{});
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -139,13 +132,14 @@ std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, doubl
 }
 
 void solve_ik(const robot::Robot& robot, std::vector<Sample>& out) {
-  StateColumns& states = scratch().states;
+  Scratch buffers;
+  StateColumns& states = buffers.states;
   states.resize(out.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     const StateFields x = to_fields(out[i].state);
     for (int f = 0; f < field::count; ++f) states.sample(i)[f * StateColumns::K] = x[f];
   }
-  const std::array<LegSolutions, 2>& legs = solve_ik(robot, states);
+  const std::array<LegSolutions, 2>& legs = solve_ik(robot, states, buffers);
   for (std::size_t i = 0; i < out.size(); ++i) set_angles(legs, i, out[i]);
 }
 

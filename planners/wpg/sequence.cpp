@@ -121,21 +121,6 @@ void Sequence::at(double t, State& s, State& scratch) const {
   }
 }
 
-Sequence::PieceKey Sequence::piece_key(double t) const {
-  PieceKey key;
-  // The same half-steps as at(t).
-  while (key.first + 1 < steps_.size() && t > starts_[key.first] + steps_[key.first].duration()) ++key.first;
-  for (std::size_t k = key.first; k < steps_.size() && starts_[k] <= t; ++k) {
-    if (key.count == key.piece.size()) return key;  // not constant
-    const double T = steps_[k].duration(), local = std::min(t - starts_[k], T);
-    const int piece = local >= T ? 1000 : steps_[k].constant_piece(local);  // 1000: final_[k]
-    if (piece < 0) return key;
-    key.piece[key.count++] = piece;
-  }
-  key.constant = true;
-  return key;
-}
-
 std::vector<double> Sequence::breakpoints() const {
   std::vector<double> b;
   for (std::size_t k = 0; k < steps_.size(); ++k) {

@@ -34,18 +34,6 @@ class Sequence {
   // at(times[i]) for nondecreasing times, into the columns of `out` (resized): the same bits,
   // each half-step's terms evaluated over blocks of samples (HalfStep::at_each).
   void at(std::span<const double> times, StateColumns& out) const;
-  // Which half-steps run at t and which constant piece each is in (HalfStep::constant_piece;
-  // ended ones are held at their final value): two times with equal keys, both `constant`,
-  // have the same at(t) bit for bit.
-  struct PieceKey {
-    std::size_t first = 0, count = 0;
-    std::array<int, 4> piece{};
-    bool constant = false;
-    bool same_constant_piece(const PieceKey& o) const {
-      return constant && o.constant && first == o.first && count == o.count && piece == o.piece;
-    }
-  };
-  PieceKey piece_key(double t) const;
   // Times where some half-step begins or ends. In the thesis's form x' jumps there (x'(0),
   // x'(T) are not zero, §4.2.1), so Z holds only on each open piece between them; at rest the
   // sequence is C^2 across them.
