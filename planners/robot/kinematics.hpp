@@ -58,12 +58,13 @@ struct YawPose {
 // leg_ik of the same poses up to rounding.
 std::optional<LegAngles> flat_leg_ik(const Robot& robot, Side side, const YawPose& waist, const YawPose& foot);
 // The same for many poses (the samples of a trajectory): out[i] for waists[i] and feet[i],
-// vectorised across poses with the best instruction set of the CPU (AVX2 where it has it) or
-// with the x86-64 baseline (SSE2); both give the same bits.
+// vectorised across poses with the best instruction set of the CPU (AVX-512F or AVX2 where it
+// has them) or with the x86-64 baseline (SSE2); all give the same bits.
 enum class Isa { best, baseline };
 void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
                  std::span<std::optional<LegAngles>> out, Isa isa = Isa::best);
 bool has_avx2();  // does the CPU have AVX2 (Isa::best then uses it)?
+bool has_avx512();  // AVX-512F (Isa::best then uses it, 8 poses per instruction: the same bits)
 // cos_yaw and sin_yaw of every pose from its yaw (polynomial_sincos, as YawPose::at), vectorised
 // across poses like flat_leg_ik.
 void set_cos_sin(std::span<YawPose> poses, Isa isa = Isa::best);

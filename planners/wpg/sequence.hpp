@@ -7,6 +7,7 @@
 // more half-steps the same operators applied pair by pair. Z is linear, so the ZMP of the sum
 // is the sum of the ZMPs (4.23).
 #include <array>
+#include <span>
 #include <vector>
 
 #include "planners/wpg/half_step.hpp"
@@ -30,18 +31,9 @@ class Sequence {
   // The same into `out`, with `scratch` for the half-steps' states (no allocation, no State
   // built per call: the sampling loop, sampling.cpp).
   void at(double t, State& out, State& scratch) const;
-  // Which half-steps run at t and which constant piece each is in (HalfStep::constant_piece;
-  // ended ones are held at their final value): two times with equal keys, both `constant`,
-  // have the same at(t) bit for bit.
-  struct PieceKey {
-    std::size_t first = 0, count = 0;
-    std::array<int, 4> piece{};
-    bool constant = false;
-    bool same_constant_piece(const PieceKey& o) const {
-      return constant && o.constant && first == o.first && count == o.count && piece == o.piece;
-    }
-  };
-  PieceKey piece_key(double t) const;
+  // at(times[i]) for nondecreasing times, into the columns of `out` (resized): the same bits,
+  // each half-step's terms evaluated over blocks of samples (HalfStep::at_each).
+  void at(std::span<const double> times, StateColumns& out) const;
   // Times where some half-step begins or ends. In the thesis's form x' jumps there (x'(0),
   // x'(T) are not zero, §4.2.1), so Z holds only on each open piece between them; at rest the
   // sequence is C^2 across them.
@@ -54,6 +46,8 @@ class Sequence {
   std::vector<State> base_;  // f_1(0) + sum_{j<k} (f_j(T) - f_j(0)), values only
   std::vector<State> initial_;  // f_k(0), values only
   std::vector<State> final_;  // f_k(T), values only
+  // The same as fields, for the batch form: base_, initial_ and final_ - initial_.
+  std::vector<StateFields> base_fields_, initial_fields_, final_difference_;
 };
 
 // A walk: transitions <Q_s, (x, y, theta), Q_s'> (§5.1.1), each a downward half-step followed by
