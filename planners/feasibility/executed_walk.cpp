@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 #include "support/error.hpp"
 #include "support/parallel.hpp"
@@ -46,7 +45,8 @@ std::vector<WalkedStep> steps_as_walked(const std::vector<wpg::Sample>& samples)
     ensure(on_ground(samples.front().state.foot[f]), "steps_as_walked: a foot starts in the air");
     print[f] = planar(samples.front().state.foot[f]);
   }
-  std::optional<int> swinging;  // the foot in the air
+  constexpr int kNone = -1;
+  int swinging = kNone;  // the foot in the air
   double lift_off = 0;
   for (const wpg::Sample& s : samples) {
     for (int f = 0; f < 2; ++f) {
@@ -56,7 +56,7 @@ std::vector<WalkedStep> steps_as_walked(const std::vector<wpg::Sample>& samples)
           ensure(same_place(planar(foot), print[f]), "steps_as_walked: a foot slides on the ground");
           continue;
         }
-        ensure(!swinging, "steps_as_walked: both feet in the air");
+        ensure(swinging == kNone, "steps_as_walked: both feet in the air");
         swinging = f, lift_off = s.t;
       } else if (on_ground(foot)) {
         // Landed: the step from the old footprint to the new one, in the stance foot's frame.
@@ -69,11 +69,11 @@ std::vector<WalkedStep> steps_as_walked(const std::vector<wpg::Sample>& samples)
                   in_thesis_frame(wpg::relative(print[stance], planar(foot)), left_swing)};
         steps.push_back(w);
         print[f] = planar(foot);
-        swinging.reset();
+        swinging = kNone;
       }
     }
   }
-  ensure(!swinging, "steps_as_walked: the walk ends with a foot in the air");
+  ensure(swinging == kNone, "steps_as_walked: the walk ends with a foot in the air");
   return steps;
 }
 
