@@ -147,10 +147,13 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
            std::to_string(paired) + " goals both solved: RRT-Connect " + format_measured(paired_rc) + ", KPIECE " + format_measured(paired_kp);
   r.verdict = fast && fastest && more_steps ? support::Verdict::reproduced : support::Verdict::deviates;
   if (r.verdict != support::Verdict::reproduced) {
-    r.reason = std::string(fast ? "" : "RRT-Connect or KPIECE is not under 0.5 s on average; ") +
-               (fastest ? "" : "RRT-Connect and KPIECE are not the two fastest; ") +
-               (more_steps ? "" : paired ? "KPIECE's paths do not lead to more steps than RRT-Connect's on the goals both solved; "
-                                       : "no goal was solved by both RRT-Connect and KPIECE; ");
+    std::vector<std::string> misses;
+    if (!fast) misses.push_back("RRT-Connect or KPIECE is not under 0.5 s on average");
+    if (!fastest) misses.push_back("RRT-Connect and KPIECE are not the two fastest");
+    if (!more_steps)
+      misses.push_back(paired ? "KPIECE's paths do not lead to more steps than RRT-Connect's on the goals both solved"
+                              : "no goal was solved by both RRT-Connect and KPIECE");
+    for (const std::string& m : misses) r.reason += (r.reason.empty() ? "" : "; ") + m;
   }
   r.details = "Room: examples/room.json, a reconstruction (Fig. 6.17 is missing from our copy). " + std::to_string(goals.size()) +
               " consecutive random goals (seeded), " + std::to_string(runs) + " runs per goal and planner, time limit " + format_measured(time_limit) +
