@@ -3,6 +3,7 @@
 // number of steps per goal, goals sorted by difficulty. Runs through ompl::tools::Benchmark: the
 // OMPL logs and the Planner Arena database are artifacts.
 #include <algorithm>
+#include <map>
 #include <numeric>
 
 #include "planners/continuous/benchmark.hpp"
@@ -14,6 +15,9 @@
 #include "support/text.hpp"
 
 namespace footlab::planners::continuous {
+
+// A run as JSON (every number exact through CBOR): how a goal's runs travel between the copies.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BenchmarkRun, solved, steps_complete, time_s, phase_two_s, steps)
 
 namespace {
 
@@ -49,24 +53,19 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     req.runs = runs;
     req.time_limit = time_limit;
     const BenchmarkExperiment e = run_benchmark(checkers, goals[g].start_config, goals[g].start, goals[g].goal, req, logs[g]);
-    support::Json by_planner = support::Json::object();
-    for (const auto& [name, rs] : e.runs) {
-      support::Json list = support::Json::array();
-      for (const BenchmarkRun& r : rs) list.push_back({r.solved, r.steps_complete, r.time_s, r.phase_two_s, r.steps});
-      by_planner[name] = list;
-    }
-    return support::Json{{"runs", by_planner}, {"log", support::read_file(logs[g])}};
+    return support::Json{{"runs", e.runs}, {"log", support::read_file(logs[g])}};
   };
   auto accept = [&](std::size_t g, const support::Json& j) {
     support::write_file_atomic(logs[g], j.at("log").get<std::string>());
+    const auto by_planner = j.at("runs").get<std::map<std::string, std::vector<BenchmarkRun>>>();
     for (std::size_t p = 0; p < kPlanners.size(); ++p) {
       Cell& c = table[g][p];
-      const support::Json& rs = j.at("runs").at(kPlanners[p]);
+      const std::vector<BenchmarkRun>& rs = by_planner.at(kPlanners[p]);
       double t = 0, steps = 0, solved = 0;
-      for (const support::Json& r : rs) {
-        t += r[2].get<double>();  // a failed run counts with the time it used (the limit)
-        solved += r[0].get<bool>();
-        if (r[1].get<bool>()) steps += r[4].get<double>(), ++c.complete;
+      for (const BenchmarkRun& r : rs) {
+        t += r.time_s;  // a failed run counts with the time it used (the limit)
+        solved += r.solved;
+        if (r.steps_complete) steps += double(r.steps), ++c.complete;
       }
       c.runs = rs.size();
       c.mean_time = t / double(rs.size());
