@@ -15,14 +15,6 @@
 
 namespace footlab::planners::feasibility {
 
-std::string function_name(BuildTarget t) {
-  switch (t) {
-    case BuildTarget::sign: return "sign(f_sigma)";
-    case BuildTarget::margin: return "max(min_k(term_k / sigma_k), -1) of f_sigma";
-  }
-  return "?";
-}
-
 BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptions& o) {
   approx::Parameters p;
   p.samples_per_visit = o.samples_per_visit;

@@ -44,8 +44,6 @@ struct BuildResult {
   BuildStats stats;
 };
 
-// The function the build learns, as its journal and FEAS.bin's provenance name it.
-std::string function_name(BuildTarget t);
 BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptions& options);
 
 }  // namespace footlab::planners::feasibility

@@ -16,6 +16,14 @@ std::string to_string(BuildTarget t) {
   return "?";
 }
 
+std::string function_name(BuildTarget t) {
+  switch (t) {
+    case BuildTarget::sign: return "sign(f_sigma)";
+    case BuildTarget::margin: return "max(min_k(term_k / sigma_k), -1) of f_sigma";
+  }
+  return "?";
+}
+
 BuildTarget parse_target(const std::string& text, const std::string& where) {
   if (text == "margin") return BuildTarget::margin;
   if (text == "sign") return BuildTarget::sign;

@@ -32,6 +32,8 @@ inline double sign_of(double f_sigma) { return f_sigma > 0 ? 1.0 : -1.0; }
 // crosses it, instead of fitting a step; and co(B) (3.4) favours the leaves where |C| is small.
 enum class BuildTarget { margin, sign };
 std::string to_string(BuildTarget t);
+// The function a build learns, as its journal and FEAS.bin's provenance name it.
+std::string function_name(BuildTarget t);
 BuildTarget parse_target(const std::string& text, const std::string& where);
 // C for the target: positive iff f_sigma > 0, finite, in [-1, 1].
 double target_value(BuildTarget t, const wpg::Feasibility& f, const wpg::Margins& margins);
