@@ -16,16 +16,6 @@ const char* link_name(int link) {
   return names[link];
 }
 
-LegAngles leg_angles(const JointVector& q, Side side) {
-  LegAngles leg;
-  for (int j = 0; j < kLegJoints; ++j) leg[j] = q[joint_index(side, j)];
-  return leg;
-}
-
-void set_leg_angles(JointVector& q, Side side, const LegAngles& leg) {
-  for (int j = 0; j < kLegJoints; ++j) q[joint_index(side, j)] = leg[j];
-}
-
 BodyFrames body_frames(const Robot& robot, const Pose& waist, const JointVector& q) {
   BodyFrames f;
   f.link[Link::waist] = waist;

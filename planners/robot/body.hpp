@@ -22,8 +22,15 @@ struct BodyFrames {
 
 BodyFrames body_frames(const Robot& robot, const Pose& waist, const JointVector& q);
 void set_leg_frames(BodyFrames& frames, Side side, const LegFrames& leg);  // that leg's 3 links
-LegAngles leg_angles(const JointVector& q, Side side);
-void set_leg_angles(JointVector& q, Side side, const LegAngles& leg);
+// A leg's 6 angles out of, and into, the 12 of both legs (inline: they run per sample).
+inline LegAngles leg_angles(const JointVector& q, Side side) {
+  LegAngles leg;
+  for (int j = 0; j < kLegJoints; ++j) leg[j] = q[joint_index(side, j)];
+  return leg;
+}
+inline void set_leg_angles(JointVector& q, Side side, const LegAngles& leg) {
+  for (int j = 0; j < kLegJoints; ++j) q[joint_index(side, j)] = leg[j];
+}
 
 // World positions and masses of the 7 point masses (the input of the multibody ZMP).
 struct MassPoints {

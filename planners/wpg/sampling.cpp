@@ -96,11 +96,8 @@ void set_angles(const std::array<LegSolutions, 2>& legs, std::size_t i, Sample& 
   for (Side side : {Side::right, Side::left}) {
     const LegSolutions& leg = legs[static_cast<int>(side)];
     const std::optional<robot::LegAngles>& q = leg.legs[leg.solved[i]];
-    if (q) {
-      for (int j = 0; j < robot::kLegJoints; ++j) out.q[robot::joint_index(side, j)] = (*q)[j];  // set_leg_angles
-    } else {
-      out.reachable = false;
-    }
+    if (q) robot::set_leg_angles(out.q, side, *q);
+    else out.reachable = false;
   }
 }
 
