@@ -2,6 +2,9 @@
 
 namespace footlab::planners::replanning {
 
+// Every count and the measured time, as named fields.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Work, transition_checks, search_checks, point_tests, motion_samples, setups, wall_s)
+
 namespace {
 
 support::Json optional_number(const std::optional<double>& v) { return v ? support::Json(*v) : support::Json(nullptr); }
@@ -10,16 +13,17 @@ std::optional<double> read_optional(const support::Json& j) {
 }
 
 support::Json event_json(const EventRecord& r) {
-  const Work& w = r.work;
   return {{"t", r.t},
           {"kind", static_cast<int>(r.kind)},
           {"detected_t", optional_number(r.detected_t)},
           {"ready_t", optional_number(r.ready_t)},
           {"steps_after_current", r.steps_after_current ? support::Json(*r.steps_after_current) : support::Json(nullptr)},
           {"repair", r.repair},
-          {"steps", {r.first_step, r.replaced_steps, r.new_steps}},
+          {"first_step", r.first_step},
+          {"replaced_steps", r.replaced_steps},
+          {"new_steps", r.new_steps},
           {"splice_t", r.splice_t},
-          {"work", {w.transition_checks, w.search_checks, w.point_tests, w.motion_samples, w.setups, w.wall_s}}};
+          {"work", r.work}};
 }
 
 EventRecord event_from_json(const support::Json& j) {
@@ -30,13 +34,11 @@ EventRecord event_from_json(const support::Json& j) {
   r.ready_t = read_optional(j.at("ready_t"));
   if (const support::Json& k = j.at("steps_after_current"); !k.is_null()) r.steps_after_current = k.get<std::size_t>();
   r.repair = j.at("repair").get<std::string>();
-  const support::Json& s = j.at("steps");
-  r.first_step = s.at(0).get<std::size_t>(), r.replaced_steps = s.at(1).get<std::size_t>();
-  r.new_steps = s.at(2).get<std::size_t>();
+  r.first_step = j.at("first_step").get<std::size_t>();
+  r.replaced_steps = j.at("replaced_steps").get<std::size_t>();
+  r.new_steps = j.at("new_steps").get<std::size_t>();
   r.splice_t = j.at("splice_t").get<double>();
-  const support::Json& w = j.at("work");
-  r.work = {w.at(0).get<std::uint64_t>(), w.at(1).get<std::uint64_t>(), w.at(2).get<std::uint64_t>(),
-            w.at(3).get<std::uint64_t>(), w.at(4).get<std::uint64_t>(), w.at(5).get<double>()};
+  r.work = j.at("work").get<Work>();
   return r;
 }
 
