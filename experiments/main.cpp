@@ -6,9 +6,11 @@
 
 #include "experiments/commands.hpp"
 #include "support/error.hpp"
+#include "support/heap.hpp"
 
 int main(int argc, char** argv) {
   using namespace footlab;
+  support::keep_freed_memory();
   CLI::App app{"footlab: the thesis \"Footstep Planning for Humanoid Robots\" made executable"};
   app.require_subcommand(1);
   app.fallthrough(false);
