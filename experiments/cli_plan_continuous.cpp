@@ -1,6 +1,7 @@
 // footlab plan continuous: the continuous footstep planner of Ch. 6 (planners/continuous,
 // docs/continuous.md) on an ENV.json scene; footlab plan continuous-model: Φ's parameters and
 // the hybrid bounding box of the robot file, re-measured and verified by sampling.
+#include <cmath>
 #include <iostream>
 
 #include "experiments/cli_common.hpp"
@@ -26,7 +27,8 @@ void add_continuous(CLI::App& plan) {
   auto* cmd = plan.add_subcommand("continuous", "the continuous planner of Ch. 6: OMPL on Φ's space, Algorithm 4, smoothing");
   struct Options {
     std::string env, output, svg, traj, planner = "rrtconnect", robot = robot::default_robot_path().string();
-    double time_limit = 5, resolution = pc::PhaseOneOptions{}.resolution, playback_speed = 100;
+    double time_limit = 5, resolution = pc::PhaseOneOptions{}.resolution, range = pc::PhaseOneOptions{}.range,
+           playback_speed = 100;
     std::uint64_t seed = kDefaultSeed;
     bool json = false, smooth = false, simplify = false;
   };
@@ -38,6 +40,7 @@ void add_continuous(CLI::App& plan) {
   cmd->add_option("--time-limit", o->time_limit, "phase 1 budget (s)")->capture_default_str();
   cmd->add_option("--resolution", o->resolution, "OMPL's state validity checking resolution (fraction of the extent)")
       ->capture_default_str();
+  CLI::Option* range = cmd->add_option("--range", o->range, "the planner's range: longest motion of one extension (m); default Φ's radius r");
   cmd->add_flag("--simplify", o->simplify, "simplify the continuous path with OMPL before phase 2");
   add_seed_flag(*cmd, o->seed);
   cmd->add_flag("--json", o->json, "print PLAN.json on stdout");
@@ -48,10 +51,11 @@ void add_continuous(CLI::App& plan) {
   cmd->add_option("--playback-speed", o->playback_speed, "the executor thread plays the motion this many times faster than real time")
       ->capture_default_str();
   cmd->add_option("--robot", o->robot, "Robot file (YAML) with its \"continuous\" section")->capture_default_str();
-  cmd->callback([o] {
+  cmd->callback([o, range] {
     if (!pc::is_planner_name(o->planner)) throw InputError("--planner", "unknown planner '" + o->planner + "'");
     if (!(o->time_limit > 0)) throw InputError("--time-limit", "must be positive");
     if (!(o->resolution > 0 && o->resolution < 1)) throw InputError("--resolution", "must lie in (0, 1)");
+    if (range->count() > 0 && !(o->range > 0 && std::isfinite(o->range))) throw InputError("--range", "must be a positive length (m)");
     if (!(o->playback_speed > 0)) throw InputError("--playback-speed", "must be positive");
     if (!o->svg.empty() && extension_of(o->svg) != ".svg" && extension_of(o->svg) != ".png")
       throw InputError("--svg", "expected a .svg or .png file");
@@ -66,6 +70,7 @@ void add_continuous(CLI::App& plan) {
     options.phase_one.planner = o->planner;
     options.phase_one.time_limit = o->time_limit;
     options.phase_one.resolution = o->resolution;
+    options.phase_one.range = o->range;
     options.phase_one.simplify = o->simplify;
     options.online = !o->traj.empty();
     options.online_options.smooth = o->smooth;

@@ -18,6 +18,7 @@ struct BenchmarkRequest {
   unsigned runs = 10;
   double time_limit = 5;
   double resolution = PhaseOneOptions{}.resolution;
+  double range = PhaseOneOptions{}.range;  // 0: Φ's radius
   bool simplify = true;  // OMPL's simplifier on the found path before phase 2 (timed with phase 2)
 };
 

@@ -3,8 +3,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <locale>
 #include <mutex>
+#include <sstream>
 
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -151,10 +154,21 @@ bool is_asymptotically_optimal(const std::string& name) {
   return e && e->optimal;
 }
 
-ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si) {
+ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si, double range) {
   const PlannerEntry* e = find_entry(name);
   if (!e) throw InputError("--planner", "unknown planner '" + name + "'");
-  return e->make(si);
+  ob::PlannerPtr p = e->make(si);
+  if (p->params().hasParam("range")) {
+    std::ostringstream text;
+    text.imbue(std::locale::classic());
+    text << std::setprecision(std::numeric_limits<double>::max_digits10) << range;
+    if (!p->params().setParam("range", text.str())) throw InternalError("OMPL refused range " + text.str());
+  }
+  return p;
+}
+
+double extension_range(const PhaseOneOptions& options, const ContinuousModel& model) {
+  return options.range > 0 ? options.range : model.phi.r;
 }
 
 og::SimpleSetupPtr make_setup(const Validity& v, const PhiConfig& start, const GoalDisk& goal,
@@ -185,7 +199,7 @@ og::SimpleSetupPtr make_setup(const Validity& v, const PhiConfig& start, const G
   if (!is_asymptotically_optimal(options.planner))
     objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   ss->setOptimizationObjective(objective);
-  ss->setPlanner(make_planner(options.planner, si));
+  ss->setPlanner(make_planner(options.planner, si, extension_range(options, m)));
   return ss;
 }
 
@@ -226,6 +240,7 @@ PhaseOneResult plan_phase_one(const Validity& v, const PhiConfig& start, const G
     }
   }
   r.validity_checks = v.stats().checks - checks0;
+  r.range = extension_range(options, v.model());
   return r;
 }
 

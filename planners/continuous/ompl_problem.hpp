@@ -17,7 +17,10 @@ PhiConfig to_config(const ob::State* state);
 // resolution, start and goal, the objective (any solution ends the non-optimizing planners).
 og::SimpleSetupPtr make_setup(const Validity& validity, const PhiConfig& start, const GoalDisk& goal,
                               const PhaseOneOptions& options);
-ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si);
+// The planner of that name, its "range" (if it has one) set to `range`.
+ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationPtr& si, double range);
+// The range the options ask for: theirs, or Φ's radius r.
+double extension_range(const PhaseOneOptions& options, const ContinuousModel& model);
 // OMPL's solution path as configurations.
 std::vector<PhiConfig> solution_configs(const og::PathGeometric& path);
 

@@ -15,6 +15,12 @@ struct PhaseOneOptions {
   bool simplify = false;      // OMPL's path simplification before phase 2
   bool orient = true;         // turn Φ toward its motion where valid (orient_along_motion)
   double resolution = 0.002;  // OMPL's state validity checking resolution (fraction of the space's extent)
+  // The planners' "range": the longest motion one extension of the tree tries, in the space's
+  // metric (|Δp| + |Δθ|/2 + (r/2)·|Δδ|, in m). 0: Φ's radius r, about one stride, instead of OMPL's default
+  // of a fifth of the space's extent (1.47 m in the 4 m room), where most long motions through the
+  // clutter fail after many checks (docs/continuous.md). Planners without one (PRM, PRM*,
+  // BIT*) ignore it.
+  double range = 0;
 };
 
 struct PhaseOneResult {
@@ -22,6 +28,7 @@ struct PhaseOneResult {
   std::string status;            // OMPL's planner status
   std::vector<PhiConfig> path;   // the states of s(t), θ unwrapped along the path
   double time_s = 0, simplify_s = 0;
+  double range = 0;              // the range used (m)
   std::size_t validity_checks = 0;
 };
 

@@ -22,7 +22,7 @@ TEST(PlanContinuousCli, RoomPlanHasTheDiscretePlannersFieldsAndTheContinuousPath
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const support::Json j = support::read_json_file(plan);
   EXPECT_TRUE(j.at("found").get<bool>()) << j.dump();
-  for (const char* key : {"planner", "seed", "time_s", "steps", "footprints", "first_support", "continuous_path", "phase_times_s"})
+  for (const char* key : {"planner", "seed", "time_s", "steps", "footprints", "first_support", "continuous_path", "phase_times_s", "range"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j.at("footprints").size(), j.at("steps").size() + 1);
   EXPECT_GE(j.at("continuous_path").size(), 2u);
@@ -41,6 +41,7 @@ TEST(PlanContinuousCli, BadInputIsOneLineAndExit2) {
   const auto out = temp("never.json");
   for (const std::string& args : std::vector<std::string>{"plan continuous " + kExamples + "room.json --planner dijkstra -o " + out.string(),
                                  "plan continuous " + kExamples + "room.json --time-limit -1 -o " + out.string(),
+                                 "plan continuous " + kExamples + "room.json --range 0 -o " + out.string(),
                                  "plan continuous /nonexistent/ENV.json -o " + out.string(),
                                  "plan continuous " + kExamples + "walk.json -o " + out.string(),
                                  "plan continuous " + kExamples + "room.json --svg plan.pdf -o " + out.string()}) {

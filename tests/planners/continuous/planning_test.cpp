@@ -75,6 +75,34 @@ TEST(PhaseOne, ProjectionPlannersRunByName) {
   }
 }
 
+// The range bounds every extension: consecutive states of RRT-Connect's path (not turned along
+// the motion) are at most that far apart in the space's metric (OMPL's SE2 weighs θ by 1/2, δ
+// is weighted by r/2); by default the range is Φ's radius.
+TEST(PhaseOne, RangeBoundsEveryExtension) {
+  const ContinuousModel& m = default_continuous_model();
+  const Validity planning(m, corridor(), margin(m.planning_margin));
+  const auto start = start_config(planning, kStart, robot::Side::left);
+  ASSERT_TRUE(start);
+  for (const double range : {0.0, 0.1}) {
+    PhaseOneOptions opt;
+    opt.time_limit = 10;
+    opt.orient = false;
+    opt.range = range;
+    const PhaseOneResult r = plan_phase_one(planning, *start, kGoal, opt);
+    ASSERT_TRUE(r.found) << r.status;
+    const double expected = range > 0 ? range : m.phi.r;
+    EXPECT_EQ(r.range, expected);
+    double longest = 0;
+    for (std::size_t i = 1; i < r.path.size(); ++i) {
+      const PhiConfig &a = r.path[i - 1], &b = r.path[i];
+      longest = std::max(longest, std::hypot(b.c.x - a.c.x, b.c.y - a.c.y) + std::abs(b.theta - a.theta) / 2 +
+                                      m.phi.r / 2 * std::abs(b.delta - a.delta));
+    }
+    EXPECT_LE(longest, expected + 1e-9) << "range " << expected;
+    EXPECT_GE(r.path.size(), static_cast<std::size_t>(2.2 / expected)) << "the corridor is 2.2 m long";
+  }
+}
+
 TEST(PhaseOne, ClosedRoomHasNoPath) {
   const ContinuousModel& m = default_continuous_model();
   Obstacles o = corridor();
