@@ -40,7 +40,7 @@ void add_continuous(CLI::App& plan) {
   cmd->add_option("--time-limit", o->time_limit, "phase 1 budget (s)")->capture_default_str();
   cmd->add_option("--resolution", o->resolution, "OMPL's state validity checking resolution (fraction of the extent)")
       ->capture_default_str();
-  CLI::Option* range = cmd->add_option("--range", o->range, "the planner's range: longest motion of one extension (m); default Φ's radius r");
+  CLI::Option* range = cmd->add_option("--range", o->range, "the planner's range: longest motion of one extension (m); default Φ's radius r for rrt, rrtconnect, rrtstar, informedrrtstar, OMPL's for the others");
   cmd->add_flag("--simplify", o->simplify, "simplify the continuous path with OMPL before phase 2");
   add_seed_flag(*cmd, o->seed);
   cmd->add_flag("--json", o->json, "print PLAN.json on stdout");

@@ -110,6 +110,10 @@ struct PlannerEntry {
   const char* name;
   bool optimal;
   ob::PlannerPtr (*make)(const ob::SpaceInformationPtr&);
+  // Its extensions go the whole range toward a state sampled anywhere (the RRT family), rather
+  // than to a state sampled within the range of a tree's state (KPIECE, SBL, EST) or along a
+  // roadmap's edges (the PRMs).
+  bool extends_by_range = false;
 };
 template <class P>
 ob::PlannerPtr make(const ob::SpaceInformationPtr& si) {
@@ -117,13 +121,13 @@ ob::PlannerPtr make(const ob::SpaceInformationPtr& si) {
 }
 const std::vector<PlannerEntry>& entries() {
   static const std::vector<PlannerEntry> e = {
-      {"rrtconnect", false, make<og::RRTConnect>}, {"kpiece", false, make<og::KPIECE1>},
-      {"prm", false, make<og::PRM>},               {"sbl", false, make<og::SBL>},
-      {"rrt", false, make<og::RRT>},               {"bkpiece", false, make<og::BKPIECE1>},
-      {"lbkpiece", false, make<og::LBKPIECE1>},    {"est", false, make<og::EST>},
-      {"lazyprm", false, make<og::LazyPRM>},       {"rrtstar", true, make<og::RRTstar>},
-      {"prmstar", true, make<og::PRMstar>},        {"lazyprmstar", true, make<og::LazyPRMstar>},
-      {"bitstar", true, make<og::BITstar>},        {"informedrrtstar", true, make<og::InformedRRTstar>},
+      {"rrtconnect", false, make<og::RRTConnect>, true}, {"kpiece", false, make<og::KPIECE1>},
+      {"prm", false, make<og::PRM>},                     {"sbl", false, make<og::SBL>},
+      {"rrt", false, make<og::RRT>, true},               {"bkpiece", false, make<og::BKPIECE1>},
+      {"lbkpiece", false, make<og::LBKPIECE1>},          {"est", false, make<og::EST>},
+      {"lazyprm", false, make<og::LazyPRM>},             {"rrtstar", true, make<og::RRTstar>, true},
+      {"prmstar", true, make<og::PRMstar>},              {"lazyprmstar", true, make<og::LazyPRMstar>},
+      {"bitstar", true, make<og::BITstar>},              {"informedrrtstar", true, make<og::InformedRRTstar>, true},
   };
   return e;
 }
@@ -158,7 +162,7 @@ ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationP
   const PlannerEntry* e = find_entry(name);
   if (!e) throw InputError("--planner", "unknown planner '" + name + "'");
   ob::PlannerPtr p = e->make(si);
-  if (p->params().hasParam("range")) {
+  if (range > 0 && p->params().hasParam("range")) {
     std::ostringstream text;
     text.imbue(std::locale::classic());
     text << std::setprecision(std::numeric_limits<double>::max_digits10) << range;
@@ -167,8 +171,16 @@ ob::PlannerPtr make_planner(const std::string& name, const ob::SpaceInformationP
   return p;
 }
 
-double extension_range(const PhaseOneOptions& options, const ContinuousModel& model) {
-  return options.range > 0 ? options.range : model.phi.r;
+double extension_range(const std::string& planner, double requested, const ContinuousModel& model) {
+  if (requested > 0) return requested;
+  const PlannerEntry* e = find_entry(planner);
+  return e && e->extends_by_range ? model.phi.r : 0;
+}
+
+std::optional<double> range_of(const ob::Planner& planner) {
+  std::string value;
+  if (!planner.params().getParam("range", value)) return std::nullopt;
+  return std::stod(value);
 }
 
 og::SimpleSetupPtr make_setup(const Validity& v, const PhiConfig& start, const GoalDisk& goal,
@@ -199,7 +211,7 @@ og::SimpleSetupPtr make_setup(const Validity& v, const PhiConfig& start, const G
   if (!is_asymptotically_optimal(options.planner))
     objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));
   ss->setOptimizationObjective(objective);
-  ss->setPlanner(make_planner(options.planner, si, extension_range(options, m)));
+  ss->setPlanner(make_planner(options.planner, si, extension_range(options.planner, options.range, m)));
   return ss;
 }
 
@@ -240,7 +252,7 @@ PhaseOneResult plan_phase_one(const Validity& v, const PhiConfig& start, const G
     }
   }
   r.validity_checks = v.stats().checks - checks0;
-  r.range = extension_range(options, v.model());
+  r.range = range_of(*ss->getPlanner());
   return r;
 }
 

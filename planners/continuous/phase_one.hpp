@@ -2,6 +2,7 @@
 // Phase 1 (§6.7, §6.8): a continuous path of Φ in R² × SO(2) × (-δ_max, δ_max), every state
 // valid (validity.hpp, at the planning margin), found by an OMPL planner chosen by name.
 // OMPL itself stays inside ompl_problem.cpp and benchmark.cpp.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,11 +16,13 @@ struct PhaseOneOptions {
   bool simplify = false;      // OMPL's path simplification before phase 2
   bool orient = true;         // turn Φ toward its motion where valid (orient_along_motion)
   double resolution = 0.002;  // OMPL's state validity checking resolution (fraction of the space's extent)
-  // The planners' "range": the longest motion one extension of the tree tries, in the space's
-  // metric (|Δp| + |Δθ|/2 + (r/2)·|Δδ|, in m). 0: Φ's radius r, about one stride, instead of OMPL's default
-  // of a fifth of the space's extent (1.47 m in the 4 m room), where most long motions through the
-  // clutter fail after many checks (docs/continuous.md). Planners without one (PRM, PRM*,
-  // BIT*) ignore it.
+  // The planners' "range": the longest motion one extension of a tree tries, in the space's
+  // metric (|Δp| + |Δθ|/2 + (r/2)·|Δδ|, in m), for every planner that has one (all but PRM,
+  // PRM* and BIT*). 0: Φ's radius r, about one stride, for the RRT family, whose extensions go
+  // the whole range toward a state sampled anywhere: OMPL's default, a fifth of the space's
+  // extent (1.47 m in the 4 m room), makes most of them fail in the clutter after many checks;
+  // OMPL's default for the planners that sample within the range of a tree's state (KPIECE,
+  // SBL, EST: a short range slows their growth) and for LazyPRM (docs/continuous.md).
   double range = 0;
 };
 
@@ -28,7 +31,7 @@ struct PhaseOneResult {
   std::string status;            // OMPL's planner status
   std::vector<PhiConfig> path;   // the states of s(t), θ unwrapped along the path
   double time_s = 0, simplify_s = 0;
-  double range = 0;              // the range used (m)
+  std::optional<double> range;   // the planner's range (m), if it has one
   std::size_t validity_checks = 0;
 };
 

@@ -86,7 +86,7 @@ support::Json continuous_plan_json(const ContinuousResult& r, const ContinuousMo
   j["continuous_path"] = path;
   j["phase_times_s"] = {{"phase1", r.phase_one.time_s}, {"simplify", r.phase_one.simplify_s}, {"phase2", r.phase_two_s}};
   j["ompl_status"] = r.phase_one.status;
-  j["range"] = r.phase_one.range;
+  j["range"] = r.phase_one.range ? support::Json(*r.phase_one.range) : support::Json(nullptr);
   j["validity_checks"] = r.phase_one.validity_checks;
   if (!r.steps.failure.empty()) j["phase2_failure"] = r.steps.failure;
   if (r.online) {

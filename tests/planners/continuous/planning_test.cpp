@@ -72,6 +72,10 @@ TEST(PhaseOne, ProjectionPlannersRunByName) {
     opt.time_limit = name == std::string("rrtstar") ? 3 : 10;
     const PhaseOneResult r = plan_phase_one(planning, *start, kGoal, opt);
     EXPECT_TRUE(r.found) << name << ": " << r.status;
+    // Φ's radius is the default range of the RRT family only; PRM has no range.
+    if (name == std::string("prm")) EXPECT_FALSE(r.range);
+    else if (name == std::string("rrtstar")) EXPECT_EQ(r.range, m.phi.r);
+    else EXPECT_GT(r.range.value_or(0), 2 * m.phi.r) << name << ": OMPL's default range";
   }
 }
 
@@ -91,7 +95,8 @@ TEST(PhaseOne, RangeBoundsEveryExtension) {
     const PhaseOneResult r = plan_phase_one(planning, *start, kGoal, opt);
     ASSERT_TRUE(r.found) << r.status;
     const double expected = range > 0 ? range : m.phi.r;
-    EXPECT_EQ(r.range, expected);
+    ASSERT_TRUE(r.range);
+    EXPECT_EQ(*r.range, expected);
     double longest = 0;
     for (std::size_t i = 1; i < r.path.size(); ++i) {
       const PhiConfig &a = r.path[i - 1], &b = r.path[i];
