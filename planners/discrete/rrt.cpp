@@ -1,5 +1,6 @@
 #include "planners/discrete/rrt.hpp"
 
+#include <array>
 #include <cmath>
 
 // nanoflann 1.4's dynamic index copies a bounding box that GCC cannot see initialised.
@@ -12,15 +13,13 @@ namespace footlab::planners::discrete {
 
 namespace {
 
-// The (x, y) of some nodes, for nanoflann.
+// The (x, y) of some nodes, for nanoflann, stored beside their ids (the tree reads them at
+// every step of its searches and rebuilds).
 struct Cloud {
-  const std::vector<scene::Footprint>* states = nullptr;
+  std::vector<std::array<double, 2>> xy;
   std::vector<std::uint32_t> ids;  // indices into the planner's nodes
   std::size_t kdtree_get_point_count() const { return ids.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t dim) const {
-    const scene::Footprint& f = (*states)[ids[i]];
-    return dim == 0 ? f.x : f.y;
-  }
+  double kdtree_get_pt(std::size_t i, std::size_t dim) const { return xy[i][dim]; }
   template <class BBox>
   bool kdtree_get_bbox(BBox&) const {
     return false;
@@ -33,15 +32,12 @@ using KdTree = nanoflann::KDTreeSingleIndexDynamicAdaptor<nanoflann::L2_Simple_A
 }  // namespace
 
 struct Rrt::Trees {
-  std::vector<scene::Footprint> states;  // a copy of the nodes' states, indexed like them
   // [0]: right-support states, [1]: left-support ones (alternating); [0] alone (global).
   std::array<Cloud, 2> clouds;
   std::array<std::unique_ptr<KdTree>, 2> trees;
   Trees() {
-    for (int k = 0; k < 2; ++k) {
-      clouds[k].states = &states;
+    for (int k = 0; k < 2; ++k)
       trees[k] = std::make_unique<KdTree>(2, clouds[k], nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    }
   }
 };
 
@@ -51,9 +47,9 @@ Rrt::~Rrt() = default;
 void Rrt::add(const Node& node) {
   const std::uint32_t id = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back(node);
-  trees_->states.push_back(node.state);
   const int k = options_.alternate ? static_cast<int>(node.state.foot) : 0;
   Cloud& cloud = trees_->clouds[k];
+  cloud.xy.push_back({node.state.x, node.state.y});
   cloud.ids.push_back(id);
   trees_->trees[k]->addPoints(cloud.ids.size() - 1, cloud.ids.size() - 1);
   const scene::Scene& scene = *problem().scene;

@@ -81,6 +81,7 @@ SweptDistance::SweptDistance(LowerLegSweep sweep, double margin) : sweep_(std::m
   ensure(!sweep_.shins.empty() || !sweep_.feet.empty(), "swept distance: no body");
   // One bounding sphere per run: the centre of the run's bounding box, the radius the largest
   // distance from it to a body (segment ends plus radius; box corners).
+  std::vector<std::array<Eigen::Vector3d, 2>> boxes;  // per run, for the sign test's tree
   auto add_runs = [&](std::size_t count, bool capsule) {
     for (std::uint32_t first = 0; first < count; first += kRun) {
       const std::uint32_t n = std::min<std::uint32_t>(kRun, static_cast<std::uint32_t>(count) - first);
@@ -106,10 +107,32 @@ SweptDistance::SweptDistance(LowerLegSweep sweep, double margin) : sweep_(std::m
       double radius = 0;
       for (std::size_t k = 0; k < pts.size(); ++k) radius = std::max(radius, (pts[k] - centre).norm() + pad[k]);
       runs_.push_back({centre, radius * (1 + 1e-12) + 1e-12, first, n, capsule});
+      // The run's box: its points grown by their pads, then by kBoxPad.
+      Eigen::Vector3d blo = pts[0], bhi = pts[0];
+      for (std::size_t k = 0; k < pts.size(); ++k) {
+        blo = blo.cwiseMin(pts[k] - Eigen::Vector3d::Constant(pad[k]));
+        bhi = bhi.cwiseMax(pts[k] + Eigen::Vector3d::Constant(pad[k]));
+      }
+      boxes.push_back({blo - Eigen::Vector3d::Constant(kBoxPad), bhi + Eigen::Vector3d::Constant(kBoxPad)});
     }
   };
   add_runs(sweep_.shins.size(), true);
   add_runs(sweep_.feet.size(), false);
+  add_nodes(boxes, 0, static_cast<std::uint32_t>(runs_.size()));
+}
+
+void SweptDistance::add_nodes(const std::vector<std::array<Eigen::Vector3d, 2>>& boxes, std::uint32_t first,
+                              std::uint32_t last) {
+  const std::size_t self = tree_.size();
+  Node n{boxes[first][0], boxes[first][1], first, last, 0};
+  for (std::uint32_t r = first + 1; r < last; ++r) n.lo = n.lo.cwiseMin(boxes[r][0]), n.hi = n.hi.cwiseMax(boxes[r][1]);
+  tree_.push_back(n);
+  if (last - first > 1) {
+    const std::uint32_t mid = first + (last - first) / 2;
+    add_nodes(boxes, first, mid);
+    add_nodes(boxes, mid, last);
+  }
+  tree_[self].next = static_cast<std::uint32_t>(tree_.size());
 }
 
 double SweptDistance::run_distance(const Run& r, const Eigen::Vector3d& p) const {
@@ -138,18 +161,33 @@ double SweptDistance::operator()(const Eigen::Vector3d& p) const {
   return best - margin_;
 }
 
+bool SweptDistance::run_within_margin(const Run& r, const Eigen::Vector3d& p) const {
+  if (r.capsule) {
+    for (std::uint32_t i = r.first; i < r.first + r.count; ++i)
+      if (signed_distance(sweep_.shins[i], p) <= margin_) return true;
+  } else {
+    for (std::uint32_t i = r.first; i < r.first + r.count; ++i)
+      if (signed_distance(sweep_.feet[i], p) <= margin_) return true;
+  }
+  return false;
+}
+
 bool SweptDistance::within_margin(const Eigen::Vector3d& p) const {
   // min_body d - margin <= 0 (operator()) holds iff some body has d <= margin (the subtraction of
-  // two doubles keeps the sign of their difference), and a run whose sphere bound |p - c| - R
-  // exceeds the margin holds no such body.
-  for (const Run& r : runs_) {
-    if ((p - r.centre).norm() - r.radius > margin_) continue;
-    if (r.capsule) {
-      for (std::uint32_t i = r.first; i < r.first + r.count; ++i)
-        if (signed_distance(sweep_.shins[i], p) <= margin_) return true;
+  // two doubles keeps the sign of their difference). A node is skipped when its box is farther
+  // than the margin: its bodies lie in the box shrunk by kBoxPad, so they are at least kBoxPad
+  // farther, far more than the rounding of the distances (~1e-16 m here); with a margin <= 0, a
+  // skipped box does not contain p, and a body it holds is at a distance > 0 >= margin.
+  const double m = std::max(margin_, 0.0), m2 = m * m;
+  for (std::uint32_t i = 0; i < tree_.size();) {
+    const Node& n = tree_[i];
+    if ((n.lo - p).cwiseMax(p - n.hi).cwiseMax(0.0).squaredNorm() > m2) {
+      i = n.next;
+    } else if (n.last - n.first > 1) {
+      ++i;  // into the subtree
     } else {
-      for (std::uint32_t i = r.first; i < r.first + r.count; ++i)
-        if (signed_distance(sweep_.feet[i], p) <= margin_) return true;
+      if (run_within_margin(runs_[n.first], p)) return true;
+      i = n.next;
     }
   }
   return false;

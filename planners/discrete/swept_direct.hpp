@@ -78,9 +78,10 @@ class SweptDistance {
   // The same for the mirrored transition of a `support` foot, p in that foot's frame.
   double value(const Eigen::Vector3d& p, Side support) const { return (*this)(to_left_frame(p, support)); }
   // The sign alone, C_z(p) <= 0, exactly (the same answer as operator()): some body within the
-  // margin of p. Only the runs whose sphere comes within the margin are evaluated, and the first
-  // body found ends the test, so that a point far from every run costs one pass over the spheres
-  // (the planners' lower-leg test, which needs nothing but the sign, §5.1.2).
+  // margin of p. A tree of axis-aligned boxes over the runs (each node holds the bodies of its
+  // runs, in time order) is descended only where a box comes within the margin, and the first
+  // body found ends the test (the planners' lower-leg test, which needs nothing but the sign,
+  // §5.1.2).
   bool within_margin(const Eigen::Vector3d& p) const;
   // min over the bodies of the signed distance, without pruning (the reference of the tests).
   double brute_force(const Eigen::Vector3d& p) const;
@@ -92,11 +93,21 @@ class SweptDistance {
     std::uint32_t first, count;
     bool capsule;
   };
+  // A node of the sign test's tree, in depth-first order: the box (padded) of the bodies of
+  // runs [first, last); `next` is the node after its subtree.
+  struct Node {
+    Eigen::Vector3d lo, hi;
+    std::uint32_t first, last, next;
+  };
   static constexpr std::uint32_t kRun = 8;
+  static constexpr double kBoxPad = 1e-9;  // m, added to every side of a run's box
   double run_distance(const Run& r, const Eigen::Vector3d& p) const;
+  void add_nodes(const std::vector<std::array<Eigen::Vector3d, 2>>& boxes, std::uint32_t first, std::uint32_t last);
+  bool run_within_margin(const Run& r, const Eigen::Vector3d& p) const;
   LowerLegSweep sweep_;
   double margin_;
   std::vector<Run> runs_;
+  std::vector<Node> tree_;
 };
 
 }  // namespace footlab::planners::discrete

@@ -37,27 +37,41 @@ TEST(SweptDirect, PrunedEvaluationIsTheExactMinimum) {
   }
 }
 
+// within_margin prunes with a tree of padded boxes over the runs of bodies: it must still give
+// the sign of the exact minimum, also for points on the margin's boundary of a shin or a foot
+// (up to 1e-9 m, where a box that were not padded, or a wrong bound, would drop a body), and
+// with a margin of 0 (points on the bodies' surfaces).
 TEST(SweptDirect, TheSignTestIsTheSignOfTheExactMinimum) {
-  const SweptDistance C(robot::default_robot(), kStep);
   support::Rng rng(9);
-  const auto box = C.sweep().bounds();
-  int inside = 0, near = 0;
-  for (int i = 0; i < 3000; ++i) {
-    Eigen::Vector3d p = random_point(rng, box, 0.1);
-    // Every third point on the margin's boundary of a body (up to rounding): the hard case.
-    if (i % 3 == 0) {
-      const auto& c = C.sweep().shins[rng.below(C.sweep().shins.size())];
-      const Eigen::Vector3d axis = c.b - c.a, radial = axis.unitOrthogonal();
-      p = c.a + rng.uniform(0, 1) * axis + (c.radius + C.margin() + rng.uniform(-1e-9, 1e-9)) * radial;
-      ++near;
+  for (const double margin : {kThesisMargin, 0.0}) {
+    const SweptDistance C(robot::default_robot(), kStep, margin);
+    const auto box = C.sweep().bounds();
+    int inside = 0, near = 0;
+    for (int i = 0; i < 4000; ++i) {
+      Eigen::Vector3d p = random_point(rng, box, 0.1);
+      const double gap = C.margin() + rng.uniform(-1e-9, 1e-9);
+      if (i % 4 == 0) {  // on the margin's boundary of a shin
+        const auto& c = C.sweep().shins[rng.below(C.sweep().shins.size())];
+        const Eigen::Vector3d axis = c.b - c.a, radial = axis.unitOrthogonal();
+        p = c.a + rng.uniform(0, 1) * axis + (c.radius + gap) * radial;
+        ++near;
+      } else if (i % 4 == 1) {  // on the margin's boundary of a face of a foot
+        const auto& b = C.sweep().feet[rng.below(C.sweep().feet.size())];
+        Eigen::Vector3d local;
+        for (int k = 0; k < 3; ++k) local[k] = rng.uniform(-b.half[k], b.half[k]);
+        const int axis = static_cast<int>(rng.below(3));
+        local[axis] = (rng.below(2) ? 1 : -1) * (b.half[axis] + gap);
+        p = b.centre + b.R * local;
+        ++near;
+      }
+      const bool in = C.brute_force(p) <= 0;
+      inside += in;
+      EXPECT_EQ(C.within_margin(p), in) << p.transpose() << " margin " << margin;
+      EXPECT_EQ(C.within_margin(p), C(p) <= 0) << p.transpose() << " margin " << margin;
     }
-    const bool in = C.brute_force(p) <= 0;
-    inside += in;
-    EXPECT_EQ(C.within_margin(p), in) << p.transpose();
-    EXPECT_EQ(C.within_margin(p), C(p) <= 0) << p.transpose();
+    EXPECT_GT(inside, 0);
+    EXPECT_LT(inside, 4000 - near);
   }
-  EXPECT_GT(inside, 0);
-  EXPECT_LT(inside, 3000 - near);
 }
 
 TEST(SweptDirect, FclBaselinesGiveTheSameDistanceOutsideAndTheSameSign) {
