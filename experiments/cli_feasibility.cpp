@@ -124,8 +124,9 @@ void add_build(CLI::App& group) {
   cmd->add_option("-o,--output", o->output, "FEAS.bin to write (the format of approx eval/test)")->required();
   cmd->add_option("--samples", o->b.samples, "total samples of f_sigma")->capture_default_str();
   cmd->add_option("--target", o->target,
-                  "what is learnt: margin (f_sigma's terms in units of their margins, clamped to [-1, 1]) or sign (sign(f_sigma), the thesis's)")
+                  "what is learnt: margin (f_sigma's terms in units of their margins, their min clamped to [-1, 1]), terms (the same, each term fitted separately, the min taken at query time) or sign (sign(f_sigma), the thesis's)")
       ->capture_default_str();
+  cmd->add_option("--basis", o->b.basis, "local fits (§3.3.4): affine or quadratic")->capture_default_str();
   cmd->add_option("--jobs", o->b.jobs, "worker threads for the samples of a visit")->capture_default_str();
   cmd->add_option("--journal", o->journal, "evaluation journal (default: OUTPUT.journal); a rerun resumes from it");
   cmd->add_flag("--no-journal", o->no_journal, "do not keep a journal");

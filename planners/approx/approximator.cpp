@@ -60,6 +60,14 @@ Approximator::Approximator(Box box, Function function, Basis basis, Parameters p
   insert_in_set(0);
 }
 
+void Approximator::set_component_function(std::size_t components, BatchFunction batch) {
+  ensure(iterations_ == 0, "Approximator::set_component_function after the first iteration");
+  if (components < 2 || components > 64) throw InputError("components", "T must lie between 2 and 64");
+  components_ = components;
+  component_batch_ = std::move(batch);
+  nodes_[0].function = LeafFunction::constant(box_, basis_, 0.0, components_);
+}
+
 std::vector<int> Approximator::leaves() const {
   std::vector<int> out;
   for (int i = 0; i < static_cast<int>(nodes_.size()); ++i)
@@ -175,10 +183,11 @@ std::vector<double> Approximator::draw_samples(int leaf) {
   return out;
 }
 
-void Approximator::add_sample(const double* x, double value, int leaf) {
+void Approximator::add_sample(const double* x, double value, const double* parts, int leaf) {
   const std::size_t m = box_.dimension();
   points_.insert(points_.end(), x, x + m);
   values_.push_back(value);
+  if (parts) component_values_.insert(component_values_.end(), parts, parts + components_);
   Node& n = nodes_[leaf];
   n.samples.push_back(static_cast<std::uint32_t>(values_.size() - 1));
   n.sum_abs += std::abs(value);
@@ -198,14 +207,23 @@ void Approximator::iterate() {
   std::vector<int> touched{picked};
   const double old_max = max_value_;
   const std::size_t count = xs.size() / m;
-  std::vector<double> batch_values;
-  if (batch_) {
+  std::vector<double> batch_values, parts;
+  if (component_batch_) {
+    parts.resize(count * components_);
+    component_batch_(xs.data(), count, parts.data());
+    batch_values.resize(count);
+    for (std::size_t s = 0; s < count; ++s)
+      batch_values[s] = *std::min_element(&parts[s * components_], &parts[s * components_] + components_);
+  } else if (batch_) {
     batch_values.resize(count);
     batch_(xs.data(), count, batch_values.data());
   }
   for (std::size_t s = 0; s < count; ++s) {
     const double* x = &xs[s * m];
-    const double value = batch_ ? batch_values[s] : function_(x);
+    const double value = batch_values.empty() ? function_(x) : batch_values[s];
+    for (std::size_t k = 0; k < parts.size() / count; ++k)
+      if (!std::isfinite(parts[s * components_ + k]))
+        throw InputError("function", "a component of C is not finite at a sample");
     if (!std::isfinite(value))
       throw InputError("function", "C is not finite at a sample (value " + std::to_string(value) + ")");
     const int leaf = locate(x);
@@ -213,7 +231,7 @@ void Approximator::iterate() {
       remove_from_set(leaf);
       touched.push_back(leaf);
     }
-    add_sample(x, value, leaf);
+    add_sample(x, value, parts.empty() ? nullptr : &parts[s * components_], leaf);
     max_value_ = std::max(max_value_, std::abs(value));
   }
   // Lines 6-20 for every leaf that received samples.
@@ -261,12 +279,12 @@ bool Approximator::locally_approximate(int id) {
   }
   if (!any_negative) {  // a positive constant: the minimum of C on the samples
     n.kind = LeafKind::positive;
-    n.function = LeafFunction::constant(n.box, basis_, min_value);
+    n.function = LeafFunction::constant(n.box, basis_, min_value, components_);
     return true;
   }
   if (!any_positive) {  // a non-positive constant: the maximum of C on the samples
     n.kind = LeafKind::negative;
-    n.function = LeafFunction::constant(n.box, basis_, max_value);
+    n.function = LeafFunction::constant(n.box, basis_, max_value, components_);
     return true;
   }
   n.kind = LeafKind::frontier;
@@ -277,7 +295,15 @@ bool Approximator::locally_approximate(int id) {
     pts.push_back(sample(s));
     vals.push_back(values_[s]);
   }
-  auto fit = fit_local(basis_, n.box, pts, vals, parameters_.margin_factor);
+  std::optional<LeafFunction> fit;
+  if (components_ > 1) {
+    std::vector<double> parts;
+    for (std::uint32_t s : n.samples)
+      parts.insert(parts.end(), &component_values_[s * components_], &component_values_[s * components_] + components_);
+    fit = fit_local_components(basis_, n.box, pts, parts, vals, parameters_.margin_factor);
+  } else {
+    fit = fit_local(basis_, n.box, pts, vals, parameters_.margin_factor);
+  }
   if (!fit) return false;
   n.function = std::move(*fit);
   return true;

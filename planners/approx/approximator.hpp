@@ -67,6 +67,15 @@ class Approximator {
   // (e.g. on several threads when C is costly); the same values give the same approximation.
   using BatchFunction = std::function<void(const double* xs, std::size_t count, double* out)>;
   void set_batch_function(BatchFunction batch) { batch_ = std::move(batch); }
+  // C as the minimum of T >= 2 components, given by out[s * T + k] = c_k(&xs[s * m]) for the
+  // samples of one visit, in place of the Function and the BatchFunction. Everything of
+  // Algorithm 1 uses C = min_k c_k (leaf sets, co(B), the constant leaves); a mixed leaf gets
+  // one fit per component (fit_local_components) and its value is their minimum. Before the
+  // first iteration only.
+  void set_component_function(std::size_t components, BatchFunction batch);
+  std::size_t components() const { return components_; }
+  // c_k of sample i (components() values each); empty unless set_component_function was used.
+  const std::vector<double>& sample_components() const { return component_values_; }
 
   std::uint64_t iterations() const { return iterations_; }
   std::size_t sample_count() const { return values_.size(); }
@@ -91,7 +100,7 @@ class Approximator {
   using LeafSet = std::set<std::pair<double, int>>;
   int pick_leaf();                                  // Algorithm 2
   std::vector<double> draw_samples(int leaf);       // §3.3.2
-  void add_sample(const double* x, double value, int leaf);
+  void add_sample(const double* x, double value, const double* parts, int leaf);  // parts: T components or null
   void remove_from_set(int leaf);
   void insert_in_set(int leaf);
   void rebuild_sets();
@@ -114,6 +123,9 @@ class Approximator {
   std::uint64_t iterations_ = 0;
   std::function<void(const Approximator&)> observer_;
   BatchFunction batch_;
+  std::size_t components_ = 1;
+  BatchFunction component_batch_;
+  std::vector<double> component_values_;  // components_ per sample when components_ > 1
 };
 
 }  // namespace footlab::planners::approx

@@ -15,24 +15,57 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
   if (data_.box.hi.size() != m) throw InputError(where, "malformed box");
   for (std::size_t i = 0; i < m; ++i)
     if (!(data_.box.lo[i] < data_.box.hi[i])) throw InputError(where, "empty box in dimension " + std::to_string(i + 1));
+  if (data_.components < 1 || data_.components > 64)
+    throw InputError(where, "components " + std::to_string(data_.components) + " outside 1..64");
   if (data_.nodes.empty()) throw InputError(where, "no tree node");
   if (data_.leaves.size() % data_.leaf_stride() != 0) throw InputError(where, "leaf array of wrong length");
   if (data_.sample_points.size() != data_.sample_values.size() * m)
     throw InputError(where, "sample arrays of different lengths");
   check_structure(where);
   const std::size_t leaves = data_.leaf_count();
+  t_ = data_.components;
+  block_stride_ = t_ * (m + 1);
   if (affine_) {
-    global_.resize(leaves * (m + 1));
+    global_.resize(leaves * block_stride_);
     LeafFunction f;
     for (std::size_t l = 0; l < leaves; ++l) {
       const double* p = &data_.leaves[l * data_.leaf_stride()];
       f.centre.assign(p, p + m);
       f.inv_half.assign(p + m, p + 2 * m);
-      f.coefficients.assign(p + 2 * m, p + 2 * m + data_.basis.size());
-      affine_global_coefficients(f, m, &global_[l * (m + 1)]);
+      f.coefficients.assign(p + 2 * m, p + data_.leaf_stride());
+      for (std::size_t t = 0; t < t_; ++t) affine_global_coefficients(f, m, &global_[l * block_stride_ + t * (m + 1)], t);
     }
   }
   if (m <= 4) build_wide_nodes();
+  degree2_ = !affine_ && data_.basis.size() <= 64;
+  for (const auto& row : data_.basis.exponents()) {
+    std::vector<std::int8_t> factors;
+    for (std::size_t i = 0; i < m; ++i)
+      for (std::uint8_t p = 0; p < row[i]; ++p) factors.push_back(static_cast<std::int8_t>(i));
+    degree2_ = degree2_ && factors.size() <= 2;
+    factors.resize(2, -1);
+    first_.push_back(factors[0]);
+    second_.push_back(factors[1]);
+  }
+}
+
+double CompiledApproximation::evaluate_degree2(int leaf, const double* x) const {
+  const std::size_t m = m_, K = data_.basis.size();
+  const double* p = &data_.leaves[static_cast<std::size_t>(leaf) * data_.leaf_stride()];
+  double u[32], phi[64];
+  for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - p[i]) * p[m + i];
+  for (std::size_t k = 0; k < K; ++k) {
+    // Basis::evaluate: v = 1, then v *= u_i for each factor (1 * u_i is u_i exactly).
+    const double a = first_[k] < 0 ? 1.0 : u[first_[k]];
+    phi[k] = second_[k] < 0 ? a : a * u[second_[k]];
+  }
+  double v = 0;
+  for (std::size_t t = 0; t < t_; ++t) {  // the order of LeafFunction::evaluate
+    double g = 0;
+    for (std::size_t k = 0; k < K; ++k) g += p[2 * m + t * K + k] * phi[k];
+    v = t == 0 ? g : std::min(v, g);
+  }
+  return v;
 }
 
 void CompiledApproximation::check_structure(const std::string& where) const {
@@ -109,7 +142,11 @@ double CompiledApproximation::evaluate_general(int leaf, const double* x) const 
   for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - p[i]) * p[m + i];
   data_.basis.evaluate(u, phi);
   double v = 0;
-  for (std::size_t k = 0; k < K; ++k) v += p[2 * m + k] * phi[k];
+  for (std::size_t t = 0; t < t_; ++t) {  // the order of LeafFunction::evaluate
+    double g = 0;
+    for (std::size_t k = 0; k < K; ++k) g += p[2 * m + t * K + k] * phi[k];
+    v = t == 0 ? g : std::min(v, g);
+  }
   return v;
 }
 
@@ -128,6 +165,7 @@ CompiledApproximation compile(const Approximator& a, Provenance provenance) {
   const std::size_t m = a.box().dimension();
   data.box = a.box();
   data.basis = a.basis();
+  data.components = a.components();
   provenance.seed = a.parameters().seed;
   provenance.variant = to_string(a.parameters().variant);
   provenance.samples_per_visit = a.parameters().samples_per_visit;
@@ -147,7 +185,7 @@ CompiledApproximation compile(const Approximator& a, Provenance provenance) {
     FlatNode flat;
     if (n.is_leaf()) {
       flat.dim = -1;
-      flat.child = static_cast<std::int32_t>(data.leaves.size() / (2 * m + data.basis.size()));
+      flat.child = static_cast<std::int32_t>(data.leaves.size() / data.leaf_stride());
       const LeafFunction& f = n.function;
       data.leaves.insert(data.leaves.end(), f.centre.begin(), f.centre.end());
       data.leaves.insert(data.leaves.end(), f.inv_half.begin(), f.inv_half.end());

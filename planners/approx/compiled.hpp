@@ -9,6 +9,7 @@
 // one 2^m-way node (a quadtree or octree node, as §3.3.3 suggests for 2 and 3 dimensions).
 // In up to 4 dimensions queries descend these wide nodes: m independent comparisons and one
 // load per m levels. A binary leaf above the bottom of a wide node fills all its slots.
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,12 +41,14 @@ struct ApproximationData {
   Box box;
   Basis basis = Basis::affine(1);
   Provenance provenance;
+  std::size_t components = 1;  // T: coefficient blocks per leaf, the value is their minimum
   std::vector<FlatNode> nodes;
-  // Per leaf: centre (m), inv_half (m), coefficients (basis size), the LeafFunction's fields.
+  // Per leaf: centre (m), inv_half (m), T blocks of coefficients (basis size), the
+  // LeafFunction's fields.
   std::vector<double> leaves;
   std::vector<double> sample_points, sample_values;  // the training samples (for render)
 
-  std::size_t leaf_stride() const { return 2 * box.dimension() + basis.size(); }
+  std::size_t leaf_stride() const { return 2 * box.dimension() + components * basis.size(); }
   std::size_t leaf_count() const { return leaves.size() / leaf_stride(); }
   std::size_t sample_count() const { return sample_values.size(); }
 };
@@ -78,11 +81,39 @@ class CompiledApproximation {
 
   double evaluate(const double* x) const {
     const int leaf = leaf_of(x);
-    if (affine_) return affine_value(&global_[static_cast<std::size_t>(leaf) * (m_ + 1)], x, m_);
-    return evaluate_general(leaf, x);
+    if (!affine_) return degree2_ ? evaluate_degree2(leaf, x) : evaluate_general(leaf, x);
+    const double* c = &global_[static_cast<std::size_t>(leaf) * block_stride_];
+    switch (t_) {
+      case 1: return affine_value(c, x, m_);
+      case 4:  // the four terms of f_sigma (feasibility --target terms), in its 4 dimensions
+        return m_ == 4 ? min_affine_fixed<4, 4>(c, x) : min_affine<4>(c, x);
+      default: {
+        double v = affine_value(c, x, m_);
+        for (std::size_t t = 1; t < t_; ++t) v = std::min(v, affine_value(c + t * (m_ + 1), x, m_));
+        return v;
+      }
+    }
   }
 
  private:
+  template <std::size_t T>
+  double min_affine(const double* c, const double* x) const {  // the order of LeafFunction::evaluate
+    double v = affine_value(c, x, m_);
+    for (std::size_t t = 1; t < T; ++t) v = std::min(v, affine_value(c + t * (m_ + 1), x, m_));
+    return v;
+  }
+  // The same sums in the same order with the dimension known at compile time (unrolled).
+  template <std::size_t M, std::size_t T>
+  static double min_affine_fixed(const double* c, const double* x) {
+    double v = 0;
+    for (std::size_t t = 0; t < T; ++t) {
+      const double* b = c + t * (M + 1);
+      double g = b[M];
+      for (std::size_t j = 0; j < M; ++j) g += b[j] * x[j];
+      v = t == 0 ? g : std::min(v, g);
+    }
+    return v;
+  }
   template <int M>
   int wide_leaf(const double* x) const {
     const double* splits = wide_splits_.data();
@@ -99,10 +130,17 @@ class CompiledApproximation {
   void check_structure(const std::string& where) const;
   void build_wide_nodes();
   double evaluate_general(int leaf, const double* x) const;
+  // Bases of monomials of degree <= 2 (the quadratic one): each monomial is 1, u_i or u_i u_j,
+  // read from two index arrays instead of the exponent loops; the same products and sums in
+  // the same order as Basis::evaluate and LeafFunction::evaluate, hence the same value.
+  double evaluate_degree2(int leaf, const double* x) const;
+  bool degree2_ = false;
+  std::vector<std::int8_t> first_, second_;  // per monomial: u index or -1 (for 1), second or -1
   ApproximationData data_;
   std::size_t m_;
   bool affine_;
-  std::vector<double> global_;  // affine: m+1 global coefficients per leaf
+  std::size_t t_ = 1, block_stride_ = 0;  // components; T * (m+1)
+  std::vector<double> global_;  // affine: T blocks of m+1 global coefficients per leaf
   bool wide_ = false;
   std::vector<double> wide_splits_;           // m per wide node
   std::vector<std::int32_t> wide_children_;   // 2^m per wide node: wide node index, or ~leaf

@@ -1,5 +1,7 @@
 #include "planners/approx/format.hpp"
 
+#include <cstring>
+
 #include "support/binary.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
@@ -15,7 +17,8 @@ std::string serialise(const CompiledApproximation& approximation) {
   const ApproximationData& d = approximation.data();
   const std::size_t m = d.box.dimension();
   Writer w;
-  w.begin_sealed(kFileMagic, kFormatVersion);
+  const bool components = d.components > 1;
+  w.begin_sealed(kFileMagic, components ? kFormatVersionComponents : kFormatVersion);
   w.put<std::uint32_t>(static_cast<std::uint32_t>(m));
   for (std::size_t i = 0; i < m; ++i) {
     w.put(d.box.lo[i]);
@@ -24,6 +27,7 @@ std::string serialise(const CompiledApproximation& approximation) {
   w.put<std::uint32_t>(static_cast<std::uint32_t>(d.basis.size()));
   for (const auto& row : d.basis.exponents())
     for (auto e : row) w.put<std::uint8_t>(e);
+  if (components) w.put<std::uint32_t>(static_cast<std::uint32_t>(d.components));
   const Provenance& p = d.provenance;
   w.put<std::uint64_t>(p.seed);
   w.put_string(p.function);
@@ -46,7 +50,13 @@ std::string serialise(const CompiledApproximation& approximation) {
 }
 
 CompiledApproximation deserialise(std::string_view bytes, const std::string& where) {
-  Reader r(support::open_sealed(bytes, kFileMagic, kFormatVersion, where, "approximation file"), where);
+  // The version decides the layout; open_sealed checks it (and reports any other) with the rest.
+  std::uint32_t version = kFormatVersion;
+  if (bytes.size() >= 12 && bytes.substr(0, 8) == std::string_view(kFileMagic, 8)) {
+    std::memcpy(&version, bytes.data() + 8, 4);
+    if (version != kFormatVersionComponents) version = kFormatVersion;
+  }
+  Reader r(support::open_sealed(bytes, kFileMagic, version, where, "approximation file"), where);
   ApproximationData d;
   const auto m = r.get<std::uint32_t>("dimension");
   if (m < 1 || m > 32) r.fail("dimension " + std::to_string(m) + " outside 1..32");
@@ -63,6 +73,11 @@ CompiledApproximation deserialise(std::string_view bytes, const std::string& whe
     d.basis = Basis(m, std::move(exps));
   } catch (const InputError& e) {
     r.fail(e.what());
+  }
+  if (version == kFormatVersionComponents) {
+    const auto T = r.get<std::uint32_t>("components");
+    if (T < 2 || T > 64) r.fail("components " + std::to_string(T) + " outside 2..64");
+    d.components = T;
   }
   Provenance& p = d.provenance;
   p.seed = r.get<std::uint64_t>("seed");

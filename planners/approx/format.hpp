@@ -12,6 +12,9 @@ namespace footlab::planners::approx {
 
 inline constexpr char kFileMagic[8] = {'F', 'O', 'O', 'T', 'A', 'P', 'X', '\n'};
 inline constexpr std::uint32_t kFormatVersion = 1;
+// Version 2 adds T (u32, after the exponents): leaves of T coefficient blocks whose minimum is
+// the value. Written only when T > 1, so that T = 1 files are those of version 1; both read.
+inline constexpr std::uint32_t kFormatVersionComponents = 2;
 
 std::string serialise(const CompiledApproximation& approximation);
 // InputError(where, one line) for a foreign, truncated, corrupted or malformed file.

@@ -1,8 +1,10 @@
 #include "planners/approx/leaf_function.hpp"
 
+#include <algorithm>
+
 namespace footlab::planners::approx {
 
-LeafFunction LeafFunction::frame_of(const Box& box, const Basis& basis) {
+LeafFunction LeafFunction::frame_of(const Box& box, const Basis& basis, std::size_t components) {
   LeafFunction f;
   const std::size_t m = box.dimension();
   f.centre.resize(m);
@@ -11,26 +13,27 @@ LeafFunction LeafFunction::frame_of(const Box& box, const Basis& basis) {
     f.centre[i] = box.centre(i);
     f.inv_half[i] = 2.0 / box.width(i);
   }
-  f.coefficients.assign(basis.size(), 0.0);
+  f.coefficients.assign(basis.size() * components, 0.0);
   return f;
 }
 
-LeafFunction LeafFunction::constant(const Box& frame, const Basis& basis, double value) {
-  LeafFunction f = frame_of(frame, basis);
-  f.coefficients[basis.constant_index()] = value;
+LeafFunction LeafFunction::constant(const Box& frame, const Basis& basis, double value, std::size_t components) {
+  LeafFunction f = frame_of(frame, basis, components);
+  for (std::size_t t = 0; t < components; ++t) f.coefficients[t * basis.size() + basis.constant_index()] = value;
   return f;
 }
 
 bool LeafFunction::is_constant(const Basis& basis) const {
   for (std::size_t k = 0; k < coefficients.size(); ++k)
-    if (k != basis.constant_index() && coefficients[k] != 0) return false;
+    if (k % basis.size() != basis.constant_index() && coefficients[k] != 0) return false;
   return true;
 }
 
-void affine_global_coefficients(const LeafFunction& leaf, std::size_t m, double* out) {
-  double constant = leaf.coefficients[0];
+void affine_global_coefficients(const LeafFunction& leaf, std::size_t m, double* out, std::size_t block) {
+  const double* a = &leaf.coefficients[block * (m + 1)];
+  double constant = a[0];
   for (std::size_t j = 0; j < m; ++j) {
-    out[j] = leaf.coefficients[j + 1] * leaf.inv_half[j];
+    out[j] = a[j + 1] * leaf.inv_half[j];
     constant -= out[j] * leaf.centre[j];
   }
   out[m] = constant;
@@ -38,16 +41,26 @@ void affine_global_coefficients(const LeafFunction& leaf, std::size_t m, double*
 
 double LeafFunction::evaluate(const Basis& basis, const double* x) const {
   const std::size_t m = basis.dimension();
+  const std::size_t T = components(basis), K = basis.size();
   if (basis.is_affine()) {
     double c[64];
-    affine_global_coefficients(*this, m, c);
-    return affine_value(c, x, m);
+    double v = 0;
+    for (std::size_t t = 0; t < T; ++t) {
+      affine_global_coefficients(*this, m, c, t);
+      const double g = affine_value(c, x, m);
+      v = t == 0 ? g : std::min(v, g);
+    }
+    return v;
   }
-  std::vector<double> u(m), phi(basis.size());
+  std::vector<double> u(m), phi(K);
   for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - centre[i]) * inv_half[i];
   basis.evaluate(u.data(), phi.data());
   double v = 0;
-  for (std::size_t k = 0; k < phi.size(); ++k) v += coefficients[k] * phi[k];
+  for (std::size_t t = 0; t < T; ++t) {
+    double g = 0;
+    for (std::size_t k = 0; k < K; ++k) g += coefficients[t * K + k] * phi[k];
+    v = t == 0 ? g : std::min(v, g);
+  }
   return v;
 }
 

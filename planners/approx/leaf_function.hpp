@@ -3,6 +3,10 @@
 // monomials in the local coordinates u = (x - centre) * inv_half of the box it was fitted on.
 // An empty box created by a split keeps its parent's function ("we don't modify f|B",
 // §3.3.4), hence the frame is stored with the coefficients.
+//
+// When C is the minimum of T components (Approximator::set_component_function), a leaf holds T
+// blocks of coefficients, one fit per component, and its value is their minimum: the kinks of
+// the min are then exact instead of smoothed by one affine fit. T = 1 is the thesis's case.
 #include <vector>
 
 #include "planners/approx/basis.hpp"
@@ -11,18 +15,22 @@
 namespace footlab::planners::approx {
 
 struct LeafFunction {
-  std::vector<double> centre, inv_half, coefficients;
+  std::vector<double> centre, inv_half, coefficients;  // coefficients: T blocks of basis.size()
 
-  static LeafFunction constant(const Box& frame, const Basis& basis, double value);
-  static LeafFunction frame_of(const Box& box, const Basis& basis);  // zero coefficients
+  // Every block the constant `value` (so the minimum is `value`).
+  static LeafFunction constant(const Box& frame, const Basis& basis, double value, std::size_t components = 1);
+  static LeafFunction frame_of(const Box& box, const Basis& basis, std::size_t components = 1);  // zeros
+  std::size_t components(const Basis& basis) const { return coefficients.size() / basis.size(); }
   bool is_constant(const Basis& basis) const;
-  // f|B(x). For the affine basis this is exactly (bit for bit) what the compiled evaluator
-  // computes, so sign checks made while building hold for the compiled approximation.
+  // f|B(x): the minimum over the blocks. For the affine basis this is exactly (bit for bit)
+  // what the compiled evaluator computes, so sign checks made while building hold for the
+  // compiled approximation.
   double evaluate(const Basis& basis, const double* x) const;
 };
 
-// Affine leaf in global coordinates: out[j] (j < m) multiplies x_j, out[m] is the constant.
-void affine_global_coefficients(const LeafFunction& leaf, std::size_t m, double* out);
+// Block `block` of an affine leaf in global coordinates: out[j] (j < m) multiplies x_j, out[m]
+// is the constant.
+void affine_global_coefficients(const LeafFunction& leaf, std::size_t m, double* out, std::size_t block = 0);
 inline double affine_value(const double* c, const double* x, std::size_t m) {
   double v = c[m];
   for (std::size_t j = 0; j < m; ++j) v += c[j] * x[j];

@@ -24,6 +24,17 @@ std::optional<LeafFunction> fit_local(const Basis& basis, const Box& box,
                                       const std::vector<const double*>& points,
                                       const std::vector<double>& values, double margin_factor);
 
+// The fit of C = min_k c_k, component by component (T = components.size() / points.size(),
+// components[i * T + k] = c_k(s_i), values[i] = C(s_i)): block k is the QP (3.7) of c_k with
+// the constraints that make the minimum have C's sign on every sample: g_k(s_i) >= eps_k for
+// every k where C(s_i) > 0, and g_k(s_i) <= -eps_k only for the k that is the minimum at s_i
+// (the first one on ties) where C(s_i) <= 0; eps_k = margin_factor * max_i |c_k(s_i)|. The T
+// problems are independent. Nothing when one is infeasible or the minimum fails the sign check.
+std::optional<LeafFunction> fit_local_components(const Basis& basis, const Box& box,
+                                                 const std::vector<const double*>& points,
+                                                 const std::vector<double>& components,
+                                                 const std::vector<double>& values, double margin_factor);
+
 // True when f has the sign of C on every sample: f > 0 where C > 0, f < 0 where C <= 0.
 bool signs_correct(const Basis& basis, const LeafFunction& f, const std::vector<const double*>& points,
                    const std::vector<double>& values);

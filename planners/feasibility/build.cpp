@@ -23,50 +23,69 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
   approx::validate(p, "build parameters");
   const approx::Box box = parameter_box();
   const std::size_t m = box.dimension();
+  // V values per sample: C itself, or its kTermCount components (BuildTarget::terms).
+  const std::size_t V = o.target == BuildTarget::terms ? kTermCount : 1;
+  const auto values_at = [&](const double* x, double* out) {
+    const wpg::Feasibility f = evaluator.evaluate(step_of(x));
+    if (V == 1)
+      out[0] = target_value(o.target, f, evaluator.margins());
+    else
+      target_components(f, evaluator.margins(), out);
+  };
   const auto value = [&](const double* x) {
     return target_value(o.target, evaluator.evaluate(step_of(x)), evaluator.margins());
   };
-  approx::Approximator a(box, value, approx::Basis::affine(m), p);
+  const approx::Basis basis = approx::Basis::named(o.basis, m, "--basis");
+  approx::Approximator a(box, value, basis, p);
   const support::Replicas replicas = o.replicas.share ? o.replicas : support::local_replicas(o.jobs);
   std::unique_ptr<EvaluationJournal> journal;
   if (!o.journal.empty() && replicas.root) {
-    const support::Json parameters = {{"box", approx::format_box(box)}, {"seed", o.seed}, {"N", o.samples_per_visit},
+    support::Json parameters = {{"box", approx::format_box(box)}, {"seed", o.seed}, {"N", o.samples_per_visit},
                                       {"N_max", o.max_samples_per_fit}, {"function", function_name(o.target)},
                                       {"robot", evaluator.robot().source}};
-    journal = std::make_unique<EvaluationJournal>(o.journal, m, parameters.dump());
+    // The basis changes the points asked for; named only when not the default, so that the
+    // journals of affine builds keep their parameters line.
+    if (!basis.is_affine()) parameters["basis"] = basis.name();
+    journal = std::make_unique<EvaluationJournal>(o.journal, m, parameters.dump(), V);
   }
   BuildStats r;
-  // A value travels as its 8 bytes (every copy runs on the same kind of machine), so that every
-  // copy holds the same doubles. The root replays what its journal holds, which is a prefix of
-  // the visit, and tells the other copies; the rest is shared, and every value of the visit
-  // ends up on every copy.
-  constexpr std::size_t kBytes = sizeof(double);
-  const auto encode = [](double v) { return std::string(reinterpret_cast<const char*>(&v), kBytes); };
-  const auto decode = [](const char* bytes) {
-    double v = 0;
-    std::memcpy(&v, bytes, kBytes);
-    return v;
-  };
-  a.set_batch_function([&](const double* xs, std::size_t count, double* out) {
+  // The V values of a sample travel as their 8 V bytes (every copy runs on the same kind of
+  // machine), so that every copy holds the same doubles. The root replays what its journal
+  // holds, which is a prefix of the visit, and tells the other copies; the rest is shared, and
+  // every value of the visit ends up on every copy.
+  const std::size_t bytes_per_sample = V * sizeof(double);
+  const auto encode = [&](const double* v) { return std::string(reinterpret_cast<const char*>(v), bytes_per_sample); };
+  const auto batch = [&](const double* xs, std::size_t count, double* out) {
     std::string replayed;
-    for (double v = 0; journal && replayed.size() < count * kBytes && journal->replay(xs + replayed.size() / kBytes * m, v);)
-      replayed += encode(v);
+    std::vector<double> v(V);
+    for (; journal && replayed.size() < count * bytes_per_sample &&
+           journal->replay(xs + replayed.size() / bytes_per_sample * m, v.data());)
+      replayed += encode(v.data());
     replayed = replicas.from_root(replayed);
-    const std::size_t done = replayed.size() / kBytes;
-    for (std::size_t k = 0; k < done; ++k) out[k] = decode(replayed.data() + k * kBytes);
+    const std::size_t done = replayed.size() / bytes_per_sample;
+    std::memcpy(out, replayed.data(), done * bytes_per_sample);
     r.replayed += done;
     std::vector<std::size_t> todo;
     for (std::size_t k = done; k < count; ++k) todo.push_back(k);
-    replicas.share("feasibility build: f_sigma", todo, [&](std::size_t k) { return encode(value(xs + k * m)); },
+    replicas.share("feasibility build: f_sigma", todo,
+                   [&](std::size_t k) {
+                     std::vector<double> w(V);
+                     values_at(xs + k * m, w.data());
+                     return encode(w.data());
+                   },
                    [&](std::size_t k, const std::string& bytes) {
-                     ensure(bytes.size() == kBytes, "feasibility build: a value is not 8 bytes");
-                     out[k] = decode(bytes.data());
+                     ensure(bytes.size() == bytes_per_sample, "feasibility build: a sample's values are not 8 V bytes");
+                     std::memcpy(out + k * V, bytes.data(), bytes_per_sample);
                    });
     for (std::size_t k : todo) {
       ++r.evaluated;
-      if (journal) journal->append(xs + k * m, out[k]);
+      if (journal) journal->append(xs + k * m, out + k * V);
     }
-  });
+  };
+  if (V == 1)
+    a.set_batch_function(batch);
+  else
+    a.set_component_function(V, batch);
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
   {

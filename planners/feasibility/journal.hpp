@@ -5,8 +5,10 @@
 // logged values are replayed and only the rest is computed.
 //
 // File: the line "footlab-feasibility-journal 1", one line of JSON (the build's parameters, which
-// a resume must match), then records of m + 1 little-endian doubles (the point, the value),
-// each flushed as soon as it is computed; a torn record at the end (a kill mid-write) is dropped.
+// a resume must match), then records of m + V little-endian doubles (the point, its V values:
+// V = 1, the value of C, or the components of C for BuildTarget::terms, which the parameters
+// name), each flushed as soon as it is computed; a torn record at the end (a kill mid-write)
+// is dropped.
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -17,21 +19,24 @@ namespace footlab::planners::feasibility {
 class EvaluationJournal {
  public:
   // Opens or creates the journal; InputError if it exists with other parameters or is not one.
-  EvaluationJournal(const std::filesystem::path& path, std::size_t dimension, const std::string& parameters);
+  EvaluationJournal(const std::filesystem::path& path, std::size_t dimension, const std::string& parameters,
+                    std::size_t values_per_record = 1);
   ~EvaluationJournal();
   EvaluationJournal(const EvaluationJournal&) = delete;
   EvaluationJournal& operator=(const EvaluationJournal&) = delete;
 
-  std::size_t logged() const { return values_.size(); }    // records in the file
-  std::size_t replayed() const { return cursor_; }         // records handed back so far
-  // The next logged value if a record is left (InputError naming the record if its point
-  // differs from x: the file was edited or the code changed), else false.
-  bool replay(const double* x, double& value);
-  void append(const double* x, double value);
+  std::size_t logged() const { return values_.size() / v_; }  // records in the file
+  std::size_t replayed() const { return cursor_; }            // records handed back so far
+  // The next logged values (V of them) if a record is left (InputError naming the record if
+  // its point differs from x: the file was edited or the code changed), else false.
+  bool replay(const double* x, double* values);
+  bool replay(const double* x, double& value) { return replay(x, &value); }  // V = 1
+  void append(const double* x, const double* values);
+  void append(const double* x, double value) { append(x, &value); }  // V = 1
 
  private:
   std::filesystem::path path_;
-  std::size_t m_;
+  std::size_t m_, v_;
   std::vector<double> points_, values_;
   std::size_t cursor_ = 0;
   std::FILE* file_ = nullptr;

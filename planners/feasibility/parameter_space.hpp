@@ -30,12 +30,20 @@ inline double sign_of(double f_sigma) { return f_sigma > 0 ? 1.0 : -1.0; }
 // margin beyond the limit) makes the negative side as wide, so C lies in [-1, 1]. With C
 // continuous, the affine fit of a frontier leaf follows its slope and puts the zero where C
 // crosses it, instead of fitting a step; and co(B) (3.4) favours the leaves where |C| is small.
-enum class BuildTarget { margin, sign };
+// `terms`: the same C, learnt term by term (Approximator::set_component_function): the four
+//   components c_k = term_k / sigma_k clamped to [-1, 1] (all -1 where the IK fails) are fitted
+//   separately in each mixed leaf and a query answers their minimum, so the kinks of the min
+//   (where the active term of (3.3) changes) are exact instead of smoothed by one affine fit.
+//   min_k c_k is the margin's C (the clamp at 1 changes nothing: the ZD component is <= 1).
+enum class BuildTarget { margin, sign, terms };
+inline constexpr std::size_t kTermCount = 4;  // SC, JL, ZD, VZ of (3.3)
 std::string to_string(BuildTarget t);
 // The function a build learns, as its journal and FEAS.bin's provenance name it.
 std::string function_name(BuildTarget t);
 BuildTarget parse_target(const std::string& text, const std::string& where);
-// C for the target: positive iff f_sigma > 0, finite, in [-1, 1].
+// C for the target: positive iff f_sigma > 0, finite, in [-1, 1] (terms: min of the components).
 double target_value(BuildTarget t, const wpg::Feasibility& f, const wpg::Margins& margins);
+// The kTermCount components of BuildTarget::terms, in the order SC, JL, ZD, VZ.
+void target_components(const wpg::Feasibility& f, const wpg::Margins& margins, double* out);
 
 }  // namespace footlab::planners::feasibility

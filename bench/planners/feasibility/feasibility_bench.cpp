@@ -5,8 +5,14 @@
 
 #include <time.h>
 
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+
 #include "planners/approx/accuracy.hpp"
 #include "planners/approx/approximator.hpp"
+#include "planners/approx/format.hpp"
 #include "planners/feasibility/build.hpp"
 #include "planners/feasibility/parameter_space.hpp"
 #include "planners/feasibility/steer.hpp"
@@ -35,15 +41,8 @@ void BM_FSigmaIsolatedStep(benchmark::State& state) {
 }
 BENCHMARK(BM_FSigmaIsolatedStep)->Unit(benchmark::kMicrosecond);
 
-// The approximation of a 5,000-sample build (the query's cost depends on the tree's depth, which
-// grows slowly with the samples: see feasibility-speedup for the full-scale one).
-void BM_FeasibilityQuery(benchmark::State& state) {
-  feasibility::BuildOptions o;
-  o.samples = 5000;
-  o.jobs = 2;
-  o.progress = false;
-  static const feasibility::BuildResult b = feasibility::build_approximation(E(), o);
-  const approx::CompiledApproximation& f = b.approximation;
+// The query of an approximation beside f_sigma: CPU ns per query, f_sigma's, their ratio.
+void measure_query(benchmark::State& state, const approx::CompiledApproximation& f) {
   std::size_t i = 0;
   for (auto _ : state) benchmark::DoNotOptimize(f.evaluate(&points()[4 * (i++ & 4095)]));
   std::size_t k = 0;
@@ -55,8 +54,48 @@ void BM_FeasibilityQuery(benchmark::State& state) {
   state.counters["f_sigma_ns"] = f_sigma;
   state.counters["ratio"] = f_sigma / query;
   state.counters["depth"] = static_cast<double>(f.depth());
+  state.counters["leaves"] = static_cast<double>(f.data().leaf_count());
 }
-BENCHMARK(BM_FeasibilityQuery)->Unit(benchmark::kNanosecond);
+
+// The approximation of a 5,000-sample build of each target (the query's cost depends on the
+// tree's depth, which grows slowly with the samples: see feasibility-speedup for the full-scale
+// one): 0 margin (one affine fit a leaf), 1 terms (four, the min at query time), 2 sign.
+void BM_FeasibilityQuery(benchmark::State& state) {
+  static const feasibility::BuildTarget targets[] = {feasibility::BuildTarget::margin, feasibility::BuildTarget::terms,
+                                                     feasibility::BuildTarget::sign};
+  static std::unique_ptr<feasibility::BuildResult> built[3];
+  const auto t = static_cast<std::size_t>(state.range(0));
+  if (!built[t]) {
+    feasibility::BuildOptions o;
+    o.samples = 5000;
+    o.jobs = 2;
+    o.progress = false;
+    o.target = targets[t];
+    built[t] = std::make_unique<feasibility::BuildResult>(feasibility::build_approximation(E(), o));
+  }
+  state.SetLabel(feasibility::to_string(targets[t]));
+  measure_query(state, built[t]->approximation);
+}
+BENCHMARK(BM_FeasibilityQuery)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kNanosecond);
+
+// The approximations named by FOOTLAB_BENCH_FEAS (FEAS.bin paths separated by ':'), e.g. the
+// full-scale builds of two targets, side by side: BM_FeasibilityQueryFile/<path>.
+const int kQueryFiles = [] {
+  const char* list = std::getenv("FOOTLAB_BENCH_FEAS");
+  for (std::string rest = list ? list : ""; !rest.empty();) {
+    const std::size_t colon = rest.find(':');
+    const std::string path = rest.substr(0, colon);
+    rest = colon == std::string::npos ? "" : rest.substr(colon + 1);
+    if (path.empty()) continue;
+    benchmark::RegisterBenchmark(("BM_FeasibilityQueryFile/" + path).c_str(), [path](benchmark::State& state) {
+      static std::map<std::string, std::unique_ptr<approx::CompiledApproximation>> loaded;
+      auto& f = loaded[path];
+      if (!f) f = std::make_unique<approx::CompiledApproximation>(approx::load(path));
+      measure_query(state, *f);
+    })->Unit(benchmark::kNanosecond);
+  }
+  return 0;
+}();
 
 // A narrow stance (0.165 m) with the left foot turned in by 20-39.5 degrees from the start
 // posture: the feet interpenetrate, every step infeasible by f_sigma.

@@ -99,24 +99,81 @@ TEST(Build, TheMarginIsDimensionlessBoundedAndHasTheSignOfFSigma) {
 TEST(Build, ResumesFromATornJournal) {
   const fs::path journal = scratch("resume.journal");
   fs::remove(journal);
-  const BuildResult whole = build_approximation(E(), options(300, 2, journal));
+  BuildOptions margin = options(300, 2, journal);
+  margin.target = BuildTarget::margin;  // one value a record
+  const BuildResult whole = build_approximation(E(), margin);
   EXPECT_EQ(whole.stats.evaluated, 300u);
   // A kill mid-write: half the records and a torn one.
   const std::uintmax_t size = fs::file_size(journal), record = 5 * sizeof(double);
   const std::uintmax_t header = size - 300 * record;
   fs::resize_file(journal, header + 140 * record + 13);
-  const BuildResult resumed = build_approximation(E(), options(300, 1, journal));
+  margin.jobs = 1;
+  const BuildResult resumed = build_approximation(E(), margin);
   EXPECT_EQ(resumed.stats.replayed, 140u);
   EXPECT_EQ(resumed.stats.evaluated, 160u);
   EXPECT_EQ(approx::serialise(resumed.approximation), approx::serialise(whole.approximation));
   EXPECT_EQ(fs::file_size(journal), size);
   // Another seed, or the other target, does not reuse it.
-  BuildOptions other = options(300, 1, journal);
+  BuildOptions other = margin;
   other.seed = 8;
   EXPECT_THROW(build_approximation(E(), other), footlab::InputError);
-  other = options(300, 1, journal);
+  other = margin;
   other.target = BuildTarget::sign;
   EXPECT_THROW(build_approximation(E(), other), footlab::InputError);
+}
+
+TEST(Build, TheTermsTargetLearnsTheMarginTermByTerm) {
+  BuildOptions o = options(300, 1);
+  o.target = BuildTarget::terms;
+  const BuildResult one = build_approximation(E(), o);
+  o.jobs = 2;
+  const BuildResult two = build_approximation(E(), o);
+  const std::string bytes = approx::serialise(one.approximation);
+  EXPECT_EQ(bytes, approx::serialise(two.approximation));  // whatever the thread count
+  const approx::CompiledApproximation& c = one.approximation;
+  EXPECT_EQ(c.data().components, kTermCount);
+  const approx::CompiledApproximation back = approx::deserialise(bytes, "FEAS.bin");
+  const auto& pts = c.data().sample_points;
+  const auto& vals = c.data().sample_values;
+  std::size_t mixed = 0;
+  for (std::size_t k = 0; k < vals.size(); ++k) {
+    const wpg::Feasibility f = E().evaluate(step_of(&pts[4 * k]));
+    // The value is the margin's C, min of the clamped components, with f_sigma's sign ...
+    EXPECT_EQ(vals[k], target_value(BuildTarget::margin, f, E().margins()));
+    EXPECT_EQ(vals[k], target_value(BuildTarget::terms, f, E().margins()));
+    double parts[kTermCount];
+    target_components(f, E().margins(), parts);
+    for (double p : parts) EXPECT_TRUE(p >= -1 && p <= 1);
+    mixed += (parts[0] > 0) != (parts[2] > 0);
+    // ... and the approximation has it on every sample, read back from the file as well.
+    EXPECT_EQ(c.evaluate(&pts[4 * k]) > 0, f.f_sigma > 0);
+    EXPECT_EQ(back.evaluate(&pts[4 * k]), c.evaluate(&pts[4 * k]));
+  }
+  EXPECT_GT(mixed, 0u);  // the terms do not agree: the components carry more than C
+  EXPECT_EQ(parse_target("terms", "t"), BuildTarget::terms);
+}
+
+TEST(Build, TheTermsTargetResumesFromATornJournal) {
+  const fs::path journal = scratch("resume-terms.journal");
+  fs::remove(journal);
+  BuildOptions o = options(300, 2, journal);
+  o.target = BuildTarget::terms;
+  const BuildResult whole = build_approximation(E(), o);
+  // Records of the point and its four components.
+  const std::uintmax_t size = fs::file_size(journal), record = (4 + kTermCount) * sizeof(double);
+  const std::uintmax_t header = size - 300 * record;
+  fs::resize_file(journal, header + 100 * record + 21);
+  o.jobs = 1;
+  const BuildResult resumed = build_approximation(E(), o);
+  EXPECT_EQ(resumed.stats.replayed, 100u);
+  EXPECT_EQ(resumed.stats.evaluated, 200u);
+  EXPECT_EQ(approx::serialise(resumed.approximation), approx::serialise(whole.approximation));
+  EXPECT_EQ(fs::file_size(journal), size);
+  o.target = BuildTarget::margin;  // the margin's journal holds one value a record: not this one
+  EXPECT_THROW(build_approximation(E(), o), footlab::InputError);
+  o.target = BuildTarget::terms;
+  o.basis = "quadratic";  // the basis changes the points asked for
+  EXPECT_THROW(build_approximation(E(), o), footlab::InputError);
 }
 
 TEST(Region, SymmetricConvexAndPositiveOnRandomPairs) {

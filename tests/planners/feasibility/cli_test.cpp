@@ -66,6 +66,7 @@ TEST(Cli, BuildWritesTheApproxFormatAndResumes) {
   const support::Json doc = support::Json::parse(again.out);
   EXPECT_EQ(doc["replayed"].get<int>(), 200);
   EXPECT_EQ(doc["samples"].get<int>(), 250);
+  EXPECT_EQ(approx::load(bin).data().components, 1u);  // the margin: one fit a leaf (version 1)
   // approx eval reads the file.
   support::write_file_atomic(pts, "0 0.2 0 0.2\n0.1 0.25 -0.1 0.2\n");
   const auto eval = testing::run_cli("approx eval " + bin.string() + " --points " + pts.string());
@@ -79,6 +80,20 @@ TEST(Cli, BuildWritesTheApproxFormatAndResumes) {
   EXPECT_EQ(support::Json::parse(sign.out)["target"].get<std::string>(), "sign(f_sigma)");
   const approx::CompiledApproximation signs = approx::load(bin);
   for (double v : signs.data().sample_values) EXPECT_TRUE(v == 1.0 || v == -1.0) << v;
+  // --target terms learns f_sigma's four terms separately, --basis names the local fits: a
+  // file of 4 components (version 2) in the quadratic basis, which approx eval reads like the
+  // others; a wrong basis is bad input.
+  const auto quadratic =
+      testing::run_cli("feasibility build --samples 100 --target terms --basis quadratic --no-journal --json -o " + bin.string());
+  ASSERT_EQ(quadratic.exit_code, 0) << quadratic.err;
+  EXPECT_EQ(approx::load(bin).data().components, 4u);
+  EXPECT_EQ(approx::load(bin).data().basis.name(), "quadratic");
+  const auto eval2 = testing::run_cli("approx eval " + bin.string() + " --points " + pts.string());
+  ASSERT_EQ(eval2.exit_code, 0) << eval2.err;
+  EXPECT_EQ(std::count(eval2.out.begin(), eval2.out.end(), '\n'), 2);
+  const auto basis = testing::run_cli("feasibility build --samples 100 --basis cubic -o " + bin.string());
+  EXPECT_TRUE(testing::is_one_line_input_error(basis)) << basis.err;
+  EXPECT_NE(basis.err.find("--basis"), std::string::npos);
   const auto target = testing::run_cli("feasibility build --samples 100 --target step -o " + bin.string());
   EXPECT_TRUE(testing::is_one_line_input_error(target)) << target.err;
   EXPECT_NE(target.err.find("--target"), std::string::npos);

@@ -1,0 +1,167 @@
+// C = min_k c_k learnt component by component (Approximator::set_component_function): the
+// samples' signs, exact kinks for affine components, the file of version 2 and its round trip.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "planners/approx/accuracy.hpp"
+#include "planners/approx/approximator.hpp"
+#include "planners/approx/compiled.hpp"
+#include "planners/approx/format.hpp"
+#include "support/binary.hpp"
+#include "support/error.hpp"
+
+using namespace footlab::planners::approx;
+
+namespace {
+
+// Two affine components whose minimum has a kink along x = y + 0.3 that crosses the zero level.
+void two_planes(const double* x, double* out) {
+  out[0] = x[0] - 0.1;
+  out[1] = 0.4 - x[1] - 0.5 * x[0];
+}
+
+Approximator component_approximator(std::size_t samples, std::uint64_t seed = 5) {
+  Parameters p;
+  p.seed = seed;
+  Approximator a(Box{{-1, -1}, {1, 1}}, [](const double*) { return 0.0; }, Basis::affine(2), p);
+  a.set_component_function(2, [](const double* xs, std::size_t count, double* out) {
+    for (std::size_t s = 0; s < count; ++s) two_planes(xs + 2 * s, out + 2 * s);
+  });
+  a.run_until(samples);
+  return a;
+}
+
+double truth(const double* x) {
+  double c[2];
+  two_planes(x, c);
+  return std::min(c[0], c[1]);
+}
+
+}  // namespace
+
+TEST(Components, EveryLeafHasTheSignOfTheMinimumOnItsSamples) {
+  const Approximator a = component_approximator(3000);
+  const CompiledApproximation c = compile(a, Provenance{"min of two planes"});
+  EXPECT_EQ(c.data().components, 2u);
+  ASSERT_EQ(a.sample_components().size(), 2 * a.sample_count());
+  for (std::size_t i = 0; i < a.sample_count(); ++i) {
+    const double* x = a.sample(i);
+    EXPECT_EQ(a.sample_value(i), std::min(a.sample_components()[2 * i], a.sample_components()[2 * i + 1]));
+    EXPECT_EQ(a.sample_value(i), truth(x));
+    ASSERT_EQ(c.evaluate(x) > 0, a.sample_value(i) > 0) << i;
+    ASSERT_EQ(c.evaluate(x), a.evaluate(x)) << i;  // the tree's arithmetic is the compiled one
+  }
+}
+
+TEST(Components, AffineComponentsAreFittedExactlySoTheKinkIsExact) {
+  const Approximator a = component_approximator(3000);
+  // In a fitted (mixed) leaf the least-squares fit of an affine component is the component
+  // itself when it meets the constraints (every sample at least eps from zero), so the leaf is
+  // min(c_0, c_1) on the whole leaf, kink included; one affine fit of the minimum cannot be (it
+  // is concave, not affine).
+  std::size_t fitted = 0, kinked = 0, exact = 0, kinked_exact = 0;
+  const std::vector<double> pts = uniform_points(a.box(), 20000, 9);
+  for (std::size_t i = 0; i < 20000; ++i) {
+    const double* x = &pts[2 * i];
+    const Node& n = a.nodes()[a.locate(x)];
+    if (n.kind != LeafKind::frontier || n.samples.empty()) continue;
+    ++fitted;
+    double c[2];
+    two_planes(x, c);
+    const bool kink = (c[0] < c[1]) != (n.box.centre(0) - 0.1 < 0.4 - n.box.centre(1) - 0.5 * n.box.centre(0));
+    const bool same = std::abs(a.evaluate(x) - truth(x)) < 1e-6;
+    kinked += kink, exact += same, kinked_exact += kink && same;
+  }
+  EXPECT_GT(fitted, 100u);
+  EXPECT_GT(kinked, 0u);  // some fitted leaves hold the kink
+  EXPECT_GT(exact, fitted * 9 / 10);
+  EXPECT_GT(kinked_exact, kinked * 9 / 10);
+  // One affine fit of the minimum (T = 1, the same samples' function) misses it in such leaves.
+  Parameters p;
+  p.seed = 5;
+  Approximator single(a.box(), truth, Basis::affine(2), p);
+  single.run_until(3000);
+  double worst = 0;
+  for (std::size_t i = 0; i < 20000; ++i) {
+    const double* x = &pts[2 * i];
+    const Node& n = single.nodes()[single.locate(x)];
+    if (n.kind != LeafKind::frontier || n.samples.empty()) continue;
+    double c[2];
+    two_planes(x, c);
+    if ((c[0] < c[1]) != (n.box.centre(0) - 0.1 < 0.4 - n.box.centre(1) - 0.5 * n.box.centre(0)))
+      worst = std::max(worst, std::abs(single.evaluate(x) - truth(x)));
+  }
+  EXPECT_GT(worst, 1e-3);
+}
+
+TEST(Components, TheFileIsVersionTwoAndReadsBack) {
+  const CompiledApproximation c = compile(component_approximator(1500), Provenance{"min of two planes"});
+  const std::string bytes = serialise(c);
+  std::uint32_t version = 0;
+  std::memcpy(&version, bytes.data() + 8, 4);
+  EXPECT_EQ(version, kFormatVersionComponents);
+  const CompiledApproximation back = deserialise(bytes, "c.bin");
+  EXPECT_EQ(back.data().components, 2u);
+  EXPECT_EQ(serialise(back), bytes);
+  const std::vector<double> pts = uniform_points(c.data().box, 5000, 3);
+  for (std::size_t i = 0; i < 5000; ++i) ASSERT_EQ(back.evaluate(&pts[2 * i]), c.evaluate(&pts[2 * i]));
+  // A T = 1 approximation is written as version 1, as before.
+  Approximator plain(Box{{-1, -1}, {1, 1}}, truth, Basis::affine(2), Parameters{});
+  plain.run_until(200);
+  const std::string v1 = serialise(compile(plain, Provenance{"plain"}));
+  std::memcpy(&version, v1.data() + 8, 4);
+  EXPECT_EQ(version, kFormatVersion);
+  // A version-2 file claiming one component (resealed, so only the field is wrong): rejected, named.
+  std::string patched = bytes;
+  const std::size_t at = 8 + 4 + 8 + 4 + 2 * 2 * 8 + 4 + 3 * 2;  // after m, the box, K and its exponents
+  std::uint32_t t = 0;
+  std::memcpy(&t, patched.data() + at, 4);
+  ASSERT_EQ(t, 2u);
+  t = 1;
+  std::memcpy(patched.data() + at, &t, 4);
+  const std::uint64_t sum = footlab::support::fnv1a64(std::string_view(patched).substr(0, patched.size() - 8));
+  std::memcpy(patched.data() + patched.size() - 8, &sum, 8);
+  try {
+    deserialise(patched, "c.bin");
+    ADD_FAILURE() << "a file of one component in version 2 was read";
+  } catch (const footlab::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("components 1 outside 2..64"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Components, TheCompiledQuadraticLeavesAreTheTreesBitForBit) {
+  // The compiled evaluator's path for degree-2 bases against LeafFunction::evaluate, with one
+  // component and with two.
+  for (bool two : {false, true}) {
+    Parameters p;
+    p.seed = 3;
+    Approximator a(Box{{-1, -1}, {1, 1}}, truth, Basis::quadratic(2), p);
+    if (two)
+      a.set_component_function(2, [](const double* xs, std::size_t count, double* out) {
+        for (std::size_t s = 0; s < count; ++s) two_planes(xs + 2 * s, out + 2 * s);
+      });
+    a.run_until(2000);
+    const CompiledApproximation c = compile(a, Provenance{"quadratic"});
+    const std::vector<double> pts = uniform_points(a.box(), 5000, 4);
+    std::size_t curved = 0;
+    for (std::size_t i = 0; i < 5000; ++i) {
+      ASSERT_EQ(c.evaluate(&pts[2 * i]), a.evaluate(&pts[2 * i])) << i;
+      curved += !a.nodes()[a.locate(&pts[2 * i])].function.is_constant(a.basis());
+    }
+    for (std::size_t i = 0; i < a.sample_count(); ++i) {
+      ASSERT_EQ(c.evaluate(a.sample(i)), a.evaluate(a.sample(i)));
+      ASSERT_EQ(c.evaluate(a.sample(i)) > 0, a.sample_value(i) > 0);
+    }
+    EXPECT_GT(curved, 100u);
+  }
+}
+
+TEST(Components, OnlyBeforeTheFirstIterationAndAtLeastTwo) {
+  Approximator a(Box{{-1, -1}, {1, 1}}, truth, Basis::affine(2), Parameters{});
+  EXPECT_THROW(a.set_component_function(1, [](const double*, std::size_t, double*) {}), footlab::InputError);
+  a.run_until(10);
+  EXPECT_ANY_THROW(a.set_component_function(2, [](const double*, std::size_t, double*) {}));
+}
