@@ -124,56 +124,50 @@ std::optional<LegAngles> leg_ik(const Robot& robot, Side side, const Pose& waist
 // With R_w^T R_f = Rz(psi), psi = yaw_f - yaw_w, the hip rotation of leg_ik is Rz(psi) Rx(-q5)
 // Ry(-phi), phi = q3 + q4: its column 1 is (-sin psi cos q5, cos psi cos q5, -sin q5) and its row
 // 2 is (cos q5 sin phi, -sin q5, cos q5 cos phi), and cos q5 > 0 (r_z > 0). So q0 = psi,
-// q1 = -q5, q2 = -phi. Computed in blocks, stage by stage over arrays: the stage of the three
-// atan2 has no calls and no branches, so that the compiler vectorises it across poses.
+// q1 = -q5, q2 = -phi. Computed field by field in blocks, stage by stage: the stage of the three
+// atan2 has no calls and no branches, so that the compiler vectorises it across poses; the
+// rare wrap of q0 and q2 (std::remainder, a call) is a separate loop after it.
 namespace {
 
-[[gnu::always_inline]] inline void flat_leg_ik_blocks(const Robot& robot, Side side, std::span<const YawPose> waists,
-                                                      std::span<const YawPose> feet,
-                                                      std::span<std::optional<LegAngles>> out) {
+constexpr std::size_t kBlock = 64;
+
+[[gnu::always_inline]] inline void flat_leg_ik_fields(const Robot& robot, Side side, const YawPoseFields& w,
+                                                      const YawPoseFields& f, std::size_t n,
+                                                      const LegAngleFields& out) {
   const LegGeometry& L = robot.legs;
   const double a = L.thigh_length, b = L.shin_length, d_y = lateral_sign(side) * L.hip_offset_y;
-  constexpr std::size_t kBlock = 64;
-  std::array<double, kBlock> rx, ry, rz, cos_knee, knee, pitch, roll;
-  for (std::size_t begin = 0; begin < out.size(); begin += kBlock) {
-    const std::size_t m = std::min(kBlock, out.size() - begin);
-    const YawPose *w = waists.data() + begin, *f = feet.data() + begin;
+  std::array<double, kBlock> rx, ry, rz, cos_knee, knee, pitch, roll, psi, phi;
+  for (std::size_t begin = 0; begin < n; begin += kBlock) {
+    const std::size_t m = std::min(kBlock, n - begin);
     for (std::size_t i = 0; i < m; ++i) {
+      const std::size_t j = begin + i;
       // hip - ankle in the world: hip = p_w + Rz(yaw_w) (0, +-d_y, -d_z), ankle = p_f + (0, 0, h_a).
-      const double dx = w[i].p.x() - w[i].sin_yaw * d_y - f[i].p.x();
-      const double dy = w[i].p.y() + w[i].cos_yaw * d_y - f[i].p.y();
-      rx[i] = f[i].cos_yaw * dx + f[i].sin_yaw * dy;
-      ry[i] = f[i].cos_yaw * dy - f[i].sin_yaw * dx;
-      rz[i] = w[i].p.z() - L.hip_offset_z - f[i].p.z() - L.ankle_height;
+      const double dx = w.x[j] - w.sin_yaw[j] * d_y - f.x[j];
+      const double dy = w.y[j] + w.cos_yaw[j] * d_y - f.y[j];
+      rx[i] = f.cos_yaw[j] * dx + f.sin_yaw[j] * dy;
+      ry[i] = f.cos_yaw[j] * dy - f.sin_yaw[j] * dx;
+      rz[i] = w.z[j] - L.hip_offset_z - f.z[j] - L.ankle_height;
+      psi[i] = f.yaw[j] - w.yaw[j];
     }
     for (std::size_t i = 0; i < m; ++i) {
       const KneeAndAnkle k = knee_and_ankle(a, b, rx[i], ry[i], rz[i]);
       cos_knee[i] = k.cos_knee, knee[i] = k.knee, pitch[i] = k.ankle_pitch, roll[i] = k.ankle_roll;
+      phi[i] = -(k.knee + k.ankle_pitch);
     }
-    for (std::size_t i = 0; i < m; ++i) {
-      if (!reachable(cos_knee[i], rz[i])) {
-        out[begin + i].reset();
-        continue;
-      }
-      out[begin + i] = LegAngles{wrap_angle(f[i].yaw - w[i].yaw), -roll[i], wrap_angle(-(knee[i] + pitch[i])),
-                                 knee[i], pitch[i], roll[i]};
-    }
+    for (std::size_t i = 0; i < m; ++i) psi[i] = wrap_angle(psi[i]), phi[i] = wrap_angle(phi[i]);
+    // One loop per output field (the outputs may not alias the locals, so each vectorises).
+    auto put = [&](double* to, const std::array<double, kBlock>& from) { std::copy_n(from.data(), m, to + begin); };
+    for (std::size_t i = 0; i < m; ++i) out.q[1][begin + i] = -roll[i];
+    put(out.q[0], psi), put(out.q[2], phi), put(out.q[3], knee), put(out.q[4], pitch), put(out.q[5], roll);
+    for (std::size_t i = 0; i < m; ++i) out.reachable[begin + i] = reachable(cos_knee[i], rz[i]);
   }
 }
 
-// In blocks too: the yaws gathered, their polynomial_sincos vectorised, cos and sin put back.
-[[gnu::always_inline]] inline void cos_sin_blocks(std::span<YawPose> poses) {
-  constexpr std::size_t kBlock = 64;
-  std::array<double, kBlock> yaw, c, s;
-  for (std::size_t begin = 0; begin < poses.size(); begin += kBlock) {
-    const std::size_t m = std::min(kBlock, poses.size() - begin);
-    YawPose* p = poses.data() + begin;
-    for (std::size_t i = 0; i < m; ++i) yaw[i] = p[i].yaw;
-    for (std::size_t i = 0; i < m; ++i) {
-      const SinCos sc = polynomial_sincos(yaw[i]);
-      c[i] = sc.cos, s[i] = sc.sin;
-    }
-    for (std::size_t i = 0; i < m; ++i) p[i].cos_yaw = c[i], p[i].sin_yaw = s[i];
+// In blocks too: polynomial_sincos vectorised across the yaws.
+[[gnu::always_inline]] inline void cos_sin_fields(const double* yaw, std::size_t n, double* c, double* s) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const SinCos sc = polynomial_sincos(yaw[i]);
+    c[i] = sc.cos, s[i] = sc.sin;
   }
 }
 
@@ -181,40 +175,83 @@ namespace {
 // for AVX2 (4 poses) and for AVX-512F (8 poses), chosen at run time. The same operations in the
 // same order (no FMA: kinematics.cpp is compiled with -ffp-contract=off), hence the same bits
 // (tests/planners/robot/kinematics_test.cpp runs the best one against the baseline).
-void flat_leg_ik_baseline(const Robot& robot, Side side, std::span<const YawPose> waists,
-                          std::span<const YawPose> feet, std::span<std::optional<LegAngles>> out) {
-  flat_leg_ik_blocks(robot, side, waists, feet, out);
+void flat_leg_ik_baseline(const Robot& robot, Side side, const YawPoseFields& w, const YawPoseFields& f,
+                          std::size_t n, const LegAngleFields& out) {
+  flat_leg_ik_fields(robot, side, w, f, n, out);
 }
-[[gnu::target("avx2")]] void flat_leg_ik_avx2(const Robot& robot, Side side, std::span<const YawPose> waists,
-                                               std::span<const YawPose> feet, std::span<std::optional<LegAngles>> out) {
-  flat_leg_ik_blocks(robot, side, waists, feet, out);
+[[gnu::target("avx2")]] void flat_leg_ik_avx2(const Robot& robot, Side side, const YawPoseFields& w,
+                                               const YawPoseFields& f, std::size_t n, const LegAngleFields& out) {
+  flat_leg_ik_fields(robot, side, w, f, n, out);
 }
-[[gnu::target("avx512f")]] void flat_leg_ik_avx512(const Robot& robot, Side side, std::span<const YawPose> waists,
-                                                     std::span<const YawPose> feet,
-                                                     std::span<std::optional<LegAngles>> out) {
-  flat_leg_ik_blocks(robot, side, waists, feet, out);
+[[gnu::target("avx512f")]] void flat_leg_ik_avx512(const Robot& robot, Side side, const YawPoseFields& w,
+                                                     const YawPoseFields& f, std::size_t n, const LegAngleFields& out) {
+  flat_leg_ik_fields(robot, side, w, f, n, out);
 }
-void cos_sin_baseline(std::span<YawPose> poses) { cos_sin_blocks(poses); }
-[[gnu::target("avx2")]] void cos_sin_avx2(std::span<YawPose> poses) { cos_sin_blocks(poses); }
-[[gnu::target("avx512f")]] void cos_sin_avx512(std::span<YawPose> poses) { cos_sin_blocks(poses); }
+void cos_sin_baseline(const double* yaw, std::size_t n, double* c, double* s) { cos_sin_fields(yaw, n, c, s); }
+[[gnu::target("avx2")]] void cos_sin_avx2(const double* yaw, std::size_t n, double* c, double* s) {
+  cos_sin_fields(yaw, n, c, s);
+}
+[[gnu::target("avx512f")]] void cos_sin_avx512(const double* yaw, std::size_t n, double* c, double* s) {
+  cos_sin_fields(yaw, n, c, s);
+}
+
+// A block of poses field by field, gathered from YawPoses.
+struct PoseBlock {
+  std::array<double, kBlock> x, y, z, yaw, c, s;
+  YawPoseFields gather(const YawPose* p, std::size_t m) {
+    for (std::size_t i = 0; i < m; ++i) {
+      x[i] = p[i].p.x(), y[i] = p[i].p.y(), z[i] = p[i].p.z();
+      yaw[i] = p[i].yaw, c[i] = p[i].cos_yaw, s[i] = p[i].sin_yaw;
+    }
+    return {x.data(), y.data(), z.data(), yaw.data(), c.data(), s.data()};
+  }
+};
 
 }  // namespace
 
+void cos_sin(const double* yaw, std::size_t n, double* c, double* s, Isa isa) {
+  if (isa == Isa::best && has_avx512()) cos_sin_avx512(yaw, n, c, s);
+  else if (isa == Isa::best && has_avx2()) cos_sin_avx2(yaw, n, c, s);
+  else cos_sin_baseline(yaw, n, c, s);
+}
+
 void set_cos_sin(std::span<YawPose> poses, Isa isa) {
-  if (isa == Isa::best && has_avx512()) cos_sin_avx512(poses);
-  else if (isa == Isa::best && has_avx2()) cos_sin_avx2(poses);
-  else cos_sin_baseline(poses);
+  std::array<double, kBlock> yaw, c, s;
+  for (std::size_t begin = 0; begin < poses.size(); begin += kBlock) {
+    const std::size_t m = std::min(kBlock, poses.size() - begin);
+    YawPose* p = poses.data() + begin;
+    for (std::size_t i = 0; i < m; ++i) yaw[i] = p[i].yaw;
+    cos_sin(yaw.data(), m, c.data(), s.data(), isa);
+    for (std::size_t i = 0; i < m; ++i) p[i].cos_yaw = c[i], p[i].sin_yaw = s[i];
+  }
 }
 
 bool has_avx2() { return __builtin_cpu_supports("avx2"); }
 bool has_avx512() { return __builtin_cpu_supports("avx512f"); }
 
+void flat_leg_ik(const Robot& robot, Side side, const YawPoseFields& waists, const YawPoseFields& feet, std::size_t n,
+                 const LegAngleFields& out, Isa isa) {
+  if (isa == Isa::best && has_avx512()) flat_leg_ik_avx512(robot, side, waists, feet, n, out);
+  else if (isa == Isa::best && has_avx2()) flat_leg_ik_avx2(robot, side, waists, feet, n, out);
+  else flat_leg_ik_baseline(robot, side, waists, feet, n, out);
+}
+
 void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
                  std::span<std::optional<LegAngles>> out, Isa isa) {
   if (waists.size() != out.size() || feet.size() != out.size()) throw InternalError("flat_leg_ik: sizes differ");
-  if (isa == Isa::best && has_avx512()) flat_leg_ik_avx512(robot, side, waists, feet, out);
-  else if (isa == Isa::best && has_avx2()) flat_leg_ik_avx2(robot, side, waists, feet, out);
-  else flat_leg_ik_baseline(robot, side, waists, feet, out);
+  PoseBlock w, f;
+  std::array<std::array<double, kBlock>, kLegJoints> q;
+  std::array<bool, kBlock> ok;
+  LegAngleFields angles{{}, ok.data()};
+  for (int j = 0; j < kLegJoints; ++j) angles.q[j] = q[j].data();
+  for (std::size_t begin = 0; begin < out.size(); begin += kBlock) {
+    const std::size_t m = std::min(kBlock, out.size() - begin);
+    flat_leg_ik(robot, side, w.gather(waists.data() + begin, m), f.gather(feet.data() + begin, m), m, angles, isa);
+    for (std::size_t i = 0; i < m; ++i) {
+      if (ok[i]) out[begin + i] = LegAngles{q[0][i], q[1][i], q[2][i], q[3][i], q[4][i], q[5][i]};
+      else out[begin + i].reset();
+    }
+  }
 }
 
 std::optional<LegAngles> flat_leg_ik(const Robot& robot, Side side, const YawPose& waist, const YawPose& foot) {

@@ -63,11 +63,25 @@ std::optional<LegAngles> flat_leg_ik(const Robot& robot, Side side, const YawPos
 enum class Isa { best, baseline };
 void flat_leg_ik(const Robot& robot, Side side, std::span<const YawPose> waists, std::span<const YawPose> feet,
                  std::span<std::optional<LegAngles>> out, Isa isa = Isa::best);
+// The same with poses and angles stored field by field (the form the vectorised code works in,
+// which the overload above gathers into and scatters from): pose i is (x[i], y[i], z[i]) with
+// yaw[i], cos_yaw[i], sin_yaw[i]; joint j of leg i is q[j][i], and reachable[i] says whether
+// leg i has a solution (its angles are then those of flat_leg_ik; otherwise meaningless).
+struct YawPoseFields {
+  const double *x, *y, *z, *yaw, *cos_yaw, *sin_yaw;
+};
+struct LegAngleFields {
+  std::array<double*, kLegJoints> q;
+  bool* reachable;
+};
+void flat_leg_ik(const Robot& robot, Side side, const YawPoseFields& waists, const YawPoseFields& feet,
+                 std::size_t n, const LegAngleFields& out, Isa isa = Isa::best);
 bool has_avx2();  // does the CPU have AVX2 (Isa::best then uses it)?
 bool has_avx512();  // AVX-512F (Isa::best then uses it, 8 poses per instruction: the same bits)
 // cos_yaw and sin_yaw of every pose from its yaw (polynomial_sincos, as YawPose::at), vectorised
-// across poses like flat_leg_ik.
+// across poses like flat_leg_ik; and the same for yaws in an array.
 void set_cos_sin(std::span<YawPose> poses, Isa isa = Isa::best);
+void cos_sin(const double* yaw, std::size_t n, double* cos_yaw, double* sin_yaw, Isa isa = Isa::best);
 
 // Baseline for the benchmark: Newton-Raphson on FK with a finite-difference Jacobian, from
 // `start`; nullopt when it does not converge to `tolerance` within `max_iterations`.

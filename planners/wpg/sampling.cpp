@@ -1,6 +1,6 @@
 #include "planners/wpg/sampling.hpp"
 
-#include <array>
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -17,87 +17,64 @@ robot::Pose foot_pose(const State& s, Side side) {
 }
 
 namespace {
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
-// cos and sin of a yaw of every sample, computed once per run of equal yaws (bit for bit: the
-// same polynomial_sincos, vectorised across the runs): run[i] holds sample i's.
-struct YawRuns {
-  std::vector<robot::YawPose> pose;  // yaw, cos_yaw, sin_yaw of each run
-  std::vector<std::uint32_t> run;
+constexpr int K = StateBlock::kSize;
+
+// Both legs' joint angles at the samples of one block, field by field: q[side][j][i], and
+// whether leg `side` of sample i has a solution.
+struct LegBlock {
+  alignas(64) double q[2][robot::kLegJoints][K];
+  bool reachable[2][K];
 };
-void yaw_runs(const StateColumns& s, int f, YawRuns& r) {
-  r.run.resize(s.n);
-  r.pose.clear();
-  for (std::size_t i = 0; i < s.n; ++i) {
-    const double yaw = s.value(i, f);
-    if (r.pose.empty() || !same_bits(yaw, r.pose.back().yaw)) r.pose.emplace_back().yaw = yaw;
-    r.run[i] = static_cast<std::uint32_t>(r.pose.size() - 1);
-  }
-  robot::set_cos_sin(r.pose);
+
+// Whether field f of the m samples of `s` is the same at all of them, bit for bit.
+bool constant_field(const StateBlock& s, int f, int m) {
+  const std::uint64_t first = std::bit_cast<std::uint64_t>(s.f[f][0]);
+  std::uint64_t differ = 0;
+  for (int i = 1; i < m; ++i) differ |= std::bit_cast<std::uint64_t>(s.f[f][i]) ^ first;
+  return differ == 0;
 }
 
-// The IK of one leg at every sample of `s`: sample i takes legs[solved[i]].
-struct LegSolutions {
-  std::vector<std::optional<robot::LegAngles>> legs;
-  std::vector<std::uint32_t> solved;
-};
-
-// The buffers of one sampling (columns, IK inputs).
-struct Scratch {
-  std::vector<double> times;
-  StateColumns states;
-  YawRuns waist_yaw, foot_yaw;
-  std::vector<robot::YawPose> waists, feet;
-  std::array<LegSolutions, 2> legs;
-};
-
-// Into buffers.legs.
-const std::array<LegSolutions, 2>& solve_ik(const robot::Robot& robot, const StateColumns& s, Scratch& buffers) {
-  // Per leg, the IK runs only on the samples whose input (waist x, y, yaw; that foot's pose)
-  // differs from the previous sample's, bit for bit (a leg stands still while only the other
-  // foot swings, and both while the CoM rests between two ZMP shifts): the IK is a function of
-  // its input, so a repeated input repeats its angles bit for bit. Over those samples: the
-  // waist and foot poses, then the IK of all of them at once, vectorised across poses. The
-  // waist height is the robot's constant.
-  const std::size_t n = s.n;
-  const YawRuns& waist_yaw = buffers.waist_yaw;
-  yaw_runs(s, field::waist_yaw, buffers.waist_yaw);
-  std::vector<robot::YawPose>&waists = buffers.waists, &feet = buffers.feet;
-  std::array<LegSolutions, 2>& out = buffers.legs;
+// The IK of both legs at the m samples of `s` (robot::flat_leg_ik, vectorised across the block):
+// the waist at the CoM, at the robot's constant waist height, with the waist yaw; each foot
+// flat at its pose; the cosines and sines of the three yaws by robot::cos_sin. A leg whose input
+// (waist x, y, yaw; that foot's pose) is the same at every sample of the block (it stands still
+// while the other foot swings, and both do while the CoM rests between two ZMP shifts) is solved
+// at the first sample only: the IK is a function of its input, so the others repeat its angles
+// bit for bit.
+void solve_block(const robot::Robot& robot, const StateBlock& s, int m, LegBlock& out) {
+  alignas(64) double z[K], c[3][K], sn[3][K];
+  std::fill(z, z + m, robot.gait.waist_height);
+  robot::cos_sin(s.f[field::waist_yaw], m, c[2], sn[2]);
+  const robot::YawPoseFields waist{s.f[field::com_x], s.f[field::com_y], z, s.f[field::waist_yaw], c[2], sn[2]};
+  const bool still_waist = constant_field(s, field::com_x, m) && constant_field(s, field::com_y, m) &&
+                           constant_field(s, field::waist_yaw, m);
   for (Side side : {Side::right, Side::left}) {
-    const int foot = field::foot + 4 * static_cast<int>(side);
-    const YawRuns& foot_yaw = buffers.foot_yaw;
-    yaw_runs(s, foot + 3, buffers.foot_yaw);
-    LegSolutions& leg = out[static_cast<int>(side)];
-    leg.solved.resize(n);
-    waists.clear(), feet.clear();
-    constexpr std::size_t K = StateColumns::K;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double *x = s.sample(i), *p = i == 0 ? x : s.sample(i - 1);
-      auto same_field = [&](int f) { return same_bits(x[f * K], p[f * K]); };
-      const bool same = i > 0 && same_field(field::com_x) && same_field(field::com_y) && same_field(field::waist_yaw) &&
-                        same_field(foot) && same_field(foot + 1) && same_field(foot + 2) && same_field(foot + 3);
-      if (!same) {
-        robot::YawPose& w = waists.emplace_back(waist_yaw.pose[waist_yaw.run[i]]);
-        robot::YawPose& f = feet.emplace_back(foot_yaw.pose[foot_yaw.run[i]]);
-        w.p = {x[field::com_x * K], x[field::com_y * K], robot.gait.waist_height};
-        f.p = {x[foot * K], x[(foot + 1) * K], x[(foot + 2) * K]};
-      }
-      leg.solved[i] = static_cast<std::uint32_t>(waists.size() - 1);
+    const int l = static_cast<int>(side), foot = field::foot + 4 * l;
+    const bool still = still_waist && constant_field(s, foot, m) && constant_field(s, foot + 1, m) &&
+                       constant_field(s, foot + 2, m) && constant_field(s, foot + 3, m);
+    const int solved = still ? 1 : m;
+    robot::cos_sin(s.f[foot + 3], solved, c[l], sn[l]);
+    const robot::YawPoseFields pose{s.f[foot], s.f[foot + 1], s.f[foot + 2], s.f[foot + 3], c[l], sn[l]};
+    robot::LegAngleFields angles{{}, out.reachable[l]};
+    for (int j = 0; j < robot::kLegJoints; ++j) angles.q[j] = out.q[l][j];
+    robot::flat_leg_ik(robot, side, waist, pose, static_cast<std::size_t>(solved), angles);
+    if (!still) continue;
+    for (int j = 0; j < robot::kLegJoints; ++j) std::fill(out.q[l][j] + 1, out.q[l][j] + m, out.q[l][j][0]);
+    std::fill(out.reachable[l] + 1, out.reachable[l] + m, out.reachable[l][0]);
+  }
+}
+
+// The joint angles of sample i of the block (`reachable` cleared, and that leg's angles left as
+// they are, if a leg has no solution).
+void set_angles(const LegBlock& legs, int i, Sample& out) {
+  for (Side side : {Side::right, Side::left}) {
+    const int l = static_cast<int>(side);
+    if (!legs.reachable[l][i]) {
+      out.reachable = false;
+      continue;
     }
-    leg.legs.resize(waists.size());
-    robot::flat_leg_ik(robot, side, waists, feet, leg.legs);
-  }
-  return out;
-}
-
-// The joint angles of sample i from both legs' solutions (`reachable` cleared if one has none).
-void set_angles(const std::array<LegSolutions, 2>& legs, std::size_t i, Sample& out) {
-  for (Side side : {Side::right, Side::left}) {
-    const LegSolutions& leg = legs[static_cast<int>(side)];
-    const std::optional<robot::LegAngles>& q = leg.legs[leg.solved[i]];
-    if (q) robot::set_leg_angles(out.q, side, *q);
-    else out.reachable = false;
+    for (int j = 0; j < robot::kLegJoints; ++j) out.q[robot::joint_index(side, j)] = legs.q[l][j][i];
   }
 }
 
@@ -109,35 +86,46 @@ std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, doubl
   const std::size_t n = static_cast<std::size_t>(std::floor((t_end - t_begin) / dt + 1e-9));
   // t_begin + i dt for i = 0..n, and t_end unless the last of them is already there.
   const double last = t_begin + static_cast<double>(n) * dt;
-  Scratch buffers;
-  std::vector<double>& times = buffers.times;
-  times.resize(t_end - last < 1e-9 * dt ? n + 1 : n + 2);
-  for (std::size_t i = 0; i < times.size(); ++i) times[i] = i <= n ? t_begin + static_cast<double>(i) * dt : t_end;
-  // The time functions of all samples at once, field by field (Sequence::at over the times),
-  // then the IK of both legs over them; each Sample is written once.
-  StateColumns& states = buffers.states;
-  seq.at(times, states);
-  const std::array<LegSolutions, 2>& legs = solve_ik(robot, states, buffers);
-  // Copies of one default Sample (a Sample built in place is zeroed by `rep stos`, slow to start).
-  std::vector<Sample> out(times.size(), Sample{});
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i].t = times[i];
-    states.get(i, out[i].state);
-    set_angles(legs, i, out[i]);
+  const std::size_t count = t_end - last < 1e-9 * dt ? n + 1 : n + 2;
+  // Block by block of K samples, so that the working set stays in the first-level cache: the
+  // time functions field by field (Sequence::at_each), the IK of both legs over the block, then
+  // each Sample of the block written once (a copy of one default Sample, then its fields).
+  std::vector<Sample> out;
+  out.reserve(count);
+  const Sample blank{};
+  StateBlock states;
+  LegBlock legs;
+  double t[K];
+  for (std::size_t begin = 0; begin < count; begin += K) {
+    const int m = static_cast<int>(std::min<std::size_t>(K, count - begin));
+    for (int i = 0; i < m; ++i) {
+      const std::size_t k = begin + static_cast<std::size_t>(i);
+      t[i] = k <= n ? t_begin + static_cast<double>(k) * dt : t_end;
+    }
+    seq.at_each(t, m, states);
+    solve_block(robot, states, m, legs);
+    for (int i = 0; i < m; ++i) {
+      Sample& s = out.emplace_back(blank);
+      s.t = t[i];
+      states.get(i, s.state);
+      set_angles(legs, i, s);
+    }
   }
   return out;
 }
 
 void solve_ik(const robot::Robot& robot, std::vector<Sample>& out) {
-  Scratch buffers;
-  StateColumns& states = buffers.states;
-  states.resize(out.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const StateFields x = to_fields(out[i].state);
-    for (int f = 0; f < field::count; ++f) states.sample(i)[f * StateColumns::K] = x[f];
+  StateBlock states;
+  LegBlock legs;
+  for (std::size_t begin = 0; begin < out.size(); begin += K) {
+    const int m = static_cast<int>(std::min<std::size_t>(K, out.size() - begin));
+    for (int i = 0; i < m; ++i) {
+      const StateFields x = to_fields(out[begin + i].state);
+      for (int f = 0; f < field::count; ++f) states.f[f][i] = x[f];
+    }
+    solve_block(robot, states, m, legs);
+    for (int i = 0; i < m; ++i) set_angles(legs, i, out[begin + i]);
   }
-  const std::array<LegSolutions, 2>& legs = solve_ik(robot, states, buffers);
-  for (std::size_t i = 0; i < out.size(); ++i) set_angles(legs, i, out[i]);
 }
 
 }  // namespace footlab::planners::wpg

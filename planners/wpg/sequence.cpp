@@ -67,56 +67,52 @@ void Sequence::at(double t, State& s, State& scratch) const {
   }
 }
 
-[[gnu::target_clones("avx2", "default")]] void Sequence::at(std::span<const double> times, StateColumns& out) const {
+[[gnu::target_clones("avx2", "default")]] void Sequence::at_each(const double* t, int m, StateBlock& out) const {
   // As at(t) for each time: s = base_[first] and, in order, for each half-step k running at t,
   // s += f_k(local) - f_k(0), or s += f_k(T) - f_k(0) once it has ended; here field by field
-  // over a block of samples, half-step by half-step in the same order.
+  // over the block, half-step by half-step in the same order.
   constexpr int K = StateBlock::kSize;
-  out.resize(times.size());
+  if (m > K) throw InternalError("Sequence::at_each: too many samples");
+  if (m <= 0) return;
   StateBlock block;
   double local[K];
   std::size_t first[K];
   std::size_t f = 0;  // the first running half-step: nondecreasing in t
-  for (std::size_t begin = 0; begin < times.size(); begin += K) {
-    const int m = static_cast<int>(std::min<std::size_t>(K, times.size() - begin));
-    const double* t = times.data() + begin;
-    const std::size_t b = begin / K;
-    for (int i = 0; i < m; ++i) {
-      if (begin + i > 0 && !(t[i] >= times[begin + i - 1])) throw InternalError("Sequence::at: times must be nondecreasing");
-      while (f + 1 < steps_.size() && t[i] > starts_[f] + steps_[f].duration()) ++f;
-      first[i] = f;
-    }
-    // s = base_[first], run by run of equal first.
-    for (int i0 = 0; i0 < m;) {
-      int i1 = i0;
-      while (i1 < m && first[i1] == first[i0]) ++i1;
-      const StateFields& base = base_fields_[first[i0]];
-      for (int c = 0; c < field::count; ++c) std::fill(out.block(b, c) + i0, out.block(b, c) + i1, base[c]);
-      i0 = i1;
-    }
-    // Half-step k runs at the samples with first <= k (a prefix) and starts_[k] <= t (a suffix).
-    for (std::size_t k = first[0]; k < steps_.size() && starts_[k] <= t[m - 1]; ++k) {
-      int lo = 0, hi = m;
-      while (lo < m && starts_[k] > t[lo]) ++lo;
-      while (hi > lo && first[hi - 1] > k) --hi;
-      const double T = steps_[k].duration();
-      int ended = lo;  // local >= T from `ended` on (local is nondecreasing)
-      for (int i = lo; i < hi; ++i) local[i] = std::min(t[i] - starts_[k], T);
-      while (ended < hi && local[ended] < T) ++ended;
-      if (ended > lo) {
-        steps_[k].at_each(local + lo, ended - lo, block);
-        const StateFields& initial = initial_fields_[k];
-        for (int c = 0; c < field::count; ++c) {
-          double* o = out.block(b, c);
-          const double* v = block.f[c];
-          for (int i = lo; i < ended; ++i) o[i] += v[i - lo] - initial[c];
-        }
-      }
-      const StateFields& difference = final_difference_[k];
+  for (int i = 0; i < m; ++i) {
+    if (i > 0 && !(t[i] >= t[i - 1])) throw InternalError("Sequence::at_each: times must be nondecreasing");
+    while (f + 1 < steps_.size() && t[i] > starts_[f] + steps_[f].duration()) ++f;
+    first[i] = f;
+  }
+  // s = base_[first], run by run of equal first.
+  for (int i0 = 0; i0 < m;) {
+    int i1 = i0;
+    while (i1 < m && first[i1] == first[i0]) ++i1;
+    const StateFields& base = base_fields_[first[i0]];
+    for (int c = 0; c < field::count; ++c) std::fill(out.f[c] + i0, out.f[c] + i1, base[c]);
+    i0 = i1;
+  }
+  // Half-step k runs at the samples with first <= k (a prefix) and starts_[k] <= t (a suffix).
+  for (std::size_t k = first[0]; k < steps_.size() && starts_[k] <= t[m - 1]; ++k) {
+    int lo = 0, hi = m;
+    while (lo < m && starts_[k] > t[lo]) ++lo;
+    while (hi > lo && first[hi - 1] > k) --hi;
+    const double T = steps_[k].duration();
+    int ended = lo;  // local >= T from `ended` on (local is nondecreasing)
+    for (int i = lo; i < hi; ++i) local[i] = std::min(t[i] - starts_[k], T);
+    while (ended < hi && local[ended] < T) ++ended;
+    if (ended > lo) {
+      steps_[k].at_each(local + lo, ended - lo, block);
+      const StateFields& initial = initial_fields_[k];
       for (int c = 0; c < field::count; ++c) {
-        double* o = out.block(b, c);
-        for (int i = ended; i < hi; ++i) o[i] += difference[c];
+        double* o = out.f[c];
+        const double* v = block.f[c];
+        for (int i = lo; i < ended; ++i) o[i] += v[i - lo] - initial[c];
       }
+    }
+    const StateFields& difference = final_difference_[k];
+    for (int c = 0; c < field::count; ++c) {
+      double* o = out.f[c];
+      for (int i = ended; i < hi; ++i) o[i] += difference[c];
     }
   }
 }

@@ -7,7 +7,6 @@
 // more half-steps the same operators applied pair by pair. Z is linear, so the ZMP of the sum
 // is the sum of the ZMPs (4.23).
 #include <array>
-#include <span>
 #include <vector>
 
 #include "planners/wpg/half_step.hpp"
@@ -31,9 +30,9 @@ class Sequence {
   // The same into `out`, with `scratch` for the half-steps' states (no allocation, no State
   // built per call: the sampling loop, sampling.cpp).
   void at(double t, State& out, State& scratch) const;
-  // at(times[i]) for nondecreasing times, into the columns of `out` (resized): the same bits,
-  // each half-step's terms evaluated over blocks of samples (HalfStep::at_each).
-  void at(std::span<const double> times, StateColumns& out) const;
+  // at(t[i]) for the nondecreasing times t[0..m), m <= StateBlock::kSize, into out.f[field][i]:
+  // the same bits, each half-step's terms evaluated over the block (HalfStep::at_each).
+  void at_each(const double* t, int m, StateBlock& out) const;
   // Times where some half-step begins or ends. In the thesis's form x' jumps there (x'(0),
   // x'(T) are not zero, §4.2.1), so Z holds only on each open piece between them; at rest the
   // sequence is C^2 across them.

@@ -1,11 +1,11 @@
 #pragma once
 // The 25 numbers of a State (half_step.hpp) as fields, for evaluating the time functions of
-// many samples at once, field by field (structure of arrays): a block of a few samples
-// (StateBlock, for one half-step's terms) and columns over all samples (StateColumns, for a
-// sequence). Writing fields into a State and reading them back gives the same bits.
+// many samples at once, field by field (structure of arrays): a block of up to 64 samples
+// (StateBlock: a half-step's terms, a sequence's states, the IK's inputs; sampling.cpp runs the
+// time functions, the IK and the output block by block). Writing fields into a State and
+// reading them back gives the same bits.
 #include <array>
 #include <cstddef>
-#include <vector>
 
 namespace footlab::planners::wpg {
 
@@ -40,24 +40,9 @@ void from_fields(const double* x, std::size_t stride, StateType& s) {
 struct StateBlock {
   static constexpr int kSize = 64;
   alignas(64) double f[field::count][kSize];
-};
-
-// The states of n samples by blocks of StateBlock::kSize samples, each block field by field:
-// field f of sample i at data[(i / kSize * field::count + f) * kSize + i % kSize]. Within a
-// block a field is contiguous (the loops over samples vectorise), and the fields of one sample
-// are at fixed offsets f * kSize from its first (a State is read without index arithmetic).
-struct StateColumns {
-  static constexpr std::size_t K = StateBlock::kSize;
-  std::size_t n = 0;
-  std::vector<double> data;
-  void resize(std::size_t samples) { n = samples, data.resize((n + K - 1) / K * field::count * K); }
-  double* block(std::size_t b, int f) { return data.data() + (b * field::count + f) * K; }  // samples b K ...
-  const double* sample(std::size_t i) const { return data.data() + i / K * field::count * K + i % K; }
-  double* sample(std::size_t i) { return data.data() + i / K * field::count * K + i % K; }
-  double value(std::size_t i, int f) const { return sample(i)[f * K]; }
   template <class StateType>
-  void get(std::size_t i, StateType& s) const {
-    from_fields(sample(i), K, s);
+  void get(int i, StateType& s) const {
+    from_fields(&f[0][i], kSize, s);
   }
 };
 
