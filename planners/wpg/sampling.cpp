@@ -27,7 +27,7 @@ struct LegBlock {
   bool reachable[2][K];
 };
 
-// Whether field f of the m samples of `s` is the same at all of them, bit for bit.
+// Whether field f of the m >= 1 samples of `s` is the same at all of them, bit for bit.
 bool constant_field(const StateBlock& s, int f, int m) {
   const std::uint64_t first = std::bit_cast<std::uint64_t>(s.f[f][0]);
   std::uint64_t differ = 0;
@@ -43,7 +43,7 @@ bool constant_field(const StateBlock& s, int f, int m) {
 // at the first sample only: the IK is a function of its input, so the others repeat its angles
 // bit for bit.
 void solve_block(const robot::Robot& robot, const StateBlock& s, int m, LegBlock& out) {
-  alignas(64) double z[K], c[3][K], sn[3][K];
+  alignas(64) double z[K], c[3][K], sn[3][K];  // cos, sin of the yaws: [side] of the feet, [2] of the waist
   std::fill(z, z + m, robot.gait.waist_height);
   robot::cos_sin(s.f[field::waist_yaw], m, c[2], sn[2]);
   const robot::YawPoseFields waist{s.f[field::com_x], s.f[field::com_y], z, s.f[field::waist_yaw], c[2], sn[2]};
