@@ -113,7 +113,7 @@ void add_check(CLI::App& group) {
 void add_build(CLI::App& group) {
   auto* cmd = group.add_subcommand("build", "Algorithms 1-2 on f_sigma as a bounded margin (or its sign, --target sign) over the 4-parameter box (§3.5.1), resumable");
   struct Options {
-    std::string robot = robot::default_robot_path().string(), output, journal, target = "margin";
+    std::string robot = robot::default_robot_path().string(), output, journal, target = "terms";
     feasibility::BuildOptions b;
     bool json = false, no_journal = false;
   };

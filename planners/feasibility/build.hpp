@@ -1,7 +1,7 @@
 #pragma once
 // The offline approximation of §3.5.1: Algorithms 1-2 (planners/approx) on f_sigma as a bounded
-// margin (BuildTarget::margin, the default), the same with its four terms fitted separately
-// (BuildTarget::terms), or on its sign (the thesis's form) over the
+// margin (BuildTarget::margin), the same with its four terms fitted separately (BuildTarget::terms,
+// the default: the min of the four fits makes the margin's kinks exact), or on its sign (the thesis's form) over the
 // 4-parameter box, affine local fits, the samples of each visit evaluated on `jobs` threads
 // or over the ranks of an MPI job (the same values whatever the thread or rank count, hence the
 // same approximation), resumable through an evaluation journal.
@@ -20,7 +20,7 @@ namespace footlab::planners::feasibility {
 struct BuildOptions {
   std::size_t samples = 20000;
   std::uint64_t seed = 1;
-  BuildTarget target = BuildTarget::margin;
+  BuildTarget target = BuildTarget::terms;
   std::size_t samples_per_visit = 10, max_samples_per_fit = 50;  // N, N_max (planners/approx defaults)
   std::string basis = "affine";  // the local fits of §3.3.4: affine (3.6) or quadratic
   int jobs = 1;

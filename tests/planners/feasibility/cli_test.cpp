@@ -66,7 +66,7 @@ TEST(Cli, BuildWritesTheApproxFormatAndResumes) {
   const support::Json doc = support::Json::parse(again.out);
   EXPECT_EQ(doc["replayed"].get<int>(), 200);
   EXPECT_EQ(doc["samples"].get<int>(), 250);
-  EXPECT_EQ(approx::load(bin).data().components, 1u);  // the margin: one fit a leaf (version 1)
+  EXPECT_EQ(approx::load(bin).data().components, 4u);  // the default, terms: four fits a leaf (version 2)
   // approx eval reads the file.
   support::write_file_atomic(pts, "0 0.2 0 0.2\n0.1 0.25 -0.1 0.2\n");
   const auto eval = testing::run_cli("approx eval " + bin.string() + " --points " + pts.string());
@@ -74,6 +74,10 @@ TEST(Cli, BuildWritesTheApproxFormatAndResumes) {
   EXPECT_EQ(std::count(eval.out.begin(), eval.out.end(), '\n'), 2);
   const auto bad = testing::run_cli("feasibility build --samples 0 -o " + bin.string());
   EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
+  // The margin as one fit a leaf (version 1) on request.
+  const auto margin = testing::run_cli("feasibility build --samples 100 --target margin --no-journal -o " + bin.string());
+  ASSERT_EQ(margin.exit_code, 0) << margin.err;
+  EXPECT_EQ(approx::load(bin).data().components, 1u);
   // The thesis's sign-only form on request; an unknown target is bad input.
   const auto sign = testing::run_cli("feasibility build --samples 100 --target sign --no-journal --json -o " + bin.string());
   ASSERT_EQ(sign.exit_code, 0) << sign.err;
