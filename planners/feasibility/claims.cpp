@@ -27,9 +27,10 @@ using support::ClaimResult;
 using support::Verdict;
 
 // The scales: quick runs in well under a minute on 2 cores, full is the issue's.
-// Full: what fits in 10 minutes on 2 cores (0.48 ms of CPU per sample, 2026-12-17: about
-// 960 s of CPU, 480 s on two idle cores; docs/feasibility.md).
-std::size_t build_samples(const ClaimContext& c) { return c.quick() ? 8000 : 2000000; }
+// Full: what fits in 10 minutes on 2 cores with the default target, terms (0.57 ms of CPU per
+// sample, 2026-12-17: 2,000,000 samples took 1,144 s of CPU, 628 s on two idle cores; 1,800,000
+// leave 5 % for the rest of the machine; docs/feasibility.md).
+std::size_t build_samples(const ClaimContext& c) { return c.quick() ? 8000 : 1800000; }
 std::size_t test_points(const ClaimContext& c) { return c.quick() ? 20000 : 349559; }
 std::size_t region_pairs(const ClaimContext& c) { return c.quick() ? 2000 : 10000; }
 double steer_seconds(const ClaimContext& c) { return c.quick() ? 60 : 600; }
