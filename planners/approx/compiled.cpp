@@ -49,6 +49,21 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
   }
 }
 
+namespace {
+
+// min over the leaf's T fits of coefficients · φ, in the order of LeafFunction::evaluate.
+double min_of_fits(const double* coefficients, const double* phi, std::size_t K, std::size_t T) {
+  double v = 0;
+  for (std::size_t t = 0; t < T; ++t) {
+    double g = 0;
+    for (std::size_t k = 0; k < K; ++k) g += coefficients[t * K + k] * phi[k];
+    v = t == 0 ? g : std::min(v, g);
+  }
+  return v;
+}
+
+}  // namespace
+
 double CompiledApproximation::evaluate_degree2(int leaf, const double* x) const {
   const std::size_t m = m_, K = data_.basis.size();
   const double* p = &data_.leaves[static_cast<std::size_t>(leaf) * data_.leaf_stride()];
@@ -59,13 +74,7 @@ double CompiledApproximation::evaluate_degree2(int leaf, const double* x) const 
     const double a = first_[k] < 0 ? 1.0 : u[first_[k]];
     phi[k] = second_[k] < 0 ? a : a * u[second_[k]];
   }
-  double v = 0;
-  for (std::size_t t = 0; t < t_; ++t) {  // the order of LeafFunction::evaluate
-    double g = 0;
-    for (std::size_t k = 0; k < K; ++k) g += p[2 * m + t * K + k] * phi[k];
-    v = t == 0 ? g : std::min(v, g);
-  }
-  return v;
+  return min_of_fits(p + 2 * m, phi, K, t_);
 }
 
 void CompiledApproximation::check_structure(const std::string& where) const {
@@ -141,13 +150,7 @@ double CompiledApproximation::evaluate_general(int leaf, const double* x) const 
   ensure(K <= 1024, "basis too large");
   for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - p[i]) * p[m + i];
   data_.basis.evaluate(u, phi);
-  double v = 0;
-  for (std::size_t t = 0; t < t_; ++t) {  // the order of LeafFunction::evaluate
-    double g = 0;
-    for (std::size_t k = 0; k < K; ++k) g += p[2 * m + t * K + k] * phi[k];
-    v = t == 0 ? g : std::min(v, g);
-  }
-  return v;
+  return min_of_fits(p + 2 * m, phi, K, t_);
 }
 
 std::size_t CompiledApproximation::depth() const {
