@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 
+#include "planners/approx/leaf_function.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::approx {
@@ -48,21 +49,6 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
     second_.push_back(factors[1]);
   }
 }
-
-namespace {
-
-// min over the leaf's T fits of coefficients · φ, in the order of LeafFunction::evaluate.
-double min_of_fits(const double* coefficients, const double* phi, std::size_t K, std::size_t T) {
-  double v = 0;
-  for (std::size_t t = 0; t < T; ++t) {
-    double g = 0;
-    for (std::size_t k = 0; k < K; ++k) g += coefficients[t * K + k] * phi[k];
-    v = t == 0 ? g : std::min(v, g);
-  }
-  return v;
-}
-
-}  // namespace
 
 double CompiledApproximation::evaluate_degree2(int leaf, const double* x) const {
   const std::size_t m = m_, K = data_.basis.size();

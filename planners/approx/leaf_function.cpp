@@ -55,13 +55,7 @@ double LeafFunction::evaluate(const Basis& basis, const double* x) const {
   std::vector<double> u(m), phi(K);
   for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - centre[i]) * inv_half[i];
   basis.evaluate(u.data(), phi.data());
-  double v = 0;
-  for (std::size_t t = 0; t < T; ++t) {
-    double g = 0;
-    for (std::size_t k = 0; k < K; ++k) g += coefficients[t * K + k] * phi[k];
-    v = t == 0 ? g : std::min(v, g);
-  }
-  return v;
+  return min_of_fits(coefficients.data(), phi.data(), K, T);
 }
 
 }  // namespace footlab::planners::approx

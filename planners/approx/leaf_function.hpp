@@ -7,6 +7,7 @@
 // When C is the minimum of T components (Approximator::set_component_function), a leaf holds T
 // blocks of coefficients, one fit per component, and its value is their minimum: the kinks of
 // the min are then exact instead of smoothed by one affine fit. T = 1 is the thesis's case.
+#include <algorithm>
 #include <vector>
 
 #include "planners/approx/basis.hpp"
@@ -34,6 +35,17 @@ void affine_global_coefficients(const LeafFunction& leaf, std::size_t m, double*
 inline double affine_value(const double* c, const double* x, std::size_t m) {
   double v = c[m];
   for (std::size_t j = 0; j < m; ++j) v += c[j] * x[j];
+  return v;
+}
+// min over a leaf's T fits of coefficients[t·K ..] · φ (the value of a non-affine leaf, φ its
+// basis functions at the point); the compiled evaluator uses it too, for the same bits.
+inline double min_of_fits(const double* coefficients, const double* phi, std::size_t K, std::size_t T) {
+  double v = 0;
+  for (std::size_t t = 0; t < T; ++t) {
+    double g = 0;
+    for (std::size_t k = 0; k < K; ++k) g += coefficients[t * K + k] * phi[k];
+    v = t == 0 ? g : std::min(v, g);
+  }
   return v;
 }
 

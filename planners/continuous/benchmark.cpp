@@ -19,6 +19,7 @@ BenchmarkExperiment run_benchmark(const Checkers& c, const PhiConfig& start_conf
   PhaseOneOptions options;
   options.planner = request.planners.front();
   options.resolution = request.resolution;
+  options.range = request.range;
   og::SimpleSetupPtr ss = make_setup(c.planning, start_config, goal, options);
   ompl::tools::Benchmark b(*ss, request.experiment);
   std::map<std::string, std::string> ours;  // OMPL's planner name -> ours
