@@ -43,13 +43,27 @@ Validity::Validity(const ContinuousModel& model, const Obstacles& obstacles, con
     yaw_offsets_.push_back(model.phi.yaw_tolerance * (2 * halton(i, 5) - 1));
   }
   for (double a : yaw_offsets_) offset_dirs_.push_back({std::cos(a), std::sin(a)});
+  // Rows of Φ_L at the origin: chords at the middles of `rows` equal bands between the chord
+  // y = h/2 and the arc's top y = r/2 (strictly inside the part).
+  for (int k = 0; k < options.rows; ++k) {
+    const double y = h2 + (r2 - h2) * (k + 0.5) / options.rows;
+    row_y_.push_back(y);
+    row_half_.push_back(std::sqrt(r2 * r2 - y * y));
+  }
+  const double t = model.phi.yaw_tolerance * (1 - 1e-9);
+  row_yaw_offsets_ = {0, t / 2, -t / 2, t, -t};
+  for (double a : row_yaw_offsets_) row_offset_dirs_.push_back({std::cos(a), std::sin(a)});
   const double m = options.margin;
   lower_reach_ = std::hypot(model.lower.length / 2 + m, model.lower.width / 2 + m);
   fcl_->upper = std::make_shared<fcl::Boxd>(model.upper.length + 2 * m, model.upper.width + 2 * m,
                                             model.upper.top - model.h_m + 2 * m);
   for (std::size_t i = 0; i < obstacles.boxes.size(); ++i) {
     const ObstacleBox& b = obstacles.boxes[i];
-    if (b.bottom() < model.h_m) low_rects_.emplace_back(footprint(b)), low_reach_.push_back(low_rects_.back().reach());
+    if (b.bottom() < model.h_m) {
+      low_rects_.emplace_back(footprint(b));
+      low_reach_.push_back(low_rects_.back().reach());
+      low_polygons_.push_back(convex_polygon(low_rects_.back()));
+    }
     if (b.top() <= model.h_m) continue;
     fcl_->boxes.push_back(std::make_shared<fcl::Boxd>(b.size.x(), b.size.y(), b.size.z()));
     fcl::Transform3d tf = fcl::Transform3d::Identity();
@@ -57,6 +71,7 @@ Validity::Validity(const ContinuousModel& model, const Obstacles& obstacles, con
     tf.translation() = b.centre;
     fcl_->poses.push_back(tf);
   }
+  for (const auto& hole : obstacles.holes) low_polygons_.push_back(convex_hull(hole));
 }
 
 Validity::~Validity() = default;
@@ -131,6 +146,39 @@ std::vector<FootPose> Validity::candidates(const PhiConfig& c, Part part) const 
   return out;
 }
 
+std::optional<FootPose> Validity::free_pose_on_rows(const PhiConfig& c, Vec2 phi_dir, Part part) const {
+  const double scale = part == Part::left ? 1 - c.delta : 1 + c.delta, side = part == Part::left ? 1 : -1;
+  const Vec2 across{-phi_dir.y, phi_dir.x};
+  thread_local std::vector<Interval> blocked;
+  for (std::size_t j = 0; j < row_yaw_offsets_.size(); ++j) {
+    const Vec2 o{row_offset_dirs_[j].x, side * row_offset_dirs_[j].y};
+    const Vec2 d{phi_dir.x * o.x - phi_dir.y * o.y, phi_dir.y * o.x + phi_dir.x * o.y};
+    for (std::size_t k = 0; k < row_y_.size(); ++k) {
+      const Vec2 foot0 = c.c + (scale * side * row_y_[k]) * across;  // the foot at s = 0
+      const SlidingRect r{foot0 + model_.lower.centre_x * d, scale * phi_dir, d, {-d.y, d.x},
+                          model_.lower.length / 2 + options_.margin, model_.lower.width / 2 + options_.margin};
+      const Interval range = [&] {
+        const Interval b = inside_bounds_interval(r, obstacles_);
+        return Interval{std::max(b.lo, -row_half_[k]), std::min(b.hi, row_half_[k])};
+      }();
+      if (range.empty()) continue;
+      blocked.clear();
+      const double near = lower_reach_ + scale * row_half_[k];
+      for (const ConvexPolygon& p : low_polygons_) {
+        const Vec2 apart = p.centre - r.c0;
+        if (dot(apart, apart) > (near + p.reach) * (near + p.reach)) continue;
+        if (const Interval b = meeting_interval(r, p); !b.empty()) blocked.push_back(b);
+      }
+      const std::optional<double> s = longest_free_midpoint(range, blocked);
+      if (!s) continue;
+      const Vec2 foot = foot0 + (*s * scale) * phi_dir;
+      ++sampled_;
+      if (lower_box_free(foot, d)) return FootPose{foot, c.theta + side * row_yaw_offsets_[j]};
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<FootPose> Validity::free_pose(const PhiConfig& c, Part part) const {
   if (options_.cache_size > 0) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -141,20 +189,18 @@ std::optional<FootPose> Validity::free_pose(const PhiConfig& c, Part part) const
       }
   }
   const Vec2 phi_dir{std::cos(c.theta), std::sin(c.theta)};
-  for (std::size_t i = 0; i < unit_left_.size(); ++i) {
-    Vec2 dir;
-    const FootPose f = candidate(c, phi_dir, part, i, dir);
-    ++sampled_;
-    if (!lower_box_free(f.p, dir)) continue;
-    if (options_.cache_size > 0) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      auto& cache = cache_[index(part)];
-      cache.push_front(f);
-      if (static_cast<int>(cache.size()) > options_.cache_size) cache.pop_back();
-    }
-    return f;
+  // The part's deepest point at Φ's yaw, then the rows.
+  Vec2 dir;
+  std::optional<FootPose> found = candidate(c, phi_dir, part, 0, dir);
+  ++sampled_;
+  if (!lower_box_free(found->p, dir)) found = free_pose_on_rows(c, phi_dir, part);
+  if (found && options_.cache_size > 0) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto& cache = cache_[index(part)];
+    cache.push_front(*found);
+    if (static_cast<int>(cache.size()) > options_.cache_size) cache.pop_back();
   }
-  return std::nullopt;
+  return found;
 }
 
 Verdict Validity::check(const PhiConfig& c) const {

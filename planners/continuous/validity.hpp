@@ -3,8 +3,10 @@
 // Φ's orientation, meets no box taller than h_m (FCL); and the strong test of the lower boxes:
 // Φ_L(δ) and Φ_R(δ) each hold a lower-box pose (a foot pose of the part, its yaw within the
 // tolerance of θ) whose box is free of every box and hole and inside the floor. The free pose is
-// searched among the last few free poses found (the cache of §6.8), then among a fixed
-// low-discrepancy set of candidate poses of the part. Obstacles are grown by `margin`.
+// searched among the last few free poses found (the cache of §6.8), then at the part's deepest
+// point, then along whole lines of the part (rows parallel to its chord, at 5 yaws: the free
+// stretches of a line are computed exactly, sliding_rect.hpp). Obstacles are grown by `margin`.
+// Phase 2 draws its candidate poses from a fixed low-discrepancy set of the part (candidates()).
 //
 // Thread-safe (OMPL's PRM checks from two threads): the cache is behind a mutex.
 #include <atomic>
@@ -16,6 +18,7 @@
 
 #include "planners/continuous/model.hpp"
 #include "planners/continuous/obstacles.hpp"
+#include "planners/continuous/sliding_rect.hpp"
 
 namespace footlab::planners::continuous {
 
@@ -25,7 +28,8 @@ using geometry::PhiConfig;
 
 struct ValidityOptions {
   double margin = 0;
-  int samples = 48;       // candidate poses per part
+  int samples = 48;       // candidate poses per part (phase 2's, candidates())
+  int rows = 3;           // lines of each part the checker searches whole, at 5 yaws each
   int cache_size = 4;     // free poses remembered per part (0: no cache)
 };
 
@@ -64,6 +68,8 @@ class Validity {
   std::optional<FootPose> free_pose(const PhiConfig& config, Part part) const;
   // lower_box_free for a foot at p with the direction (cos yaw, sin yaw) already known.
   bool lower_box_free(Vec2 p, Vec2 dir) const;
+  // A free pose on one of the part's rows, if any.
+  std::optional<FootPose> free_pose_on_rows(const PhiConfig& config, Vec2 phi_dir, Part part) const;
   // Candidate i of the part: its pose, and its direction from Φ's (cos θ, sin θ) without trigonometry.
   FootPose candidate(const PhiConfig& config, Vec2 phi_dir, Part part, std::size_t i, Vec2& dir) const;
 
@@ -73,6 +79,10 @@ class Validity {
   std::vector<Vec2> unit_left_;   // candidates of Φ_L for Φ at the origin, θ = 0, δ = 0
   std::vector<double> yaw_offsets_;
   std::vector<Vec2> offset_dirs_;       // (cos, sin) of the yaw offsets
+  std::vector<double> row_y_, row_half_;  // the rows of Φ_L at δ = 0: distance from Φ's axis, half length
+  std::vector<double> row_yaw_offsets_;
+  std::vector<Vec2> row_offset_dirs_;
+  std::vector<ConvexPolygon> low_polygons_;  // the low boxes' footprints and the holes' hulls
   std::vector<OrientedRect> low_rects_;  // footprints of the boxes that reach below h_m
   std::vector<double> low_reach_;        // their half diagonals
   double lower_reach_ = 0;               // the lower box's half diagonal, grown by the margin

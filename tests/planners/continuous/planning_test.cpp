@@ -175,7 +175,7 @@ TEST(Validity, AgreesWithBruteForce) {
   nocache.cache_size = 0;
   const Validity v(m, o, nocache);
   support::Rng rng(3);
-  int agree = 0, valid = 0, n = 300;
+  int agree = 0, valid = 0, missed = 0, n = 300;
   for (int i = 0; i < n; ++i) {
     const PhiConfig c{{rng.uniform(0, 3), rng.uniform(0, 2)}, rng.uniform(-M_PI, M_PI), rng.uniform(-0.5, 0.5)};
     const Verdict verdict = v.check(c);
@@ -187,9 +187,13 @@ TEST(Validity, AgreesWithBruteForce) {
     }
     const bool brute = v.upper_box_free(c) && brute_part_free(v, c, Part::left) && brute_part_free(v, c, Part::right);
     agree += verdict.valid == brute;
+    missed += brute && !verdict.valid;
   }
   EXPECT_GT(valid, n / 5);
   EXPECT_GE(agree, n * 95 / 100) << agree << " of " << n;
+  // The rows search whole lines of each part: a configuration that the grid finds free is
+  // found free (the checker may find more: the grid's 2 cm miss thin free stretches).
+  EXPECT_LE(missed, n / 100) << missed << " of " << n;
 }
 
 TEST(Validity, CacheHitsAlongASegment) {
