@@ -1,6 +1,6 @@
 // The continuous planner's costs on the reconstructed room (examples/room.json): one validity
 // check with and without the sample cache of §6.8 (the no-cache run is the baseline of the
-// cache's ratio), phase 1 with RRT-Connect over the 8 random goals of ch6-planners × 10 runs
+// cache's ratio) and beside the search of 48 fixed points that the rows replaced, phase 1 with RRT-Connect over the 8 random goals of ch6-planners × 10 runs
 // (target: median <= 20 ms, 100 % success), phases 2 + 3 per step (Algorithm 4 and the
 // smoothing, target <= 50 ms), and the side-by-side of item 7: the whole continuous planner
 // (phases 1 + 2) beside the discrete planner of Ch. 5 (RRT variant, swept-volume approximation
@@ -81,6 +81,29 @@ void BM_ValidityNoCache(benchmark::State& state) { validity(state, false); }
 void BM_ValidityWithCache(benchmark::State& state) { validity(state, true); }
 BENCHMARK(BM_ValidityNoCache);
 BENCHMARK(BM_ValidityWithCache);
+
+// The lower-box search before the rows, as the baseline of their ratio: the upper box, then the
+// 48 fixed candidate poses of each part (Validity::candidates), on the same configurations.
+void BM_ValidityPointsBaseline(benchmark::State& state) {
+  ValidityOptions o;
+  o.margin = room().model.planning_margin;
+  o.cache_size = 0;
+  const Validity v(room().model, obstacles_of(room().scene), o);
+  const auto part_free = [&v](const PhiConfig& c, Part part) {
+    for (const FootPose& f : v.candidates(c, part))
+      if (v.lower_box_free(f)) return true;
+    return false;
+  };
+  const std::vector<PhiConfig> configs = segment_configs(4200);
+  std::size_t i = 0, valid = 0;
+  for (auto _ : state) {
+    const PhiConfig& c = configs[i];
+    valid += v.upper_box_free(c) && part_free(c, Part::left) && part_free(c, Part::right);
+    i = (i + 1) % configs.size();
+  }
+  state.counters["valid_fraction"] = static_cast<double>(valid) / state.iterations();
+}
+BENCHMARK(BM_ValidityPointsBaseline);
 
 // One iteration: every goal kRunsPerGoal times (OMPL's one generator, seeded once, runs on).
 // Counters: the median, mean and worst phase-1 time (ms) and the success rate; g<i>_median_ms per goal.
