@@ -8,28 +8,32 @@
 namespace footlab::automata {
 
 namespace {
-// Edges per window of the second level of the sort: the window's final arrays (4 + 4 + 16
-// bytes per edge) stay within half of a 512 kB L2 cache.
+// Edges per window of the second level of the sort: the window's final arrays (4 + 4 + 8 or 16
+// bytes per edge, 128-196 kB) stay well inside the L2 cache (1 MB on the reference machine;
+// windows of 4,096, 16,384 and 32,768 edges measured slower at 10^6 edges).
 constexpr std::size_t kWindowEdges = 8192;
 
-// The value of a GMP integer read inline (no library call) when |v| < 2^62; `fits` is cleared
-// otherwise (and the value is then meaningless).
+// The value of a GMP integer read inline (no library call) when |v| < 2^bits (bits <= 62); `fits`
+// is cleared otherwise (and the value is then meaningless).
+template <unsigned bits>
 inline std::int64_t small_value(mpz_srcptr z, bool& fits) {
   const int size = z->_mp_size;
   if (size == 0) return 0;
   const mp_limb_t limb = z->_mp_d[0];
-  fits = fits && (size == 1 || size == -1) && limb < (mp_limb_t(1) << 62);
-  const auto v = static_cast<std::int64_t>(limb & ((mp_limb_t(1) << 62) - 1));
+  fits = fits && (size == 1 || size == -1) && limb < (mp_limb_t(1) << bits);
+  const auto v = static_cast<std::int64_t>(limb & ((mp_limb_t(1) << bits) - 1));
   return size > 0 ? v : -v;
 }
 }  // namespace
 
 // Up to how many edges the direct placement (one pass, writes at one place per state) beats
-// the two-level sort: while the final arrays (3 MB) stay well inside the L3 cache that other
-// processes share. Measured on the reference machine (32 MB L3, loaded): direct is faster at
-// 10^5 edges, the two-level sort from 3*10^5 on. (sysconf reports a 256 MB L3 on this VM, so
-// the cache size is not asked.)
-std::size_t FlatMachine::direct_limit() { return std::size_t(1) << 17; }
+// the two-level sort: while the final arrays stay well inside the L3 cache that other processes
+// share. Measured on the reference machine (32 MB L3, load 4-5): with narrow weights (20 bytes
+// an edge) direct is faster at 3*10^5 edges (19.5 against 22.7 ns an edge), the two-level sort
+// at 10^6 (18 against 23 ns); with 64-bit weights (28 bytes an edge) direct was faster at 10^5,
+// the two-level sort from 3*10^5 on, so those machines get a quarter of the limit. (sysconf
+// reports a 256 MB L3 on this VM, so the cache size is not asked.)
+std::size_t FlatMachine::direct_limit() { return std::size_t(1) << 19; }
 
 namespace {
 // log2 of the states per window: about kWindowEdges edges per window on average.
@@ -45,8 +49,11 @@ FlatMachine::FlatMachine(const Machine& m) {
   rebuild(m);
   // A one-off layout: the scratch buffers are not kept.
   std::vector<std::uint32_t>().swap(cursor_);
-  std::vector<OutRecord>().swap(out_scratch_);
+  std::vector<OutRecord<std::int32_t>>().swap(narrow_scratch_);
+  std::vector<OutRecord<std::int64_t>>().swap(out_scratch_);
   std::vector<InRecord>().swap(in_scratch_);
+  if (weights.empty()) std::vector<Weights>().swap(weights);
+  if (narrow_weights.empty()) std::vector<NarrowWeights>().swap(narrow_weights);
 }
 
 void FlatMachine::rebuild(const Machine& m, std::size_t direct_edges) {
@@ -69,23 +76,43 @@ void FlatMachine::rebuild(const Machine& m, std::size_t direct_edges) {
   }
   head.resize(n);
   id.resize(n);
-  weights.resize(n);
   in_from.resize(n);
-  small = true;
-  // Second level: the next free edge of every state (forward and reverse).
   cursor_.resize(2 * states);
+  // Narrow weights first; a weight of 31 bits or more stops that pass, and the edges are laid
+  // out again with 64-bit weights (the pass then also finds whether they fit in 62 bits).
+  small = true;
+  narrow = place_edges(direct_edges, narrow_scratch_, narrow_weights);
+  if (narrow) {
+    weights.clear();
+  } else {
+    narrow_weights.clear();
+    if (!place_edges(direct_edges, out_scratch_, weights)) small = false, weights.clear();
+  }
+}
+
+template <class Value, class Stored>
+bool FlatMachine::place_edges(std::size_t direct_edges, std::vector<OutRecord<Value>>& scratch,
+                              std::vector<Stored>& out) {
+  constexpr bool kNarrow = sizeof(Value) == 4;
+  constexpr unsigned kBits = kNarrow ? 31 : 62;
+  const auto& ts = machine->transitions();
+  const std::size_t n = ts.size();
+  out.resize(n);
+  bool fits = true;
+  // Second level: the next free edge of every state (forward and reverse).
   auto reset_cursors = [&] {
     std::copy(out_begin.begin(), out_begin.end() - 1, cursor_.begin());
     std::copy(in_begin.begin(), in_begin.end() - 1, cursor_.begin() + static_cast<std::ptrdiff_t>(states));
   };
-  auto place = [&](std::uint32_t from, std::uint32_t packed, std::uint32_t t, std::int64_t x, std::int64_t y) {
+  auto place = [&](std::uint32_t from, std::uint32_t packed, std::uint32_t t, Value x, Value y) {
     const std::uint32_t e = cursor_[from]++;
     head[e] = packed;
     id[e] = t;
-    weights[e] = Weights{x, y};
+    out[e] = Stored{x, y};
   };
   auto place_in = [&](std::uint32_t to, std::uint32_t from) { in_from[cursor_[states + to]++] = from; };
-  // The pass over the machine: source, packed target and parities, id, weights.
+  // The pass over the machine: source, packed target and parities, id, weights. Narrow, it stops
+  // at the first weight that does not fit; wide, it lays out all edges and says whether they fit.
   auto read = [&](auto&& emit) {
     constexpr std::size_t kAhead = 8;  // limbs prefetched this many transitions ahead
     for (std::size_t t = 0; t < n; ++t) {
@@ -97,40 +124,41 @@ void FlatMachine::rebuild(const Machine& m, std::size_t direct_edges) {
       const mpz_srcptr x = tr.dx.get_mpz_t(), y = tr.dy.get_mpz_t();
       const auto from = static_cast<std::uint32_t>(tr.from), to = static_cast<std::uint32_t>(tr.to);
       const auto packed = static_cast<std::uint32_t>(to << 2 | mpz_odd_p(x) | mpz_odd_p(y) << 1);
-      emit(from, to, packed, static_cast<std::uint32_t>(t), small_value(x, small), small_value(y, small));
+      const auto vx = static_cast<Value>(small_value<kBits>(x, fits));
+      const auto vy = static_cast<Value>(small_value<kBits>(y, fits));
+      if (kNarrow && !fits) return false;
+      emit(from, to, packed, static_cast<std::uint32_t>(t), vx, vy);
     }
+    return fits;
   };
   const unsigned shift = window_shift(states, n);
   const std::size_t windows = states == 0 ? 0 : ((states - 1) >> shift) + 1;
   reset_cursors();
-  if (windows <= 1 || n <= direct_edges) {
-    read([&](std::uint32_t from, std::uint32_t to, std::uint32_t packed, std::uint32_t t, std::int64_t x,
-             std::int64_t y) {
+  if (windows <= 1 || n <= (kNarrow ? direct_edges : direct_edges / 4)) {
+    return read([&](std::uint32_t from, std::uint32_t to, std::uint32_t packed, std::uint32_t t, Value x, Value y) {
       place(from, packed, t, x, y);
       place_in(to, from);
     });
-  } else {
-    // First level: the edges grouped by window of the source (of the target for the reverse
-    // adjacency), in transition order; a window of states starts where its first state's edges do.
-    out_scratch_.resize(n);
-    in_scratch_.resize(n);
-    std::vector<std::uint32_t>& window_cursor = cursor_;  // the states' cursors are set after
-    for (std::size_t w = 0; w < windows; ++w) {
-      window_cursor[w] = out_begin[w << shift];
-      window_cursor[states + w] = in_begin[w << shift];
-    }
-    read([&](std::uint32_t from, std::uint32_t to, std::uint32_t packed, std::uint32_t t, std::int64_t x,
-             std::int64_t y) {
-      out_scratch_[window_cursor[from >> shift]++] = OutRecord{from, packed, t, x, y};
-      in_scratch_[window_cursor[states + (to >> shift)]++] = InRecord{to, from};
-    });
-    reset_cursors();
-    for (const OutRecord& r : out_scratch_) place(r.from, r.head, r.id, r.dx, r.dy);
-    for (const InRecord& r : in_scratch_) place_in(r.to, r.from);
   }
-  if (!small) {
-    std::vector<Weights>().swap(weights);
+  // First level: the edges grouped by window of the source (of the target for the reverse
+  // adjacency), in transition order; a window of states starts where its first state's edges do.
+  scratch.resize(n);
+  in_scratch_.resize(n);
+  std::vector<std::uint32_t>& window_cursor = cursor_;  // the states' cursors are set after
+  for (std::size_t w = 0; w < windows; ++w) {
+    window_cursor[w] = out_begin[w << shift];
+    window_cursor[states + w] = in_begin[w << shift];
   }
+  const bool all_fit =
+      read([&](std::uint32_t from, std::uint32_t to, std::uint32_t packed, std::uint32_t t, Value x, Value y) {
+        scratch[window_cursor[from >> shift]++] = OutRecord<Value>{from, packed, t, x, y};
+        in_scratch_[window_cursor[states + (to >> shift)]++] = InRecord{to, from};
+      });
+  if (kNarrow && !all_fit) return false;
+  reset_cursors();
+  for (const OutRecord<Value>& r : scratch) place(r.from, r.head, r.id, r.dx, r.dy);
+  for (const InRecord& r : in_scratch_) place_in(r.to, r.from);
+  return all_fit;
 }
 
 StateId FlatMachine::from(std::uint32_t edge) const {
@@ -138,11 +166,11 @@ StateId FlatMachine::from(std::uint32_t edge) const {
 }
 
 BigInt FlatMachine::weight_x(std::uint32_t e) const {
-  return small ? BigInt(static_cast<long>(weights[e].dx)) : machine->transition(id[e]).dx;
+  return small ? BigInt(static_cast<long>(dx(e))) : machine->transition(id[e]).dx;
 }
 
 BigInt FlatMachine::weight_y(std::uint32_t e) const {
-  return small ? BigInt(static_cast<long>(weights[e].dy)) : machine->transition(id[e]).dy;
+  return small ? BigInt(static_cast<long>(dy(e))) : machine->transition(id[e]).dy;
 }
 
 long scan_weights(const Machine& m) {

@@ -10,6 +10,9 @@
 // (about kWindowEdges of them) staying in the L2 cache; one pass per window places them at
 // their final positions. A machine that fits one window, or of at most direct_limit()
 // transitions (whose arrays stay in the L3 cache), is placed directly in the pass over it.
+// Weights that fit in 31 bits are laid out in 32 bits (the records of the sort take 20 bytes
+// instead of 28, the final arrays 20 bytes an edge instead of 28); the first wider weight stops
+// that pass and the edges are laid out again with 64-bit weights.
 #include <cstdint>
 #include <vector>
 
@@ -18,14 +21,16 @@
 namespace footlab::automata {
 
 struct FlatMachine {
-  // Up to this many edges (2^17) the layout is placed directly, in one pass over the machine.
+  // Up to this many edges (2^19; a quarter of it when a weight needs more than 31 bits) the
+  // layout is placed directly, in one pass over the machine.
   static std::size_t direct_limit();
 
   FlatMachine() = default;
   explicit FlatMachine(const Machine& machine);
   // Lays out `machine` again, reusing the arrays (and the sort's scratch buffers) of the
   // previous layout: repeated timings pay for the algorithm, not for mapping fresh pages.
-  // Machines of up to `direct_edges` transitions (or of one window) are placed directly.
+  // Machines of up to `direct_edges` transitions (a quarter with 64-bit weights, or of one
+  // window) are placed directly.
   void rebuild(const Machine& machine, std::size_t direct_edges = direct_limit());
 
   const Machine* machine = nullptr;
@@ -33,13 +38,29 @@ struct FlatMachine {
   // Edge e in [out_begin[q], out_begin[q + 1]) is the transition id[e] from q, to target(e);
   // the edges of a state keep the order of the transitions.
   std::vector<std::uint32_t> out_begin, head, id;
-  // Every weight fits in 62 bits: then weights[e] holds them, both in one cache line (otherwise
-  // it is empty and the weights are read from the machine).
-  bool small = true;
+  // Every weight fits in 62 bits (`small`): they are held as machine integers, both of an edge
+  // side by side, in `narrow_weights` (8 bytes an edge) when every weight fits in 31 bits
+  // (`narrow`), else in `weights` (16 bytes an edge); the other vector is empty. Narrow weights
+  // halve what the layout writes and what conditions 1-2 read. Not small: both are empty and
+  // the weights are read from the machine.
+  bool small = true, narrow = true;
   struct Weights {
     std::int64_t dx, dy;
   };
+  struct NarrowWeights {
+    std::int32_t dx, dy;
+  };
   std::vector<Weights> weights;
+  std::vector<NarrowWeights> narrow_weights;
+  // Calls f with the weights array of the layout (precondition: small), as NarrowWeights* or
+  // Weights*: a pass over many edges is compiled for each width.
+  template <class F>
+  decltype(auto) with_weights(F&& f) const {
+    return narrow ? f(narrow_weights.data()) : f(weights.data());
+  }
+  // The machine-integer weights of an edge (precondition: small).
+  std::int64_t dx(std::uint32_t edge) const { return narrow ? narrow_weights[edge].dx : weights[edge].dx; }
+  std::int64_t dy(std::uint32_t edge) const { return narrow ? narrow_weights[edge].dy : weights[edge].dy; }
   // Reverse adjacency: the sources of the transitions into q, [in_begin[q], in_begin[q + 1]).
   std::vector<std::uint32_t> in_begin, in_from;
 
@@ -52,18 +73,33 @@ struct FlatMachine {
   BigInt weight_y(std::uint32_t edge) const;
 
  private:
-  // 28 bytes (weights at 4-byte alignment): the two-level sort moves less memory.
+  // The records of the two-level sort: 20 bytes with narrow weights, 28 (weights at 4-byte
+  // alignment) otherwise.
+  template <class Value>
   struct __attribute__((packed, aligned(4))) OutRecord {
     std::uint32_t from, head, id;
-    std::int64_t dx, dy;
+    Value dx, dy;
   };
   struct InRecord {
     std::uint32_t to, from;
   };
+  // Lays out the edges with weights of type Value into `out` (after the degrees are counted);
+  // false as soon as a weight does not fit in Value.
+  template <class Value, class Stored>
+  bool place_edges(std::size_t direct_edges, std::vector<OutRecord<Value>>& scratch, std::vector<Stored>& out);
   std::vector<std::uint32_t> cursor_;
-  std::vector<OutRecord> out_scratch_;
+  std::vector<OutRecord<std::int32_t>> narrow_scratch_;
+  std::vector<OutRecord<std::int64_t>> out_scratch_;
   std::vector<InRecord> in_scratch_;
 };
+
+// Prefetches every cache line of [begin, end): a row of the layout at a random place (a search's
+// next vertex, the partner q^T of a state) spans several lines.
+inline void prefetch_range(const void* begin, const void* end) {
+  const auto last = reinterpret_cast<std::uintptr_t>(end);
+  for (auto line = reinterpret_cast<std::uintptr_t>(begin) & ~std::uintptr_t(63); line < last; line += 64)
+    __builtin_prefetch(reinterpret_cast<const void*>(line));
+}
 
 // One pass reading both weights (their parity) of every transition of the machine: the floor of
 // any algorithm that looks at its input, the baseline of app-a-linear and bench_automata.

@@ -101,15 +101,18 @@ struct Coordinate {
 
 // Breadth-first search on the doubled graph of Fig. A.1 from (q0, even): vertex 2q + parity,
 // an edge of parity p goes from (q1, e) to (q2, e xor p). parent[v] is the edge that reached v
-// (kRoot at the root, meaningless where seen is clear). Stops once (q0, odd) is reached if
-// asked. (The thesis lists the odd edges as (q1^odd, q2^even) and (q1^even, q2^even); the
-// second must be (q1^even, q2^odd).)
+// (kRoot at the root, meaningless where seen is clear). Stops once (q0, odd) is reached, and
+// with `every_state` once every state is reached too (in some parity), else at the end: what the
+// search leaves unexplored cannot change either answer nor the tree path to (q0, odd). (The
+// thesis lists the odd edges as (q1^odd, q2^even) and (q1^even, q2^even); the second must be
+// (q1^even, q2^odd).)
 struct DoubledSearch {
   std::vector<std::uint32_t> parent;
   Bits seen;
 };
-DoubledSearch doubled_search(const FlatMachine& f, StateId q0, const Coordinate& w, bool stop_at_odd) {
+DoubledSearch doubled_search(const FlatMachine& f, StateId q0, const Coordinate& w, bool every_state) {
   DoubledSearch s{std::vector<std::uint32_t>(2 * f.states), Bits(2 * f.states)};
+  std::size_t unseen_states = every_state ? f.states - 1 : 0;
   std::vector<std::uint32_t> queue;
   queue.reserve(2 * f.states);
   const std::uint32_t root = static_cast<std::uint32_t>(2 * q0), odd_root = root + 1;
@@ -128,8 +131,9 @@ DoubledSearch doubled_search(const FlatMachine& f, StateId q0, const Coordinate&
       if (!s.seen.set(u)) continue;
       s.parent[u] = e;
       queue.push_back(u);
+      if (every_state && !s.seen.test(u ^ 1u)) --unseen_states;
     }
-    if (stop_at_odd && s.seen.test(odd_root)) break;
+    if (unseen_states == 0 && s.seen.test(odd_root)) break;
   }
   return s;
 }
@@ -146,8 +150,13 @@ Path odd_cycle(const FlatMachine& f, const DoubledSearch& s, StateId q0, const C
   return path;
 }
 
-// States reaching q0 (reverse adjacency).
-Bits reaching(const FlatMachine& f, StateId q0) {
+// States reaching q0 (reverse adjacency); `into` counts the transitions into them. (When every
+// state is reachable from q0, those states are q0's component, and every transition into one
+// comes from one: `into` is then the number of transitions inside the component.) Stops once
+// every state is reached: then every transition is counted.
+Bits reaching(const FlatMachine& f, StateId q0, std::size_t& into) {
+  into = 0;
+  std::size_t unseen = f.states - 1;
   Bits seen(f.states);
   std::vector<std::uint32_t> queue;
   queue.reserve(f.states);
@@ -158,8 +167,14 @@ Bits reaching(const FlatMachine& f, StateId q0) {
   for (std::size_t h = 0; h < queue.size(); ++h) {
     if (h + kAhead < queue.size()) prefetch(begin + queue[h + kAhead]);
     if (h + kAhead / 2 < queue.size()) prefetch(from + begin[queue[h + kAhead / 2]]);
-    for (std::uint32_t i = begin[queue[h]], end = begin[queue[h] + 1]; i < end; ++i)
-      if (seen.set(from[i])) queue.push_back(from[i]);
+    const std::uint32_t first = begin[queue[h]], end = begin[queue[h] + 1];
+    into += end - first;
+    for (std::uint32_t i = first; i < end; ++i)
+      if (seen.set(from[i])) queue.push_back(from[i]), --unseen;
+    if (unseen == 0) {
+      into = f.edges();
+      break;
+    }
   }
   return seen;
 }
@@ -179,9 +194,9 @@ class Divisibility {
   }
   bool divides(std::uint32_t e) const {
     if (fast_) {
-      const FlatMachine::Weights& wt = w_.f.weights[e];
-      const __int128 v = w_.sheared ? static_cast<__int128>(wt.dy) - static_cast<__int128>(a_mod_) * wt.dx
-                                    : static_cast<__int128>(wt.dx);
+      const FlatMachine& f = w_.f;
+      const __int128 v = w_.sheared ? static_cast<__int128>(f.dy(e)) - static_cast<__int128>(a_mod_) * f.dx(e)
+                                    : static_cast<__int128>(f.dx(e));
       return v % gs_ == 0;
     }
     const BigInt v = w_.value(e);
@@ -194,14 +209,6 @@ class Divisibility {
   bool fast_ = false;
   std::int64_t gs_ = 1, a_mod_ = 0;
 };
-
-std::size_t edges_inside(const FlatMachine& f, const Bits& comp) {
-  std::size_t inside = 0;
-  for (std::size_t q = 0; q < f.states; ++q)
-    if (comp.test(q))
-      for (std::uint32_t e = f.out_begin[q], end = f.out_begin[q + 1]; e < end; ++e) inside += comp.test(f.target(e));
-  return inside;
-}
 
 // Step 3: gcd of the component's weights with Bezout coefficients, in one pass over the edges
 // inside the component. The running gcd changes at most log2(max weight) + 1 times; only those
@@ -266,21 +273,22 @@ UniversalResult decide_universal(const FlatMachine& f, StateId q0) {
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };
-  // Step 1 and step 2 for x in one search: the doubled graph's search from (q0, even), run to
-  // the end, reaches (q, some parity) for every state q reachable from q0. A closed walk at q0
-  // stays inside q0's component, so the odd cycle needs no restriction to it.
+  // Step 1 and step 2 for x in one search: the doubled graph's search from (q0, even), run
+  // until it has reached (q0, odd) and every state (in some parity), or to the end, reaches
+  // (q, some parity) for every state q reachable from q0. A closed walk at q0 stays inside q0's
+  // component, so the odd cycle needs no restriction to it.
   const Coordinate x{f, false, 0, false};
-  const DoubledSearch search_x = doubled_search(f, q0, x, false);
+  const DoubledSearch search_x = doubled_search(f, q0, x, true);
   for (StateId q = 0; q < f.states; ++q) {
     if (!search_x.seen.test(2 * q) && !search_x.seen.test(2 * q + 1)) {
       r.reason = "state " + m.state_name(q) + " is not reachable from " + m.state_name(q0) + " (step 1)";
       return finish(UniversalStep::unreachable_state);
     }
   }
-  const Bits component = reaching(f, q0);  // every state is reachable: the component is what reaches q0
+  // Every state is reachable: the component is what reaches q0.
+  const Bits component = reaching(f, q0, r.component_transitions);
   r.in_component.resize(f.states);
   for (StateId q = 0; q < f.states; ++q) r.component_states += r.in_component[q] = component.test(q);
-  r.component_transitions = edges_inside(f, component);
   // Steps 2-3 for one coordinate; UniversalStep::none when both pass.
   auto coordinate_steps = [&](const Coordinate& w, const DoubledSearch& search, bool second,
                               CoordinateCertificate& c) {
@@ -310,7 +318,7 @@ UniversalResult decide_universal(const FlatMachine& f, StateId q0) {
   for (TransitionId t : r.x.odd_cycle) odd_y += m.transition(t).dy;
   r.shear = odd_y - k * two_y;
   const Coordinate y{f, true, r.shear, mpz_odd_p(r.shear.get_mpz_t()) != 0};
-  step = coordinate_steps(y, doubled_search(f, q0, y, true), true, r.y);
+  step = coordinate_steps(y, doubled_search(f, q0, y, false), true, r.y);
   return finish(step);
 }
 

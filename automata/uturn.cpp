@@ -135,7 +135,9 @@ bool images_by_index(const Machine& m, const Involution& inv, InvolutionCheck& o
 // direct scan of the (contiguous) edges of q^T, at most kDirect comparisons per edge; a larger
 // one by sorting both lists and merging, O(d log d). Among repeated tuples the first transition
 // is the image, as with the index.
-bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionCheck& out) {
+// `weights` is the layout's weight array (FlatMachine::with_weights), narrow or not.
+template <class Weight>
+bool images_by_merge(const FlatMachine& f, const Weight* weights, const Involution& inv, InvolutionCheck& out) {
   constexpr std::uint32_t kDirect = 32;
   constexpr std::uint32_t kAhead = 16;
   std::vector<std::uint32_t> image_of(f.states);  // the involution in 4 bytes a state
@@ -160,9 +162,9 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
   // of q (p1 if none).
   auto find_image = [&](std::uint32_t e, std::uint32_t p0, std::uint32_t p1) {
     const std::uint32_t to = image_of[f.target(e)];
-    const std::int64_t dx = -f.weights[e].dx, dy = -f.weights[e].dy;
+    const std::int64_t dx = -weights[e].dx, dy = -weights[e].dy;
     std::uint32_t u = p0;
-    while (u < p1 && !(f.target(u) == to && f.weights[u].dx == dx && f.weights[u].dy == dy)) ++u;
+    while (u < p1 && !(f.target(u) == to && weights[u].dx == dx && weights[u].dy == dy)) ++u;
     return u;
   };
   // The images of the edges of q among the edges of p = q^T, and (p != q) the other way round.
@@ -189,8 +191,8 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
   auto match_sorted = [&](std::uint32_t q0, std::uint32_t q1, std::uint32_t p0, std::uint32_t p1) {
     images.clear();
     edges.clear();
-    for (std::uint32_t e = q0; e < q1; ++e) images.push_back(Key{image_of[f.target(e)], -f.weights[e].dx, -f.weights[e].dy, e});
-    for (std::uint32_t e = p0; e < p1; ++e) edges.push_back(Key{f.target(e), f.weights[e].dx, f.weights[e].dy, e});
+    for (std::uint32_t e = q0; e < q1; ++e) images.push_back(Key{image_of[f.target(e)], -weights[e].dx, -weights[e].dy, e});
+    for (std::uint32_t e = p0; e < p1; ++e) edges.push_back(Key{f.target(e), weights[e].dx, weights[e].dy, e});
     std::sort(images.begin(), images.end(), before);
     std::sort(edges.begin(), edges.end(), before_or_first);
     std::size_t j = 0;
@@ -212,9 +214,13 @@ bool images_by_merge(const FlatMachine& f, const Involution& inv, InvolutionChec
     if (q + kAhead / 2 < states) {
       for (std::uint32_t e = f.out_begin[q + kAhead / 2], end = f.out_begin[q + kAhead / 2 + 1]; e < end; ++e)
         __builtin_prefetch(image_of.data() + f.target(e));
-      const std::uint32_t e = f.out_begin[image_of[q + kAhead / 2]];
-      __builtin_prefetch(f.head.data() + e);
-      __builtin_prefetch(f.weights.data() + e);
+      // The partner's row, every line of it, when the pair is checked there (at the smaller state).
+      const std::uint32_t p = image_of[q + kAhead / 2];
+      if (p >= q + kAhead / 2) {
+        const std::uint32_t p0 = f.out_begin[p], p1 = f.out_begin[p + 1];
+        prefetch_range(f.head.data() + p0, f.head.data() + p1);
+        prefetch_range(weights + p0, weights + p1);
+      }
     }
     const std::uint32_t p = image_of[q];
     if (p < q) continue;  // the pair was checked at p
@@ -254,7 +260,7 @@ InvolutionCheck check_involution(const FlatMachine& f, const Involution& inv) {
   }
   if (f.small) {
     out.edge_image.resize(f.edges());
-    out.ok = images_by_merge(f, inv, out);
+    out.ok = f.with_weights([&](const auto* weights) { return images_by_merge(f, weights, inv, out); });
   } else {
     out.image.resize(m.transition_count());
     out.ok = images_by_index(m, inv, out);

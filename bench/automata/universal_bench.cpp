@@ -7,6 +7,11 @@
 //     reports `speedup` = baseline / flat and `ratio_to_scan` = flat / scan.
 //   - flat_v1: the flat layout before the two-level sort (bench/automata/app_a_flat_v1.cpp);
 //     BM_FlatVsBaseline times it too and reports `speedup_vs_v1` = v1 / flat.
+//   - flat_v2: the code before the third round of issue 19 (bench/automata/app_a_flat_v2.cpp);
+//     BM_WarmVsV2 times it beside the current code and the scan, both laid out into the memory
+//     of their previous run as app-a-linear does, and reports `speedup_vs_v2` = v2 / new.
+//     BM_Warm times the current code alone that way, phase by phase (layout, conditions 1-2,
+//     steps 1-4), with the scan.
 //   - NineQueries: the 9 reachability queries of §2.2 with the smt engine, at small sizes;
 //     its counter `appendix_a_ms` is App. A on the same machine, `ratio` = queries / App. A.
 #include <benchmark/benchmark.h>
@@ -18,6 +23,7 @@
 #include "automata/reach.hpp"
 #include "bench/automata/app_a_baseline.hpp"
 #include "bench/automata/app_a_flat_v1.hpp"
+#include "bench/automata/app_a_flat_v2.hpp"
 #include "automata/universal.hpp"
 #include "automata/uturn_random.hpp"
 
@@ -103,6 +109,59 @@ void BM_FlatVsBaseline(benchmark::State& state) {
   state.counters["ratio_to_scan"] = flat / scan;
 }
 BENCHMARK(BM_FlatVsBaseline)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
+
+// What app-a-linear times, the way it times it: the layout rebuilt into the memory of the
+// previous run, then conditions 1-2 and steps 1-4; counters per phase (thread CPU time).
+void BM_Warm(benchmark::State& state) {
+  const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
+  FlatMachine flat;
+  flat.rebuild(rm.machine);
+  double layout = 0, check = 0, decide = 0, scan = 0;
+  for (auto _ : state) {
+    scan += scan_seconds(rm.machine);
+    layout += seconds_of([&] { flat.rebuild(rm.machine); return flat.edges(); });
+    check += seconds_of([&] { return check_involution(flat, rm.involution).ok; });
+    decide += seconds_of([&] { return decide_universal(flat, 0).universal; });
+  }
+  const double n = static_cast<double>(rm.machine.transition_count()) * static_cast<double>(state.iterations());
+  state.counters["layout_ns"] = layout / n * 1e9;
+  state.counters["check_ns"] = check / n * 1e9;
+  state.counters["decide_ns"] = decide / n * 1e9;
+  state.counters["total_ns"] = (layout + check + decide) / n * 1e9;
+  state.counters["scan_ns"] = scan / n * 1e9;
+}
+BENCHMARK(BM_Warm)->Arg(1000)->Arg(3000)->Arg(10000)->Arg(30000)->Arg(100000)->Arg(300000)->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
+
+// The current code and the code before the third round (v2), both laid out into the memory of
+// their previous run as app-a-linear does, and the scan, alternating on the same machine in every
+// iteration: `speedup_vs_v2` = v2 / new and both ratios to the scan.
+void BM_WarmVsV2(benchmark::State& state) {
+  const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
+  FlatMachine flat;
+  auto current = [&] {
+    flat.rebuild(rm.machine);
+    return check_involution(flat, rm.involution).ok && decide_universal(flat, 0).universal;
+  };
+  flat_v2::AppendixA v2;
+  current();
+  v2.run(rm.machine, rm.involution);
+  double now = 0, before = 0, scan = 0;
+  for (auto _ : state) {
+    now += seconds_of(current);
+    before += seconds_of([&] { return v2.run(rm.machine, rm.involution); });
+    scan += scan_seconds(rm.machine);
+  }
+  const double n = static_cast<double>(rm.machine.transition_count()) * static_cast<double>(state.iterations());
+  state.counters["new_ns"] = now / n * 1e9;
+  state.counters["v2_ns"] = before / n * 1e9;
+  state.counters["scan_ns"] = scan / n * 1e9;
+  state.counters["speedup_vs_v2"] = before / now;
+  state.counters["new_per_scan"] = now / scan;
+  state.counters["v2_per_scan"] = before / scan;
+}
+BENCHMARK(BM_WarmVsV2)->Arg(1000)->Arg(3000)->Arg(10000)->Arg(30000)->Arg(100000)->Arg(300000)->Arg(1000000)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Scan(benchmark::State& state) {
   const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));

@@ -31,6 +31,12 @@ void expect_layout(const Machine& m, const FlatMachine& f) {
   bool small = true;
   for (const Transition& t : m.transitions()) small = small && abs(t.dx) < limit && abs(t.dy) < limit;
   EXPECT_EQ(f.small, small);
+  const BigInt narrow_limit = BigInt(1) << 31;
+  bool narrow = true;
+  for (const Transition& t : m.transitions()) narrow = narrow && abs(t.dx) < narrow_limit && abs(t.dy) < narrow_limit;
+  EXPECT_EQ(f.narrow, narrow);
+  EXPECT_EQ(f.narrow_weights.size(), narrow ? f.edges() : 0);
+  EXPECT_EQ(f.weights.size(), small && !narrow ? f.edges() : 0);
   // Edge by edge: the expected and the laid-out id, source, target, parities, weights, and
   // source of the reverse adjacency.
   std::vector<std::size_t> id(f.edges()), from(f.edges()), to(f.edges()), parity(f.edges()), in_from(f.edges());
@@ -118,6 +124,22 @@ TEST(FlatMachine, BigWeightsKeepTheMachineAsTheirStore) {
   expect_layout(rm.machine, two_level(rm.machine));
 }
 
+// Weights of 31 bits or more, found after most of the machine is laid out narrow: the layout is
+// done again with 64-bit weights, directly and by the two-level sort.
+TEST(FlatMachine, AWideWeightLateInTheMachineWidensTheLayout) {
+  RandomUturnMachine rm = random_machine(3000, 20000, 1'000'000, 6);
+  const BigInt edge = (BigInt(1) << 31) - 1;
+  rm.machine.add_transition(8, edge, -edge, 9);  // still narrow: |w| < 2^31
+  expect_layout(rm.machine, FlatMachine(rm.machine));
+  EXPECT_TRUE(FlatMachine(rm.machine).narrow);
+  rm.machine.add_transition(10, 1, -(BigInt(1) << 31), 11);
+  for (const FlatMachine& f : {FlatMachine(rm.machine), two_level(rm.machine)}) {
+    expect_layout(rm.machine, f);
+    EXPECT_FALSE(f.narrow);
+    EXPECT_TRUE(f.small);
+  }
+}
+
 TEST(FlatMachine, RebuildReusesTheLayoutForAnotherMachine) {
   const RandomUturnMachine large = random_machine(3000, 20000, 1'000'000, 4), small = random_machine(30, 50, 3, 5);
   FlatMachine f;
@@ -128,6 +150,12 @@ TEST(FlatMachine, RebuildReusesTheLayoutForAnotherMachine) {
   f.rebuild(large.machine);
   expect_layout(large.machine, f);
   f.rebuild(large.machine, 0);
+  expect_layout(large.machine, f);
+  // From narrow to 64-bit weights and back.
+  const RandomUturnMachine wide = random_machine(3000, 20000, std::int64_t(1) << 40, 7);
+  f.rebuild(wide.machine, 0);
+  expect_layout(wide.machine, f);
+  f.rebuild(large.machine);
   expect_layout(large.machine, f);
 }
 
@@ -149,7 +177,8 @@ TEST(FlatMachine, PairwiseConditionTwoAgreesWithTheIndex) {
     // Degrees of about 14 (direct scans), of about 80 (sort and merge), and several windows.
     const std::size_t states = seed < 2 ? 30 : seed == 2 ? 10 : 3000;
     const std::size_t pairs = seed < 2 ? 200 : seed == 2 ? 400 : 20000;
-    RandomUturnMachine rm = random_machine(states, pairs, 2, 10 + seed);
+    // The last seed with 64-bit weights (the layout is not narrow).
+    RandomUturnMachine rm = random_machine(states, pairs, seed == 5 ? std::int64_t(1) << 40 : 2, 10 + seed);
     const Machine& m = rm.machine;
     // Repeated tuples (weights up to 2 repeat by themselves; one more copy of a pair).
     const Transition t = m.transition(7);
@@ -161,6 +190,7 @@ TEST(FlatMachine, PairwiseConditionTwoAgreesWithTheIndex) {
     const InvolutionCheck c = check_involution(m, rm.involution);
     ASSERT_TRUE(c.ok) << c.reason;
     EXPECT_EQ(c.image, expected) << "seed " << seed;
+    EXPECT_EQ(FlatMachine(m).narrow, seed != 5);
     // A transition whose image is missing: both answers say no.
     Machine broken = m;
     broken.add_transition(t.from, t.dx + 1000, t.dy, t.to);

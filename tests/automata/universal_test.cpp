@@ -50,6 +50,21 @@ TEST(Universal, UnreachableState) {
   EXPECT_FALSE(decide_universal(m, 1).universal);
 }
 
+// From z both states are reachable, but q never comes back to z: z's component is {z}, with its
+// two loops inside; the four transitions into q and q's own loops are outside.
+TEST(Universal, ComponentCountsTheTransitionsInsideIt) {
+  const Machine m = machine_from_text(
+      R"({"states": ["q", "z"], "transitions": [["q",1,0,"q"],["q",-1,0,"q"],["z",1,0,"z"],["z",0,1,"z"],)"
+      R"(["z",1,1,"q"],["z",-1,-1,"q"]]})");
+  const UniversalResult r = decide_universal(m, 1);
+  EXPECT_EQ(r.component_states, 1u);
+  EXPECT_EQ(r.component_transitions, 2u);
+  EXPECT_EQ(r.in_component, (std::vector<char>{0, 1}));
+  // Every transition of a strongly connected machine is inside.
+  const UniversalResult all = decide_universal(machine_from_text(testing::kFourSteps), 0);
+  EXPECT_EQ(all.component_transitions, machine_from_text(testing::kFourSteps).transition_count());
+}
+
 TEST(Universal, NoOddX) {
   const UniversalResult r = decide_universal(single_state({{2, 0}, {0, 1}}), 0);
   EXPECT_EQ(r.failed_step, UniversalStep::no_odd_x) << r.reason;
