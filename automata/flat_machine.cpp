@@ -28,11 +28,11 @@ inline std::int64_t small_value(mpz_srcptr z, bool& fits) {
 
 // Up to how many edges the direct placement (one pass, writes at one place per state) beats
 // the two-level sort: while the final arrays stay well inside the L3 cache that other processes
-// share. Measured on the reference machine (32 MB L3, load 4-5): with narrow weights (20 bytes
-// an edge) direct is faster at 3*10^5 edges (19.5 against 22.7 ns an edge), the two-level sort
-// at 10^6 (18 against 23 ns); with 64-bit weights (28 bytes an edge) direct was faster at 10^5,
-// the two-level sort from 3*10^5 on, so those machines get a quarter of the limit. (sysconf
-// reports a 256 MB L3 on this VM, so the cache size is not asked.)
+// share. Measured on the reference machine (32 MB L3, load 3-5): with narrow weights (20 bytes
+// an edge) direct is faster at 10^5 edges (8 against 10 ns an edge), alike at 3*10^5 (16-21 ns
+// both, noisy), the two-level sort faster at 10^6; with 64-bit weights (28 bytes an edge)
+// direct was faster at 10^5, the two-level sort from 3*10^5 on, so those machines get a quarter
+// of the limit. (sysconf reports a 256 MB L3 on this VM, so the cache size is not asked.)
 std::size_t FlatMachine::direct_limit() { return std::size_t(1) << 19; }
 
 namespace {
@@ -52,6 +52,8 @@ FlatMachine::FlatMachine(const Machine& m) {
   std::vector<OutRecord<std::int32_t>>().swap(narrow_scratch_);
   std::vector<OutRecord<std::int64_t>>().swap(out_scratch_);
   std::vector<InRecord>().swap(in_scratch_);
+  std::vector<std::uint32_t>().swap(chunk_next_);
+  std::vector<std::uint32_t>().swap(window_end_);
   if (weights.empty()) std::vector<Weights>().swap(weights);
   if (narrow_weights.empty()) std::vector<NarrowWeights>().swap(narrow_weights);
 }
@@ -63,16 +65,20 @@ void FlatMachine::rebuild(const Machine& m, std::size_t direct_edges) {
   const std::size_t n = ts.size();
   ensure(n < std::numeric_limits<std::uint32_t>::max() && states < (std::size_t(1) << 30),
          "FlatMachine: more than 2^32 transitions or 2^30 states");
-  // Degrees (reading only the states of each transition), then the first edge of every state.
+  // For a direct layout (the narrow one is direct whenever the wide one is): the degrees
+  // (reading only the states of each transition), then the first edge of every state. The
+  // two-level sort counts them window by window instead.
   out_begin.assign(states + 1, 0);
   in_begin.assign(states + 1, 0);
-  for (const Transition& tr : ts) {
-    ++out_begin[tr.from + 1];
-    ++in_begin[tr.to + 1];
-  }
-  for (std::size_t q = 0; q < states; ++q) {
-    out_begin[q + 1] += out_begin[q];
-    in_begin[q + 1] += in_begin[q];
+  if (direct(n, direct_edges)) {
+    for (const Transition& tr : ts) {
+      ++out_begin[tr.from + 1];
+      ++in_begin[tr.to + 1];
+    }
+    for (std::size_t q = 0; q < states; ++q) {
+      out_begin[q + 1] += out_begin[q];
+      in_begin[q + 1] += in_begin[q];
+    }
   }
   head.resize(n);
   id.resize(n);
@@ -131,34 +137,85 @@ bool FlatMachine::place_edges(std::size_t direct_edges, std::vector<OutRecord<Va
     }
     return fits;
   };
-  const unsigned shift = window_shift(states, n);
-  const std::size_t windows = states == 0 ? 0 : ((states - 1) >> shift) + 1;
-  reset_cursors();
-  if (windows <= 1 || n <= (kNarrow ? direct_edges : direct_edges / 4)) {
+  if (direct(n, kNarrow ? direct_edges : direct_edges / 4)) {
+    reset_cursors();
     return read([&](std::uint32_t from, std::uint32_t to, std::uint32_t packed, std::uint32_t t, Value x, Value y) {
       place(from, packed, t, x, y);
       place_in(to, from);
     });
   }
-  // First level: the edges grouped by window of the source (of the target for the reverse
-  // adjacency), in transition order; a window of states starts where its first state's edges do.
-  scratch.resize(n);
-  in_scratch_.resize(n);
-  std::vector<std::uint32_t>& window_cursor = cursor_;  // the states' cursors are set after
-  for (std::size_t w = 0; w < windows; ++w) {
-    window_cursor[w] = out_begin[w << shift];
-    window_cursor[states + w] = in_begin[w << shift];
-  }
+  // First level: the one pass over the machine appends every edge to the list of its source's
+  // window (of its target's window for the reverse adjacency), in transition order, with no
+  // counting: a list is a chain of chunks of kChunk records taken in turn from one pool, chunk
+  // w the first of window w. (A separate pass counting the degrees first would read the machine
+  // once more, from memory beyond the caches; counting in this pass would add random updates of
+  // two arrays of the size of the states to the scattered writes.)
+  constexpr std::size_t kChunk = 1024;
+  const unsigned shift = window_shift(states, n);
+  const std::size_t windows = ((states - 1) >> shift) + 1;
+  const std::size_t chunks = n / kChunk + windows + 1;
+  ensure(chunks * kChunk < std::numeric_limits<std::uint32_t>::max(), "FlatMachine: too many transitions");
+  scratch.resize(chunks * kChunk);
+  in_scratch_.resize(chunks * kChunk);
+  chunk_next_.resize(2 * chunks);
+  window_end_.resize(2 * windows);
+  std::uint32_t* const next_out = chunk_next_.data();
+  std::uint32_t* const next_in = next_out + chunks;
+  std::uint32_t* const end_out = window_end_.data();  // the next free record of each list
+  std::uint32_t* const end_in = end_out + windows;
+  for (std::size_t w = 0; w < windows; ++w) end_out[w] = end_in[w] = static_cast<std::uint32_t>(w * kChunk);
+  std::uint32_t free_out = static_cast<std::uint32_t>(windows), free_in = free_out;
+  OutRecord<Value>* const out_records = scratch.data();
+  InRecord* const in_records = in_scratch_.data();
+  auto append = [](std::uint32_t& end, std::uint32_t& free, std::uint32_t* next) {
+    if (++end % kChunk != 0) return;
+    next[end / kChunk - 1] = free;
+    end = static_cast<std::uint32_t>(free++ * kChunk);
+  };
   const bool all_fit =
       read([&](std::uint32_t from, std::uint32_t to, std::uint32_t packed, std::uint32_t t, Value x, Value y) {
-        scratch[window_cursor[from >> shift]++] = OutRecord<Value>{from, packed, t, x, y};
-        in_scratch_[window_cursor[states + (to >> shift)]++] = InRecord{to, from};
+        std::uint32_t& out_end = end_out[from >> shift];
+        out_records[out_end] = OutRecord<Value>{from, packed, t, x, y};
+        append(out_end, free_out, next_out);
+        std::uint32_t& in_end = end_in[to >> shift];
+        in_records[in_end] = InRecord{to, from};
+        append(in_end, free_in, next_in);
       });
   if (kNarrow && !all_fit) return false;
-  reset_cursors();
-  for (const OutRecord<Value>& r : scratch) place(r.from, r.head, r.id, r.dx, r.dy);
-  for (const InRecord& r : in_scratch_) place_in(r.to, r.from);
+  // Second level, window by window: the degrees of its states counted from its list (which then
+  // stays in the L2 cache), their first edges (after those of the windows before), and every
+  // edge of the list placed at its final position.
+  auto each = [](std::size_t w, std::uint32_t end, const std::uint32_t* next, auto&& visit) {
+    for (std::size_t c = w;; c = next[c]) {
+      const bool last = c == end / kChunk;
+      for (std::size_t i = c * kChunk, stop = last ? end : (c + 1) * kChunk; i < stop; ++i) visit(i);
+      if (last) return;
+    }
+  };
+  // (The degrees may have been counted for a narrow direct layout that a wide weight stopped.)
+  std::fill(out_begin.begin(), out_begin.end(), 0);
+  std::fill(in_begin.begin(), in_begin.end(), 0);
+  for (std::size_t w = 0; w < windows; ++w) {
+    const std::size_t q0 = w << shift, q1 = std::min(states, (w + 1) << shift);
+    each(w, end_out[w], next_out, [&](std::size_t i) { ++out_begin[out_records[i].from + 1]; });
+    each(w, end_in[w], next_in, [&](std::size_t i) { ++in_begin[in_records[i].to + 1]; });
+    for (std::size_t q = q0; q < q1; ++q) {
+      out_begin[q + 1] += out_begin[q];
+      in_begin[q + 1] += in_begin[q];
+      cursor_[q] = out_begin[q];
+      cursor_[states + q] = in_begin[q];
+    }
+    each(w, end_out[w], next_out, [&](std::size_t i) {
+      const OutRecord<Value>& r = out_records[i];
+      place(r.from, r.head, r.id, r.dx, r.dy);
+    });
+    each(w, end_in[w], next_in, [&](std::size_t i) { place_in(in_records[i].to, in_records[i].from); });
+  }
   return all_fit;
+}
+
+bool FlatMachine::direct(std::size_t edges, std::size_t direct_edges) const {
+  return states <= (std::size_t(1) << window_shift(states, edges)) || edges <= direct_edges;
 }
 
 StateId FlatMachine::from(std::uint32_t edge) const {

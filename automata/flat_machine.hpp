@@ -4,15 +4,17 @@
 // arrays of packed targets and parities (what a breadth-first search reads), transition ids and
 // weights, in that edge order; and the reverse adjacency.
 //
-// Built by a stable two-level counting sort with no hashing and no allocation per transition:
-// one pass counts the degrees; one pass over the machine (the only one that follows GMP's limb
-// pointers) scatters the edges into windows of consecutive source states, a window's edges
-// (about kWindowEdges of them) staying in the L2 cache; one pass per window places them at
-// their final positions. A machine that fits one window, or of at most direct_limit()
-// transitions (whose arrays stay in the L3 cache), is placed directly in the pass over it.
-// Weights that fit in 31 bits are laid out in 32 bits (the records of the sort take 20 bytes
-// instead of 28, the final arrays 20 bytes an edge instead of 28); the first wider weight stops
-// that pass and the edges are laid out again with 64-bit weights.
+// Built by a stable counting sort with no hashing and no allocation per transition. Directly,
+// for a machine that fits one window or of at most direct_limit() transitions (whose arrays stay
+// in the L3 cache): one pass counts the degrees, one pass over the machine (the only one that
+// follows GMP's limb pointers) places every edge at its final position. Otherwise in two
+// levels: one pass over the machine appends the edges to lists by window of consecutive source
+// states (of targets for the reverse adjacency), a window's edges (about kWindowEdges of them)
+// staying in the L2 cache, with no counting beforehand; then, window by window, its degrees are
+// counted from its list and its edges placed. Weights that fit in 31 bits are laid out in 32
+// bits (the records of the sort take 20 bytes instead of 28, the final arrays 20 bytes an edge
+// instead of 28); the first wider weight stops that pass and the edges are laid out again with
+// 64-bit weights.
 #include <cstdint>
 #include <vector>
 
@@ -91,6 +93,9 @@ struct FlatMachine {
   std::vector<OutRecord<std::int32_t>> narrow_scratch_;
   std::vector<OutRecord<std::int64_t>> out_scratch_;
   std::vector<InRecord> in_scratch_;
+  std::vector<std::uint32_t> chunk_next_, window_end_;
+  // Is a layout of `edges` edges placed directly (one window, or at most `direct_edges`)?
+  bool direct(std::size_t edges, std::size_t direct_edges) const;
 };
 
 // Prefetches every cache line of [begin, end): a row of the layout at a random place (a search's

@@ -133,7 +133,10 @@ TEST(FlatMachine, AWideWeightLateInTheMachineWidensTheLayout) {
   expect_layout(rm.machine, FlatMachine(rm.machine));
   EXPECT_TRUE(FlatMachine(rm.machine).narrow);
   rm.machine.add_transition(10, 1, -(BigInt(1) << 31), 11);
-  for (const FlatMachine& f : {FlatMachine(rm.machine), two_level(rm.machine)}) {
+  // Direct, two-level, and direct while narrow but two-level in 64 bits (a quarter of the limit).
+  FlatMachine mixed;
+  mixed.rebuild(rm.machine, rm.machine.transition_count());
+  for (const FlatMachine& f : {FlatMachine(rm.machine), two_level(rm.machine), mixed}) {
     expect_layout(rm.machine, f);
     EXPECT_FALSE(f.narrow);
     EXPECT_TRUE(f.small);
