@@ -10,7 +10,7 @@ namespace footlab::automata {
 namespace {
 // Edges per window of the second level of the sort: the window's final arrays (4 + 4 + 8 or 16
 // bytes per edge, 128-196 kB) stay well inside the L2 cache (1 MB on the reference machine;
-// windows of 4,096, 16,384 and 32,768 edges measured slower at 10^6 edges).
+// windows of 4,096, 16,384 and 32,768 edges measured slower at 10^6 edges, 64-bit weights).
 constexpr std::size_t kWindowEdges = 8192;
 
 // The value of a GMP integer read inline (no library call) when |v| < 2^bits (bits <= 62); `fits`
