@@ -153,6 +153,7 @@ void BM_WarmVsV2(benchmark::State& state) {
     scan += scan_seconds(rm.machine);
   }
   const double n = static_cast<double>(rm.machine.transition_count()) * static_cast<double>(state.iterations());
+  state.counters["transitions"] = static_cast<double>(rm.machine.transition_count());
   state.counters["new_ns"] = now / n * 1e9;
   state.counters["v2_ns"] = before / n * 1e9;
   state.counters["scan_ns"] = scan / n * 1e9;
