@@ -85,8 +85,9 @@ struct FlatMachine {
   struct InRecord {
     std::uint32_t to, from;
   };
-  // Lays out the edges with weights of type Value into `out` (after the degrees are counted);
-  // false as soon as a weight does not fit in Value.
+  // Lays out the edges with weights of type Value into `out` (directly after rebuild counted the
+  // degrees, else in two levels counting them window by window); narrow, false as soon as a
+  // weight does not fit in 31 bits; wide, false if one does not fit in 62 bits.
   template <class Value, class Stored>
   bool place_edges(std::size_t direct_edges, std::vector<OutRecord<Value>>& scratch, std::vector<Stored>& out);
   std::vector<std::uint32_t> cursor_;
@@ -98,8 +99,8 @@ struct FlatMachine {
   bool direct(std::size_t edges, std::size_t direct_edges) const;
 };
 
-// Prefetches every cache line of [begin, end): a row of the layout at a random place (a search's
-// next vertex, the partner q^T of a state) spans several lines.
+// Prefetches every cache line of [begin, end): a row of the layout at a random place (the
+// partner q^T of a state in conditions 1-2) spans several lines.
 inline void prefetch_range(const void* begin, const void* end) {
   const auto last = reinterpret_cast<std::uintptr_t>(end);
   for (auto line = reinterpret_cast<std::uintptr_t>(begin) & ~std::uintptr_t(63); line < last; line += 64)
