@@ -113,7 +113,7 @@ void add_check(CLI::App& group) {
 void add_build(CLI::App& group) {
   auto* cmd = group.add_subcommand("build", "Algorithms 1-2 on f_sigma as a bounded margin (or its sign, --target sign) over the 4-parameter box (§3.5.1), resumable");
   struct Options {
-    std::string robot = robot::default_robot_path().string(), output, journal, target = "terms";
+    std::string robot = robot::default_robot_path().string(), output, journal, target = "terms", one_signed = "fit";
     feasibility::BuildOptions b;
     bool json = false, no_journal = false;
   };
@@ -127,6 +127,9 @@ void add_build(CLI::App& group) {
                   "what is learnt: margin (f_sigma's terms in units of their margins, their min clamped to [-1, 1]), terms (the same, each term fitted separately, the min taken at query time) or sign (sign(f_sigma), the thesis's)")
       ->capture_default_str();
   cmd->add_option("--basis", o->b.basis, "local fits (§3.3.4): affine or quadratic")->capture_default_str();
+  cmd->add_option("--one-signed", o->one_signed,
+                  "with --target terms, the leaves whose samples have one sign: fit (the four terms fitted as in a mixed leaf) or constant (min or max C, §3.3.4)")
+      ->capture_default_str();
   cmd->add_option("--jobs", o->b.jobs, "worker threads for the samples of a visit")->capture_default_str();
   cmd->add_option("--journal", o->journal, "evaluation journal (default: OUTPUT.journal); a rerun resumes from it");
   cmd->add_flag("--no-journal", o->no_journal, "do not keep a journal");
@@ -136,6 +139,9 @@ void add_build(CLI::App& group) {
     if (o->b.samples < 1 || o->b.samples > 100'000'000) throw InputError("--samples", "must lie in 1..10^8");
     if (o->b.jobs < 1) throw InputError("--jobs", "must be at least 1");
     o->b.target = feasibility::parse_target(o->target, "--target");
+    if (o->one_signed != "fit" && o->one_signed != "constant")
+      throw InputError("--one-signed", "unknown value '" + o->one_signed + "' (expected fit or constant)");
+    o->b.fit_one_signed = o->one_signed == "fit";
     if (!o->no_journal) o->b.journal = o->journal.empty() ? o->output + ".journal" : o->journal;
     // Under mpirun every rank runs the algorithm and the samples of each visit are shared over
     // the ranks (experiments/mpi_items.hpp); rank 0 keeps the journal, prints and writes the file.

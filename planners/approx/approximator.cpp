@@ -277,36 +277,43 @@ bool Approximator::locally_approximate(int id) {
     min_value = std::min(min_value, values_[s]);
     max_value = std::max(max_value, values_[s]);
   }
-  if (!any_negative) {  // a positive constant: the minimum of C on the samples
-    n.kind = LeafKind::positive;
-    n.function = LeafFunction::constant(n.box, basis_, min_value, components_);
-    return true;
-  }
-  if (!any_positive) {  // a non-positive constant: the maximum of C on the samples
-    n.kind = LeafKind::negative;
-    n.function = LeafFunction::constant(n.box, basis_, max_value, components_);
+  if (!any_negative || !any_positive) {
+    // A positive leaf gets the constant min C, a non-positive one the constant max C; with
+    // components and fit_one_signed, the fit of its components when there is one.
+    n.kind = any_negative ? LeafKind::negative : LeafKind::positive;
+    n.function = LeafFunction::constant(n.box, basis_, any_negative ? max_value : min_value, components_);
+    if (components_ > 1 && parameters_.fit_one_signed)
+      if (std::optional<LeafFunction> fit = fit_components(n)) n.function = std::move(*fit);
     return true;
   }
   n.kind = LeafKind::frontier;
   if (n.samples.size() > parameters_.max_samples_per_fit) return false;
-  std::vector<const double*> pts;
-  std::vector<double> vals;
-  for (std::uint32_t s : n.samples) {
-    pts.push_back(sample(s));
-    vals.push_back(values_[s]);
-  }
   std::optional<LeafFunction> fit;
   if (components_ > 1) {
-    std::vector<double> parts;
-    for (std::uint32_t s : n.samples)
-      parts.insert(parts.end(), &component_values_[s * components_], &component_values_[s * components_] + components_);
-    fit = fit_local_components(basis_, n.box, pts, parts, vals, parameters_.margin_factor);
+    fit = fit_components(n);
   } else {
+    std::vector<const double*> pts;
+    std::vector<double> vals;
+    for (std::uint32_t s : n.samples) {
+      pts.push_back(sample(s));
+      vals.push_back(values_[s]);
+    }
     fit = fit_local(basis_, n.box, pts, vals, parameters_.margin_factor);
   }
   if (!fit) return false;
   n.function = std::move(*fit);
   return true;
+}
+
+std::optional<LeafFunction> Approximator::fit_components(const Node& n) const {
+  std::vector<const double*> pts;
+  std::vector<double> vals, parts;
+  for (std::uint32_t s : n.samples) {
+    pts.push_back(sample(s));
+    vals.push_back(values_[s]);
+    parts.insert(parts.end(), &component_values_[s * components_], &component_values_[s * components_] + components_);
+  }
+  return fit_local_components(basis_, n.box, pts, parts, vals, parameters_.margin_factor);
 }
 
 void Approximator::split(int id) {

@@ -3,6 +3,7 @@
 // §3.3.2, cyclic splitting (§3.3.3) and the local fits of §3.3.4.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -34,6 +35,12 @@ struct Parameters {
   std::size_t candidate_factor = 10;    // farthest variant: 10N candidates
   double spill_fraction = 0.1;          // spill variant
   double margin_factor = 1e-3;          // eps of the local QP, relative to max |C| in the box
+  // With components (set_component_function) only: a leaf whose samples all have one sign gets
+  // the fit of its components as a mixed leaf does (fit_local_components, which keeps the sign
+  // of every sample), instead of the constant min C or max C of §3.3.4; the constant when that
+  // fit fails. The leaf sets, co(B) and the splits are unchanged (they depend on the samples'
+  // signs only), so the samples asked for are the same.
+  bool fit_one_signed = false;
   std::uint64_t seed = 1;
 };
 // InputError naming `where` for a parameter out of range.
@@ -106,6 +113,7 @@ class Approximator {
   void rebuild_sets();
   void process(int leaf);                 // lines 6-20 of Algorithm 1
   bool locally_approximate(int node);     // §3.3.4
+  std::optional<LeafFunction> fit_components(const Node& n) const;  // fit_local_components on n's samples
   void split(int node);                   // §3.3.3
 
   Box box_;

@@ -20,6 +20,7 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
   p.samples_per_visit = o.samples_per_visit;
   p.max_samples_per_fit = o.max_samples_per_fit;
   p.seed = o.seed;
+  p.fit_one_signed = o.fit_one_signed;
   approx::validate(p, "build parameters");
   const approx::Box box = parameter_box();
   const std::size_t m = box.dimension();

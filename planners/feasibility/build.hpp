@@ -23,6 +23,11 @@ struct BuildOptions {
   BuildTarget target = BuildTarget::terms;
   std::size_t samples_per_visit = 10, max_samples_per_fit = 50;  // N, N_max (planners/approx defaults)
   std::string basis = "affine";  // the local fits of §3.3.4: affine (3.6) or quadratic
+  // BuildTarget::terms only: the leaves whose samples all have one sign get the fits of the four
+  // components too (approx::Parameters::fit_one_signed) instead of a constant, so that a leaf
+  // whose samples all lie on one side still follows the slope of its active term towards the
+  // frontier. The samples asked for, and hence the journal, are the same either way.
+  bool fit_one_signed = true;
   int jobs = 1;
   std::filesystem::path journal;  // empty: none (under replicas: kept by the root alone)
   bool progress = true;

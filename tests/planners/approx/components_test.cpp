@@ -23,9 +23,10 @@ void two_planes(const double* x, double* out) {
   out[1] = 0.4 - x[1] - 0.5 * x[0];
 }
 
-Approximator component_approximator(std::size_t samples, std::uint64_t seed = 5) {
+Approximator component_approximator(std::size_t samples, std::uint64_t seed = 5, bool fit_one_signed = false) {
   Parameters p;
   p.seed = seed;
+  p.fit_one_signed = fit_one_signed;
   Approximator a(Box{{-1, -1}, {1, 1}}, [](const double*) { return 0.0; }, Basis::affine(2), p);
   a.set_component_function(2, [](const double* xs, std::size_t count, double* out) {
     for (std::size_t s = 0; s < count; ++s) two_planes(xs + 2 * s, out + 2 * s);
@@ -95,6 +96,52 @@ TEST(Components, AffineComponentsAreFittedExactlySoTheKinkIsExact) {
       worst = std::max(worst, std::abs(single.evaluate(x) - truth(x)));
   }
   EXPECT_GT(worst, 1e-3);
+}
+
+TEST(Components, OneSignedLeavesFollowTheirComponentsAndAskForTheSameSamples) {
+  const Approximator constant = component_approximator(3000);
+  const Approximator fitted = component_approximator(3000, 5, true);
+  // The leaf sets, co(B) and the splits depend on the samples' signs only: the same samples, the
+  // same tree, the same kinds.
+  ASSERT_EQ(fitted.sample_points(), constant.sample_points());
+  ASSERT_EQ(fitted.nodes().size(), constant.nodes().size());
+  for (std::size_t i = 0; i < fitted.nodes().size(); ++i) ASSERT_EQ(fitted.nodes()[i].kind, constant.nodes()[i].kind);
+  // Every leaf keeps the sign of C on its samples, in the tree and compiled.
+  const CompiledApproximation c = compile(fitted, Provenance{"min of two planes"});
+  for (std::size_t i = 0; i < fitted.sample_count(); ++i) {
+    ASSERT_EQ(fitted.evaluate(fitted.sample(i)) > 0, fitted.sample_value(i) > 0) << i;
+    ASSERT_EQ(c.evaluate(fitted.sample(i)), fitted.evaluate(fitted.sample(i))) << i;
+  }
+  // In a one-signed leaf the fits of affine components are the components, so the leaf is C
+  // itself, zero level included where it crosses the leaf between the samples; the constant of
+  // §3.3.4 is exact nowhere there.
+  std::size_t one_signed = 0, exact = 0, exact_before = 0, wrong = 0, wrong_before = 0;
+  const std::vector<double> pts = uniform_points(fitted.box(), 20000, 9);
+  for (std::size_t i = 0; i < 20000; ++i) {
+    const double* x = &pts[2 * i];
+    const Node& n = fitted.nodes()[fitted.locate(x)];
+    if (n.kind == LeafKind::frontier) continue;
+    ++one_signed;
+    exact += std::abs(fitted.evaluate(x) - truth(x)) < 1e-6;
+    exact_before += std::abs(constant.evaluate(x) - truth(x)) < 1e-6;
+    wrong += (fitted.evaluate(x) > 0) != (truth(x) > 0);
+    wrong_before += (constant.evaluate(x) > 0) != (truth(x) > 0);
+  }
+  EXPECT_GT(one_signed, 10000u);
+  EXPECT_GT(exact, one_signed * 9 / 10);
+  EXPECT_LT(exact_before, one_signed / 100);
+  EXPECT_LE(wrong, wrong_before);
+  // Without components the option changes nothing (the thesis's constants).
+  Parameters p;
+  p.seed = 5;
+  p.fit_one_signed = true;
+  Approximator single(Box{{-1, -1}, {1, 1}}, truth, Basis::affine(2), p);
+  single.run_until(1000);
+  for (int leaf : single.leaves()) {
+    if (single.nodes()[leaf].kind != LeafKind::frontier) {
+      ASSERT_TRUE(single.nodes()[leaf].function.is_constant(single.basis()));
+    }
+  }
 }
 
 TEST(Components, TheFileIsVersionTwoAndReadsBack) {

@@ -176,6 +176,32 @@ TEST(Build, TheTermsTargetResumesFromATornJournal) {
   EXPECT_THROW(build_approximation(E(), o), footlab::InputError);
 }
 
+TEST(Build, OneSignedLeavesAreFittedWithTheSameSamplesAsTheConstants) {
+  // The default fits the four terms in the one-signed leaves too; the samples asked for are those
+  // of the constants of §3.3.4, so one's journal replays entirely into the other.
+  const fs::path journal = scratch("one-signed.journal");
+  fs::remove(journal);
+  BuildOptions o = options(3000, 2, journal);  // few one-signed leaves before a few thousand
+  EXPECT_TRUE(o.fit_one_signed);
+  o.fit_one_signed = false;
+  const BuildResult constant = build_approximation(E(), o);
+  o.fit_one_signed = true;
+  const BuildResult fitted = build_approximation(E(), o);
+  EXPECT_EQ(fitted.stats.replayed, 3000u);
+  EXPECT_EQ(fitted.stats.evaluated, 0u);
+  const approx::ApproximationData& a = fitted.approximation.data();
+  const approx::ApproximationData& b = constant.approximation.data();
+  EXPECT_EQ(a.sample_points, b.sample_points);
+  EXPECT_EQ(a.leaf_count(), b.leaf_count());
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < a.sample_count(); ++k) {
+    const double* x = &a.sample_points[4 * k];
+    EXPECT_EQ(fitted.approximation.evaluate(x) > 0, a.sample_values[k] > 0);  // the sign of every sample
+    differ += fitted.approximation.evaluate(x) != constant.approximation.evaluate(x);
+  }
+  EXPECT_GT(differ, 0u);  // the one-signed leaves hold fits, not the constants
+}
+
 TEST(Region, SymmetricConvexAndPositiveOnRandomPairs) {
   const approx::CompiledApproximation& f = small_build().approximation;
   const RegionResult r = find_region(f);

@@ -101,6 +101,9 @@ TEST(Cli, BuildWritesTheApproxFormatAndResumes) {
   const auto target = testing::run_cli("feasibility build --samples 100 --target step -o " + bin.string());
   EXPECT_TRUE(testing::is_one_line_input_error(target)) << target.err;
   EXPECT_NE(target.err.find("--target"), std::string::npos);
+  const auto one_signed = testing::run_cli("feasibility build --samples 100 --one-signed linear -o " + bin.string());
+  EXPECT_TRUE(testing::is_one_line_input_error(one_signed)) << one_signed.err;
+  EXPECT_NE(one_signed.err.find("--one-signed"), std::string::npos);
 }
 
 TEST(Cli, RegionAndSteer) {
