@@ -115,7 +115,7 @@ void add_build(CLI::App& group) {
   struct Options {
     std::string robot = robot::default_robot_path().string(), output, journal, target = "terms", one_signed = "fit";
     feasibility::BuildOptions b;
-    bool json = false, no_journal = false;
+    bool json = false, no_journal = false, all_terms = false;
   };
   auto o = std::make_shared<Options>();
   o->b.jobs = support::hardware_jobs();
@@ -130,6 +130,8 @@ void add_build(CLI::App& group) {
   cmd->add_option("--one-signed", o->one_signed,
                   "with --target terms, the leaves whose samples have one sign: fit (the four terms fitted as in a mixed leaf) or constant (min or max C, §3.3.4)")
       ->capture_default_str();
+  cmd->add_flag("--all-terms", o->all_terms,
+                "with --target terms, keep the four fits in every leaf (version 2), not only those that can be a negative minimum in it (version 3, the same answers)");
   cmd->add_option("--jobs", o->b.jobs, "worker threads for the samples of a visit")->capture_default_str();
   cmd->add_option("--journal", o->journal, "evaluation journal (default: OUTPUT.journal); a rerun resumes from it");
   cmd->add_flag("--no-journal", o->no_journal, "do not keep a journal");
@@ -142,6 +144,7 @@ void add_build(CLI::App& group) {
     if (o->one_signed != "fit" && o->one_signed != "constant")
       throw InputError("--one-signed", "unknown value '" + o->one_signed + "' (expected fit or constant)");
     o->b.fit_one_signed = o->one_signed == "fit";
+    o->b.drop_positive_blocks = !o->all_terms;
     if (!o->no_journal) o->b.journal = o->journal.empty() ? o->output + ".journal" : o->journal;
     // Under mpirun every rank runs the algorithm and the samples of each visit are shared over
     // the ranks (experiments/mpi_items.hpp); rank 0 keeps the journal, prints and writes the file.

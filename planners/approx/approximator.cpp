@@ -281,7 +281,8 @@ bool Approximator::locally_approximate(int id) {
     // A positive leaf gets the constant min C, a non-positive one the constant max C; with
     // components and fit_one_signed, the fit of its components when there is one.
     n.kind = any_negative ? LeafKind::negative : LeafKind::positive;
-    n.function = LeafFunction::constant(n.box, basis_, any_negative ? max_value : min_value, components_);
+    n.function = LeafFunction::constant(n.box, basis_, any_negative ? max_value : min_value,
+                                        parameters_.drop_positive_blocks ? 1 : components_);
     if (components_ > 1 && parameters_.fit_one_signed)
       if (std::optional<LeafFunction> fit = fit_components(n)) n.function = std::move(*fit);
     return true;
@@ -313,7 +314,8 @@ std::optional<LeafFunction> Approximator::fit_components(const Node& n) const {
     vals.push_back(values_[s]);
     parts.insert(parts.end(), &component_values_[s * components_], &component_values_[s * components_] + components_);
   }
-  return fit_local_components(basis_, n.box, pts, parts, vals, parameters_.margin_factor);
+  return fit_local_components(basis_, n.box, pts, parts, vals, parameters_.margin_factor,
+                              parameters_.drop_positive_blocks);
 }
 
 void Approximator::split(int id) {

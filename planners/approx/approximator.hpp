@@ -41,6 +41,10 @@ struct Parameters {
   // fit fails. The leaf sets, co(B) and the splits are unchanged (they depend on the samples'
   // signs only), so the samples asked for are the same.
   bool fit_one_signed = false;
+  // With components only: every leaf keeps only the fits that can be a negative minimum in its
+  // box (LeafFunction::drop_positive_blocks; a constant leaf keeps one block). The signs, hence
+  // the tree and the samples asked for, are unchanged; a query evaluates fewer fits.
+  bool drop_positive_blocks = false;
   std::uint64_t seed = 1;
 };
 // InputError naming `where` for a parameter out of range.

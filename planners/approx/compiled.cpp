@@ -19,7 +19,25 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
   if (data_.components < 1 || data_.components > 64)
     throw InputError(where, "components " + std::to_string(data_.components) + " outside 1..64");
   if (data_.nodes.empty()) throw InputError(where, "no tree node");
-  if (data_.leaves.size() % data_.leaf_stride() != 0) throw InputError(where, "leaf array of wrong length");
+  const std::size_t K = data_.basis.size();
+  if (data_.leaf_blocks.empty()) {
+    if (data_.leaves.size() % data_.leaf_stride() != 0) throw InputError(where, "leaf array of wrong length");
+  } else {
+    std::size_t size = 0, blocks = 0;
+    leaf_start_.reserve(data_.leaf_blocks.size());
+    block_start_.reserve(data_.leaf_blocks.size() + 1);
+    for (std::size_t l = 0; l < data_.leaf_blocks.size(); ++l) {
+      const std::size_t b = data_.leaf_blocks[l];
+      if (b < 1 || b > data_.components)
+        throw InputError(where, "leaf " + std::to_string(l) + ": " + std::to_string(b) + " blocks outside 1..T");
+      leaf_start_.push_back(size);
+      block_start_.push_back(static_cast<std::uint32_t>(blocks));
+      size += 2 * m + b * K;
+      blocks += b;
+    }
+    block_start_.push_back(static_cast<std::uint32_t>(blocks));
+    if (data_.leaves.size() != size) throw InputError(where, "leaf array of wrong length for the leaves' blocks");
+  }
   if (data_.sample_points.size() != data_.sample_values.size() * m)
     throw InputError(where, "sample arrays of different lengths");
   check_structure(where);
@@ -27,14 +45,16 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
   t_ = data_.components;
   block_stride_ = t_ * (m + 1);
   if (affine_) {
-    global_.resize(leaves * block_stride_);
     LeafFunction f;
     for (std::size_t l = 0; l < leaves; ++l) {
-      const double* p = &data_.leaves[l * data_.leaf_stride()];
+      const double* p = leaf_fields(static_cast<int>(l));
+      const std::size_t blocks = data_.blocks_of(l);
       f.centre.assign(p, p + m);
       f.inv_half.assign(p + m, p + 2 * m);
-      f.coefficients.assign(p + 2 * m, p + data_.leaf_stride());
-      for (std::size_t t = 0; t < t_; ++t) affine_global_coefficients(f, m, &global_[l * block_stride_ + t * (m + 1)], t);
+      f.coefficients.assign(p + 2 * m, p + 2 * m + blocks * K);
+      const std::size_t at = global_.size();
+      global_.resize(at + blocks * (m + 1));
+      for (std::size_t t = 0; t < blocks; ++t) affine_global_coefficients(f, m, &global_[at + t * (m + 1)], t);
     }
   }
   if (m <= 4) build_wide_nodes();
@@ -52,7 +72,7 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
 
 double CompiledApproximation::evaluate_degree2(int leaf, const double* x) const {
   const std::size_t m = m_, K = data_.basis.size();
-  const double* p = &data_.leaves[static_cast<std::size_t>(leaf) * data_.leaf_stride()];
+  const double* p = leaf_fields(leaf);
   double u[32], phi[64];
   for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - p[i]) * p[m + i];
   for (std::size_t k = 0; k < K; ++k) {
@@ -60,7 +80,7 @@ double CompiledApproximation::evaluate_degree2(int leaf, const double* x) const 
     const double a = first_[k] < 0 ? 1.0 : u[first_[k]];
     phi[k] = second_[k] < 0 ? a : a * u[second_[k]];
   }
-  return min_of_fits(p + 2 * m, phi, K, t_);
+  return min_of_fits(p + 2 * m, phi, K, data_.blocks_of(static_cast<std::size_t>(leaf)));
 }
 
 void CompiledApproximation::check_structure(const std::string& where) const {
@@ -131,12 +151,12 @@ void CompiledApproximation::build_wide_nodes() {
 
 double CompiledApproximation::evaluate_general(int leaf, const double* x) const {
   const std::size_t m = m_, K = data_.basis.size();
-  const double* p = &data_.leaves[static_cast<std::size_t>(leaf) * data_.leaf_stride()];
+  const double* p = leaf_fields(leaf);
   double u[32], phi[1024];
   ensure(K <= 1024, "basis too large");
   for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - p[i]) * p[m + i];
   data_.basis.evaluate(u, phi);
-  return min_of_fits(p + 2 * m, phi, K, t_);
+  return min_of_fits(p + 2 * m, phi, K, data_.blocks_of(static_cast<std::size_t>(leaf)));
 }
 
 std::size_t CompiledApproximation::depth() const {
@@ -166,6 +186,7 @@ CompiledApproximation compile(const Approximator& a, Provenance provenance) {
   // Breadth-first layout: the two children of a split node get adjacent slots.
   const auto& nodes = a.nodes();
   std::deque<std::pair<int, std::size_t>> queue{{0, 0}};  // (tree node, flat slot)
+  std::vector<std::uint8_t> blocks;  // per leaf
   data.nodes.resize(1);
   while (!queue.empty()) {
     auto [id, slot] = queue.front();
@@ -174,8 +195,9 @@ CompiledApproximation compile(const Approximator& a, Provenance provenance) {
     FlatNode flat;
     if (n.is_leaf()) {
       flat.dim = -1;
-      flat.child = static_cast<std::int32_t>(data.leaves.size() / data.leaf_stride());
+      flat.child = static_cast<std::int32_t>(blocks.size());
       const LeafFunction& f = n.function;
+      blocks.push_back(static_cast<std::uint8_t>(f.components(a.basis())));
       data.leaves.insert(data.leaves.end(), f.centre.begin(), f.centre.end());
       data.leaves.insert(data.leaves.end(), f.inv_half.begin(), f.inv_half.end());
       data.leaves.insert(data.leaves.end(), f.coefficients.begin(), f.coefficients.end());
@@ -190,6 +212,9 @@ CompiledApproximation compile(const Approximator& a, Provenance provenance) {
     }
     data.nodes[slot] = flat;
   }
+  // Version 3 only when some leaf has fewer than T blocks (drop_positive_blocks).
+  if (std::any_of(blocks.begin(), blocks.end(), [&](std::uint8_t b) { return b != data.components; }))
+    data.leaf_blocks = std::move(blocks);
   data.sample_points = a.sample_points();
   data.sample_values = a.sample_values();
   return CompiledApproximation(std::move(data));

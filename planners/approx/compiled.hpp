@@ -46,10 +46,14 @@ struct ApproximationData {
   // Per leaf: centre (m), inv_half (m), T blocks of coefficients (basis size), the
   // LeafFunction's fields.
   std::vector<double> leaves;
+  // Version 3: the number of blocks of each leaf, 1..T (LeafFunction::drop_positive_blocks);
+  // empty when every leaf has T (versions 1 and 2).
+  std::vector<std::uint8_t> leaf_blocks;
   std::vector<double> sample_points, sample_values;  // the training samples (for render)
 
-  std::size_t leaf_stride() const { return 2 * box.dimension() + components * basis.size(); }
-  std::size_t leaf_count() const { return leaves.size() / leaf_stride(); }
+  std::size_t leaf_stride() const { return 2 * box.dimension() + components * basis.size(); }  // T blocks
+  std::size_t leaf_count() const { return leaf_blocks.empty() ? leaves.size() / leaf_stride() : leaf_blocks.size(); }
+  std::size_t blocks_of(std::size_t leaf) const { return leaf_blocks.empty() ? components : leaf_blocks[leaf]; }
   std::size_t sample_count() const { return sample_values.size(); }
 };
 
@@ -82,6 +86,12 @@ class CompiledApproximation {
   double evaluate(const double* x) const {
     const int leaf = leaf_of(x);
     if (!affine_) return degree2_ ? evaluate_degree2(leaf, x) : evaluate_general(leaf, x);
+    if (!block_start_.empty()) {  // leaves of 1..T blocks (version 3)
+      const std::uint32_t b = block_start_[static_cast<std::size_t>(leaf)];
+      const double* c = &global_[static_cast<std::size_t>(b) * (m_ + 1)];
+      const std::size_t n = block_start_[static_cast<std::size_t>(leaf) + 1] - b;
+      return m_ == 4 ? min_affine_blocks<4>(c, x, n) : min_affine_blocks(c, x, n, m_);
+    }
     const double* c = &global_[static_cast<std::size_t>(leaf) * block_stride_];
     switch (t_) {
       case 1: return affine_value(c, x, m_);
@@ -114,6 +124,24 @@ class CompiledApproximation {
     }
     return v;
   }
+  // n blocks of M+1 (or m+1) global coefficients: the same sums in the same order as
+  // LeafFunction::evaluate.
+  template <std::size_t M>
+  static double min_affine_blocks(const double* c, const double* x, std::size_t n) {
+    double v = 0;
+    for (std::size_t t = 0; t < n; ++t) {
+      const double* b = c + t * (M + 1);
+      double g = b[M];
+      for (std::size_t j = 0; j < M; ++j) g += b[j] * x[j];
+      v = t == 0 ? g : std::min(v, g);
+    }
+    return v;
+  }
+  static double min_affine_blocks(const double* c, const double* x, std::size_t n, std::size_t m) {
+    double v = affine_value(c, x, m);
+    for (std::size_t t = 1; t < n; ++t) v = std::min(v, affine_value(c + t * (m + 1), x, m));
+    return v;
+  }
   template <int M>
   int wide_leaf(const double* x) const {
     const double* splits = wide_splits_.data();
@@ -140,7 +168,15 @@ class CompiledApproximation {
   std::size_t m_;
   bool affine_;
   std::size_t t_ = 1, block_stride_ = 0;  // components; T * (m+1)
-  std::vector<double> global_;  // affine: T blocks of m+1 global coefficients per leaf
+  std::vector<double> global_;  // affine: T blocks (or the leaf's) of m+1 global coefficients per leaf
+  // Version 3: leaf l's blocks are block_start_[l] .. block_start_[l+1] - 1 (global_, affine),
+  // and its fields start at leaf_start_[l] in data_.leaves; empty for versions 1 and 2.
+  std::vector<std::uint32_t> block_start_;
+  std::vector<std::size_t> leaf_start_;
+  const double* leaf_fields(int leaf) const {
+    const auto l = static_cast<std::size_t>(leaf);
+    return &data_.leaves[leaf_start_.empty() ? l * data_.leaf_stride() : leaf_start_[l]];
+  }
   bool wide_ = false;
   std::vector<double> wide_splits_;           // m per wide node
   std::vector<std::int32_t> wide_children_;   // 2^m per wide node: wide node index, or ~leaf

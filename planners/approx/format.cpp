@@ -17,8 +17,8 @@ std::string serialise(const CompiledApproximation& approximation) {
   const ApproximationData& d = approximation.data();
   const std::size_t m = d.box.dimension();
   Writer w;
-  const bool components = d.components > 1;
-  w.begin_sealed(kFileMagic, components ? kFormatVersionComponents : kFormatVersion);
+  const bool components = d.components > 1, leaf_blocks = !d.leaf_blocks.empty();
+  w.begin_sealed(kFileMagic, leaf_blocks ? kFormatVersionLeafBlocks : components ? kFormatVersionComponents : kFormatVersion);
   w.put<std::uint32_t>(static_cast<std::uint32_t>(m));
   for (std::size_t i = 0; i < m; ++i) {
     w.put(d.box.lo[i]);
@@ -43,6 +43,10 @@ std::string serialise(const CompiledApproximation& approximation) {
     w.put(n.dim);
     w.put(n.child);
   }
+  if (leaf_blocks) {
+    w.put<std::uint64_t>(d.leaf_blocks.size());
+    for (std::uint8_t b : d.leaf_blocks) w.put<std::uint8_t>(b);
+  }
   w.put_doubles(d.leaves);
   w.put_doubles(d.sample_points);
   w.put_doubles(d.sample_values);
@@ -54,7 +58,7 @@ CompiledApproximation deserialise(std::string_view bytes, const std::string& whe
   std::uint32_t version = kFormatVersion;
   if (bytes.size() >= 12 && bytes.substr(0, 8) == std::string_view(kFileMagic, 8)) {
     std::memcpy(&version, bytes.data() + 8, 4);
-    if (version != kFormatVersionComponents) version = kFormatVersion;
+    if (version != kFormatVersionComponents && version != kFormatVersionLeafBlocks) version = kFormatVersion;
   }
   Reader r(support::open_sealed(bytes, kFileMagic, version, where, "approximation file"), where);
   ApproximationData d;
@@ -74,7 +78,7 @@ CompiledApproximation deserialise(std::string_view bytes, const std::string& whe
   } catch (const InputError& e) {
     r.fail(e.what());
   }
-  if (version == kFormatVersionComponents) {
+  if (version == kFormatVersionComponents || version == kFormatVersionLeafBlocks) {
     const auto T = r.get<std::uint32_t>("components");
     if (T < 2 || T > 64) r.fail("components " + std::to_string(T) + " outside 2..64");
     d.components = T;
@@ -95,6 +99,12 @@ CompiledApproximation deserialise(std::string_view bytes, const std::string& whe
     n.split = r.get<double>("nodes");
     n.dim = r.get<std::int32_t>("nodes");
     n.child = r.get<std::int32_t>("nodes");
+  }
+  if (version == kFormatVersionLeafBlocks) {
+    const auto leaves = r.get<std::uint64_t>("leaf blocks");
+    if (leaves > r.remaining()) r.fail("truncated in leaf blocks");
+    d.leaf_blocks.resize(leaves);
+    for (auto& b : d.leaf_blocks) b = r.get<std::uint8_t>("leaf blocks");
   }
   d.leaves = r.get_doubles("leaves");
   d.sample_points = r.get_doubles("sample points");

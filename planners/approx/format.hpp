@@ -15,6 +15,10 @@ inline constexpr std::uint32_t kFormatVersion = 1;
 // Version 2 adds T (u32, after the exponents): leaves of T coefficient blocks whose minimum is
 // the value. Written only when T > 1, so that T = 1 files are those of version 1; both read.
 inline constexpr std::uint32_t kFormatVersionComponents = 2;
+// Version 3: version 2 with leaves of 1..T blocks (the fits that can be a negative minimum in
+// the leaf, LeafFunction::drop_positive_blocks): a u64 count and one u8 a leaf (its blocks)
+// before the leaves' doubles. Written only when some leaf has fewer than T blocks.
+inline constexpr std::uint32_t kFormatVersionLeafBlocks = 3;
 
 std::string serialise(const CompiledApproximation& approximation);
 // InputError(where, one line) for a foreign, truncated, corrupted or malformed file.

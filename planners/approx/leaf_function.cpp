@@ -1,6 +1,8 @@
 #include "planners/approx/leaf_function.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 namespace footlab::planners::approx {
 
@@ -37,6 +39,34 @@ void affine_global_coefficients(const LeafFunction& leaf, std::size_t m, double*
     constant -= out[j] * leaf.centre[j];
   }
   out[m] = constant;
+}
+
+double LeafFunction::lower_bound(const Basis& basis, std::size_t block) const {
+  const std::size_t K = basis.size();
+  double bound = 0;
+  for (std::size_t k = 0; k < K; ++k) {
+    const double c = coefficients[block * K + k];
+    bool constant = true, even = true;
+    for (std::uint8_t e : basis.exponents()[k]) constant = constant && e == 0, even = even && e % 2 == 0;
+    bound += constant ? c : even ? std::min(0.0, c) : -std::abs(c);
+  }
+  return bound;
+}
+
+void LeafFunction::drop_positive_blocks(const Basis& basis) {
+  const std::size_t K = basis.size(), T = components(basis);
+  std::vector<double> kept;
+  std::size_t lowest = 0;
+  double lowest_bound = 0;
+  for (std::size_t t = 0; t < T; ++t) {
+    double size = 0;
+    for (std::size_t k = 0; k < K; ++k) size += std::abs(coefficients[t * K + k]);
+    const double bound = lower_bound(basis, t);
+    if (t == 0 || bound < lowest_bound) lowest = t, lowest_bound = bound;
+    if (!(bound > 1e-9 * size)) kept.insert(kept.end(), &coefficients[t * K], &coefficients[t * K] + K);
+  }
+  if (kept.empty()) kept.assign(&coefficients[lowest * K], &coefficients[lowest * K] + K);
+  coefficients = std::move(kept);
 }
 
 double LeafFunction::evaluate(const Basis& basis, const double* x) const {

@@ -27,6 +27,14 @@ struct LeafFunction {
   // what the compiled evaluator computes, so sign checks made while building hold for the
   // compiled approximation.
   double evaluate(const Basis& basis, const double* x) const;
+  // A lower bound of block `block` on the frame's box (u in [-1, 1]^m): the constant, minus |c|
+  // for a monomial with an odd power, plus min(0, c) for one of even powers only.
+  double lower_bound(const Basis& basis, std::size_t block) const;
+  // Removes the blocks that are positive on the whole box (lower bound above a relative slack
+  // for rounding), keeping at least one (the one of the lowest bound). The value changes, but
+  // not its sign anywhere in the box: a positive block is the minimum only where every block is
+  // positive. Fewer blocks to evaluate (version 3 of the file stores their count per leaf).
+  void drop_positive_blocks(const Basis& basis);
 };
 
 // Block `block` of an affine leaf in global coordinates: out[j] (j < m) multiplies x_j, out[m]

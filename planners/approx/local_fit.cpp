@@ -84,7 +84,8 @@ std::optional<LeafFunction> fit_local(const Basis& basis, const Box& box,
 std::optional<LeafFunction> fit_local_components(const Basis& basis, const Box& box,
                                                  const std::vector<const double*>& points,
                                                  const std::vector<double>& components,
-                                                 const std::vector<double>& values, double margin_factor) {
+                                                 const std::vector<double>& values, double margin_factor,
+                                                 bool drop_positive) {
   const std::size_t l = points.size(), T = components.size() / l;
   std::vector<std::size_t> argmin(l, 0);
   for (std::size_t i = 0; i < l; ++i)
@@ -101,6 +102,7 @@ std::optional<LeafFunction> fit_local_components(const Basis& basis, const Box& 
     if (!solve_into(constrained_fit(basis, box, points, targets, signs, margin_of(targets, margin_factor)), k, f))
       return std::nullopt;
   }
+  if (drop_positive) f.drop_positive_blocks(basis);
   if (!signs_correct(basis, f, points, values)) return std::nullopt;
   return f;
 }

@@ -30,10 +30,13 @@ std::optional<LeafFunction> fit_local(const Basis& basis, const Box& box,
 // every k where C(s_i) > 0, and g_k(s_i) <= -eps_k only for the k that is the minimum at s_i
 // (the first one on ties) where C(s_i) <= 0; eps_k = margin_factor * max_i |c_k(s_i)|. The T
 // problems are independent. Nothing when one is infeasible or the minimum fails the sign check.
+// drop_positive: then LeafFunction::drop_positive_blocks (the blocks that cannot be a negative
+// minimum anywhere in the box are removed), the sign check made after it.
 std::optional<LeafFunction> fit_local_components(const Basis& basis, const Box& box,
                                                  const std::vector<const double*>& points,
                                                  const std::vector<double>& components,
-                                                 const std::vector<double>& values, double margin_factor);
+                                                 const std::vector<double>& values, double margin_factor,
+                                                 bool drop_positive = false);
 
 // True when f has the sign of C on every sample: f > 0 where C > 0, f < 0 where C <= 0.
 bool signs_correct(const Basis& basis, const LeafFunction& f, const std::vector<const double*>& points,

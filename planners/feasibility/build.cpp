@@ -21,6 +21,7 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
   p.max_samples_per_fit = o.max_samples_per_fit;
   p.seed = o.seed;
   p.fit_one_signed = o.fit_one_signed;
+  p.drop_positive_blocks = o.drop_positive_blocks;
   approx::validate(p, "build parameters");
   const approx::Box box = parameter_box();
   const std::size_t m = box.dimension();

@@ -28,6 +28,10 @@ struct BuildOptions {
   // whose samples all lie on one side still follows the slope of its active term towards the
   // frontier. The samples asked for, and hence the journal, are the same either way.
   bool fit_one_signed = true;
+  // BuildTarget::terms only: each leaf keeps the fits that can be a negative minimum in it
+  // (approx::Parameters::drop_positive_blocks): the same answers, fewer fits a query; FEAS.bin
+  // of version 3. The samples asked for are the same either way.
+  bool drop_positive_blocks = true;
   int jobs = 1;
   std::filesystem::path journal;  // empty: none (under replicas: kept by the root alone)
   bool progress = true;

@@ -144,6 +144,84 @@ TEST(Components, OneSignedLeavesFollowTheirComponentsAndAskForTheSameSamples) {
   }
 }
 
+// Three components (the third never the minimum where it matters: 0.9 - 0.1 x_0 > 0 on B0), so
+// that dropping the blocks positive on a leaf has something to drop.
+void three_parts(const double* x, double* out) {
+  two_planes(x, out);
+  out[2] = 0.9 - 0.1 * x[0];
+}
+
+Approximator three_part_approximator(const Basis& basis, bool drop) {
+  Parameters p;
+  p.seed = 11;
+  p.fit_one_signed = true;
+  p.drop_positive_blocks = drop;
+  Approximator a(Box{{-1, -1}, {1, 1}}, [](const double*) { return 0.0; }, basis, p);
+  a.set_component_function(3, [](const double* xs, std::size_t count, double* out) {
+    for (std::size_t s = 0; s < count; ++s) three_parts(xs + 2 * s, out + 3 * s);
+  });
+  a.run_until(3000);
+  return a;
+}
+
+TEST(Components, DroppingThePositiveBlocksKeepsEverySignAndWritesVersionThree) {
+  for (const Basis& basis : {Basis::affine(2), Basis::quadratic(2)}) {
+    const Approximator all = three_part_approximator(basis, false);
+    const Approximator dropped = three_part_approximator(basis, true);
+    ASSERT_EQ(dropped.sample_points(), all.sample_points());  // the same samples and tree
+    ASSERT_EQ(dropped.nodes().size(), all.nodes().size());
+    std::size_t blocks = 0, leaves = 0;
+    for (int leaf : dropped.leaves()) {
+      blocks += dropped.nodes()[leaf].function.components(basis);
+      ++leaves;
+      ASSERT_EQ(all.nodes()[leaf].function.components(basis), 3u);
+    }
+    EXPECT_LT(blocks, 2 * leaves);  // the third component is dropped everywhere, often another
+    EXPECT_GE(blocks, leaves);
+    // The value changes (a minimum over fewer fits) but never its sign, and the compiled file
+    // (version 3) is the tree bit for bit.
+    const CompiledApproximation c = compile(dropped, Provenance{"three parts"});
+    const std::string bytes = serialise(c);
+    std::uint32_t version = 0;
+    std::memcpy(&version, bytes.data() + 8, 4);
+    EXPECT_EQ(version, kFormatVersionLeafBlocks);
+    const CompiledApproximation back = deserialise(bytes, "d.bin");
+    EXPECT_EQ(serialise(back), bytes);
+    EXPECT_EQ(back.data().leaf_count(), dropped.leaves().size());
+    const std::vector<double> pts = uniform_points(dropped.box(), 20000, 6);
+    for (std::size_t i = 0; i < 20000; ++i) {
+      const double* x = &pts[2 * i];
+      ASSERT_EQ(dropped.evaluate(x) > 0, all.evaluate(x) > 0) << i;
+      ASSERT_EQ(c.evaluate(x), dropped.evaluate(x)) << i;
+      ASSERT_EQ(back.evaluate(x), c.evaluate(x)) << i;
+    }
+    for (std::size_t i = 0; i < dropped.sample_count(); ++i)
+      ASSERT_EQ(c.evaluate(dropped.sample(i)) > 0, dropped.sample_value(i) > 0) << i;
+    // Without drop_positive_blocks the file is of version 2, as before.
+    const std::string full = serialise(compile(all, Provenance{"three parts"}));
+    std::memcpy(&version, full.data() + 8, 4);
+    EXPECT_EQ(version, kFormatVersionComponents);
+    // A leaf of 0 blocks, or of more than T (resealed: only the field is wrong), is rejected.
+    // The first leaf's count: before the leaves, the samples and the checksum (u64 count + f64s each).
+    const ApproximationData& d = c.data();
+    const std::size_t at = bytes.size() - 8 - (8 + 8 * d.sample_values.size()) - (8 + 8 * d.sample_points.size()) -
+                           (8 + 8 * d.leaves.size()) - d.leaf_blocks.size();
+    ASSERT_EQ(static_cast<std::uint8_t>(bytes[at]), d.leaf_blocks[0]);
+    for (std::uint8_t wrong : {std::uint8_t{0}, std::uint8_t{4}}) {
+      std::string patched = bytes;
+      patched[at] = static_cast<char>(wrong);
+      const std::uint64_t sum = footlab::support::fnv1a64(std::string_view(patched).substr(0, patched.size() - 8));
+      std::memcpy(patched.data() + patched.size() - 8, &sum, 8);
+      try {
+        deserialise(patched, "d.bin");
+        ADD_FAILURE() << "a leaf of " << int(wrong) << " blocks was read";
+      } catch (const footlab::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("blocks outside 1..T"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
 TEST(Components, TheFileIsVersionTwoAndReadsBack) {
   const CompiledApproximation c = compile(component_approximator(1500), Provenance{"min of two planes"});
   const std::string bytes = serialise(c);
