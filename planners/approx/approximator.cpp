@@ -278,13 +278,11 @@ bool Approximator::locally_approximate(int id) {
     max_value = std::max(max_value, values_[s]);
   }
   if (!any_negative || !any_positive) {
-    // A positive leaf gets the constant min C, a non-positive one the constant max C; with
-    // components and fit_one_signed, the fit of its components when there is one.
+    // A positive leaf gets the constant min C, a non-positive one the constant max C (with
+    // fit_one_signed, fit_one_signed_leaves replaces it at the end).
     n.kind = any_negative ? LeafKind::negative : LeafKind::positive;
     n.function = LeafFunction::constant(n.box, basis_, any_negative ? max_value : min_value,
                                         parameters_.drop_positive_blocks ? 1 : components_);
-    if (components_ > 1 && parameters_.fit_one_signed)
-      if (std::optional<LeafFunction> fit = fit_components(n)) n.function = std::move(*fit);
     return true;
   }
   n.kind = LeafKind::frontier;
@@ -304,6 +302,13 @@ bool Approximator::locally_approximate(int id) {
   if (!fit) return false;
   n.function = std::move(*fit);
   return true;
+}
+
+void Approximator::fit_one_signed_leaves() {
+  if (components_ < 2 || !parameters_.fit_one_signed) return;
+  for (Node& n : nodes_)
+    if (n.is_leaf() && n.kind != LeafKind::frontier && !n.samples.empty())
+      if (std::optional<LeafFunction> fit = fit_components(n)) n.function = std::move(*fit);
 }
 
 std::optional<LeafFunction> Approximator::fit_components(const Node& n) const {

@@ -35,11 +35,12 @@ struct Parameters {
   std::size_t candidate_factor = 10;    // farthest variant: 10N candidates
   double spill_fraction = 0.1;          // spill variant
   double margin_factor = 1e-3;          // eps of the local QP, relative to max |C| in the box
-  // With components (set_component_function) only: a leaf whose samples all have one sign gets
-  // the fit of its components as a mixed leaf does (fit_local_components, which keeps the sign
-  // of every sample), instead of the constant min C or max C of §3.3.4; the constant when that
-  // fit fails. The leaf sets, co(B) and the splits are unchanged (they depend on the samples'
-  // signs only), so the samples asked for are the same.
+  // With components (set_component_function) only: fit_one_signed_leaves() gives a leaf whose
+  // samples all have one sign the fit of its components as a mixed leaf has
+  // (fit_local_components, which keeps the sign of every sample), instead of the constant min C
+  // or max C of §3.3.4 (kept when that fit fails). Done once, after the last iteration: the leaf
+  // sets, co(B) and the splits do not depend on it (only on the samples' signs), so the samples
+  // asked for are the same, and a fit made at every visit would be replaced at the next one.
   bool fit_one_signed = false;
   // With components only: every leaf keeps only the fits that can be a negative minimum in its
   // box (LeafFunction::drop_positive_blocks; a constant leaf keeps one block). The signs, hence
@@ -72,6 +73,10 @@ class Approximator {
 
   void iterate();                              // one pass of the while loop of Algorithm 1
   void run_until(std::size_t total_samples);   // iterates until at least that many samples
+  // Parameters::fit_one_signed: the one-signed leaves get the fits of their components (once,
+  // after the last iteration; nothing without components or without the parameter). The leaves
+  // an iteration touches afterwards get their constants back until the next call.
+  void fit_one_signed_leaves();
   // Called after every iteration (tests check invariants there).
   void set_observer(std::function<void(const Approximator&)> observer) { observer_ = std::move(observer); }
   // C of the samples of one visit at once, out[s] = C(&xs[s * m]), in place of the Function

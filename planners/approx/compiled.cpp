@@ -58,6 +58,7 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
     }
   }
   if (m <= 4) build_wide_nodes();
+  quadratic4_ = m == 4 && data_.basis.exponents() == Basis::quadratic(4).exponents();
   degree2_ = !affine_ && data_.basis.size() <= 64;
   for (const auto& row : data_.basis.exponents()) {
     std::vector<std::int8_t> factors;

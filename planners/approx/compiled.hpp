@@ -85,7 +85,10 @@ class CompiledApproximation {
 
   double evaluate(const double* x) const {
     const int leaf = leaf_of(x);
-    if (!affine_) return degree2_ ? evaluate_degree2(leaf, x) : evaluate_general(leaf, x);
+    if (!affine_) {
+      if (quadratic4_) return evaluate_quadratic<4>(leaf, x);
+      return degree2_ ? evaluate_degree2(leaf, x) : evaluate_general(leaf, x);
+    }
     if (!block_start_.empty()) {  // leaves of 1..T blocks (version 3)
       const std::uint32_t b = block_start_[static_cast<std::size_t>(leaf)];
       const double* c = &global_[static_cast<std::size_t>(b) * (m_ + 1)];
@@ -155,6 +158,21 @@ class CompiledApproximation {
       if (c < 0) return ~c;
     }
   }
+  // Basis::quadratic(M) with M known at compile time (the step feasibility's 4 dimensions): the
+  // monomials 1, u_i, u_i u_j (i <= j) in the basis's order, the same products as
+  // Basis::evaluate, the fits by min_of_fits<K>: the bits of LeafFunction::evaluate.
+  template <std::size_t M>
+  double evaluate_quadratic(int leaf, const double* x) const {
+    constexpr std::size_t K = (M + 1) * (M + 2) / 2;
+    const double* p = leaf_fields(leaf);
+    double u[M], phi[K];
+    phi[0] = 1;
+    for (std::size_t i = 0; i < M; ++i) phi[i + 1] = u[i] = (x[i] - p[i]) * p[M + i];
+    std::size_t k = M + 1;
+    for (std::size_t i = 0; i < M; ++i)
+      for (std::size_t j = i; j < M; ++j) phi[k++] = u[i] * u[j];
+    return min_of_fits<K>(p + 2 * M, phi, data_.blocks_of(static_cast<std::size_t>(leaf)));
+  }
   void check_structure(const std::string& where) const;
   void build_wide_nodes();
   double evaluate_general(int leaf, const double* x) const;
@@ -162,7 +180,7 @@ class CompiledApproximation {
   // read from two index arrays instead of the exponent loops; the same products and sums in
   // the same order as Basis::evaluate and LeafFunction::evaluate, hence the same value.
   double evaluate_degree2(int leaf, const double* x) const;
-  bool degree2_ = false;
+  bool degree2_ = false, quadratic4_ = false;
   std::vector<std::int8_t> first_, second_;  // per monomial: u index or -1 (for 1), second or -1
   ApproximationData data_;
   std::size_t m_;

@@ -45,15 +45,32 @@ inline double affine_value(const double* c, const double* x, std::size_t m) {
   for (std::size_t j = 0; j < m; ++j) v += c[j] * x[j];
   return v;
 }
+// One fit's value coefficients · φ, summed in four interleaved partial sums (monomial k into sum
+// k mod 4, then (s0 + s1) + (s2 + s3)): four short chains of additions instead of one long one,
+// so that a query does not wait on K dependent additions. K a template parameter or not, the
+// same operations in the same order, hence the same bits.
+template <std::size_t K>
+inline double fit_value(const double* c, const double* phi) {
+  double s[4] = {0, 0, 0, 0};
+  for (std::size_t k = 0; k < K; ++k) s[k % 4] += c[k] * phi[k];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
+inline double fit_value(const double* c, const double* phi, std::size_t K) {
+  double s[4] = {0, 0, 0, 0};
+  for (std::size_t k = 0; k < K; ++k) s[k % 4] += c[k] * phi[k];
+  return (s[0] + s[1]) + (s[2] + s[3]);
+}
 // min over a leaf's T fits of coefficients[t·K ..] · φ (the value of a non-affine leaf, φ its
 // basis functions at the point); the compiled evaluator uses it too, for the same bits.
 inline double min_of_fits(const double* coefficients, const double* phi, std::size_t K, std::size_t T) {
-  double v = 0;
-  for (std::size_t t = 0; t < T; ++t) {
-    double g = 0;
-    for (std::size_t k = 0; k < K; ++k) g += coefficients[t * K + k] * phi[k];
-    v = t == 0 ? g : std::min(v, g);
-  }
+  double v = fit_value(coefficients, phi, K);
+  for (std::size_t t = 1; t < T; ++t) v = std::min(v, fit_value(coefficients + t * K, phi, K));
+  return v;
+}
+template <std::size_t K>
+inline double min_of_fits(const double* coefficients, const double* phi, std::size_t T) {
+  double v = fit_value<K>(coefficients, phi);
+  for (std::size_t t = 1; t < T; ++t) v = std::min(v, fit_value<K>(coefficients + t * K, phi));
   return v;
 }
 

@@ -99,6 +99,7 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
     }
     progress.finish();
   }
+  a.fit_one_signed_leaves();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   r.samples = a.sample_count();

@@ -32,6 +32,7 @@ Approximator component_approximator(std::size_t samples, std::uint64_t seed = 5,
     for (std::size_t s = 0; s < count; ++s) two_planes(xs + 2 * s, out + 2 * s);
   });
   a.run_until(samples);
+  a.fit_one_signed_leaves();
   return a;
 }
 
@@ -137,6 +138,7 @@ TEST(Components, OneSignedLeavesFollowTheirComponentsAndAskForTheSameSamples) {
   p.fit_one_signed = true;
   Approximator single(Box{{-1, -1}, {1, 1}}, truth, Basis::affine(2), p);
   single.run_until(1000);
+  single.fit_one_signed_leaves();
   for (int leaf : single.leaves()) {
     if (single.nodes()[leaf].kind != LeafKind::frontier) {
       ASSERT_TRUE(single.nodes()[leaf].function.is_constant(single.basis()));
@@ -161,6 +163,7 @@ Approximator three_part_approximator(const Basis& basis, bool drop) {
     for (std::size_t s = 0; s < count; ++s) three_parts(xs + 2 * s, out + 3 * s);
   });
   a.run_until(3000);
+  a.fit_one_signed_leaves();
   return a;
 }
 
@@ -281,6 +284,34 @@ TEST(Components, TheCompiledQuadraticLeavesAreTheTreesBitForBit) {
       ASSERT_EQ(c.evaluate(a.sample(i)) > 0, a.sample_value(i) > 0);
     }
     EXPECT_GT(curved, 100u);
+  }
+}
+
+TEST(Components, TheCompiledQuadraticLeavesInFourDimensionsAreTheTreesBitForBit) {
+  // The fixed-size path of Basis::quadratic(4) (the step feasibility's), leaves of 1..3 blocks.
+  Parameters p;
+  p.seed = 2;
+  p.fit_one_signed = true;
+  p.drop_positive_blocks = true;
+  const Box box{{-1, -1, -1, -1}, {1, 1, 1, 1}};
+  Approximator a(box, [](const double*) { return 0.0; }, Basis::quadratic(4), p);
+  a.set_component_function(3, [](const double* xs, std::size_t count, double* out) {
+    for (std::size_t s = 0; s < count; ++s) {
+      const double* x = xs + 4 * s;
+      out[3 * s] = 0.5 - x[0] * x[0] - x[1] * x[1];
+      out[3 * s + 1] = x[2] + 0.3 * x[3] + 0.2;
+      out[3 * s + 2] = 2 - x[3];
+    }
+  });
+  a.run_until(4000);
+  a.fit_one_signed_leaves();
+  const CompiledApproximation c = deserialise(serialise(compile(a, Provenance{"4d"})), "q.bin");
+  EXPECT_FALSE(c.data().leaf_blocks.empty());
+  const std::vector<double> pts = uniform_points(box, 20000, 8);
+  for (std::size_t i = 0; i < 20000; ++i) ASSERT_EQ(c.evaluate(&pts[4 * i]), a.evaluate(&pts[4 * i])) << i;
+  for (std::size_t i = 0; i < a.sample_count(); ++i) {
+    ASSERT_EQ(c.evaluate(a.sample(i)), a.evaluate(a.sample(i)));
+    ASSERT_EQ(c.evaluate(a.sample(i)) > 0, a.sample_value(i) > 0);
   }
 }
 
