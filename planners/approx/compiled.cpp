@@ -23,28 +23,30 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
   if (data_.leaf_blocks.empty()) {
     if (data_.leaves.size() % data_.leaf_stride() != 0) throw InputError(where, "leaf array of wrong length");
   } else {
-    std::size_t size = 0, blocks = 0;
+    std::size_t size = 0;
     leaf_start_.reserve(data_.leaf_blocks.size());
-    block_start_.reserve(data_.leaf_blocks.size() + 1);
     for (std::size_t l = 0; l < data_.leaf_blocks.size(); ++l) {
       const std::size_t b = data_.leaf_blocks[l];
       if (b < 1 || b > data_.components)
         throw InputError(where, "leaf " + std::to_string(l) + ": " + std::to_string(b) + " blocks outside 1..T");
       leaf_start_.push_back(size);
-      block_start_.push_back(static_cast<std::uint32_t>(blocks));
       size += 2 * m + b * K;
-      blocks += b;
     }
-    block_start_.push_back(static_cast<std::uint32_t>(blocks));
     if (data_.leaves.size() != size) throw InputError(where, "leaf array of wrong length for the leaves' blocks");
   }
   if (data_.sample_points.size() != data_.sample_values.size() * m)
     throw InputError(where, "sample arrays of different lengths");
   check_structure(where);
   const std::size_t leaves = data_.leaf_count();
-  t_ = data_.components;
-  block_stride_ = t_ * (m + 1);
   if (affine_) {
+    // Every leaf gets P blocks, P the most a leaf has (T without leaf_blocks): a leaf of fewer
+    // repeats its first block, which leaves the minimum unchanged to the bit, so that the
+    // query is the fixed-size loop over P blocks, without a branch on the leaf's count.
+    std::size_t P = 1;
+    for (std::size_t l = 0; l < leaves; ++l) P = std::max(P, data_.blocks_of(l));
+    t_ = P;
+    block_stride_ = P * (m + 1);
+    global_.resize(leaves * block_stride_);
     LeafFunction f;
     for (std::size_t l = 0; l < leaves; ++l) {
       const double* p = leaf_fields(static_cast<int>(l));
@@ -52,9 +54,8 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
       f.centre.assign(p, p + m);
       f.inv_half.assign(p + m, p + 2 * m);
       f.coefficients.assign(p + 2 * m, p + 2 * m + blocks * K);
-      const std::size_t at = global_.size();
-      global_.resize(at + blocks * (m + 1));
-      for (std::size_t t = 0; t < blocks; ++t) affine_global_coefficients(f, m, &global_[at + t * (m + 1)], t);
+      for (std::size_t t = 0; t < P; ++t)
+        affine_global_coefficients(f, m, &global_[l * block_stride_ + t * (m + 1)], t < blocks ? t : 0);
     }
   }
   if (m <= 4) build_wide_nodes();

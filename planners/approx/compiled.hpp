@@ -89,15 +89,11 @@ class CompiledApproximation {
       if (quadratic4_) return evaluate_quadratic<4>(leaf, x);
       return degree2_ ? evaluate_degree2(leaf, x) : evaluate_general(leaf, x);
     }
-    if (!block_start_.empty()) {  // leaves of 1..T blocks (version 3)
-      const std::uint32_t b = block_start_[static_cast<std::size_t>(leaf)];
-      const double* c = &global_[static_cast<std::size_t>(b) * (m_ + 1)];
-      const std::size_t n = block_start_[static_cast<std::size_t>(leaf) + 1] - b;
-      return m_ == 4 ? min_affine_blocks<4>(c, x, n) : min_affine_blocks(c, x, n, m_);
-    }
     const double* c = &global_[static_cast<std::size_t>(leaf) * block_stride_];
-    switch (t_) {
+    switch (t_) {  // blocks a leaf: T, or the most a leaf has (version 3, the others padded)
       case 1: return affine_value(c, x, m_);
+      case 2: return m_ == 4 ? min_affine_fixed<4, 2>(c, x) : min_affine<2>(c, x);
+      case 3: return m_ == 4 ? min_affine_fixed<4, 3>(c, x) : min_affine<3>(c, x);
       case 4:  // the four terms of f_sigma (feasibility --target terms), in its 4 dimensions
         return m_ == 4 ? min_affine_fixed<4, 4>(c, x) : min_affine<4>(c, x);
       default: {
@@ -125,24 +121,6 @@ class CompiledApproximation {
       for (std::size_t j = 0; j < M; ++j) g += b[j] * x[j];
       v = t == 0 ? g : std::min(v, g);
     }
-    return v;
-  }
-  // n blocks of M+1 (or m+1) global coefficients: the same sums in the same order as
-  // LeafFunction::evaluate.
-  template <std::size_t M>
-  static double min_affine_blocks(const double* c, const double* x, std::size_t n) {
-    double v = 0;
-    for (std::size_t t = 0; t < n; ++t) {
-      const double* b = c + t * (M + 1);
-      double g = b[M];
-      for (std::size_t j = 0; j < M; ++j) g += b[j] * x[j];
-      v = t == 0 ? g : std::min(v, g);
-    }
-    return v;
-  }
-  static double min_affine_blocks(const double* c, const double* x, std::size_t n, std::size_t m) {
-    double v = affine_value(c, x, m);
-    for (std::size_t t = 1; t < n; ++t) v = std::min(v, affine_value(c + t * (m + 1), x, m));
     return v;
   }
   template <int M>
@@ -185,11 +163,9 @@ class CompiledApproximation {
   ApproximationData data_;
   std::size_t m_;
   bool affine_;
-  std::size_t t_ = 1, block_stride_ = 0;  // components; T * (m+1)
-  std::vector<double> global_;  // affine: T blocks (or the leaf's) of m+1 global coefficients per leaf
-  // Version 3: leaf l's blocks are block_start_[l] .. block_start_[l+1] - 1 (global_, affine),
-  // and its fields start at leaf_start_[l] in data_.leaves; empty for versions 1 and 2.
-  std::vector<std::uint32_t> block_start_;
+  std::size_t t_ = 1, block_stride_ = 0;  // blocks a leaf (affine); t_ * (m+1)
+  std::vector<double> global_;  // affine: t_ blocks of m+1 global coefficients per leaf
+  // Version 3: leaf l's fields start at leaf_start_[l] in data_.leaves; empty for versions 1-2.
   std::vector<std::size_t> leaf_start_;
   const double* leaf_fields(int leaf) const {
     const auto l = static_cast<std::size_t>(leaf);
