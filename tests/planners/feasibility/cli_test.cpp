@@ -66,12 +66,26 @@ TEST(Cli, BuildWritesTheApproxFormatAndResumes) {
   const support::Json doc = support::Json::parse(again.out);
   EXPECT_EQ(doc["replayed"].get<int>(), 200);
   EXPECT_EQ(doc["samples"].get<int>(), 250);
-  EXPECT_EQ(approx::load(bin).data().components, 4u);  // the default, terms: four fits a leaf (version 2)
+  // The default, terms: four fits, of which each leaf keeps those that can be a negative minimum
+  // in it (version 3); --all-terms keeps the four (version 2), with the same answers.
+  EXPECT_EQ(approx::load(bin).data().components, 4u);
+  EXPECT_FALSE(approx::load(bin).data().leaf_blocks.empty());
   // approx eval reads the file.
   support::write_file_atomic(pts, "0 0.2 0 0.2\n0.1 0.25 -0.1 0.2\n");
   const auto eval = testing::run_cli("approx eval " + bin.string() + " --points " + pts.string());
   ASSERT_EQ(eval.exit_code, 0) << eval.err;
   EXPECT_EQ(std::count(eval.out.begin(), eval.out.end(), '\n'), 2);
+  const auto all = testing::run_cli("feasibility build --samples 250 --all-terms -o " + bin.string());
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  EXPECT_TRUE(approx::load(bin).data().leaf_blocks.empty());
+  const auto eval_all = testing::run_cli("approx eval " + bin.string() + " --points " + pts.string());
+  ASSERT_EQ(eval_all.exit_code, 0) << eval_all.err;
+  const auto signs_of = [](const std::string& text) {
+    std::string out;
+    for (std::size_t at = 0; at < text.size(); at = text.find('\n', at) + 1) out += text[at] == '-' ? '-' : '+';
+    return out;
+  };
+  EXPECT_EQ(signs_of(eval_all.out), signs_of(eval.out));
   const auto bad = testing::run_cli("feasibility build --samples 0 -o " + bin.string());
   EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
   // The margin as one fit a leaf (version 1) on request.
