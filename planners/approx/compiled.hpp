@@ -46,10 +46,14 @@ struct ApproximationData {
   // Per leaf: centre (m), inv_half (m), T blocks of coefficients (basis size), the
   // LeafFunction's fields.
   std::vector<double> leaves;
+  // Version 3: the number of blocks of each leaf, 1..T (LeafFunction::drop_positive_blocks);
+  // empty when every leaf has T (versions 1 and 2).
+  std::vector<std::uint8_t> leaf_blocks;
   std::vector<double> sample_points, sample_values;  // the training samples (for render)
 
-  std::size_t leaf_stride() const { return 2 * box.dimension() + components * basis.size(); }
-  std::size_t leaf_count() const { return leaves.size() / leaf_stride(); }
+  std::size_t leaf_stride() const { return 2 * box.dimension() + components * basis.size(); }  // T blocks
+  std::size_t leaf_count() const { return leaf_blocks.empty() ? leaves.size() / leaf_stride() : leaf_blocks.size(); }
+  std::size_t blocks_of(std::size_t leaf) const { return leaf_blocks.empty() ? components : leaf_blocks[leaf]; }
   std::size_t sample_count() const { return sample_values.size(); }
 };
 
@@ -81,10 +85,15 @@ class CompiledApproximation {
 
   double evaluate(const double* x) const {
     const int leaf = leaf_of(x);
-    if (!affine_) return degree2_ ? evaluate_degree2(leaf, x) : evaluate_general(leaf, x);
+    if (!affine_) {
+      if (quadratic4_) return evaluate_quadratic<4>(leaf, x);
+      return degree2_ ? evaluate_degree2(leaf, x) : evaluate_general(leaf, x);
+    }
     const double* c = &global_[static_cast<std::size_t>(leaf) * block_stride_];
-    switch (t_) {
+    switch (t_) {  // blocks a leaf: T, or the most a leaf has (version 3, the others padded)
       case 1: return affine_value(c, x, m_);
+      case 2: return m_ == 4 ? min_affine_fixed<4, 2>(c, x) : min_affine<2>(c, x);
+      case 3: return m_ == 4 ? min_affine_fixed<4, 3>(c, x) : min_affine<3>(c, x);
       case 4:  // the four terms of f_sigma (feasibility --target terms), in its 4 dimensions
         return m_ == 4 ? min_affine_fixed<4, 4>(c, x) : min_affine<4>(c, x);
       default: {
@@ -127,6 +136,21 @@ class CompiledApproximation {
       if (c < 0) return ~c;
     }
   }
+  // Basis::quadratic(M) with M known at compile time (the step feasibility's 4 dimensions): the
+  // monomials 1, u_i, u_i u_j (i <= j) in the basis's order, the same products as
+  // Basis::evaluate, the fits by min_of_fits<K>: the bits of LeafFunction::evaluate.
+  template <std::size_t M>
+  double evaluate_quadratic(int leaf, const double* x) const {
+    constexpr std::size_t K = (M + 1) * (M + 2) / 2;
+    const double* p = leaf_fields(leaf);
+    double u[M], phi[K];
+    phi[0] = 1;
+    for (std::size_t i = 0; i < M; ++i) phi[i + 1] = u[i] = (x[i] - p[i]) * p[M + i];
+    std::size_t k = M + 1;
+    for (std::size_t i = 0; i < M; ++i)
+      for (std::size_t j = i; j < M; ++j) phi[k++] = u[i] * u[j];
+    return min_of_fits<K>(p + 2 * M, phi, data_.blocks_of(static_cast<std::size_t>(leaf)));
+  }
   void check_structure(const std::string& where) const;
   void build_wide_nodes();
   double evaluate_general(int leaf, const double* x) const;
@@ -134,13 +158,19 @@ class CompiledApproximation {
   // read from two index arrays instead of the exponent loops; the same products and sums in
   // the same order as Basis::evaluate and LeafFunction::evaluate, hence the same value.
   double evaluate_degree2(int leaf, const double* x) const;
-  bool degree2_ = false;
+  bool degree2_ = false, quadratic4_ = false;
   std::vector<std::int8_t> first_, second_;  // per monomial: u index or -1 (for 1), second or -1
   ApproximationData data_;
   std::size_t m_;
   bool affine_;
-  std::size_t t_ = 1, block_stride_ = 0;  // components; T * (m+1)
-  std::vector<double> global_;  // affine: T blocks of m+1 global coefficients per leaf
+  std::size_t t_ = 1, block_stride_ = 0;  // blocks a leaf (affine); t_ * (m+1)
+  std::vector<double> global_;  // affine: t_ blocks of m+1 global coefficients per leaf
+  // Version 3: leaf l's fields start at leaf_start_[l] in data_.leaves; empty for versions 1-2.
+  std::vector<std::size_t> leaf_start_;
+  const double* leaf_fields(int leaf) const {
+    const auto l = static_cast<std::size_t>(leaf);
+    return &data_.leaves[leaf_start_.empty() ? l * data_.leaf_stride() : leaf_start_[l]];
+  }
   bool wide_ = false;
   std::vector<double> wide_splits_;           // m per wide node
   std::vector<std::int32_t> wide_children_;   // 2^m per wide node: wide node index, or ~leaf

@@ -20,6 +20,8 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
   p.samples_per_visit = o.samples_per_visit;
   p.max_samples_per_fit = o.max_samples_per_fit;
   p.seed = o.seed;
+  p.fit_one_signed = o.fit_one_signed;
+  p.drop_positive_blocks = o.drop_positive_blocks;
   approx::validate(p, "build parameters");
   const approx::Box box = parameter_box();
   const std::size_t m = box.dimension();
@@ -97,6 +99,7 @@ BuildResult build_approximation(const StepEvaluator& evaluator, const BuildOptio
     }
     progress.finish();
   }
+  a.fit_one_signed_leaves();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   r.samples = a.sample_count();

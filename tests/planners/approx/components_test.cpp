@@ -23,14 +23,16 @@ void two_planes(const double* x, double* out) {
   out[1] = 0.4 - x[1] - 0.5 * x[0];
 }
 
-Approximator component_approximator(std::size_t samples, std::uint64_t seed = 5) {
+Approximator component_approximator(std::size_t samples, std::uint64_t seed = 5, bool fit_one_signed = false) {
   Parameters p;
   p.seed = seed;
+  p.fit_one_signed = fit_one_signed;
   Approximator a(Box{{-1, -1}, {1, 1}}, [](const double*) { return 0.0; }, Basis::affine(2), p);
   a.set_component_function(2, [](const double* xs, std::size_t count, double* out) {
     for (std::size_t s = 0; s < count; ++s) two_planes(xs + 2 * s, out + 2 * s);
   });
   a.run_until(samples);
+  a.fit_one_signed_leaves();
   return a;
 }
 
@@ -97,6 +99,132 @@ TEST(Components, AffineComponentsAreFittedExactlySoTheKinkIsExact) {
   EXPECT_GT(worst, 1e-3);
 }
 
+TEST(Components, OneSignedLeavesFollowTheirComponentsAndAskForTheSameSamples) {
+  const Approximator constant = component_approximator(3000);
+  const Approximator fitted = component_approximator(3000, 5, true);
+  // The leaf sets, co(B) and the splits depend on the samples' signs only: the same samples, the
+  // same tree, the same kinds.
+  ASSERT_EQ(fitted.sample_points(), constant.sample_points());
+  ASSERT_EQ(fitted.nodes().size(), constant.nodes().size());
+  for (std::size_t i = 0; i < fitted.nodes().size(); ++i) ASSERT_EQ(fitted.nodes()[i].kind, constant.nodes()[i].kind);
+  // Every leaf keeps the sign of C on its samples, in the tree and compiled.
+  const CompiledApproximation c = compile(fitted, Provenance{"min of two planes"});
+  for (std::size_t i = 0; i < fitted.sample_count(); ++i) {
+    ASSERT_EQ(fitted.evaluate(fitted.sample(i)) > 0, fitted.sample_value(i) > 0) << i;
+    ASSERT_EQ(c.evaluate(fitted.sample(i)), fitted.evaluate(fitted.sample(i))) << i;
+  }
+  // In a one-signed leaf the fits of affine components are the components, so the leaf is C
+  // itself, zero level included where it crosses the leaf between the samples; the constant of
+  // §3.3.4 is exact nowhere there.
+  std::size_t one_signed = 0, exact = 0, exact_before = 0, wrong = 0, wrong_before = 0;
+  const std::vector<double> pts = uniform_points(fitted.box(), 20000, 9);
+  for (std::size_t i = 0; i < 20000; ++i) {
+    const double* x = &pts[2 * i];
+    const Node& n = fitted.nodes()[fitted.locate(x)];
+    if (n.kind == LeafKind::frontier) continue;
+    ++one_signed;
+    exact += std::abs(fitted.evaluate(x) - truth(x)) < 1e-6;
+    exact_before += std::abs(constant.evaluate(x) - truth(x)) < 1e-6;
+    wrong += (fitted.evaluate(x) > 0) != (truth(x) > 0);
+    wrong_before += (constant.evaluate(x) > 0) != (truth(x) > 0);
+  }
+  EXPECT_GT(one_signed, 10000u);
+  EXPECT_GT(exact, one_signed * 9 / 10);
+  EXPECT_LT(exact_before, one_signed / 100);
+  EXPECT_LE(wrong, wrong_before);
+  // Without components the option changes nothing (the thesis's constants).
+  Parameters p;
+  p.seed = 5;
+  p.fit_one_signed = true;
+  Approximator single(Box{{-1, -1}, {1, 1}}, truth, Basis::affine(2), p);
+  single.run_until(1000);
+  single.fit_one_signed_leaves();
+  for (int leaf : single.leaves()) {
+    if (single.nodes()[leaf].kind != LeafKind::frontier) {
+      ASSERT_TRUE(single.nodes()[leaf].function.is_constant(single.basis()));
+    }
+  }
+}
+
+// Three components (the third never the minimum where it matters: 0.9 - 0.1 x_0 > 0 on B0), so
+// that dropping the blocks positive on a leaf has something to drop.
+void three_parts(const double* x, double* out) {
+  two_planes(x, out);
+  out[2] = 0.9 - 0.1 * x[0];
+}
+
+Approximator three_part_approximator(const Basis& basis, bool drop) {
+  Parameters p;
+  p.seed = 11;
+  p.fit_one_signed = true;
+  p.drop_positive_blocks = drop;
+  Approximator a(Box{{-1, -1}, {1, 1}}, [](const double*) { return 0.0; }, basis, p);
+  a.set_component_function(3, [](const double* xs, std::size_t count, double* out) {
+    for (std::size_t s = 0; s < count; ++s) three_parts(xs + 2 * s, out + 3 * s);
+  });
+  a.run_until(3000);
+  a.fit_one_signed_leaves();
+  return a;
+}
+
+TEST(Components, DroppingThePositiveBlocksKeepsEverySignAndWritesVersionThree) {
+  for (const Basis& basis : {Basis::affine(2), Basis::quadratic(2)}) {
+    const Approximator all = three_part_approximator(basis, false);
+    const Approximator dropped = three_part_approximator(basis, true);
+    ASSERT_EQ(dropped.sample_points(), all.sample_points());  // the same samples and tree
+    ASSERT_EQ(dropped.nodes().size(), all.nodes().size());
+    std::size_t blocks = 0, leaves = 0;
+    for (int leaf : dropped.leaves()) {
+      blocks += dropped.nodes()[leaf].function.components(basis);
+      ++leaves;
+      ASSERT_EQ(all.nodes()[leaf].function.components(basis), 3u);
+    }
+    EXPECT_LT(blocks, 2 * leaves);  // the third component is dropped everywhere, often another
+    EXPECT_GE(blocks, leaves);
+    // The value changes (a minimum over fewer fits) but never its sign, and the compiled file
+    // (version 3) is the tree bit for bit.
+    const CompiledApproximation c = compile(dropped, Provenance{"three parts"});
+    const std::string bytes = serialise(c);
+    std::uint32_t version = 0;
+    std::memcpy(&version, bytes.data() + 8, 4);
+    EXPECT_EQ(version, kFormatVersionLeafBlocks);
+    const CompiledApproximation back = deserialise(bytes, "d.bin");
+    EXPECT_EQ(serialise(back), bytes);
+    EXPECT_EQ(back.data().leaf_count(), dropped.leaves().size());
+    const std::vector<double> pts = uniform_points(dropped.box(), 20000, 6);
+    for (std::size_t i = 0; i < 20000; ++i) {
+      const double* x = &pts[2 * i];
+      ASSERT_EQ(dropped.evaluate(x) > 0, all.evaluate(x) > 0) << i;
+      ASSERT_EQ(c.evaluate(x), dropped.evaluate(x)) << i;
+      ASSERT_EQ(back.evaluate(x), c.evaluate(x)) << i;
+    }
+    for (std::size_t i = 0; i < dropped.sample_count(); ++i)
+      ASSERT_EQ(c.evaluate(dropped.sample(i)) > 0, dropped.sample_value(i) > 0) << i;
+    // Without drop_positive_blocks the file is of version 2, as before.
+    const std::string full = serialise(compile(all, Provenance{"three parts"}));
+    std::memcpy(&version, full.data() + 8, 4);
+    EXPECT_EQ(version, kFormatVersionComponents);
+    // A leaf of 0 blocks, or of more than T (resealed: only the field is wrong), is rejected.
+    // The first leaf's count: before the leaves, the samples and the checksum (u64 count + f64s each).
+    const ApproximationData& d = c.data();
+    const std::size_t at = bytes.size() - 8 - (8 + 8 * d.sample_values.size()) - (8 + 8 * d.sample_points.size()) -
+                           (8 + 8 * d.leaves.size()) - d.leaf_blocks.size();
+    ASSERT_EQ(static_cast<std::uint8_t>(bytes[at]), d.leaf_blocks[0]);
+    for (std::uint8_t wrong : {std::uint8_t{0}, std::uint8_t{4}}) {
+      std::string patched = bytes;
+      patched[at] = static_cast<char>(wrong);
+      const std::uint64_t sum = footlab::support::fnv1a64(std::string_view(patched).substr(0, patched.size() - 8));
+      std::memcpy(patched.data() + patched.size() - 8, &sum, 8);
+      try {
+        deserialise(patched, "d.bin");
+        ADD_FAILURE() << "a leaf of " << int(wrong) << " blocks was read";
+      } catch (const footlab::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("blocks outside 1..T"), std::string::npos) << e.what();
+      }
+    }
+  }
+}
+
 TEST(Components, TheFileIsVersionTwoAndReadsBack) {
   const CompiledApproximation c = compile(component_approximator(1500), Provenance{"min of two planes"});
   const std::string bytes = serialise(c);
@@ -156,6 +284,34 @@ TEST(Components, TheCompiledQuadraticLeavesAreTheTreesBitForBit) {
       ASSERT_EQ(c.evaluate(a.sample(i)) > 0, a.sample_value(i) > 0);
     }
     EXPECT_GT(curved, 100u);
+  }
+}
+
+TEST(Components, TheCompiledQuadraticLeavesInFourDimensionsAreTheTreesBitForBit) {
+  // The fixed-size path of Basis::quadratic(4) (the step feasibility's), leaves of 1..3 blocks.
+  Parameters p;
+  p.seed = 2;
+  p.fit_one_signed = true;
+  p.drop_positive_blocks = true;
+  const Box box{{-1, -1, -1, -1}, {1, 1, 1, 1}};
+  Approximator a(box, [](const double*) { return 0.0; }, Basis::quadratic(4), p);
+  a.set_component_function(3, [](const double* xs, std::size_t count, double* out) {
+    for (std::size_t s = 0; s < count; ++s) {
+      const double* x = xs + 4 * s;
+      out[3 * s] = 0.5 - x[0] * x[0] - x[1] * x[1];
+      out[3 * s + 1] = x[2] + 0.3 * x[3] + 0.2;
+      out[3 * s + 2] = 2 - x[3];
+    }
+  });
+  a.run_until(4000);
+  a.fit_one_signed_leaves();
+  const CompiledApproximation c = deserialise(serialise(compile(a, Provenance{"4d"})), "q.bin");
+  EXPECT_FALSE(c.data().leaf_blocks.empty());
+  const std::vector<double> pts = uniform_points(box, 20000, 8);
+  for (std::size_t i = 0; i < 20000; ++i) ASSERT_EQ(c.evaluate(&pts[4 * i]), a.evaluate(&pts[4 * i])) << i;
+  for (std::size_t i = 0; i < a.sample_count(); ++i) {
+    ASSERT_EQ(c.evaluate(a.sample(i)), a.evaluate(a.sample(i)));
+    ASSERT_EQ(c.evaluate(a.sample(i)) > 0, a.sample_value(i) > 0);
   }
 }
 
