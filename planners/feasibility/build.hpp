@@ -22,7 +22,11 @@ struct BuildOptions {
   std::uint64_t seed = 1;
   BuildTarget target = BuildTarget::terms;
   std::size_t samples_per_visit = 10, max_samples_per_fit = 50;  // N, N_max (planners/approx defaults)
-  std::string basis = "affine";  // the local fits of §3.3.4: affine (3.6) or quadratic
+  // The local fits of §3.3.4: affine (3.6) or quadratic. Quadratic by default: on 40,000
+  // validation points of our own seed at 1,000,000 samples it leaves 8 false negatives where
+  // affine leaves 14 (docs/feasibility.md), the difference between meeting the "infeasible"
+  // rate's 99.95 % and not; its query costs about 1.5x the affine one.
+  std::string basis = "quadratic";
   // BuildTarget::terms only: the leaves whose samples all have one sign get the fits of the four
   // components too (approx::Parameters::fit_one_signed) instead of a constant, so that a leaf
   // whose samples all lie on one side still follows the slope of its active term towards the

@@ -172,7 +172,7 @@ TEST(Build, TheTermsTargetResumesFromATornJournal) {
   o.target = BuildTarget::margin;  // the margin's journal holds one value a record: not this one
   EXPECT_THROW(build_approximation(E(), o), footlab::InputError);
   o.target = BuildTarget::terms;
-  o.basis = "quadratic";  // the basis changes the points asked for
+  o.basis = o.basis == "affine" ? "quadratic" : "affine";  // the basis changes the points asked for
   EXPECT_THROW(build_approximation(E(), o), footlab::InputError);
 }
 
