@@ -1,6 +1,8 @@
 #include "planners/approx/compiled.hpp"
 
 #include <algorithm>
+#include <climits>
+#include <cstring>
 #include <deque>
 
 #include "planners/approx/leaf_function.hpp"
@@ -37,27 +39,7 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
   if (data_.sample_points.size() != data_.sample_values.size() * m)
     throw InputError(where, "sample arrays of different lengths");
   check_structure(where);
-  const std::size_t leaves = data_.leaf_count();
-  if (affine_) {
-    // Every leaf gets P blocks, P the most a leaf has (T without leaf_blocks): a leaf of fewer
-    // repeats its first block, which leaves the minimum unchanged to the bit, so that the
-    // query is the fixed-size loop over P blocks, without a branch on the leaf's count.
-    std::size_t P = 1;
-    for (std::size_t l = 0; l < leaves; ++l) P = std::max(P, data_.blocks_of(l));
-    t_ = P;
-    block_stride_ = P * (m + 1);
-    global_.resize(leaves * block_stride_);
-    LeafFunction f;
-    for (std::size_t l = 0; l < leaves; ++l) {
-      const double* p = leaf_fields(static_cast<int>(l));
-      const std::size_t blocks = data_.blocks_of(l);
-      f.centre.assign(p, p + m);
-      f.inv_half.assign(p + m, p + 2 * m);
-      f.coefficients.assign(p + 2 * m, p + 2 * m + blocks * K);
-      for (std::size_t t = 0; t < P; ++t)
-        affine_global_coefficients(f, m, &global_[l * block_stride_ + t * (m + 1)], t < blocks ? t : 0);
-    }
-  }
+  build_records(where);
   if (m <= 4) build_wide_nodes();
   quadratic4_ = m == 4 && data_.basis.exponents() == Basis::quadratic(4).exponents();
   degree2_ = !affine_ && data_.basis.size() <= 64;
@@ -72,9 +54,47 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
   }
 }
 
-double CompiledApproximation::evaluate_degree2(int leaf, const double* x) const {
+void CompiledApproximation::build_records(const std::string& where) {
+  const std::size_t m = m_, K = data_.basis.size(), leaves = data_.leaf_count();
+  if (affine_) {
+    // Every leaf gets P blocks, P the most a leaf has (T without leaf_blocks): a leaf of fewer
+    // repeats its first block, which leaves the minimum unchanged to the bit, so that the
+    // query is the fixed-size loop over P blocks, without a branch on the leaf's count.
+    std::size_t P = 1;
+    for (std::size_t l = 0; l < leaves; ++l) P = std::max(P, data_.blocks_of(l));
+    t_ = P;
+    block_stride_ = P * (m + 1);
+  }
+  record_start_.resize(leaves);
+  LeafFunction f;
+  for (std::size_t l = 0; l < leaves; ++l) {
+    const double* p = leaf_fields(l);
+    const std::size_t blocks = data_.blocks_of(l);
+    record_start_[l] = records_.size();
+    const std::int32_t head[2] = {static_cast<std::int32_t>(l), static_cast<std::int32_t>(blocks)};
+    double packed;
+    static_assert(sizeof head == sizeof packed);
+    std::memcpy(&packed, head, sizeof packed);
+    records_.push_back(packed);
+    if (!affine_) {
+      records_.insert(records_.end(), p, p + 2 * m + blocks * K);  // the fields as stored
+      continue;
+    }
+    f.centre.assign(p, p + m);
+    f.inv_half.assign(p + m, p + 2 * m);
+    f.coefficients.assign(p + 2 * m, p + 2 * m + blocks * K);
+    records_.resize(records_.size() + block_stride_);
+    double* c = &records_[records_.size() - block_stride_];
+    for (std::size_t t = 0; t < t_; ++t) affine_global_coefficients(f, m, c + t * (m + 1), t < blocks ? t : 0);
+  }
+  // The wide nodes store ~start as int32.
+  if (records_.size() > static_cast<std::size_t>(INT32_MAX))
+    throw InputError(where, "too many leaf fields for the compiled layout");
+}
+
+double CompiledApproximation::evaluate_degree2(std::size_t record, const double* x) const {
   const std::size_t m = m_, K = data_.basis.size();
-  const double* p = leaf_fields(leaf);
+  const double* p = record_fields(record);
   double u[32], phi[64];
   for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - p[i]) * p[m + i];
   for (std::size_t k = 0; k < K; ++k) {
@@ -82,7 +102,7 @@ double CompiledApproximation::evaluate_degree2(int leaf, const double* x) const 
     const double a = first_[k] < 0 ? 1.0 : u[first_[k]];
     phi[k] = second_[k] < 0 ? a : a * u[second_[k]];
   }
-  return min_of_fits(p + 2 * m, phi, K, data_.blocks_of(static_cast<std::size_t>(leaf)));
+  return min_of_fits(p + 2 * m, phi, K, record_blocks(record));
 }
 
 void CompiledApproximation::check_structure(const std::string& where) const {
@@ -123,8 +143,8 @@ void CompiledApproximation::build_wide_nodes() {
   std::vector<std::int32_t> pending{0};
   std::vector<std::int32_t> wide_of(nodes.size(), -1);
   wide_of[0] = 0;
-  wide_splits_.clear();
-  wide_children_.clear();
+  const std::size_t stride = m + fan / 2;  // wide_stride<m>(): m splits, 2^m int32 children
+  wide_nodes_.clear();
   for (std::size_t w = 0; w < pending.size(); ++w) {
     const std::int32_t top = pending[w];
     std::vector<double> splits(m, 0.0);
@@ -136,7 +156,7 @@ void CompiledApproximation::build_wide_nodes() {
         b = nodes[b].child + static_cast<std::int32_t>((slot >> level) & 1);
       }
       if (nodes[b].dim < 0) {
-        slots[slot] = ~nodes[b].child;
+        slots[slot] = ~static_cast<std::int32_t>(record_start_[static_cast<std::size_t>(nodes[b].child)]);
       } else {
         if (wide_of[b] < 0) {
           wide_of[b] = static_cast<std::int32_t>(pending.size());
@@ -145,20 +165,22 @@ void CompiledApproximation::build_wide_nodes() {
         slots[slot] = wide_of[b];
       }
     }
-    wide_splits_.insert(wide_splits_.end(), splits.begin(), splits.end());
-    wide_children_.insert(wide_children_.end(), slots.begin(), slots.end());
+    wide_nodes_.resize(wide_nodes_.size() + stride);
+    double* record = &wide_nodes_[wide_nodes_.size() - stride];
+    std::copy(splits.begin(), splits.end(), record);
+    std::memcpy(record + m, slots.data(), fan * sizeof(std::int32_t));
   }
   wide_ = true;
 }
 
-double CompiledApproximation::evaluate_general(int leaf, const double* x) const {
+double CompiledApproximation::evaluate_general(std::size_t record, const double* x) const {
   const std::size_t m = m_, K = data_.basis.size();
-  const double* p = leaf_fields(leaf);
+  const double* p = record_fields(record);
   double u[32], phi[1024];
   ensure(K <= 1024, "basis too large");
   for (std::size_t i = 0; i < m; ++i) u[i] = (x[i] - p[i]) * p[m + i];
   data_.basis.evaluate(u, phi);
-  return min_of_fits(p + 2 * m, phi, K, data_.blocks_of(static_cast<std::size_t>(leaf)));
+  return min_of_fits(p + 2 * m, phi, K, record_blocks(record));
 }
 
 std::size_t CompiledApproximation::depth() const {

@@ -11,6 +11,7 @@
 // load per m levels. A binary leaf above the bottom of a wide node fills all its slots.
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -66,15 +67,15 @@ class CompiledApproximation {
   const ApproximationData& data() const { return data_; }
   std::size_t depth() const;  // longest root-to-leaf path
 
-  int leaf_of(const double* x) const {
-    switch (wide_ ? m_ : 0) {
-      case 1: return wide_leaf<1>(x);
-      case 2: return wide_leaf<2>(x);
-      case 3: return wide_leaf<3>(x);
-      case 4: return wide_leaf<4>(x);
-      default: return binary_leaf(x);
-    }
-  }
+  int leaf_of(const double* x) const { return record_leaf(record_of(x)); }
+  // Where leaf l's record starts in the record array (tests compare it with the leaf arrays).
+  std::size_t record_start(std::size_t leaf) const { return record_start_[leaf]; }
+  // The record's header: the leaf's index and its number of coefficient blocks.
+  int record_leaf(std::size_t record) const { return header(record, 0); }
+  std::size_t record_blocks(std::size_t record) const { return static_cast<std::size_t>(header(record, 1)); }
+  // The query's fields of the record: non-affine, the leaf's fields as in data().leaves (centre,
+  // inv_half, blocks_of(leaf) blocks of coefficients); affine, t_ blocks of m+1 global ones.
+  const double* record_fields(std::size_t record) const { return &records_[record + 1]; }
   // The same leaf by descending the binary tree (the reference for leaf_of).
   int binary_leaf(const double* x) const {
     const FlatNode* n = data_.nodes.data();
@@ -84,12 +85,12 @@ class CompiledApproximation {
   }
 
   double evaluate(const double* x) const {
-    const int leaf = leaf_of(x);
+    const std::size_t r = record_of(x);
     if (!affine_) {
-      if (quadratic4_) return evaluate_quadratic<4>(leaf, x);
-      return degree2_ ? evaluate_degree2(leaf, x) : evaluate_general(leaf, x);
+      if (quadratic4_) return evaluate_quadratic<4>(r, x);
+      return degree2_ ? evaluate_degree2(r, x) : evaluate_general(r, x);
     }
-    const double* c = &global_[static_cast<std::size_t>(leaf) * block_stride_];
+    const double* c = record_fields(r);
     switch (t_) {  // blocks a leaf: T, or the most a leaf has (version 3, the others padded)
       case 1: return affine_value(c, x, m_);
       case 2: return m_ == 4 ? min_affine_fixed<4, 2>(c, x) : min_affine<2>(c, x);
@@ -123,57 +124,80 @@ class CompiledApproximation {
     }
     return v;
   }
+  // The record of the leaf that contains x: by the wide nodes in up to 4 dimensions, else by
+  // the binary tree.
+  std::size_t record_of(const double* x) const {
+    switch (wide_ ? m_ : 0) {
+      case 1: return wide_record<1>(x);
+      case 2: return wide_record<2>(x);
+      case 3: return wide_record<3>(x);
+      case 4: return wide_record<4>(x);
+      default: return record_start_[static_cast<std::size_t>(binary_leaf(x))];
+    }
+  }
+  // A wide node is one record of wide_stride<M>() doubles in wide_nodes_: its M splits, then
+  // its 2^M children as int32 (a wide node's index, or ~ the start of a leaf's record), so
+  // that a level of the descent reads one record (one cache miss and the adjacent line).
   template <int M>
-  int wide_leaf(const double* x) const {
-    const double* splits = wide_splits_.data();
-    const std::int32_t* children = wide_children_.data();
+  static constexpr std::size_t wide_stride() { return M + (std::size_t{1} << M) / 2; }
+  template <int M>
+  std::size_t wide_record(const double* x) const {
+    const double* nodes = wide_nodes_.data();
     std::int32_t c = 0;
     for (;;) {
-      const double* s = splits + static_cast<std::size_t>(c) * M;
+      const double* s = nodes + static_cast<std::size_t>(c) * wide_stride<M>();
       unsigned slot = 0;
       for (int d = 0; d < M; ++d) slot |= static_cast<unsigned>(x[d] >= s[d]) << d;
-      c = children[(static_cast<std::size_t>(c) << M) + slot];
-      if (c < 0) return ~c;
+      std::memcpy(&c, reinterpret_cast<const char*>(s + M) + slot * sizeof(std::int32_t), sizeof c);
+      if (c < 0) return static_cast<std::size_t>(~c);
     }
+  }
+  std::int32_t header(std::size_t record, int field) const {  // the two int32 of records_[record]
+    std::int32_t v;
+    std::memcpy(&v, reinterpret_cast<const char*>(&records_[record]) + field * sizeof v, sizeof v);
+    return v;
   }
   // Basis::quadratic(M) with M known at compile time (the step feasibility's 4 dimensions): the
   // monomials 1, u_i, u_i u_j (i <= j) in the basis's order, the same products as
   // Basis::evaluate, the fits by min_of_fits<K>: the bits of LeafFunction::evaluate.
   template <std::size_t M>
-  double evaluate_quadratic(int leaf, const double* x) const {
+  double evaluate_quadratic(std::size_t record, const double* x) const {
     constexpr std::size_t K = (M + 1) * (M + 2) / 2;
-    const double* p = leaf_fields(leaf);
+    const double* p = record_fields(record);
     double u[M], phi[K];
     phi[0] = 1;
     for (std::size_t i = 0; i < M; ++i) phi[i + 1] = u[i] = (x[i] - p[i]) * p[M + i];
     std::size_t k = M + 1;
     for (std::size_t i = 0; i < M; ++i)
       for (std::size_t j = i; j < M; ++j) phi[k++] = u[i] * u[j];
-    return min_of_fits<K>(p + 2 * M, phi, data_.blocks_of(static_cast<std::size_t>(leaf)));
+    return min_of_fits<K>(p + 2 * M, phi, record_blocks(record));
   }
   void check_structure(const std::string& where) const;
+  void build_records(const std::string& where);
   void build_wide_nodes();
-  double evaluate_general(int leaf, const double* x) const;
+  double evaluate_general(std::size_t record, const double* x) const;
   // Bases of monomials of degree <= 2 (the quadratic one): each monomial is 1, u_i or u_i u_j,
   // read from two index arrays instead of the exponent loops; the same products and sums in
   // the same order as Basis::evaluate and LeafFunction::evaluate, hence the same value.
-  double evaluate_degree2(int leaf, const double* x) const;
+  double evaluate_degree2(std::size_t record, const double* x) const;
   bool degree2_ = false, quadratic4_ = false;
   std::vector<std::int8_t> first_, second_;  // per monomial: u index or -1 (for 1), second or -1
   ApproximationData data_;
   std::size_t m_;
   bool affine_;
   std::size_t t_ = 1, block_stride_ = 0;  // blocks a leaf (affine); t_ * (m+1)
-  std::vector<double> global_;  // affine: t_ blocks of m+1 global coefficients per leaf
+  // One record a leaf, in leaf order: a header (two int32 in one double: the leaf's index and
+  // its number of blocks), then the fields the query reads (record_fields). The wide tree's
+  // leaf entries point at the records, so a query reads no other per-leaf array.
+  std::vector<double> records_;
+  std::vector<std::size_t> record_start_;  // per leaf: where its record starts in records_
   // Version 3: leaf l's fields start at leaf_start_[l] in data_.leaves; empty for versions 1-2.
   std::vector<std::size_t> leaf_start_;
-  const double* leaf_fields(int leaf) const {
-    const auto l = static_cast<std::size_t>(leaf);
+  const double* leaf_fields(std::size_t l) const {
     return &data_.leaves[leaf_start_.empty() ? l * data_.leaf_stride() : leaf_start_[l]];
   }
   bool wide_ = false;
-  std::vector<double> wide_splits_;           // m per wide node
-  std::vector<std::int32_t> wide_children_;   // 2^m per wide node: wide node index, or ~leaf
+  std::vector<double> wide_nodes_;  // wide_stride<m>() doubles per wide node, the root first
 };
 
 CompiledApproximation compile(const Approximator& approximator, Provenance provenance);

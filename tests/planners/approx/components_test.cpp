@@ -307,6 +307,17 @@ TEST(Components, TheCompiledQuadraticLeavesInFourDimensionsAreTheTreesBitForBit)
   a.fit_one_signed_leaves();
   const CompiledApproximation c = deserialise(serialise(compile(a, Provenance{"4d"})), "q.bin");
   EXPECT_FALSE(c.data().leaf_blocks.empty());
+  // The query's records (header, then the leaf's fields) hold every leaf of variable length.
+  const ApproximationData& d = c.data();
+  std::size_t start = 0;
+  for (std::size_t l = 0; l < d.leaf_count(); ++l) {
+    const std::size_t r = c.record_start(l), length = 8 + d.blocks_of(l) * 15;
+    ASSERT_EQ(c.record_leaf(r), static_cast<int>(l));
+    ASSERT_EQ(c.record_blocks(r), d.blocks_of(l));
+    ASSERT_EQ(std::memcmp(c.record_fields(r), &d.leaves[start], length * sizeof(double)), 0) << l;
+    start += length;
+  }
+  ASSERT_EQ(start, d.leaves.size());
   const std::vector<double> pts = uniform_points(box, 20000, 8);
   for (std::size_t i = 0; i < 20000; ++i) ASSERT_EQ(c.evaluate(&pts[4 * i]), a.evaluate(&pts[4 * i])) << i;
   for (std::size_t i = 0; i < a.sample_count(); ++i) {
