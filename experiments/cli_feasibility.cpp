@@ -113,8 +113,9 @@ void add_check(CLI::App& group) {
 void add_build(CLI::App& group) {
   auto* cmd = group.add_subcommand("build", "Algorithms 1-2 on f_sigma as a bounded margin (or its sign, --target sign) over the 4-parameter box (§3.5.1), resumable");
   struct Options {
-    std::string robot = robot::default_robot_path().string(), output, journal, target = "terms", one_signed = "fit";
-    feasibility::BuildOptions b;
+    feasibility::BuildOptions b;  // the defaults: the two texts below name b's
+    std::string robot = robot::default_robot_path().string(), output, journal, target = feasibility::to_string(b.target),
+                one_signed = b.fit_one_signed ? "fit" : "constant";
     bool json = false, no_journal = false, all_terms = false;
   };
   auto o = std::make_shared<Options>();

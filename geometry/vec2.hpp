@@ -20,9 +20,8 @@ inline Vec2 normalized(Vec2 a) {
   return n > 0 ? Vec2{a.x / n, a.y / n} : Vec2{0, 0};
 }
 inline Vec2 perp_left(Vec2 a) { return {-a.y, a.x}; }
-inline Vec2 rotate(Vec2 a, double angle) {
-  double c = std::cos(angle), s = std::sin(angle);
-  return {c * a.x - s * a.y, s * a.x + c * a.y};
-}
+// a turned by the angle whose (cos, sin) is the unit vector `dir` (no trigonometry).
+inline Vec2 rotate(Vec2 a, Vec2 dir) { return {dir.x * a.x - dir.y * a.y, dir.y * a.x + dir.x * a.y}; }
+inline Vec2 rotate(Vec2 a, double angle) { return rotate(a, Vec2{std::cos(angle), std::sin(angle)}); }
 
 }  // namespace footlab::geometry

@@ -26,12 +26,10 @@ CompiledApproximation::CompiledApproximation(ApproximationData data, const std::
     if (data_.leaves.size() % data_.leaf_stride() != 0) throw InputError(where, "leaf array of wrong length");
   } else {
     std::size_t size = 0;
-    leaf_start_.reserve(data_.leaf_blocks.size());
     for (std::size_t l = 0; l < data_.leaf_blocks.size(); ++l) {
       const std::size_t b = data_.leaf_blocks[l];
       if (b < 1 || b > data_.components)
         throw InputError(where, "leaf " + std::to_string(l) + ": " + std::to_string(b) + " blocks outside 1..T");
-      leaf_start_.push_back(size);
       size += 2 * m + b * K;
     }
     if (data_.leaves.size() != size) throw InputError(where, "leaf array of wrong length for the leaves' blocks");
@@ -60,16 +58,16 @@ void CompiledApproximation::build_records(const std::string& where) {
     // Every leaf gets P blocks, P the most a leaf has (T without leaf_blocks): a leaf of fewer
     // repeats its first block, which leaves the minimum unchanged to the bit, so that the
     // query is the fixed-size loop over P blocks, without a branch on the leaf's count.
-    std::size_t P = 1;
-    for (std::size_t l = 0; l < leaves; ++l) P = std::max(P, data_.blocks_of(l));
-    t_ = P;
-    block_stride_ = P * (m + 1);
+    for (std::size_t l = 0; l < leaves; ++l) t_ = std::max(t_, data_.blocks_of(l));
   }
+  const std::size_t block_stride = t_ * (m + 1);
   record_start_.resize(leaves);
   LeafFunction f;
-  for (std::size_t l = 0; l < leaves; ++l) {
-    const double* p = leaf_fields(l);
+  // The leaves' fields lie one after the other in data_.leaves, 2m + blocks * K doubles each.
+  for (std::size_t l = 0, at = 0; l < leaves; ++l) {
+    const double* p = &data_.leaves[at];
     const std::size_t blocks = data_.blocks_of(l);
+    at += 2 * m + blocks * K;
     record_start_[l] = records_.size();
     const std::int32_t head[2] = {static_cast<std::int32_t>(l), static_cast<std::int32_t>(blocks)};
     double packed;
@@ -83,8 +81,8 @@ void CompiledApproximation::build_records(const std::string& where) {
     f.centre.assign(p, p + m);
     f.inv_half.assign(p + m, p + 2 * m);
     f.coefficients.assign(p + 2 * m, p + 2 * m + blocks * K);
-    records_.resize(records_.size() + block_stride_);
-    double* c = &records_[records_.size() - block_stride_];
+    records_.resize(records_.size() + block_stride);
+    double* c = &records_[records_.size() - block_stride];
     for (std::size_t t = 0; t < t_; ++t) affine_global_coefficients(f, m, c + t * (m + 1), t < blocks ? t : 0);
   }
   // The wide nodes store ~start as int32.

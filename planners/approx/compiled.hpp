@@ -185,17 +185,12 @@ class CompiledApproximation {
   ApproximationData data_;
   std::size_t m_;
   bool affine_;
-  std::size_t t_ = 1, block_stride_ = 0;  // blocks a leaf (affine); t_ * (m+1)
+  std::size_t t_ = 1;  // blocks a leaf (affine)
   // One record a leaf, in leaf order: a header (two int32 in one double: the leaf's index and
   // its number of blocks), then the fields the query reads (record_fields). The wide tree's
   // leaf entries point at the records, so a query reads no other per-leaf array.
   std::vector<double> records_;
   std::vector<std::size_t> record_start_;  // per leaf: where its record starts in records_
-  // Version 3: leaf l's fields start at leaf_start_[l] in data_.leaves; empty for versions 1-2.
-  std::vector<std::size_t> leaf_start_;
-  const double* leaf_fields(std::size_t l) const {
-    return &data_.leaves[leaf_start_.empty() ? l * data_.leaf_stride() : leaf_start_[l]];
-  }
   bool wide_ = false;
   std::vector<double> wide_nodes_;  // wide_stride<m>() doubles per wide node, the root first
 };

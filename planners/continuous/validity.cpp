@@ -133,8 +133,8 @@ FootPose Validity::candidate(const PhiConfig& c, Vec2 phi_dir, Part part, std::s
   const double scale = part == Part::left ? 1 - c.delta : 1 + c.delta, side = part == Part::left ? 1 : -1;
   const Vec2 u = scale * Vec2{unit_left_[i].x, side * unit_left_[i].y};
   const Vec2 o{offset_dirs_[i].x, side * offset_dirs_[i].y};  // the offset's direction, mirrored for Φ_R
-  dir = {phi_dir.x * o.x - phi_dir.y * o.y, phi_dir.y * o.x + phi_dir.x * o.y};
-  return {c.c + Vec2{phi_dir.x * u.x - phi_dir.y * u.y, phi_dir.y * u.x + phi_dir.x * u.y}, c.theta + side * yaw_offsets_[i]};
+  dir = rotate(o, phi_dir);
+  return {c.c + rotate(u, phi_dir), c.theta + side * yaw_offsets_[i]};
 }
 
 std::vector<FootPose> Validity::candidates(const PhiConfig& c, Part part) const {
@@ -148,14 +148,14 @@ std::vector<FootPose> Validity::candidates(const PhiConfig& c, Part part) const 
 
 std::optional<FootPose> Validity::free_pose_on_rows(const PhiConfig& c, Vec2 phi_dir, Part part) const {
   const double scale = part == Part::left ? 1 - c.delta : 1 + c.delta, side = part == Part::left ? 1 : -1;
-  const Vec2 across{-phi_dir.y, phi_dir.x};
+  const Vec2 across = perp_left(phi_dir);
   thread_local std::vector<Interval> blocked;
   for (std::size_t j = 0; j < row_yaw_offsets_.size(); ++j) {
     const Vec2 o{row_offset_dirs_[j].x, side * row_offset_dirs_[j].y};
-    const Vec2 d{phi_dir.x * o.x - phi_dir.y * o.y, phi_dir.y * o.x + phi_dir.x * o.y};
+    const Vec2 d = rotate(o, phi_dir);
     for (std::size_t k = 0; k < row_y_.size(); ++k) {
       const Vec2 foot0 = c.c + (scale * side * row_y_[k]) * across;  // the foot at s = 0
-      const SlidingRect r{foot0 + model_.lower.centre_x * d, scale * phi_dir, d, {-d.y, d.x},
+      const SlidingRect r{foot0 + model_.lower.centre_x * d, scale * phi_dir, d, perp_left(d),
                           model_.lower.length / 2 + options_.margin, model_.lower.width / 2 + options_.margin};
       const Interval range = [&] {
         const Interval b = inside_bounds_interval(r, obstacles_);
