@@ -6,6 +6,7 @@
 #include <ctime>
 #include <map>
 
+#include "automata/baselines.hpp"
 #include "automata/claims_ii.hpp"
 #include "automata/reach.hpp"
 #include "automata/universal.hpp"
@@ -166,9 +167,10 @@ support::ClaimResult run_universal_claim(const support::ClaimContext& ctx) {
 }
 
 // Best-of-repetitions timing (thread CPU time) of what app-a-linear measures on one machine:
-// the flat layout, conditions 1-2, steps 1-4, and the scan of the input beside them.
+// the flat layout, conditions 1-2, steps 1-4, and beside them the scan of the input and the
+// search floor (automata/baselines.hpp).
 struct PipelineTimes {
-  double layout = 1e300, check = 1e300, decide = 1e300, scan = 1e300;
+  double layout = 1e300, check = 1e300, decide = 1e300, scan = 1e300, floor = 1e300;
   bool universal = false;
   double total() const { return layout + check + decide; }
 };
@@ -186,18 +188,30 @@ class CacheFlusher {
   std::vector<unsigned char> buffer_;
 };
 
-// `runs` runs of the pipeline on `rm`, the best times kept in `best`; `flat` is laid out again
-// in every run, into the memory of the previous one. With a flusher, every run (and every
-// scan) starts with the caches evicted. Returns the total time of the last run.
-double time_runs(const RandomUturnMachine& rm, FlatMachine& flat, int runs, CacheFlusher* flusher,
+// The memory a size's runs reuse: the layout and the search floor's arrays.
+struct Workspace {
+  FlatMachine flat;
+  SearchFloor floor;
+};
+
+// `runs` runs of the pipeline on `rm`, the best times kept in `best`; the layout and the floor
+// are built again in every run, into the memory of the previous one. With a flusher, every run
+// (and every baseline) starts with the caches evicted. Returns the total time of the last run.
+double time_runs(const RandomUturnMachine& rm, Workspace& work, int runs, CacheFlusher* flusher,
                  PipelineTimes& best) {
   long parity = 0;
+  std::size_t reached = 0;
   double total = 0;
+  FlatMachine& flat = work.flat;
   for (int run = 0; run < runs; ++run) {
     if (flusher) flusher->flush();
     double t0 = thread_seconds();
     parity += scan_weights(rm.machine);
     best.scan = std::min(best.scan, thread_seconds() - t0);
+    if (flusher) flusher->flush();
+    t0 = thread_seconds();
+    reached += work.floor.run(rm.machine, 0).reached;
+    best.floor = std::min(best.floor, thread_seconds() - t0);
     if (flusher) flusher->flush();
     t0 = thread_seconds();
     flat.rebuild(rm.machine);
@@ -214,7 +228,7 @@ double time_runs(const RandomUturnMachine& rm, FlatMachine& flat, int runs, Cach
     best.decide = std::min(best.decide, decide);
     total = layout + check + decide;
   }
-  ensure(parity >= 0, "app-a-linear: scan");
+  ensure(parity >= 0 && reached > 0, "app-a-linear: baselines");
   return total;
 }
 
@@ -227,12 +241,12 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
   if (!ctx.quick()) sizes.insert(sizes.end(), {300000, 1000000});
   support::CsvTable csv({"transitions", "states", "layout_seconds", "conditions_1_2_seconds", "appendix_a_seconds",
                          "total_seconds", "nanoseconds_per_transition", "scan_seconds", "ratio_to_scan",
-                         "first_run_ns_per_transition", "cold_ns_per_transition", "cold_scan_ns_per_transition",
-                         "universal"});
-  std::vector<double> xs, ys, per, ratio, scan_per, cold_per, cold_ratio;
+                         "floor_seconds", "ratio_to_floor", "first_run_ns_per_transition", "cold_ns_per_transition",
+                         "cold_scan_ns_per_transition", "universal"});
+  std::vector<double> xs, ys, per, ratio, scan_per, floor_per, floor_ratio, cold_per, cold_ratio;
   struct Size {
     RandomUturnMachine rm;
-    FlatMachine flat;
+    Workspace work;
     int runs = 0;
     double first = 0;
     PipelineTimes warm, cold;
@@ -252,13 +266,13 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
     items[k].rm = random_uturn_machine(spec, rng);  // not timed
     items[k].runs = static_cast<int>(std::max<std::size_t>(1, 3'000'000 / sizes[k] / kRounds));
     PipelineTimes ignored;
-    items[k].first = time_runs(items[k].rm, items[k].flat, 1, nullptr, ignored);  // warm-up: maps the memory
+    items[k].first = time_runs(items[k].rm, items[k].work, 1, nullptr, ignored);  // warm-up: maps the memory
   }
   progress.advance();
   for (int round = 0; round < kRounds; ++round, progress.advance())
-    for (Size& item : items) time_runs(item.rm, item.flat, item.runs, nullptr, item.warm);
+    for (Size& item : items) time_runs(item.rm, item.work, item.runs, nullptr, item.warm);
   // Cold: best of 3, in the memory the warm runs mapped.
-  for (Size& item : items) time_runs(item.rm, item.flat, 3, &flusher, item.cold);
+  for (Size& item : items) time_runs(item.rm, item.work, 3, &flusher, item.cold);
   progress.advance();
   for (const Size& item : items) {
     const PipelineTimes& warm = item.warm;
@@ -269,10 +283,12 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
     per.push_back(warm.total() / m * 1e9);
     ratio.push_back(warm.total() / warm.scan);
     scan_per.push_back(warm.scan / m * 1e9);
+    floor_per.push_back(warm.floor / m * 1e9);
+    floor_ratio.push_back(warm.total() / warm.floor);
     cold_per.push_back(cold.total() / m * 1e9);
     cold_ratio.push_back(cold.total() / cold.scan);
     csv.add_row({static_cast<long long>(m), static_cast<long long>(item.rm.machine.state_count()), warm.layout,
-                 warm.check, warm.decide, warm.total(), per.back(), warm.scan, ratio.back(), item.first / m * 1e9,
+                 warm.check, warm.decide, warm.total(), per.back(), warm.scan, ratio.back(), warm.floor, floor_ratio.back(), item.first / m * 1e9,
                  cold_per.back(), cold.scan / m * 1e9, warm.universal ? "true" : "false"});
   }
   progress.finish();
@@ -286,14 +302,16 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
   }
   const double slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
   const double spread = spread_of(per), cold_spread = spread_of(cold_per), scan_spread = spread_of(scan_per);
+  const double floor_spread = spread_of(floor_per);
   support::LinePlot plot;
   plot.title = "Universal reachability (App. A): time per transition";
   plot.x_label = "transitions";
-  plot.y_label = "nanoseconds per transition (conditions 1-2 + steps 1-4)";
+  plot.y_label = "nanoseconds per transition";
   plot.x_log = true;
-  plot.add("measured", xs, per);
+  plot.add("App. A: layout + conditions 1-2 + steps 1-4", xs, per);
   plot.add("caches evicted before every run", xs, cold_per);
   plot.add("one scan of the input", xs, scan_per);
+  plot.add("search floor: one read, a counting sort by source, one search", xs, floor_per);
   plot.y_range = std::array<double, 2>{0, 2 * std::max(*std::max_element(per.begin(), per.end()),
                                                        *std::max_element(cold_per.begin(), cold_per.end()))};
   plot.save(ctx.artifact("linear-time.svg"));
@@ -311,6 +329,9 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
                   {"max_ratio_to_scan", max_ratio},
                   {"scan_ns_per_transition", scan_per},
                   {"scan_spread", scan_spread},
+                  {"floor_ns_per_transition", floor_per},
+                  {"floor_spread", floor_spread},
+                  {"ratio_to_floor", floor_ratio},
                   {"cold_ns_per_transition", cold_per},
                   {"cold_spread", cold_spread},
                   {"cold_max_ratio_to_scan", cold_max_ratio}};
@@ -326,6 +347,9 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
                       support::format_measured(ys.back()) + " s at " + std::to_string(static_cast<long long>(xs.back()))},
                      {"one scan of the input alone, time per transition max / min (not part of the verdict)", "-",
                       support::format_measured(scan_spread)},
+                     {"search floor (one read, a counting sort of the edges by source, one search; a subset of App. A's "
+                      "work), time per transition max / min (not part of the verdict)",
+                      "-", support::format_measured(floor_spread)},
                      {"caches evicted before every run: max / min, largest ratio to a cold scan (not part of the verdict)",
                       "-", support::format_measured(cold_spread) + ", " + support::format_measured(cold_max_ratio) + "x"}};
   const bool ok = spread <= 1.5 && max_ratio <= 20 && (ctx.quick() || ys.back() < 2);
@@ -341,8 +365,11 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
                 "includes mapping fresh pages, is in the CSV). "
                 "Baseline: one scan reading the parity of both weights of every transition, timed the same way in "
                 "the same loop. The verdict uses these times. Beside them, for reference only: the same best of 3 "
-                "runs with the caches evicted before every run (every size then reads its input from memory) and the "
-                "spread of the scan alone, which shows how much of the growth the memory hierarchy makes.";
+                "runs with the caches evicted before every run (every size then reads its input from memory), the "
+                "spread of the scan alone, and the search floor (automata/baselines.hpp): one read of the machine, a "
+                "counting sort of its edges by source and one breadth-first search, a strict subset of App. A's work, "
+                "timed the same way in the same loop. How much the floor's time per transition grows is what the "
+                "memory hierarchy imposes on any linear-time search of these machines.";
   return res;
 }
 }  // namespace

@@ -230,10 +230,4 @@ BigInt FlatMachine::weight_y(std::uint32_t e) const {
   return small ? BigInt(static_cast<long>(dy(e))) : machine->transition(id[e]).dy;
 }
 
-long scan_weights(const Machine& m) {
-  long parity = 0;
-  for (const Transition& t : m.transitions()) parity += mpz_odd_p(t.dx.get_mpz_t()) + mpz_odd_p(t.dy.get_mpz_t());
-  return parity;
-}
-
 }  // namespace footlab::automata

@@ -107,8 +107,4 @@ inline void prefetch_range(const void* begin, const void* end) {
     __builtin_prefetch(reinterpret_cast<const void*>(line));
 }
 
-// One pass reading both weights (their parity) of every transition of the machine: the floor of
-// any algorithm that looks at its input, the baseline of app-a-linear and bench_automata.
-long scan_weights(const Machine& machine);
-
 }  // namespace footlab::automata

@@ -11,7 +11,8 @@
 //     BM_WarmVsV2 times it beside the current code and the scan, both laid out into the memory
 //     of their previous run as app-a-linear does, and reports `speedup_vs_v2` = v2 / new.
 //     BM_Warm times the current code alone that way, phase by phase (layout, conditions 1-2,
-//     steps 1-4), with the scan.
+//     steps 1-4), with the scan and the search floor (automata/baselines.hpp: one read, a
+//     counting sort by source, one search; a subset of App. A's work) beside it.
 //   - NineQueries: the 9 reachability queries of §2.2 with the smt engine, at small sizes;
 //     its counter `appendix_a_ms` is App. A on the same machine, `ratio` = queries / App. A.
 #include <benchmark/benchmark.h>
@@ -19,6 +20,7 @@
 #include <ctime>
 #include <map>
 
+#include "automata/baselines.hpp"
 #include "automata/flat_machine.hpp"
 #include "automata/reach.hpp"
 #include "bench/automata/app_a_baseline.hpp"
@@ -116,9 +118,11 @@ void BM_Warm(benchmark::State& state) {
   const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
   FlatMachine flat;
   flat.rebuild(rm.machine);
-  double layout = 0, check = 0, decide = 0, scan = 0;
+  SearchFloor floor;
+  double layout = 0, check = 0, decide = 0, scan = 0, floor_time = 0;
   for (auto _ : state) {
     scan += scan_seconds(rm.machine);
+    floor_time += seconds_of([&] { return floor.run(rm.machine, 0).reached; });
     layout += seconds_of([&] { flat.rebuild(rm.machine); return flat.edges(); });
     check += seconds_of([&] { return check_involution(flat, rm.involution).ok; });
     decide += seconds_of([&] { return decide_universal(flat, 0).universal; });
@@ -129,6 +133,8 @@ void BM_Warm(benchmark::State& state) {
   state.counters["decide_ns"] = decide / n * 1e9;
   state.counters["total_ns"] = (layout + check + decide) / n * 1e9;
   state.counters["scan_ns"] = scan / n * 1e9;
+  state.counters["floor_ns"] = floor_time / n * 1e9;
+  state.counters["total_per_floor"] = (layout + check + decide) / floor_time;
 }
 BENCHMARK(BM_Warm)->Arg(1000)->Arg(3000)->Arg(10000)->Arg(30000)->Arg(100000)->Arg(300000)->Arg(1000000)
     ->Unit(benchmark::kMillisecond);
