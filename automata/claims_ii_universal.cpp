@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <map>
 
 #include "automata/baselines.hpp"
@@ -12,6 +11,7 @@
 #include "automata/universal.hpp"
 #include "automata/uturn_random.hpp"
 #include "automata/witness_check.hpp"
+#include "support/cpu_time.hpp"
 #include "support/csv.hpp"
 #include "support/error.hpp"
 #include "support/figure.hpp"
@@ -26,13 +26,9 @@ namespace {
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
-// CPU time of the calling thread: the timing of app-a-linear does not count the time other
-// processes of a loaded machine take from us.
-double thread_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+// The timing of app-a-linear is in thread CPU time: it does not count the time other processes of
+// a loaded machine take from us.
+using support::thread_cpu_seconds;
 
 // §2.2: universal from q0 iff every state is reachable from q0 (graph search) and
 // (q0, u, v) is reachable from (q0, 0, 0) for the 9 vectors (u, v) in {-1, 0, 1}^2.
@@ -205,24 +201,24 @@ double time_runs(const RandomUturnMachine& rm, Workspace& work, int runs, CacheF
   FlatMachine& flat = work.flat;
   for (int run = 0; run < runs; ++run) {
     if (flusher) flusher->flush();
-    double t0 = thread_seconds();
+    double t0 = thread_cpu_seconds();
     parity += scan_weights(rm.machine);
-    best.scan = std::min(best.scan, thread_seconds() - t0);
+    best.scan = std::min(best.scan, thread_cpu_seconds() - t0);
     if (flusher) flusher->flush();
-    t0 = thread_seconds();
+    t0 = thread_cpu_seconds();
     reached += work.floor.run(rm.machine, 0).reached;
-    best.floor = std::min(best.floor, thread_seconds() - t0);
+    best.floor = std::min(best.floor, thread_cpu_seconds() - t0);
     if (flusher) flusher->flush();
-    t0 = thread_seconds();
+    t0 = thread_cpu_seconds();
     flat.rebuild(rm.machine);
-    const double layout = thread_seconds() - t0;
-    t0 = thread_seconds();
+    const double layout = thread_cpu_seconds() - t0;
+    t0 = thread_cpu_seconds();
     const InvolutionCheck c = check_involution(flat, rm.involution);
-    const double check = thread_seconds() - t0;
+    const double check = thread_cpu_seconds() - t0;
     ensure(c.ok, "app-a-linear: conditions 1-2 fail on a generated machine");
-    t0 = thread_seconds();
+    t0 = thread_cpu_seconds();
     best.universal = decide_universal(flat, 0).universal;
-    const double decide = thread_seconds() - t0;
+    const double decide = thread_cpu_seconds() - t0;
     best.layout = std::min(best.layout, layout);
     best.check = std::min(best.check, check);
     best.decide = std::min(best.decide, decide);

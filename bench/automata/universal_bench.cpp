@@ -17,7 +17,6 @@
 //     its counter `appendix_a_ms` is App. A on the same machine, `ratio` = queries / App. A.
 #include <benchmark/benchmark.h>
 
-#include <ctime>
 #include <map>
 
 #include "automata/baselines.hpp"
@@ -28,6 +27,7 @@
 #include "bench/automata/app_a_flat_v2.hpp"
 #include "automata/universal.hpp"
 #include "automata/uturn_random.hpp"
+#include "support/cpu_time.hpp"
 
 namespace {
 using namespace footlab::automata;
@@ -45,16 +45,12 @@ const RandomUturnMachine& machine_of_size(std::size_t n) {
 }
 
 // Thread CPU time: on a loaded machine, wall-clock time counts the other processes too.
-double thread_seconds() {
-  timespec ts;
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using footlab::support::thread_cpu_seconds;
 
 double scan_seconds(const Machine& m) {
-  const double t0 = thread_seconds();
+  const double t0 = thread_cpu_seconds();
   benchmark::DoNotOptimize(scan_weights(m));
-  return thread_seconds() - t0;
+  return thread_cpu_seconds() - t0;
 }
 
 // What app-a-linear times: the flat layout, conditions 1-2 and steps 1-4.
@@ -68,9 +64,9 @@ bool appendix_a_baseline(const RandomUturnMachine& rm) {
 
 template <class F>
 double seconds_of(F&& f) {
-  const double t0 = thread_seconds();
+  const double t0 = thread_cpu_seconds();
   benchmark::DoNotOptimize(f());
-  return thread_seconds() - t0;
+  return thread_cpu_seconds() - t0;
 }
 
 void BM_AppendixA(benchmark::State& state) {

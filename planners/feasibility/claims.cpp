@@ -1,6 +1,6 @@
 #include "planners/feasibility/claims.hpp"
 
-#include <chrono>
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -14,6 +14,7 @@
 #include "planners/feasibility/parameter_space.hpp"
 #include "planners/feasibility/region.hpp"
 #include "planners/feasibility/steer.hpp"
+#include "support/cpu_time.hpp"
 #include "support/csv.hpp"
 #include "support/files.hpp"
 #include "support/rng.hpp"
@@ -123,26 +124,27 @@ ClaimResult run_accuracy(const ClaimContext& ctx) {
   return r;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
 ClaimResult run_speedup(const ClaimContext& ctx) {
   const BuildResult& b = shared_build(ctx);
   const std::size_t steps = ctx.quick() ? 100 : 1000, queries = ctx.quick() ? 1000000 : 10000000;
   const std::vector<double> pts = approx::uniform_points(parameter_box(), steps, support::derive_seed(ctx.seed, 91));
-  auto t0 = std::chrono::steady_clock::now();
-  double sink = 0;
-  for (std::size_t i = 0; i < steps; ++i) sink += evaluator().evaluate(step_of(&pts[4 * i])).f_sigma > 0;
-  const double f_sigma_s = seconds_since(t0) / static_cast<double>(steps);
   const std::vector<double> q = approx::uniform_points(parameter_box(), 4096, support::derive_seed(ctx.seed, 92));
-  t0 = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < queries; ++i) sink += b.approximation.evaluate(&q[4 * (i & 4095)]);
-  const double query_s = seconds_since(t0) / static_cast<double>(queries);
+  // The same steps and queries timed in interleaved rounds (thread CPU time), the best round of
+  // each kept: a slow spell of a shared machine falls on both alike and is not taken for a cost.
+  constexpr int kRounds = 5;
+  double f_sigma_s = 1e300, query_s = 1e300, sink = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    double t0 = support::thread_cpu_seconds();
+    for (std::size_t i = 0; i < steps; ++i) sink += evaluator().evaluate(step_of(&pts[4 * i])).f_sigma > 0;
+    f_sigma_s = std::min(f_sigma_s, (support::thread_cpu_seconds() - t0) / static_cast<double>(steps));
+    t0 = support::thread_cpu_seconds();
+    for (std::size_t i = 0; i < queries; ++i) sink += b.approximation.evaluate(&q[4 * (i & 4095)]);
+    query_s = std::min(query_s, (support::thread_cpu_seconds() - t0) / static_cast<double>(queries));
+  }
   const double ratio = f_sigma_s / query_s;
   ClaimResult r;
   r.measured = {{"f_sigma_s", f_sigma_s}, {"query_s", query_s}, {"ratio", ratio}, {"checksum", sink},
-                {"steps_timed", steps}, {"queries_timed", queries}, {"threads", 1}};
+                {"steps_timed", steps}, {"queries_timed", queries}, {"rounds", kRounds}, {"threads", 1}};
   r.comparisons = {{"query time", "9 us", num(query_s * 1e9, 3) + " ns"},
                    {"f_sigma of one step", "~0.4 s (§3.4.2)", num(f_sigma_s * 1e3, 3) + " ms"},
                    {"speed-up", "~40,000x", num(ratio, 3) + "x"}};
@@ -152,7 +154,9 @@ ClaimResult run_speedup(const ClaimContext& ctx) {
   if (r.verdict != Verdict::reproduced)
     r.reason = "the ratio is below 40,000x: our f_sigma takes " + num(f_sigma_s * 1e3, 3) +
                " ms, not 0.4 s, so the same query time gives a smaller ratio";
-  r.details = "Wall time on one thread of a shared machine (timing targets: bench_planners_feasibility). Goal: <= 50 ns per query.";
+  r.details = "Thread CPU time on one thread, the best of " + std::to_string(kRounds) +
+              " interleaved rounds of the same steps and queries (timing targets: bench_planners_feasibility). "
+              "Goal: <= 50 ns per query.";
   return r;
 }
 
