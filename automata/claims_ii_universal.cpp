@@ -351,8 +351,9 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
   const bool ok = spread <= 1.5 && max_ratio <= 20 && (ctx.quick() || ys.back() < 2);
   res.verdict = ok ? support::Verdict::reproduced : support::Verdict::deviates;
   if (!ok)
-    res.reason = "time per transition varies by " + support::format_measured(spread) + "x over the range (target 1.5x), " +
-                 "up to " + support::format_measured(max_ratio) + "x one scan of the input (target 20x)";
+    res.reason = "time per transition varies by " + support::format_measured(spread) + "x over the range (target 1.5x; " +
+                 "the search floor, a subset of its work, by " + support::format_measured(floor_spread) + "x), up to " +
+                 support::format_measured(max_ratio) + "x one scan of the input (target 20x)";
   res.details = "Random U-turn machines with weights up to 10^6, one tenth as many states as transitions. Timed: the "
                 "flat layout of the machine (compressed sparse rows, automata/flat_machine.hpp), the exact check of "
                 "conditions 1-2 of Def. 2.2.4 (direct scans pair by pair {q, q^T}) and the four steps of Appendix A; "
