@@ -47,10 +47,15 @@ const RandomUturnMachine& machine_of_size(std::size_t n) {
 // Thread CPU time: on a loaded machine, wall-clock time counts the other processes too.
 using footlab::support::thread_cpu_seconds;
 
-double scan_seconds(const Machine& m) {
+template <class F>
+double seconds_of(F&& f) {
   const double t0 = thread_cpu_seconds();
-  benchmark::DoNotOptimize(scan_weights(m));
+  benchmark::DoNotOptimize(f());
   return thread_cpu_seconds() - t0;
+}
+
+double scan_seconds(const Machine& m) {
+  return seconds_of([&] { return scan_weights(m); });
 }
 
 // What app-a-linear times: the flat layout, conditions 1-2 and steps 1-4.
@@ -60,13 +65,6 @@ bool appendix_a(const RandomUturnMachine& rm) {
 }
 bool appendix_a_baseline(const RandomUturnMachine& rm) {
   return baseline::check_involution(rm.machine, rm.involution) && baseline::decide_universal(rm.machine, 0).universal;
-}
-
-template <class F>
-double seconds_of(F&& f) {
-  const double t0 = thread_cpu_seconds();
-  benchmark::DoNotOptimize(f());
-  return thread_cpu_seconds() - t0;
 }
 
 void BM_AppendixA(benchmark::State& state) {
