@@ -75,11 +75,12 @@ void add_discrete(CLI::App& plan) {
     if (!o->swept.empty()) {
       volumes = std::make_shared<discrete::SweptVolumes>(discrete::SweptVolumes::load(o->swept));
       model = discrete::model_of(*volumes);
-      if (!o->model.empty() && discrete::read_transition_model(o->model).size() != model.size())
+      if (!o->model.empty() && discrete::read_swing_model(o->model, robot).size() != model.size())
         throw InputError("--model", "not the transitions of " + o->swept);
     } else {
-      model.left = o->model.empty() ? discrete::default_transition_model(robot, o->jobs)
-                                    : discrete::read_transition_model(o->model);
+      // Every kept pair of the gait's swing heights: the planner chooses a high swing per step.
+      model = o->model.empty() ? discrete::default_swing_model(robot, o->jobs)
+                               : discrete::read_swing_model(o->model, robot);
     }
     discrete::LowerLegModel legs = mode == discrete::CollisionMode::direct ? discrete::LowerLegModel::direct(robot, model, o->jobs)
                                    : mode == discrete::CollisionMode::points ? discrete::LowerLegModel::approximate(volumes)

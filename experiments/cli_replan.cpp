@@ -37,8 +37,7 @@ void add_replan_commands(CLI::App& root) {
   cmd->callback([o] {
     const robot::Robot robot = robot::load_robot(o->robot);
     const replanning::Scenario scenario = replanning::read_scenario(o->scenario, robot);
-    discrete::TransitionModel model;
-    model.left = discrete::default_transition_model(robot, o->jobs);
+    const discrete::TransitionModel model(discrete::default_transition_model(robot, o->jobs), robot.gait.via_z);
     const discrete::SimpleSetup base(robot, scenario.scene, model, discrete::LowerLegModel::direct(robot, model, o->jobs),
                                      scenario.settings.point_spacing, o->jobs);
     replanning::RunOptions options;

@@ -50,7 +50,7 @@ void add_build(CLI::App& swept) {
     RobotFlag robot;
     std::string model, output;
     discrete::SweptBuildOptions build;
-    bool no_mesh = false, json = false;
+    bool no_mesh = false, json = false, swing_heights = false;
   };
   auto o = std::make_shared<Options>();
   o->build.jobs = support::hardware_jobs();
@@ -62,6 +62,8 @@ void add_build(CLI::App& swept) {
   cmd->add_flag("--coarse", o->build.coarse, "quick build: " + std::to_string(o->build.coarse_samples) + " samples per volume");
   cmd->add_option("--margin", o->build.margin, "margin of C_z (m)")->capture_default_str();
   cmd->add_flag("--no-mesh", o->no_mesh, "do not mesh the zero levels");
+  cmd->add_flag("--swing-heights", o->swing_heights,
+                "without --model: one volume per kept pair of the gait's swing heights (the planners' model)");
   add_seed_flag(*cmd, o->build.seed);
   cmd->add_flag("--json", o->json, "print a JSON summary");
   cmd->callback([o] {
@@ -74,8 +76,13 @@ void add_build(CLI::App& swept) {
     std::unique_ptr<MpiSession> mpi;
     if (launched_by_mpi()) mpi = std::make_unique<MpiSession>();
     const bool root = !mpi || mpi->root();
-    const auto model = o->model.empty() ? discrete::default_transition_model(r, o->build.jobs, !o->json && root)
-                                        : discrete::read_transition_model(o->model);
+    // --model: its "swings" when it has them (wpg transitions --swing-heights); computed: the
+    // transitions at via_z, or with --swing-heights every kept pair of the gait's heights.
+    const discrete::TransitionModel model =
+        !o->model.empty()  ? discrete::read_swing_model(o->model, r)
+        : o->swing_heights ? discrete::default_swing_model(r, o->build.jobs, !o->json && root)
+                           : discrete::TransitionModel(discrete::default_transition_model(r, o->build.jobs, !o->json && root),
+                                                       r.gait.via_z);
     discrete::SweptBuildOptions options = o->build;
     options.meshes = !o->no_mesh;
     options.progress = !o->json && root;

@@ -80,23 +80,29 @@ void add_transitions(CLI::App& wpg) {
     RobotOption robot;
     std::string output;
     int jobs = support::hardware_jobs();
-    bool json = false;
+    bool json = false, heights = false;
   };
   auto o = std::make_shared<Options>();
   o->robot.add(*cmd);
   cmd->add_option("-o,--output", o->output, "MODEL.json to write")->required();
   cmd->add_option("--jobs", o->jobs, "worker threads")->capture_default_str();
   cmd->add_flag("--json", o->json, "print the counts as JSON");
+  cmd->add_flag("--swing-heights", o->heights,
+                "also evaluate every pair of the gait's swing heights (down, up): MODEL.json's \"swings\"");
   cmd->callback([o] {
     const robot::Robot r = o->robot.load();
     const wpg::TransitionGrid grid;
-    const auto verdicts = wpg::evaluate_grid(r, grid, o->jobs, !o->json);
+    const auto verdicts = wpg::evaluate_grid(r, grid, o->jobs, !o->json, o->heights);
     const support::Json model = wpg::model_json(r, grid, verdicts);
     support::write_file_atomic(o->output, model.dump(1) + "\n");
-    const support::Json summary = {{"output", o->output}, {"counts", model["counts"]}, {"thesis_kept", 276}};
+    support::Json summary = {{"output", o->output}, {"counts", model["counts"]}, {"thesis_kept", 276}};
+    if (model.contains("swings")) summary["swings_kept"] = model["swings"]["kept"];
     if (o->json) return print_json(summary);
     std::cout << "kept " << model["counts"]["kept"] << " of " << grid.size() << " transitions (thesis: 276 of 600) -> "
               << o->output << "\n";
+    if (model.contains("swings"))
+      for (const auto& [pair, count] : model["swings"]["kept"].items())
+        std::cout << "  swing heights " << pair << " m: " << count << " kept\n";
   });
 }
 
@@ -119,7 +125,7 @@ void add_sequence(CLI::App& wpg) {
     const robot::Robot r = o->robot.load();
     const wpg::StepsFile steps = wpg::read_steps_file(o->steps);
     const wpg::BoundarySolve form = o->thesis_form ? wpg::BoundarySolve::closed_form : wpg::BoundarySolve::at_rest;
-    wpg::Sequence seq = wpg::make_walk(r, steps.first_support, steps.steps, form);
+    wpg::Sequence seq = wpg::make_walk(r, steps.first_support, steps.steps, form, steps.swing_heights);
     const robot::SelfCollision collision(r);
     if (o->smooth) wpg::smooth(r, seq, wpg::kinematic_check(r, collision));
     const std::vector<wpg::Sample> samples = wpg::sample(r, seq, r.gait.sample_dt);

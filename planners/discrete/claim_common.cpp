@@ -11,11 +11,12 @@
 
 namespace footlab::planners::discrete {
 
-std::shared_ptr<const SweptVolumes> claim_volumes(const support::ClaimContext& ctx, double* seconds) {
+std::shared_ptr<const SweptVolumes> claim_volumes(const support::ClaimContext& ctx, double* seconds,
+                                                  bool swing_heights) {
   static std::mutex mutex;
-  static std::map<bool, std::pair<std::shared_ptr<const SweptVolumes>, double>> cache;
+  static std::map<std::pair<bool, bool>, std::pair<std::shared_ptr<const SweptVolumes>, double>> cache;
   std::lock_guard<std::mutex> lock(mutex);
-  auto& entry = cache[ctx.quick()];
+  auto& entry = cache[{ctx.quick(), swing_heights}];
   if (!entry.first) {
     const robot::Robot& robot = robot::default_robot();
     const auto t0 = std::chrono::steady_clock::now();
@@ -26,8 +27,10 @@ std::shared_ptr<const SweptVolumes> claim_volumes(const support::ClaimContext& c
     options.jobs = ctx.jobs;
     options.progress = ctx.progress;
     options.distributor = support::shared_distributor(ctx, "swept volumes of the planning claims");
-    entry.first = std::make_shared<const SweptVolumes>(
-        SweptVolumes::build(robot, default_transition_model(robot, ctx.jobs), options));
+    const TransitionModel model = swing_heights
+                                      ? default_swing_model(robot, ctx.jobs)
+                                      : TransitionModel(default_transition_model(robot, ctx.jobs), robot.gait.via_z);
+    entry.first = std::make_shared<const SweptVolumes>(SweptVolumes::build(robot, model, options));
     entry.second = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   if (seconds) *seconds = entry.second;

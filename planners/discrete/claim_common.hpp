@@ -14,8 +14,11 @@ namespace footlab::planners::discrete {
 
 // The swept volumes of the model of §5.1.1 with meshes: at quick scale the swept helper's coarse
 // build (SweptBuildOptions::coarse), at full scale the default one. Built once per process and
-// scale; `seconds` receives the build time of the first call.
-std::shared_ptr<const SweptVolumes> claim_volumes(const support::ClaimContext& ctx, double* seconds = nullptr);
+// scale; `seconds` receives the build time of the first call. With `swing_heights`, the volumes
+// of every kept pair of the gait's swing heights (default_swing_model) instead of the model at
+// the gait's via_z alone.
+std::shared_ptr<const SweptVolumes> claim_volumes(const support::ClaimContext& ctx, double* seconds = nullptr,
+                                                  bool swing_heights = false);
 
 // examples/setup1-bedroom.json (1) or examples/setup2-local-minimum.json (2).
 const scene::Scene& reconstructed_setup(int which);

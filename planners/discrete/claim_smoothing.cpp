@@ -81,7 +81,7 @@ support::Claim smoothing_claim() {
 }
 
 std::vector<support::Claim> planning_claims() {
-  return {rrt_vs_astar_claim(), thousand_trials_claim(), alternation_claim(), smoothing_claim()};
+  return {rrt_vs_astar_claim(), thousand_trials_claim(), alternation_claim(), smoothing_claim(), stepping_over_claim()};
 }
 
 }  // namespace footlab::planners::discrete

@@ -50,7 +50,8 @@ void ObstaclePoints::query(const scene::Footprint& support, const Box3& box, std
 DirectSign::DirectSign(const robot::Robot& robot, const TransitionModel& model, double margin, double dt, int jobs) {
   std::vector<std::unique_ptr<SweptDistance>> built(model.size());
   support::parallel_for(model.size(), jobs, [&](std::size_t i) {
-    built[i] = std::make_unique<SweptDistance>(robot, model.left[i], margin, dt, "transition " + std::to_string(i));
+    built[i] = std::make_unique<SweptDistance>(robot, model.left[i], margin, dt, "transition " + std::to_string(i),
+                                               model.swings[i]);
   });
   for (auto& d : built) {
     const auto b = d->sweep().bounds();

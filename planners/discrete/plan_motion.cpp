@@ -15,16 +15,25 @@ namespace {
 constexpr double kOnFloor = 1e-3;  // m: a foot lower than this stands on the floor
 }
 
-wpg::StepsFile steps_file(const scene::Plan& plan) {
+wpg::StepsFile steps_file(const robot::Robot& robot, const scene::Plan& plan) {
   wpg::StepsFile f;
   f.first_support = plan.first_support;
-  for (const scene::Step& s : plan.steps) f.steps.push_back({s.x, s.y, s.theta_deg * std::numbers::pi / 180});
+  bool heights = plan.final_swing_height > 0;
+  for (const scene::Step& s : plan.steps) {
+    f.steps.push_back({s.x, s.y, s.theta_deg * std::numbers::pi / 180});
+    heights = heights || s.swing_height > 0;
+  }
+  if (!heights) return f;
+  // 0 stands for the gait's via_z: make_walk takes every height or none.
+  auto height = [&](double h) { return h > 0 ? h : robot.gait.via_z; };
+  for (const scene::Step& s : plan.steps) f.swing_heights.push_back(height(s.swing_height));
+  f.swing_heights.push_back(height(plan.final_swing_height));
   return f;
 }
 
 wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan) {
-  const wpg::StepsFile f = steps_file(plan);
-  return wpg::make_walk(robot, f.first_support, f.steps);
+  const wpg::StepsFile f = steps_file(robot, plan);
+  return wpg::make_walk(robot, f.first_support, f.steps, wpg::BoundarySolve::at_rest, f.swing_heights);
 }
 
 bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
@@ -90,7 +99,7 @@ void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, c
   wpg::write_trajectory_csv(csv, robot, samples);
   std::filesystem::path json = csv;
   json.replace_extension(".json");
-  support::Json doc = wpg::trajectory_json(robot, steps_file(plan), seq, smoothed, samples.size(), reachable);
+  support::Json doc = wpg::trajectory_json(robot, steps_file(robot, plan), seq, smoothed, samples.size(), reachable);
   doc["csv"] = csv.string();
   doc["start"] = {{"support", robot::to_string(scene.start.foot)}, {"x", scene.start.x}, {"y", scene.start.y},
                   {"theta_deg", scene.start.theta_deg}};

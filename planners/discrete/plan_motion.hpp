@@ -17,8 +17,8 @@ namespace footlab::planners::discrete {
 
 using robot::Side;
 
-// The steps of a plan as a STEPS.json (yaw in radians).
-wpg::StepsFile steps_file(const scene::Plan& plan);
+// The steps of a plan as a STEPS.json (yaw in radians; swing heights when the plan has them).
+wpg::StepsFile steps_file(const robot::Robot& robot, const scene::Plan& plan);
 wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan);
 
 // The robot's bodies against the scene on [t_begin, t_end] of a walk started on `start`

@@ -86,6 +86,8 @@ scene::Plan make_plan(const ProblemDefinition& problem, const std::vector<std::s
     plan.steps.push_back(problem.model().step(t, support.foot));
     plan.footprints.push_back(scene::successor(support, plan.steps.back()));
   }
+  const TransitionModel& model = problem.model();
+  plan.final_swing_height = transitions.empty() ? model.start_height : model.height_after(transitions.back());
   plan.cost = static_cast<double>(transitions.size());  // a fixed cost of 1 per transition (§5.3.1)
   return plan;
 }

@@ -82,7 +82,13 @@ bool Rrt::step() {
   trees_->trees[k]->findNeighbors(result, query, nanoflann::SearchParams());
   const std::uint32_t near_id = trees_->clouds[k].ids[nearest];
   const Node near = nodes_[near_id];
-  const std::size_t transition = rng.below(problem().model().size());
+  // A transition that brings down the swing the state's own transition raised (the start: the
+  // start posture's); a model of one height offers every transition.
+  const TransitionModel& model = problem().model();
+  const std::vector<std::uint32_t>& options =
+      model.followers(near.parent < 0 ? model.start_height : model.height_after(near.transition));
+  if (options.empty()) return true;
+  const std::size_t transition = options[rng.below(options.size())];
   if (!problem().checker->free(near.state, transition)) return true;
   add({problem().model().landing(near.state, transition), near_id, transition, near.depth + 1});
   return !(best_goal_ && nodes_[*best_goal_].depth <= step_bound_);

@@ -18,6 +18,7 @@ struct State {
   double g = kInf;
   std::int64_t parent = -1;
   std::size_t transition = 0;
+  double height = 0;  // the via-point height of the raised swing (the model's start_height at the start)
   int closed_round = -1;
   bool open = false, in_incons = false, successors_valid = false;
   std::vector<std::uint32_t> free_transitions;  // checked from f (valid while f is unchanged)
@@ -65,13 +66,15 @@ SearchOptions arastar_options() {
 }
 
 namespace {
-std::uint64_t cell_key(const scene::Footprint& f, const SearchOptions& o) {
+// A state is its footprint's cell and the height of the swing in the air (states with another
+// height have other successors).
+std::uint64_t cell_key(const scene::Footprint& f, std::size_t height_index, const SearchOptions& o) {
   const auto ix = static_cast<std::int64_t>(std::floor(f.x / o.cell_xy));
   const auto iy = static_cast<std::int64_t>(std::floor(f.y / o.cell_xy));
   const auto it = static_cast<std::int64_t>(std::floor((f.theta_deg + 180) / o.cell_theta_deg));
-  // 28 bits per coordinate (+-3.3 km at 2.5 cm), 7 for the angle, 1 for the foot.
-  return (static_cast<std::uint64_t>(ix & 0xFFFFFFF) << 36) | (static_cast<std::uint64_t>(iy & 0xFFFFFFF) << 8) |
-         (static_cast<std::uint64_t>(it & 0x7F) << 1) | (f.foot == Side::left ? 1u : 0u);
+  // 26 bits per coordinate (+-0.8 km at 2.5 cm), 7 for the angle, 1 for the foot, 4 for the height.
+  return (static_cast<std::uint64_t>(ix & 0x3FFFFFF) << 38) | (static_cast<std::uint64_t>(iy & 0x3FFFFFF) << 12) |
+         (static_cast<std::uint64_t>(it & 0x7F) << 5) | (f.foot == Side::left ? 16u : 0u) | (height_index & 0xF);
 }
 }  // namespace
 
@@ -84,9 +87,10 @@ void LatticeSearch::reset() {
   State start;
   start.f = problem().scene->start;
   start.g = 0;
+  start.height = problem().model().start_height;
   start.open = true;
   d_->states.push_back(start);
-  d_->cells.emplace(cell_key(start.f, options_), 0);
+  d_->cells.emplace(cell_key(start.f, problem().model().height_index(start.height), options_), 0);
   begin_inflation();
 }
 
@@ -160,7 +164,7 @@ bool LatticeSearch::step() {
   if (!d.states[id].successors_valid) {
     d.states[id].free_transitions.clear();
     const scene::Footprint from = d.states[id].f;
-    for (std::uint32_t t = 0; t < problem().model().size(); ++t)
+    for (std::uint32_t t : problem().model().followers(d.states[id].height))
       if (problem().checker->free(from, t)) d.states[id].free_transitions.push_back(t);
     d.states[id].successors_valid = true;
   }
@@ -169,7 +173,8 @@ bool LatticeSearch::step() {
   const std::vector<std::uint32_t> successors = d.states[id].free_transitions;
   for (std::uint32_t t : successors) {
     const scene::Footprint to = problem().model().landing(from, t);
-    const std::uint64_t key = cell_key(to, options_);
+    const double height = problem().model().height_after(t);
+    const std::uint64_t key = cell_key(to, problem().model().height_index(height), options_);
     auto [it, inserted] = d.cells.try_emplace(key, static_cast<std::uint32_t>(d.states.size()));
     if (inserted) d.states.emplace_back();
     const std::uint32_t c = it->second;
@@ -178,6 +183,7 @@ bool LatticeSearch::step() {
     child.g = g;
     child.parent = id;
     child.transition = t;
+    child.height = height;
     if (!same_footprint(child.f, to)) child.successors_valid = false;
     child.f = to;
     if (scene.reaches_goal(to.x, to.y)) {

@@ -47,7 +47,7 @@ LowerLegModel LowerLegModel::mesh(std::shared_ptr<const SweptVolumes> volumes) {
   return m;
 }
 
-TransitionModel model_of(const SweptVolumes& volumes) { return {volumes.transitions(Side::left)}; }
+TransitionModel model_of(const SweptVolumes& volumes) { return volumes.model(); }
 
 std::unique_ptr<Planner> make_planner(const std::string& name, const scene::Scene& scene, const TransitionModel& model,
                                       std::uint64_t seed, const PlannerSettings& settings, const std::string& where) {
@@ -71,7 +71,7 @@ SimpleSetup::SimpleSetup(const robot::Robot& robot, const scene::Scene& scene, T
                          double point_spacing, int jobs)
     : robot_(robot), scene_(scene), model_(std::move(model)), legs_(std::move(legs)), point_spacing_(point_spacing),
       points_(std::make_shared<ObstaclePoints>(scene::surface_points(scene, point_spacing))),
-      upper_(std::make_shared<UpperBodyBoxes>(robot, scene, model_.left, kHrp2Height, 0, jobs)) {
+      upper_(std::make_shared<UpperBodyBoxes>(robot, scene, model_, kHrp2Height, 0, jobs)) {
   make_lower_legs();
 }
 
@@ -122,11 +122,16 @@ std::optional<std::string> plan_problem(const scene::Plan& plan, const scene::Sc
   for (std::size_t k = 0; k < plan.steps.size(); ++k) {
     const scene::Footprint& from = plan.footprints[k];
     const scene::Step& s = plan.steps[k];
-    // The transition of the model this step is (exactly: the plan stores the model's values).
+    // The transition of the model this step is (exactly: the plan stores the model's values),
+    // bringing down the swing the previous one raised, and raising the next step's.
+    const double down = s.swing_height > 0 ? s.swing_height : model.start_height;
+    const double up = k + 1 < plan.steps.size() ? plan.steps[k + 1].swing_height : plan.final_swing_height;
     std::optional<std::size_t> index;
     for (std::size_t i = 0; i < model.size() && !index; ++i) {
       const scene::Step m = model.step(i, from.foot);
-      if (m.x == s.x && m.y == s.y && m.theta_deg == s.theta_deg) index = i;
+      if (m.x == s.x && m.y == s.y && m.theta_deg == s.theta_deg && model.swings[i].down == down &&
+          model.swings[i].up == (up > 0 ? up : model.start_height))
+        index = i;
     }
     if (!index) return "steps[" + std::to_string(k) + "] is not a transition of the model";
     const scene::Footprint to = scene::successor(from, s);

@@ -28,9 +28,11 @@ std::array<Eigen::Vector3d, 2> LowerLegSweep::bounds() const {
 }
 
 LowerLegSweep sweep_lower_legs(const robot::Robot& robot, const wpg::Placement& step, Side support, double dt,
-                               const std::string& where) {
+                               const std::string& where, SwingHeights heights) {
   if (dt <= 0) dt = robot.gait.sample_dt;
-  const wpg::Sequence walk = wpg::make_walk(robot, support, {step});
+  const wpg::Sequence walk = wpg::make_walk(robot, support, {step}, wpg::BoundarySolve::at_rest,
+                                            {heights.down > 0 ? heights.down : robot.gait.via_z,
+                                             heights.up > 0 ? heights.up : robot.gait.via_z});
   const std::vector<wpg::Sample> samples = wpg::sample(robot, walk, dt);
   for (const wpg::Sample& s : samples)
     if (!s.reachable)
@@ -74,8 +76,8 @@ double signed_distance(const LowerLegSweep::Box& b, const Eigen::Vector3d& p) {
 }
 
 SweptDistance::SweptDistance(const robot::Robot& robot, const wpg::Placement& step, double margin, double dt,
-                             const std::string& where)
-    : SweptDistance(sweep_lower_legs(robot, step, Side::left, dt, where), margin) {}
+                             const std::string& where, SwingHeights heights)
+    : SweptDistance(sweep_lower_legs(robot, step, Side::left, dt, where, heights), margin) {}
 
 SweptDistance::SweptDistance(LowerLegSweep sweep, double margin) : sweep_(std::move(sweep)), margin_(margin) {
   ensure(!sweep_.shins.empty() || !sweep_.feet.empty(), "swept distance: no body");

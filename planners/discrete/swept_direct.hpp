@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "planners/discrete/transition_model.hpp"
 #include "planners/robot/robot_model.hpp"
 #include "planners/wpg/half_step.hpp"
 
@@ -56,8 +57,9 @@ struct LowerLegSweep {
 // Samples the walk <Q_support, step, Q_other> (wpg::make_walk) every `dt` seconds (<= 0: the
 // robot's gait.sample_dt) and places the lower-leg bodies; InputError naming `where` when the
 // inverse kinematics fails at some sample.
+// `heights`: the via-point heights of the swings it brings down and raises (0: the gait's via_z).
 LowerLegSweep sweep_lower_legs(const robot::Robot& robot, const wpg::Placement& step, Side support = Side::left,
-                               double dt = 0, const std::string& where = "transition");
+                               double dt = 0, const std::string& where = "transition", SwingHeights heights = {});
 
 double signed_distance(const LowerLegSweep::Capsule& c, const Eigen::Vector3d& p);
 double signed_distance(const LowerLegSweep::Box& b, const Eigen::Vector3d& p);
@@ -67,7 +69,7 @@ double signed_distance(const LowerLegSweep::Box& b, const Eigen::Vector3d& p);
 class SweptDistance {
  public:
   SweptDistance(const robot::Robot& robot, const wpg::Placement& step, double margin = kThesisMargin,
-                double dt = 0, const std::string& where = "transition");
+                double dt = 0, const std::string& where = "transition", SwingHeights heights = {});
   explicit SweptDistance(LowerLegSweep sweep, double margin = kThesisMargin);
 
   double margin() const { return margin_; }

@@ -54,6 +54,8 @@ std::string serialise_volume(const SweptVolume& v) {
   w.put<std::uint64_t>(v.mesh.triangles.size());
   for (const auto& t : v.mesh.triangles)
     for (int c : t) w.put<std::int32_t>(c);
+  w.put(v.heights.down);
+  w.put(v.heights.up);
   return w.out;
 }
 
@@ -88,8 +90,12 @@ SweptVolume deserialise_volume(std::string_view bytes, const std::string& where)
       c = r.get<std::int32_t>("mesh triangles");
       if (c < 0 || static_cast<std::uint64_t>(c) >= nv) r.fail("mesh vertex index out of range");
     }
+  SwingHeights heights;
+  heights.down = r.get<double>("swing heights");
+  heights.up = r.get<double>("swing heights");
+  if (!(heights.down >= 0 && heights.up >= 0)) r.fail("negative swing height");
   if (r.remaining() != 0) r.fail(std::to_string(r.remaining()) + " unexpected bytes after a volume");
-  return SweptVolume{step, box, outside, std::move(a), std::move(mesh), samples, seconds};
+  return SweptVolume{step, box, outside, std::move(a), std::move(mesh), samples, seconds, heights};
 }
 
 std::string serialise(const SweptVolumes& v) {
@@ -129,8 +135,7 @@ SweptVolumes SweptVolumes::load(const std::filesystem::path& path) {
   return deserialise_volumes(support::read_file(path), path.string());
 }
 
-std::uint64_t build_digest(const robot::Robot& robot, const std::vector<wpg::Placement>& model,
-                           const SweptBuildOptions& options) {
+std::uint64_t build_digest(const robot::Robot& robot, const TransitionModel& model, const SweptBuildOptions& options) {
   Writer w;
   w.put_bytes(robot.to_json().dump());
   w.put(options.margin);
@@ -141,10 +146,12 @@ std::uint64_t build_digest(const robot::Robot& robot, const std::vector<wpg::Pla
   w.put<std::uint8_t>(options.meshes);
   const MeshOptions& m = options.effective_mesh();
   for (double x : {m.facet_size, m.facet_distance, m.facet_angle_deg, m.seed_spacing}) w.put(x);
-  for (const auto& s : model) {
-    w.put(s.x);
-    w.put(s.y);
-    w.put(s.yaw);
+  for (std::size_t i = 0; i < model.size(); ++i) {
+    w.put(model.left[i].x);
+    w.put(model.left[i].y);
+    w.put(model.left[i].yaw);
+    w.put(model.swings[i].down);
+    w.put(model.swings[i].up);
   }
   return support::fnv1a64(w.out);
 }

@@ -20,7 +20,8 @@ namespace footlab::planners::discrete {
 
 inline constexpr char kSweptMagic[8] = {'F', 'O', 'O', 'T', 'S', 'W', 'P', '\n'};
 inline constexpr char kJournalMagic[8] = {'F', 'O', 'O', 'T', 'S', 'W', 'J', '\n'};
-inline constexpr std::uint32_t kSweptFormatVersion = 1;
+// Version 2: every volume ends with the via-point heights of its transition's swings.
+inline constexpr std::uint32_t kSweptFormatVersion = 2;
 
 std::string serialise_volume(const SweptVolume& volume);
 SweptVolume deserialise_volume(std::string_view bytes, const std::string& where);
@@ -29,8 +30,7 @@ std::string serialise(const SweptVolumes& volumes);
 SweptVolumes deserialise_volumes(std::string_view bytes, const std::string& where);
 
 // A digest of everything a build's result depends on: robot, transitions, options (not jobs).
-std::uint64_t build_digest(const robot::Robot& robot, const std::vector<wpg::Placement>& model,
-                           const SweptBuildOptions& options);
+std::uint64_t build_digest(const robot::Robot& robot, const TransitionModel& model, const SweptBuildOptions& options);
 
 class BuildJournal {
  public:

@@ -30,11 +30,11 @@ std::string step_text(const wpg::Placement& s) {
 }  // namespace
 
 SweptVolume build_volume(const robot::Robot& robot, const wpg::Placement& step, const SweptBuildOptions& options,
-                         std::uint64_t seed, const std::string& where) {
+                         std::uint64_t seed, const std::string& where, SwingHeights heights) {
   const double start = support::thread_cpu_seconds();
   if (!(options.padding > options.margin))
     throw InputError("padding", "must exceed the margin, so that V_z > 0 on the box's boundary");
-  const SweptDistance C(robot, step, options.margin, options.trajectory_dt, where);
+  const SweptDistance C(robot, step, options.margin, options.trajectory_dt, where, heights);
   auto [lo, hi] = C.sweep().bounds();
   lo.array() -= options.padding;
   hi.array() += options.padding;
@@ -54,8 +54,8 @@ SweptVolume build_volume(const robot::Robot& robot, const wpg::Placement& step, 
   approx::ApproximationData data = trained.data();
   data.sample_points.clear();
   data.sample_values.clear();
-  SweptVolume v{step, Box3{lo, hi}, options.padding - options.margin, approx::CompiledApproximation(std::move(data)),
-                {}, a.sample_count(), 0};
+  SweptVolume v{step,           Box3{lo, hi}, options.padding - options.margin,
+                approx::CompiledApproximation(std::move(data)), {}, a.sample_count(), 0, heights};
   if (options.meshes) v.mesh = mesh_zero_level(v, options.effective_mesh());
   v.build_seconds = support::thread_cpu_seconds() - start;
   return v;
@@ -63,6 +63,12 @@ SweptVolume build_volume(const robot::Robot& robot, const wpg::Placement& step, 
 
 SweptVolumes SweptVolumes::build(const robot::Robot& robot, const std::vector<wpg::Placement>& left_model,
                                  const SweptBuildOptions& options) {
+  return build(robot, TransitionModel(left_model, robot.gait.via_z), options);
+}
+
+SweptVolumes SweptVolumes::build(const robot::Robot& robot, const TransitionModel& model,
+                                 const SweptBuildOptions& options) {
+  const std::vector<wpg::Placement>& left_model = model.left;
   if (left_model.empty()) throw InputError("model", "no transition");
   if (options.effective_samples() < 100) throw InputError("samples", "at least 100 samples per volume");
   SweptVolumes out;
@@ -76,7 +82,7 @@ SweptVolumes SweptVolumes::build(const robot::Robot& robot, const std::vector<wp
   std::vector<std::optional<SweptVolume>> built(left_model.size());
   std::unique_ptr<BuildJournal> journal;
   if (!options.journal.empty()) {
-    journal = std::make_unique<BuildJournal>(options.journal, build_digest(robot, left_model, options));
+    journal = std::make_unique<BuildJournal>(options.journal, build_digest(robot, model, options));
     for (auto& [index, bytes] : journal->finished())
       if (index < built.size()) built[index] = deserialise_volume(bytes, options.journal.string());
   }
@@ -99,7 +105,8 @@ SweptVolumes SweptVolumes::build(const robot::Robot& robot, const std::vector<wp
         todo,
         [&](std::size_t i) {
           return serialise_volume(build_volume(robot, left_model[i], options, support::derive_seed(options.seed, i),
-                                               options.model_name + ": left[" + std::to_string(i) + "]"));
+                                               options.model_name + ": left[" + std::to_string(i) + "]",
+                                               model.swings[i]));
         },
         [&](std::size_t i, const std::string& bytes) {
           if (journal) journal->append(i, bytes);
@@ -122,6 +129,12 @@ wpg::Placement SweptVolumes::transition(std::size_t i, Side support) const {
   return support == Side::left ? s : wpg::Placement{s.x, -s.y, -s.yaw};
 }
 
+TransitionModel SweptVolumes::model() const {
+  std::vector<SwingHeights> heights;
+  for (const SweptVolume& v : volumes_) heights.push_back(v.heights);
+  return TransitionModel(transitions(Side::left), std::move(heights), robot_["gait"]["via_z"].get<double>());
+}
+
 std::vector<wpg::Placement> SweptVolumes::transitions(Side support) const {
   std::vector<wpg::Placement> out;
   for (std::size_t i = 0; i < size(); ++i) out.push_back(transition(i, support));
@@ -140,7 +153,8 @@ approx::Mesh SweptVolumes::mesh(std::size_t i, Side support) const {
 }
 
 SweptDistance SweptVolumes::direct(const robot::Robot& robot, std::size_t i) const {
-  return SweptDistance(robot, volumes_[i].step, margin_, trajectory_dt_, "transition " + std::to_string(i));
+  return SweptDistance(robot, volumes_[i].step, margin_, trajectory_dt_, "transition " + std::to_string(i),
+                       volumes_[i].heights);
 }
 
 support::Json SweptVolumes::summary() const {
@@ -174,6 +188,32 @@ std::vector<wpg::Placement> read_transition_model(const std::filesystem::path& p
     out.push_back({t[0].as_double(), t[1].as_double(), t[2].as_double() * kDeg});
   }
   return out;
+}
+
+TransitionModel read_swing_model(const std::filesystem::path& path, const robot::Robot& robot) {
+  const support::Json doc = support::read_json_file(path);
+  const support::JsonField root(doc, support::json_root_name(path));
+  if (!root.has("swings")) return TransitionModel(read_transition_model(path), robot.gait.via_z);
+  const support::JsonField left = root["swings"]["left"];
+  const std::size_t n = left.expect_array(1);
+  std::vector<wpg::Placement> steps;
+  std::vector<SwingHeights> heights;
+  for (std::size_t i = 0; i < n; ++i) {
+    const support::JsonField t = left[i];
+    if (t.expect_array() != 5) t.fail("expected [x, y, theta_deg, down_height, up_height]");
+    steps.push_back({t[0].as_double(), t[1].as_double(), t[2].as_double() * kDeg});
+    heights.push_back({t[3].as_double(), t[4].as_double()});
+    if (!(heights.back().down > 0 && heights.back().up > 0)) t.fail("swing heights must be positive");
+  }
+  return TransitionModel(std::move(steps), std::move(heights), robot.gait.via_z);
+}
+
+TransitionModel default_swing_model(const robot::Robot& robot, int jobs, bool progress) {
+  std::vector<wpg::Placement> steps;
+  std::vector<SwingHeights> heights;
+  for (const wpg::TransitionVerdict& v : wpg::evaluate_grid(robot, wpg::TransitionGrid{}, jobs, progress, true))
+    if (v.kept) steps.push_back(v.step), heights.push_back({v.down_height, v.up_height});
+  return TransitionModel(std::move(steps), std::move(heights), robot.gait.via_z);
 }
 
 std::vector<wpg::Placement> default_transition_model(const robot::Robot& robot, int jobs, bool progress) {

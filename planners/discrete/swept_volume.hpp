@@ -68,6 +68,7 @@ struct SweptVolume {
   approx::Mesh mesh;                         // the zero level (empty if not meshed)
   std::size_t samples = 0;                   // evaluations of C_z used
   double build_seconds = 0;                  // thread CPU time of the approximation
+  SwingHeights heights;                      // of the transition's swings (0: the gait's via_z)
 
   // V_z at p in the left support foot's frame.
   double value(const Eigen::Vector3d& p) const {
@@ -81,7 +82,7 @@ struct SweptVolume {
 
 // The approximation of one volume (deterministic for a given seed).
 SweptVolume build_volume(const robot::Robot& robot, const wpg::Placement& step, const SweptBuildOptions& options,
-                         std::uint64_t seed, const std::string& where = "transition");
+                         std::uint64_t seed, const std::string& where = "transition", SwingHeights heights = {});
 
 // The mirror image y -> -y of a left-support mesh: the right-support one (§5.1.1's symmetry).
 approx::Mesh mirrored(approx::Mesh mesh);
@@ -91,6 +92,8 @@ class SweptVolumes {
   // Builds every volume of `left_model` (the left-support transitions) on options.jobs threads.
   static SweptVolumes build(const robot::Robot& robot, const std::vector<wpg::Placement>& left_model,
                             const SweptBuildOptions& options);
+  // The same for a model whose transitions swing at several heights: one volume per transition.
+  static SweptVolumes build(const robot::Robot& robot, const TransitionModel& model, const SweptBuildOptions& options);
   // The checksummed file (docs/formats-swept.md); InputError naming the file if it is not a
   // footlab swept-volume file, truncated or altered.
   static SweptVolumes load(const std::filesystem::path& path);
@@ -101,6 +104,8 @@ class SweptVolumes {
   // Transition i for a `support` foot, in that foot's frame: (x, y, yaw) or (x, -y, -yaw).
   wpg::Placement transition(std::size_t i, Side support = Side::left) const;
   std::vector<wpg::Placement> transitions(Side support = Side::left) const;
+  // The transitions with their swing heights (the planners' model of these volumes).
+  TransitionModel model() const;
   // The box bounding volume i for a `support` foot (mirrored for the right foot).
   Box3 bounds(std::size_t i, Side support = Side::left) const {
     return support == Side::left ? volumes_[i].box : volumes_[i].box.mirrored();
@@ -146,7 +151,12 @@ class SweptVolumes {
 // The left-support transitions of a MODEL.json written by `footlab wpg transitions` ("left":
 // [[x, y, theta_deg], ...]); InputError naming the file and field.
 std::vector<wpg::Placement> read_transition_model(const std::filesystem::path& path);
+// The same with the swing heights: "swings" of a MODEL.json written with --swing-heights (every
+// kept height pair), or every transition of "left" at the robot's via_z.
+TransitionModel read_swing_model(const std::filesystem::path& path, const robot::Robot& robot);
 // The model of §5.1.1 computed in-process (wpg::evaluate_grid on the default grid).
 std::vector<wpg::Placement> default_transition_model(const robot::Robot& robot, int jobs, bool progress = false);
+// The same at every pair of the gait's swing heights (one height: the model above).
+TransitionModel default_swing_model(const robot::Robot& robot, int jobs, bool progress = false);
 
 }  // namespace footlab::planners::discrete

@@ -4,12 +4,56 @@
 #include <cmath>
 #include <numbers>
 
+#include "support/error.hpp"
+
 namespace footlab::planners::discrete {
+
+TransitionModel::TransitionModel(std::vector<wpg::Placement> steps, double via_z)
+    : left(std::move(steps)), swings(left.size(), SwingHeights{via_z, via_z}), start_height(via_z) {
+  index();
+}
+
+TransitionModel::TransitionModel(std::vector<wpg::Placement> steps, std::vector<SwingHeights> heights, double via_z)
+    : left(std::move(steps)), swings(std::move(heights)), start_height(via_z) {
+  ensure(swings.size() == left.size(), "TransitionModel: one pair of swing heights per transition");
+  index();
+}
+
+void TransitionModel::index() {
+  heights_.clear();
+  for (const SwingHeights& s : swings) heights_.push_back(s.down);
+  std::sort(heights_.begin(), heights_.end());
+  heights_.erase(std::unique(heights_.begin(), heights_.end()), heights_.end());
+  followers_.assign(heights_.size(), {});
+  for (std::size_t i = 0; i < swings.size(); ++i) {
+    const auto at = std::lower_bound(heights_.begin(), heights_.end(), swings[i].down) - heights_.begin();
+    followers_[static_cast<std::size_t>(at)].push_back(static_cast<std::uint32_t>(i));
+  }
+}
+
+const std::vector<std::uint32_t>& TransitionModel::followers(double up) const {
+  static const std::vector<std::uint32_t> none;
+  const auto it = std::lower_bound(heights_.begin(), heights_.end(), up);
+  if (it == heights_.end() || *it != up) return none;
+  return followers_[static_cast<std::size_t>(it - heights_.begin())];
+}
+
+std::size_t TransitionModel::height_index(double h) const {
+  const auto it = std::lower_bound(heights_.begin(), heights_.end(), h);
+  return it != heights_.end() && *it == h ? static_cast<std::size_t>(it - heights_.begin()) : heights_.size();
+}
+
+bool TransitionModel::single_height() const {
+  return std::all_of(swings.begin(), swings.end(),
+                     [&](const SwingHeights& s) { return s.down == start_height && s.up == start_height; });
+}
 
 scene::Step TransitionModel::step(std::size_t i, robot::Side support) const {
   const wpg::Placement& t = left[i];
   const double sign = support == robot::Side::left ? 1 : -1;
-  return {t.x, sign * t.y, sign * t.yaw * 180 / std::numbers::pi};
+  scene::Step s{t.x, sign * t.y, sign * t.yaw * 180 / std::numbers::pi};
+  s.swing_height = swings[i].down;
+  return s;
 }
 
 double TransitionModel::reach() const {

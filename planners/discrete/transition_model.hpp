@@ -1,6 +1,11 @@
 #pragma once
 // The finite transition model M_l of §5.1.1 as the planners use it: the left-support
-// transitions (yaw in radians), the right-support ones by the symmetry (x, -y, -theta).
+// transitions (yaw in radians), the right-support ones by the symmetry (x, -y, -theta). Each
+// transition also carries the via-point heights SF_z(T) (§4.2.1) of the swing it brings down and
+// of the one it raises, so that a plan can swing high only where it steps over something: a
+// transition may follow another only if it brings down the swing that one raised (the height of
+// the via-point posture between them).
+#include <cstdint>
 #include <vector>
 
 #include "planners/scene/scene.hpp"
@@ -8,8 +13,21 @@
 
 namespace footlab::planners::discrete {
 
+struct SwingHeights {
+  double down = 0, up = 0;  // m
+  bool operator==(const SwingHeights&) const = default;
+};
+
 struct TransitionModel {
   std::vector<wpg::Placement> left;
+  std::vector<SwingHeights> swings;  // one per transition of `left`
+  double start_height = 0;           // the via point of the start posture (the gait's via_z)
+
+  TransitionModel() = default;
+  // Every transition at one via-point height (the thesis's model: Q_left and Q_right fixed).
+  TransitionModel(std::vector<wpg::Placement> steps, double via_z);
+  TransitionModel(std::vector<wpg::Placement> steps, std::vector<SwingHeights> heights, double via_z);
+
   std::size_t size() const { return left.size(); }
   // Transition i from a `support` foot, in that foot's frame, in degrees (a STEPS.json step).
   scene::Step step(std::size_t i, robot::Side support) const;
@@ -19,6 +37,20 @@ struct TransitionModel {
   }
   // The largest |(x, y)| of a transition: how far one step can move the support foot's centre.
   double reach() const;
+  // The transitions that may follow one that raised its swing to `up` (or the start posture:
+  // start_height): those that bring a swing of that height down. Their indices, increasing.
+  const std::vector<std::uint32_t>& followers(double up) const;
+  // The height the swing raised by transition i is at, in the via-point posture after it.
+  double height_after(std::size_t i) const { return swings[i].up; }
+  // Whether every transition swings at the start height (a model of one height).
+  bool single_height() const;
+  // The rank of `h` among the heights transitions bring down (their count if it is none of them).
+  std::size_t height_index(double h) const;
+
+ private:
+  void index();
+  std::vector<double> heights_;                          // distinct "down" heights, increasing
+  std::vector<std::vector<std::uint32_t>> followers_;    // by heights_
 };
 
 }  // namespace footlab::planners::discrete

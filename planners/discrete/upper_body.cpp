@@ -15,11 +15,12 @@ void grow(std::array<Eigen::Vector3d, 2>& b, const Eigen::Vector3d& p) {
   b[1] = b[1].cwiseMax(p);
 }
 
-std::array<Eigen::Vector3d, 2> upper_body_bounds(const robot::Robot& robot, const wpg::Placement& step, double dt,
-                                                 double height) {
+std::array<Eigen::Vector3d, 2> upper_body_bounds(const robot::Robot& robot, const wpg::Placement& step,
+                                                 SwingHeights swing, double dt, double height) {
   const double inf = std::numeric_limits<double>::infinity();
   std::array<Eigen::Vector3d, 2> b{Eigen::Vector3d::Constant(inf), Eigen::Vector3d::Constant(-inf)};
-  const wpg::Sequence walk = wpg::make_walk(robot, robot::Side::left, {step});
+  const wpg::Sequence walk = wpg::make_walk(robot, robot::Side::left, {step}, wpg::BoundarySolve::at_rest,
+                                            {swing.down, swing.up});
   const robot::Pose waist_offset = robot::link_geometry_offset(robot, robot::waist);
   const Eigen::Vector3d half = robot.waist_box.size / 2;
   const robot::Capsule& thigh = robot.thigh_capsule;
@@ -44,12 +45,13 @@ std::array<Eigen::Vector3d, 2> upper_body_bounds(const robot::Robot& robot, cons
 
 }  // namespace
 
-UpperBodyBoxes::UpperBodyBoxes(const robot::Robot& robot, const scene::Scene& scene,
-                               const std::vector<wpg::Placement>& left_model, double height, double dt, int jobs)
-    : bounds_(left_model.size()), boxes_(scene) {
+UpperBodyBoxes::UpperBodyBoxes(const robot::Robot& robot, const scene::Scene& scene, const TransitionModel& model,
+                               double height, double dt, int jobs)
+    : bounds_(model.size()), boxes_(scene) {
   if (dt <= 0) dt = robot.gait.sample_dt;
-  support::parallel_for(left_model.size(), jobs,
-                        [&](std::size_t i) { bounds_[i] = upper_body_bounds(robot, left_model[i], dt, height); });
+  support::parallel_for(model.size(), jobs, [&](std::size_t i) {
+    bounds_[i] = upper_body_bounds(robot, model.left[i], model.swings[i], dt, height);
+  });
   make_shapes();
 }
 

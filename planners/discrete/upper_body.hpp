@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "planners/discrete/transition_model.hpp"
 #include "planners/robot/robot_model.hpp"
 #include "planners/scene/box_collision.hpp"
 #include "planners/wpg/half_step.hpp"
@@ -17,8 +18,8 @@ inline constexpr double kHrp2Height = 1.539;  // m, HRP-2's height (published, K
 
 class UpperBodyBoxes {
  public:
-  // One box per transition of `left_model` (sampled every `dt`; <= 0: the gait's sample_dt).
-  UpperBodyBoxes(const robot::Robot& robot, const scene::Scene& scene, const std::vector<wpg::Placement>& left_model,
+  // One box per transition of `model` (sampled every `dt`; <= 0: the gait's sample_dt).
+  UpperBodyBoxes(const robot::Robot& robot, const scene::Scene& scene, const TransitionModel& model,
                  double height = kHrp2Height, double dt = 0, int jobs = 1);
   // The boxes of `transitions` against another scene (nothing shared with it: FCL objects are
   // made anew, so that the two can be used on different threads).

@@ -52,6 +52,7 @@ PreviewWalk PreviewGenerator::generate(const FootstepPlan& plan, bool with_ik) c
     st.com_velocity = {cx.cd[k], cy.cd[k]};
     st.com_acceleration = {cx.cdd[k], cy.cdd[k]};
     st.zmp = {cx.p[k], cy.p[k]};
+    st.waist_z = robot_.gait.waist_height;  // the cart-table model's constant height
     const Phase& p = w.timeline.at(s.t);
     const int su = static_cast<int>(p.support), sw = static_cast<int>(robot::other(p.support));
     st.foot[su] << p.support_pose.x, p.support_pose.y, 0, p.support_pose.yaw;

@@ -36,8 +36,7 @@ std::string percent(double fraction) { return support::format_measured(100 * fra
 
 support::ClaimResult run(const support::ClaimContext& ctx) {
   const robot::Robot& robot = robot::default_robot();
-  discrete::TransitionModel model;
-  model.left = discrete::default_transition_model(robot, ctx.jobs);
+  const discrete::TransitionModel model(discrete::default_transition_model(robot, ctx.jobs), robot.gait.via_z);
   const Scenario bar = read_scenario(scene::example_path("replan-bar.json"), robot);
   const discrete::SimpleSetup base(robot, bar.scene, model, discrete::LowerLegModel::direct(robot, model, ctx.jobs),
                                    bar.settings.point_spacing, ctx.jobs);

@@ -62,7 +62,14 @@ gait:
   T: 2.4                  # half-step duration. assumed (see above)
   t1: 0.6                 # end of the first phase; t2 = T - t1 (§4.2.1). assumed (see above)
   via_y: 0.19             # |SF_y(T)|: lateral foot distance at the via-point postures. assumed
-  via_z: 0.10             # SF_z(T): swing foot height at the via-point postures. assumed
+  via_z: 0.10             # SF_z(T): swing foot height at the via-point postures, the default. assumed
+  swing_heights: [0.10, 0.15, 0.20]  # the via-point heights a swing may take (§4.2.1: SF_z(T) is one of the
+                          # five parameters of a half-step), chosen per step by the planners: 0.20 m clears
+                          # a 10 cm cable or an 8 cm bar lying on the floor with the swept volumes' margin. assumed
+  knee_min_deg: 20        # long steps: the waist comes down during a swing so that the leg reaching furthest
+                          # (landing foot at touch-down, rear foot at lift-off) keeps its knee bent this much
+  max_waist_drop: 0.10    # ... by at most this much (§6.7.3: "small variations of the CoM height during the
+                          # steps"); it moves only while the CoM rests horizontally. assumed
   h_clear: 0.05           # the swing foot moves horizontally only this high or higher. assumed
   rise_fraction: 0.5      # the swing foot rises to via_z over this share of the swing. assumed
   min_zmp_shift_gap: 0.8  # least time between two ZMP shifts under smoothing (Fig. 5.7): the single

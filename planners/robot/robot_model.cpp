@@ -1,5 +1,6 @@
 #include "planners/robot/robot_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -108,7 +109,8 @@ Robot load_robot(const std::filesystem::path& path) {
 
   const JsonField gait = root["gait"];
   gait.expect_keys({"waist_height", "z_c", "g", "T", "t1", "via_y", "via_z", "lift_fraction",
-                    "max_swing_speed", "sample_dt", "h_clear", "rise_fraction", "min_zmp_shift_gap", "zmp_margin"});
+                    "max_swing_speed", "sample_dt", "h_clear", "rise_fraction", "min_zmp_shift_gap", "zmp_margin",
+                    "swing_heights", "knee_min_deg", "max_waist_drop"});
   GaitParameters& G = r.gait;
   G.waist_height = positive(gait["waist_height"]);
   G.z_c = positive(gait["z_c"]);
@@ -139,6 +141,32 @@ Robot load_robot(const std::filesystem::path& path) {
     G.zmp_margin = gait["zmp_margin"].as_double();
     if (!(G.zmp_margin >= 0)) gait["zmp_margin"].fail("must not be negative");
   }
+  G.swing_heights = {G.via_z};
+  if (gait.has("swing_heights")) {
+    const JsonField heights = gait["swing_heights"];
+    G.swing_heights.clear();
+    for (std::size_t i = 0; i < heights.size(); ++i) {
+      const double h = positive(heights[i]);
+      if (!(h > G.h_clear)) heights[i].fail("must exceed h_clear (the foot moves horizontally only that high)");
+      if (!G.swing_heights.empty() && !(h > G.swing_heights.back())) heights[i].fail("heights must increase");
+      G.swing_heights.push_back(h);
+    }
+    if (std::find(G.swing_heights.begin(), G.swing_heights.end(), G.via_z) == G.swing_heights.end())
+      heights.fail("must contain via_z (the default swing height)");
+  }
+  if (gait.has("knee_min_deg")) {
+    G.knee_min_deg = gait["knee_min_deg"].as_double();
+    if (!(G.knee_min_deg >= 0 && G.knee_min_deg < 90)) gait["knee_min_deg"].fail("must lie in [0, 90)");
+  }
+  if (gait.has("max_waist_drop")) {
+    G.max_waist_drop = gait["max_waist_drop"].as_double();
+    if (!(G.max_waist_drop >= 0 && G.max_waist_drop < G.waist_height - r.legs.ankle_height))
+      gait["max_waist_drop"].fail("must lie in [0, waist_height - ankle_height)");
+    if (G.max_waist_drop > 0 && !(G.min_shift_gap >= G.t1))
+      gait["max_waist_drop"].fail(
+          "a varying waist height needs min_zmp_shift_gap >= t1, so that the waist never moves vertically while "
+          "the CoM accelerates horizontally (the pendulum's ZMP stays exact)");
+  }
   G.max_swing_speed = positive(gait["max_swing_speed"]);
   G.sample_dt = positive(gait["sample_dt"]);
   const double reach = r.legs.thigh_length + r.legs.shin_length;
@@ -164,7 +192,9 @@ support::Json Robot::to_json() const {
             {"t1", gait.t1}, {"t2", gait.t2()}, {"via_y", gait.via_y}, {"via_z", gait.via_z},
             {"lift_fraction", gait.lift_fraction}, {"max_swing_speed", gait.max_swing_speed},
             {"sample_dt", gait.sample_dt}, {"h_clear", gait.h_clear}, {"rise_fraction", gait.rise_fraction}, {"min_zmp_shift_gap", gait.min_shift_gap},
-            {"zmp_margin", gait.zmp_margin}, {"time_constant", 1 / gait.omega()}}}};
+            {"zmp_margin", gait.zmp_margin}, {"swing_heights", gait.swing_heights},
+            {"knee_min_deg", gait.knee_min_deg}, {"max_waist_drop", gait.max_waist_drop},
+            {"time_constant", 1 / gait.omega()}}}};
 }
 
 }  // namespace footlab::planners::robot

@@ -6,6 +6,7 @@
 #include <array>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -57,6 +58,15 @@ struct GaitParameters {
   double rise_fraction = 1;     // share of the swing over which the foot rises to via_z (upward)
   double min_shift_gap = 0.3;   // least time between two ZMP shifts under smoothing (s, Fig. 5.7)
   double zmp_margin = 0.01;     // the ZMP stays this far inside the support polygon (m)
+  // The via-point heights SF_z(T) a swing may take (§4.2.1: one of the five parameters of a
+  // half-step), lowest first; via_z is one of them, the default. Optional in the file (default
+  // {via_z}).
+  std::vector<double> swing_heights;
+  // Long steps: the waist is lowered during a swing so that, where the far leg reaches furthest
+  // (the landing foot at touch-down, the rear foot at lift-off, the CoM at rest above the other
+  // foot), the knee is bent by at least knee_min_deg; at most by max_waist_drop (§6.7.3: "small
+  // variations of the CoM height during the steps"). Optional (default 0: a constant waist).
+  double knee_min_deg = 0, max_waist_drop = 0;
   double t2() const { return T - t1; }
   double omega() const;         // sqrt(g / z_c): 1 / the pendulum's time constant
 };

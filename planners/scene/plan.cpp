@@ -14,10 +14,15 @@ std::vector<Footprint> footprints_of(const Footprint& start, const std::vector<S
 
 support::Json plan_to_json(const Plan& plan) {
   support::Json steps = support::Json::array(), footprints = support::Json::array();
-  for (const Step& s : plan.steps) steps.push_back({s.x, s.y, s.theta_deg});
+  bool heights = plan.final_swing_height > 0;
+  for (const Step& s : plan.steps) heights = heights || s.swing_height > 0;
+  for (const Step& s : plan.steps) {
+    steps.push_back({s.x, s.y, s.theta_deg});
+    if (heights) steps.back().push_back(s.swing_height);
+  }
   for (const Footprint& f : plan.footprints)
     footprints.push_back({{"foot", robot::to_string(f.foot)}, {"x", f.x}, {"y", f.y}, {"theta_deg", f.theta_deg}});
-  return {{"found", plan.found},
+  support::Json doc = {{"found", plan.found},
           {"planner", plan.planner},
           {"seed", plan.seed},
           {"time_s", plan.time_s},
@@ -27,13 +32,15 @@ support::Json plan_to_json(const Plan& plan) {
           {"steps", steps},
           {"footprints", footprints},
           {"cost", plan.cost ? support::Json(*plan.cost) : support::Json(nullptr)}};
+  if (heights) doc["final_swing_height"] = plan.final_swing_height;
+  return doc;
 }
 
 Plan plan_from_json(const support::Json& json, const std::string& where) {
   support::JsonField root(json, where);
   root.expect_object();
   root.expect_keys({"found", "planner", "seed", "time_s", "collision_checks", "tree_nodes", "first_support", "steps",
-                    "footprints", "cost"});
+                    "footprints", "cost", "final_swing_height"});
   Plan plan;
   plan.found = root["found"].as_bool();
   plan.planner = root["planner"].as_string();
@@ -45,8 +52,14 @@ Plan plan_from_json(const support::Json& json, const std::string& where) {
   const support::JsonField steps = root["steps"];
   for (std::size_t i = 0, n = steps.expect_array(); i < n; ++i) {
     const support::JsonField s = steps[i];
-    if (s.expect_array() != 3) s.fail("expected [x, y, theta_deg]");
-    plan.steps.push_back({s[0].as_double(), s[1].as_double(), s[2].as_double()});
+    const std::size_t m = s.expect_array();
+    if (m != 3 && m != 4) s.fail("expected [x, y, theta_deg] or [x, y, theta_deg, swing_height]");
+    plan.steps.push_back({s[0].as_double(), s[1].as_double(), s[2].as_double(), m == 4 ? s[3].as_double() : 0.0});
+    if (m == 4 && !(plan.steps.back().swing_height > 0)) s[3].fail("swing_height must be positive");
+  }
+  if (root.has("final_swing_height")) {
+    plan.final_swing_height = root["final_swing_height"].as_double();
+    if (!(plan.final_swing_height > 0)) root["final_swing_height"].fail("must be positive");
   }
   const support::JsonField fps = root["footprints"];
   const std::size_t n = fps.expect_array(1);

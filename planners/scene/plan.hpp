@@ -2,7 +2,8 @@
 // PLAN.json (docs/formats-scene.md): the answer of a footstep planner. "steps" with
 // "first_support" is a STEPS.json for `footlab wpg sequence`; footprints[0] is the start's
 // support foot and footprints[k + 1] = successor(footprints[k], steps[k]). "found": false (not
-// found within the budget) is an answer, not an error.
+// found within the budget) is an answer, not an error. Steps of a plan with high swings carry
+// their swing's via-point height as a fourth number, and "final_swing_height" the last rise's.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -24,6 +25,8 @@ struct Plan {
   Side first_support = Side::left;
   std::vector<Step> steps;
   std::vector<Footprint> footprints;   // steps.size() + 1 of them
+  // The via-point height the last swing rises to (the posture the walk ends in; 0: via_z).
+  double final_swing_height = 0;
   std::optional<double> cost;          // none when not found
 };
 

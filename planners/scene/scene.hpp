@@ -24,9 +24,12 @@ struct Footprint {
   double x = 0, y = 0, theta_deg = 0;
 };
 
-// A step [x, y, theta_deg] of STEPS.json: the landing foot in the support foot's frame.
+// A step [x, y, theta_deg] (or [x, y, theta_deg, swing_height]) of STEPS.json: the landing foot
+// in the support foot's frame, and the via-point height of the swing that lands it (§4.2.1's
+// SF_z(T); 0: the gait's via_z).
 struct Step {
   double x = 0, y = 0, theta_deg = 0;
+  double swing_height = 0;
 };
 
 // delta of §5.2: the footprint reached from `support` by `step`, i.e. the other foot at

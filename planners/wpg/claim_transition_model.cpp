@@ -1,4 +1,5 @@
 // Claim transition-model: the 15 x 8 x 5 grid of §5.1.1 and the points kept (cf. Fig. 5.2).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -6,7 +7,9 @@
 #include "planners/wpg/claims.hpp"
 #include "planners/wpg/smoothing.hpp"
 #include "planners/wpg/support_polygon.hpp"
+#include "planners/wpg/random_walk.hpp"
 #include "planners/wpg/transition_model.hpp"
+#include "planners/wpg/waist_drop.hpp"
 #include "support/csv.hpp"
 #include "support/text.hpp"
 #include "support/figure.hpp"
@@ -89,63 +92,117 @@ void figure_transition_swing(const robot::Robot& robot, const Placement& step, c
   plot.save(path);
 }
 
+// Why the grid points are rejected, first reason first (exclusive counts).
+struct Reasons {
+  std::size_t kept = 0, unreachable = 0, self_collision = 0, joint_limits = 0, zmp_margin = 0;
+  double min_margin_kept = 1e9;
+};
+Reasons reasons(const robot::Robot& robot, const std::vector<TransitionVerdict>& v, double down, double up) {
+  Reasons r;
+  for (const TransitionVerdict& t : v) {
+    if (t.down_height != down || t.up_height != up) continue;
+    r.kept += t.kept;
+    r.unreachable += !t.reachable;
+    r.self_collision += t.reachable && t.min_self_distance <= 0;
+    r.joint_limits += t.reachable && t.min_self_distance > 0 && t.min_joint_margin < 0;
+    r.zmp_margin += t.reachable && t.min_self_distance > 0 && t.min_joint_margin >= 0 &&
+                    t.min_zmp_margin < robot.gait.zmp_margin;
+    if (t.kept) r.min_margin_kept = std::min(r.min_margin_kept, t.min_zmp_margin);
+  }
+  return r;
+}
+
+// The longest straight step kept (x with |theta| = 0 and y nearest the gait's via_y), and the
+// toe-to-heel gap it leaves between the feet for an obstacle.
+double longest_straight_step(const std::vector<TransitionVerdict>& v, double down, double up) {
+  double best = 0;
+  for (const TransitionVerdict& t : v)
+    if (t.kept && t.down_height == down && t.up_height == up && t.step.yaw == 0) best = std::max(best, t.step.x);
+  return best;
+}
+
 support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
   const robot::Robot& robot = robot::default_robot();
   const TransitionGrid grid;  // the thesis's grid at both scales: 600 transitions take about a second
-  const std::vector<TransitionVerdict> v = evaluate_grid(robot, grid, ctx.jobs, ctx.progress);
-  support::CsvTable csv({"x_m", "y_m", "theta_deg", "reachable", "min_self_distance_m", "min_joint_margin_rad",
-                         "min_zmp_margin_m", "kept"});
-  std::size_t kept = 0, unreachable = 0, collide = 0, limits = 0, below_margin = 0;
-  double min_margin = 1e9;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    const TransitionVerdict& t = v[i];
-    kept += t.kept;
-    unreachable += !t.reachable;
-    collide += t.reachable && t.min_self_distance <= 0;
-    limits += t.reachable && t.min_self_distance > 0 && t.min_joint_margin < 0;
-    below_margin += t.reachable && t.min_self_distance > 0 && t.min_joint_margin >= 0 &&
-                    t.min_zmp_margin < robot.gait.zmp_margin;
-    if (t.kept) min_margin = std::min(min_margin, t.min_zmp_margin);
-    csv.add_row({t.step.x, t.step.y, t.step.yaw / kDeg, static_cast<long long>(t.reachable), t.min_self_distance,
-                 t.min_joint_margin, v[i].min_zmp_margin, static_cast<long long>(t.kept)});
-  }
+  // Every pair of the gait's swing heights; the thesis's count is the one at via_z, both ways.
+  const std::vector<TransitionVerdict> all = evaluate_grid(robot, grid, ctx.jobs, ctx.progress, true);
+  std::vector<TransitionVerdict> v;
+  for (const TransitionVerdict& t : all)
+    if (t.down_height == robot.gait.via_z && t.up_height == robot.gait.via_z) v.push_back(t);
+  // Before: the waist at its constant height (no drop on long steps).
+  const robot::Robot constant = constant_waist(robot);
+  const std::vector<TransitionVerdict> before = evaluate_grid(constant, grid, ctx.jobs, false);
+  const double via = robot.gait.via_z;
+  const Reasons now = reasons(robot, all, via, via), then = reasons(constant, before, via, via);
+  support::CsvTable csv({"x_m", "y_m", "theta_deg", "down_height_m", "up_height_m", "waist_drop_m", "reachable",
+                         "min_self_distance_m", "min_joint_margin_rad", "min_zmp_margin_m", "kept"});
+  for (const TransitionVerdict& t : all)
+    csv.add_row({t.step.x, t.step.y, t.step.yaw / kDeg, t.down_height, t.up_height, waist_drop(robot, t.step),
+                 static_cast<long long>(t.reachable), t.min_self_distance, t.min_joint_margin, t.min_zmp_margin,
+                 static_cast<long long>(t.kept)});
   figure_transition_swing(robot, {0.2, -0.22, 10 * kDeg}, ctx.artifact("transition_swing_height.png"));
   csv.write(ctx.artifact("transitions.csv"));
-  support::write_file_atomic(ctx.artifact("MODEL.json"), model_json(robot, grid, v).dump(1) + "\n");
+  support::write_file_atomic(ctx.artifact("MODEL.json"), model_json(robot, grid, all).dump(1) + "\n");
   figure_5_2(robot, grid, v, ctx.artifact("fig5_2_transition_model.svg"));
 
   support::ClaimResult r;
   r.artifacts = {"fig5_2_transition_model.svg", "transition_swing_height.png", "transitions.csv", "MODEL.json"};
+  const std::size_t kept = now.kept;
   const double rel = (static_cast<double>(kept) - kThesisKept) / kThesisKept;
   char line[256];
   std::snprintf(line, sizeof line, "%zu of %zu grid transitions kept (thesis: %d of 600), %+.0f%%", kept, grid.size(),
                 kThesisKept, 100 * rel);
   r.ours = line;
+  auto count = [](std::size_t a, std::size_t b) { return std::to_string(a) + " (constant waist: " + std::to_string(b) + ")"; };
+  const double stride = longest_straight_step(all, via, via);
   r.comparisons = {{"transitions kept", "276 of 600", std::to_string(kept) + " of " + std::to_string(grid.size())},
-                   {"rejected: IK out of reach", "not stated", std::to_string(unreachable)},
-                   {"rejected: self-collision", "not stated", std::to_string(collide)},
-                   {"rejected: joint limits", "not stated", std::to_string(limits)},
+                   {"kept with the waist at a constant height (before the drop of long steps)", "276 of 600",
+                    std::to_string(then.kept)},
+                   {"rejected: IK out of reach", "not stated", count(now.unreachable, then.unreachable)},
+                   {"rejected: self-collision", "not stated", count(now.self_collision, then.self_collision)},
+                   {"rejected: joint limits", "not stated", count(now.joint_limits, then.joint_limits)},
                    {"rejected: ZMP less than zmp_margin inside the support polygon", "not stated (our criterion)",
-                    std::to_string(below_margin)},
+                    count(now.zmp_margin, then.zmp_margin)},
                    {"smallest ZMP margin in the support polygon over the kept transitions", "not stated",
-                    support::format_measured(min_margin * 1000) + " mm"}};
-  r.measured = {{"kept", kept}, {"grid", grid.size()}, {"unreachable", unreachable}, {"self_collision", collide},
-                {"joint_limits", limits}, {"thesis_kept", kThesisKept},
-                {"min_zmp_margin_kept_m", min_margin}, {"zmp_margin_rejected", below_margin},
-                {"zmp_margin_m", robot.gait.zmp_margin}, {"gait", robot.to_json()["gait"]}, {"relative_difference", rel},
-                {"grid_spec", grid.to_json()}};
+                    support::format_measured(now.min_margin_kept * 1000) + " mm"},
+                   {"longest straight step kept (theta = 0)", "not stated",
+                    support::format_measured(stride) + " m (constant waist: " +
+                        support::format_measured(longest_straight_step(before, via, via)) + " m)"}};
+  support::Json per_pair = support::Json::object();
+  for (double down : robot.gait.swing_heights)
+    for (double up : robot.gait.swing_heights) {
+      const Reasons p = reasons(robot, all, down, up);
+      char key[64];
+      std::snprintf(key, sizeof key, "%g->%g", down, up);
+      per_pair[key] = {{"kept", p.kept}, {"unreachable", p.unreachable}, {"self_collision", p.self_collision},
+                       {"joint_limits", p.joint_limits}, {"zmp_margin", p.zmp_margin},
+                       {"longest_straight_step_m", longest_straight_step(all, down, up)}};
+      r.comparisons.push_back({std::string("kept with swing heights ") + key + " m (down, up)", "not stated (§4.2.1: fixed)",
+                               std::to_string(p.kept)});
+    }
+  r.measured = {{"kept", kept}, {"grid", grid.size()}, {"unreachable", now.unreachable},
+                {"self_collision", now.self_collision}, {"joint_limits", now.joint_limits},
+                {"thesis_kept", kThesisKept}, {"min_zmp_margin_kept_m", now.min_margin_kept},
+                {"zmp_margin_rejected", now.zmp_margin}, {"zmp_margin_m", robot.gait.zmp_margin},
+                {"constant_waist", {{"kept", then.kept}, {"unreachable", then.unreachable},
+                                    {"self_collision", then.self_collision}, {"joint_limits", then.joint_limits},
+                                    {"zmp_margin", then.zmp_margin}}},
+                {"longest_straight_step_m", stride}, {"swing_height_pairs", per_pair},
+                {"gait", robot.to_json()["gait"]}, {"relative_difference", rel}, {"grid_spec", grid.to_json()}};
   r.details =
       "Each grid point is a downward then an upward half-step from Q_left, each at rest at both ends, sampled at 5 ms "
       "with the analytic IK (the counts by reason are exclusive: out of reach first, then self-collision, then joint "
-      "limits); it "
-      "is kept when every sample is reachable, within the joint limits, and free of self-collision between "
-      "non-adjacent links (FCL on the capsules and boxes of planners/robot/hrp2.yaml). The counts depend on the "
-      "collision shapes, joint limits and via-point posture, which are assumed (HRP-2's are not in the thesis); "
-      "we call the count reproduced when it is within 5% of 276 (a count is exact; a larger gap says that our "
-      "assumed robot is not the thesis's). Beyond the thesis's criterion, a kept transition has its ZMP at least "
-      "gait.zmp_margin inside the support polygon (the hull of the soles on the ground) at every sample, so that every "
-      "transition of the model can be executed as it is: the at-rest ZMP shift leaves the segment between the feet by "
-      "0.35 times its length (lipm.hpp), so wide steps bring it near the sole's edge.";
+      "limits); it is kept when every sample is reachable, within the joint limits, and free of self-collision "
+      "between non-adjacent links (FCL on the capsules and boxes of planners/robot/hrp2.yaml). A long step lowers "
+      "the waist during its swings, just enough for the leg that reaches furthest to keep its knee bent by "
+      "gait.knee_min_deg (§6.7.3's variation of the CoM height; planners/wpg/waist_drop.hpp); the counts with the "
+      "waist at a constant height are given beside. Every pair (down, up) of the gait's via-point heights is "
+      "evaluated: the via point of the swing that comes down and of the one that rises. The counts depend on the "
+      "collision shapes, joint limits and via-point posture, which are assumed (HRP-2's are not in the thesis); we "
+      "call the count reproduced when it is within 5% of 276 (a count is exact; a larger gap says that our assumed "
+      "robot is not the thesis's; our own target is at least 276). Beyond the thesis's criterion, a kept transition has its ZMP at "
+      "least gait.zmp_margin inside the support polygon (the hull of the soles on the ground) at every sample, so "
+      "that every transition of the model can be executed as it is.";
   if (std::abs(rel) <= 0.05) {
     r.verdict = support::Verdict::reproduced;
   } else {

@@ -37,6 +37,7 @@ double max_boundary_velocity(const Sequence& seq) {
 
 support::ClaimResult run_zmp_identity(const support::ClaimContext& ctx) {
   const robot::Robot& robot = robot::default_robot();
+  const robot::Robot constant = constant_waist(robot);  // (4.23)'s premise for any overlap
   const robot::SelfCollision collision(robot);
   const Pendulum pendulum{robot.gait.z_c, robot.gait.g};
   const std::size_t count = ctx.quick() ? 24 : 400;
@@ -58,24 +59,25 @@ support::ClaimResult run_zmp_identity(const support::ClaimContext& ctx) {
     Row& r = rows[i];
     r.transitions = static_cast<int>(rng.between(1, 5));
     const std::vector<Placement> steps = random_steps(rng, first, r.transitions);
-    const Sequence raw = make_walk(robot, first, steps);
-    Sequence random = raw, smoothed = raw;
+    const std::vector<double> heights = random_swing_heights(rng, robot, r.transitions);
+    const Sequence raw = make_walk(robot, first, steps, BoundarySolve::at_rest, heights);
+    Sequence random = make_walk(constant, first, steps, BoundarySolve::at_rest, heights), smoothed = raw;
     randomise_overlaps(rng, random);
     smooth(robot, smoothed, kinematic_check(robot, collision));
     r.raw_duration = raw.duration();
     r.smoothed_duration = smoothed.duration();
     r.analytic = check_zmp_identity(random, pendulum, dt, false).max_analytic_error;
     const std::vector<Sample> s_raw = sample(robot, raw, dt), s_smooth = sample(robot, smoothed, dt);
-    r.fd_raw = central_zmp_check(pendulum, s_raw).max_error;
-    r.fd_random = central_zmp_check(pendulum, sample(robot, random, dt)).max_error;
-    r.fd_smoothed = central_zmp_check(pendulum, s_smooth).max_error;
+    r.fd_raw = central_zmp_check(robot, s_raw).max_error;
+    r.fd_random = central_zmp_check(constant, sample(constant, random, dt)).max_error;
+    r.fd_smoothed = central_zmp_check(robot, s_smooth).max_error;
     r.slide_raw = slide_check(robot, s_raw);
     r.slide_smoothed = slide_check(robot, s_smooth);
     r.land_raw = landing_check(s_raw, first, as_vectors(steps)).ok();
     r.land_smoothed = landing_check(s_smooth, first, as_vectors(steps)).ok();
     const Sequence thesis = make_walk(robot, first, steps, BoundarySolve::closed_form);
     r.thesis_boundary_velocity = max_boundary_velocity(thesis);
-    r.thesis_fd = central_zmp_check(pendulum, sample(robot, thesis, dt)).max_error;
+    r.thesis_fd = central_zmp_check(robot, sample(robot, thesis, dt)).max_error;
     r.thesis_jump = check_zmp_identity(thesis, pendulum, dt, false).max_velocity_jump;
     bar.advance();
   });
@@ -134,9 +136,12 @@ support::ClaimResult run_zmp_identity(const support::ClaimContext& ctx) {
                   {"thesis_form_max_central_fd_error_m", thesis_fd}, {"thesis_form_max_velocity_jump_mps", thesis_jump},
                   {"gait", robot.to_json()["gait"]}, {"seed", ctx.seed}};
   res.details =
-      "Random walks of 1-5 transitions (x in [-0.2, 0.3] m, |y| in [0.12, 0.32] m, |theta| <= 25 deg), each three "
-      "ways: raw, with every overlap drawn uniformly in [0, T] (the identity holds for any overlap, physical or not), "
-      "and smoothed by §4.2.2 (the overlaps of smooth() under the kinematic check). Every half-step starts and ends "
+      "Random walks of 1-5 transitions (x in [-0.2, 0.35] m, |y| in [0.12, 0.32] m, |theta| <= 25 deg, each swing at "
+      "one of the gait's via-point heights), each three ways: raw, with every overlap drawn uniformly in [0, T] (the "
+      "identity holds for any overlap, physical or not, for a pendulum of one height: these walks keep the waist at "
+      "its height, the premise of (4.23)), and smoothed by §4.2.2 (the overlaps of smooth() under the kinematic "
+      "check). Raw and smoothed walks lower the waist during the swings of long steps; their check uses the general "
+      "form p = x - z x''/(z'' + g) of a CoM at height z. Every half-step starts and ends "
       "with the CoM at rest (planners/wpg/lipm.hpp), so the sum of g-operators is C^2 everywhere and (4.23) holds "
       "across the junctions: the check recomputes the ZMP from the sampled CoM by the central three-point second "
       "difference at every 5 ms output sample, with no one-sided stencil (before the first and after the last sample "

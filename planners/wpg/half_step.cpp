@@ -19,13 +19,13 @@ Placement relative(const Placement& f, const Placement& w) {
 
 State& State::operator+=(const State& o) {
   com += o.com, com_velocity += o.com_velocity, com_acceleration += o.com_acceleration;
-  zmp += o.zmp, waist_yaw += o.waist_yaw;
+  zmp += o.zmp, waist_yaw += o.waist_yaw, waist_z += o.waist_z;
   for (int i = 0; i < 2; ++i) foot[i] += o.foot[i], foot_velocity[i] += o.foot_velocity[i];
   return *this;
 }
 State& State::operator-=(const State& o) {
   com -= o.com, com_velocity -= o.com_velocity, com_acceleration -= o.com_acceleration;
-  zmp -= o.zmp, waist_yaw -= o.waist_yaw;
+  zmp -= o.zmp, waist_yaw -= o.waist_yaw, waist_z -= o.waist_z;
   for (int i = 0; i < 2; ++i) foot[i] -= o.foot[i], foot_velocity[i] -= o.foot_velocity[i];
   return *this;
 }
@@ -58,16 +58,29 @@ CubicShift zmp_shift(HalfStepKind kind, double mid, const robot::GaitParameters&
 
 }  // namespace
 
+namespace {
+HalfStepShape resolved(const robot::Robot& robot, HalfStepShape shape) {
+  if (shape.via_z <= 0) shape.via_z = robot.gait.via_z;
+  ensure(shape.via_z > robot.gait.h_clear, "HalfStep: the via-point height must exceed h_clear");
+  ensure(shape.waist_drop >= 0 && shape.waist_drop < robot.gait.z_c, "HalfStep: waist drop outside [0, z_c)");
+  return shape;
+}
+}  // namespace
+
 HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, Placement support_pose,
-                   Placement ground, BoundarySolve solve)
+                   Placement ground, BoundarySolve solve, HalfStepShape shape)
     : kind_(kind),
       support_(support),
       support_pose_(support_pose),
       ground_(ground),
+      shape_(resolved(robot, shape)),
       T_(robot.gait.T),
-      com_x_(solve_axis({robot.gait.z_c, robot.gait.g}, zmp_shift(kind, ground.x / 2, robot.gait), T_, solve)),
-      com_y_(solve_axis({robot.gait.z_c, robot.gait.g}, zmp_shift(kind, ground.y / 2, robot.gait), T_, solve)) {
+      com_x_(solve_axis({robot.gait.z_c - shape_.waist_drop, robot.gait.g}, zmp_shift(kind, ground.x / 2, robot.gait),
+                        T_, solve)),
+      com_y_(solve_axis({robot.gait.z_c - shape_.waist_drop, robot.gait.g}, zmp_shift(kind, ground.y / 2, robot.gait),
+                        T_, solve)) {
   const robot::GaitParameters& G = robot.gait;
+  const double via_z = shape_.via_z, low = G.waist_height - shape_.waist_drop;
   cos_yaw_ = std::cos(support_pose.yaw);
   sin_yaw_ = std::sin(support_pose.yaw);
   const double via_y = robot::lateral_sign(robot::other(support)) * G.via_y;
@@ -79,15 +92,20 @@ HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, P
   // least a share lift_fraction of the swing), and end when it comes back down to h_clear (F's
   // symmetry B(u) + B(1 - u) = 1).
   const double swing = kind == HalfStepKind::upward ? T_ - G.t2() : G.t1, rise = G.rise_fraction * swing;
-  const double lift = std::max(swing * G.lift_fraction, rise * inverse_smooth_profile(G.h_clear / G.via_z));
+  const double lift = std::max(swing * G.lift_fraction, rise * inverse_smooth_profile(G.h_clear / via_z));
+  // The waist comes down over the downward swing and back up over the upward one, while the CoM
+  // rests horizontally above the support foot (ẍ = 0, so the ZMP is x whatever z does), and
+  // stays low through both ZMP shifts between them, where the pendulum is z_c - waist_drop high.
   if (kind == HalfStepKind::upward) {
-    swing_z_ = {0, G.via_z, G.t2(), G.t2() + rise};
+    waist_z_ = {low, G.waist_height, G.t2(), T_};
+    swing_z_ = {0, via_z, G.t2(), G.t2() + rise};
     swing_x_ = {ground.x, 0, G.t2() + lift, T_};  // (4.24)
     swing_y_ = {ground.y, via_y, G.t2() + lift, T_};  // (4.25)
     swing_yaw_ = {ground.yaw, 0, G.t2() + lift, T_};  // (4.26)
     waist_yaw_ = {0, 0, 0, T_};  // (4.15): the support foot's orientation throughout
   } else {
-    swing_z_ = {G.via_z, 0, G.t1 - rise, G.t1};
+    waist_z_ = {G.waist_height, low, 0, G.t1};
+    swing_z_ = {via_z, 0, G.t1 - rise, G.t1};
     swing_x_ = {0, ground.x, 0, G.t1 - lift};
     swing_y_ = {via_y, ground.y, 0, G.t1 - lift};
     swing_yaw_ = {0, ground.yaw, 0, G.t1 - lift};
@@ -117,6 +135,7 @@ void HalfStep::at(double t, State& st) const {
   st.com_acceleration = rotate(cx.dd, cy.dd);
   st.zmp = origin + rotate(px.v, py.v);
   st.waist_yaw = support_pose_.yaw + waist_yaw_.at(t).v;
+  st.waist_z = waist_z_.at(t).v;
   // The swing foot's x, y and yaw ramps share their span: one B for the three.
   Jet fx, fy, fyaw;
   if (swing_shares_span_) {
@@ -169,6 +188,7 @@ void HalfStep::at(double t, State& st) const {
   double *rv = cxv, *rd = cxd, *pv = cxdd, *pd = pxv;
   waist_yaw_.at_each(t, m, rv, rd);
   for (int i = 0; i < m; ++i) out.f[field::waist_yaw][i] = yaw + rv[i];
+  waist_z_.at_each(t, m, out.f[field::waist_z], rd);
   const int sw = static_cast<int>(robot::other(support_)), su = static_cast<int>(support_);
   const int foot = field::foot + 4 * sw, velocity = field::foot_velocity + 4 * sw;
   double *xv = cyv, *xd = cyd, *yv = cydd, *yd = pyv;

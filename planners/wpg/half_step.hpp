@@ -24,11 +24,12 @@ Placement compose(const Placement& frame, const Placement& local);   // frame * 
 Placement relative(const Placement& frame, const Placement& world);  // frame^-1 * world
 
 // The 7 time functions of §4.2 for both feet, in the world frame, with derivatives where the
-// checks need them. Feet: (x, y, z, yaw) indexed by Side.
+// checks need them. Feet: (x, y, z, yaw) indexed by Side. The waist's height above the floor
+// (constant in §4.2; lowered during the swings of long steps, see HalfStepShape).
 struct State {
   Eigen::Vector2d com = Eigen::Vector2d::Zero(), com_velocity = Eigen::Vector2d::Zero(),
                   com_acceleration = Eigen::Vector2d::Zero(), zmp = Eigen::Vector2d::Zero();
-  double waist_yaw = 0;
+  double waist_yaw = 0, waist_z = 0;
   std::array<Eigen::Vector4d, 2> foot{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
   std::array<Eigen::Vector4d, 2> foot_velocity{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
 
@@ -38,7 +39,7 @@ struct State {
   void add_difference(const State& a, const State& b) {
     com += a.com - b.com, com_velocity += a.com_velocity - b.com_velocity;
     com_acceleration += a.com_acceleration - b.com_acceleration;
-    zmp += a.zmp - b.zmp, waist_yaw += a.waist_yaw - b.waist_yaw;
+    zmp += a.zmp - b.zmp, waist_yaw += a.waist_yaw - b.waist_yaw, waist_z += a.waist_z - b.waist_z;
     for (int i = 0; i < 2; ++i) foot[i] += a.foot[i] - b.foot[i], foot_velocity[i] += a.foot_velocity[i] - b.foot_velocity[i];
   }
   State values_only() const;  // derivatives set to zero (a function held constant)
@@ -52,17 +53,29 @@ const char* to_string(HalfStepKind kind);
 // default) starts and ends every half-step with the CoM at rest, exactly (lipm.hpp).
 enum class BoundarySolve { closed_form, dichotomy, at_rest };
 
+// The two parameters of a half-step beyond the ground placement (§4.2.1): the swing foot's
+// height at the via-point posture, SF_z(T), and how far the waist is lowered while the foot is
+// on the ground far from the other (the transition's waist drop, waist_drop.hpp). The pendulum
+// of the half-step is z_c - waist_drop high: the waist moves vertically only while the CoM rests
+// horizontally (during the swing), so the ZMP of the general form x - z x''/(z'' + g) is the
+// pendulum's at every instant.
+struct HalfStepShape {
+  double via_z = 0, waist_drop = 0;
+  static HalfStepShape of(const robot::Robot& robot) { return {robot.gait.via_z, 0}; }  // the gait's default
+};
+
 class HalfStep {
  public:
   // `support_pose`: the support foot in the world; `ground`: the swing foot's ground placement
-  // in the support foot's frame.
+  // in the support foot's frame; `shape`: via height and waist drop (via_z <= 0: the gait's).
   HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, Placement support_pose,
-           Placement ground, BoundarySolve solve = BoundarySolve::at_rest);
+           Placement ground, BoundarySolve solve = BoundarySolve::at_rest, HalfStepShape shape = {});
 
   HalfStepKind kind() const { return kind_; }
   Side support() const { return support_; }
   const Placement& support_pose() const { return support_pose_; }
   const Placement& ground() const { return ground_; }
+  const HalfStepShape& shape() const { return shape_; }
   double duration() const { return T_; }
   const ComAxis& com_x() const { return com_x_; }  // in the support foot's frame
   const ComAxis& com_y() const { return com_y_; }
@@ -86,9 +99,10 @@ class HalfStep {
   HalfStepKind kind_;
   Side support_;
   Placement support_pose_, ground_;
+  HalfStepShape shape_;
   double T_, cos_yaw_ = 1, sin_yaw_ = 0;
   ComAxis com_x_, com_y_;
-  SmoothRamp waist_yaw_, swing_x_, swing_y_, swing_yaw_, swing_z_;
+  SmoothRamp waist_yaw_, waist_z_, swing_x_, swing_y_, swing_yaw_, swing_z_;
   bool swing_shares_span_ = false;  // swing_x_, swing_y_, swing_yaw_: one B per sample
 };
 

@@ -7,19 +7,24 @@
 
 namespace footlab::planners::wpg {
 
-CentralZmpCheck central_zmp_check(const Pendulum& pendulum, const std::vector<Sample>& s) {
+CentralZmpCheck central_zmp_check(const robot::Robot& robot, const std::vector<Sample>& s) {
   CentralZmpCheck c;
-  const double inv_w2 = pendulum.z_c / pendulum.g;
+  const double g = robot.gait.g, com_above_waist = robot.gait.z_c - robot.gait.waist_height;
   const std::size_t n = s.size();
+  auto com = [&](std::size_t i) {
+    return Eigen::Vector3d(s[i].state.com.x(), s[i].state.com.y(), s[i].state.waist_z + com_above_waist);
+  };
   for (std::size_t i = 0; i < n; ++i) {
     // Neighbours; beyond the ends the robot stands still at the end sample, one step away.
     const std::size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < n ? i + 1 : i;
     const double hm = i > 0 ? s[i].t - s[lo].t : (n > 1 ? s[1].t - s[0].t : 1.0);
     const double hp = i + 1 < n ? s[hi].t - s[i].t : (n > 1 ? s[n - 1].t - s[n - 2].t : 1.0);
-    const Eigen::Vector2d& x = s[i].state.com;
+    const Eigen::Vector3d x = com(i);
     // The three-point second difference on a (possibly uneven) grid: exact for quadratics.
-    const Eigen::Vector2d acc = 2 * ((s[hi].state.com - x) / hp - (x - s[lo].state.com) / hm) / (hp + hm);
-    const double e = (s[i].state.zmp - (x - inv_w2 * acc)).norm();
+    const Eigen::Vector3d acc = 2 * ((com(hi) - x) / hp - (x - com(lo)) / hm) / (hp + hm);
+    // The ZMP of a point mass at height z: x - z x'' / (z'' + g).
+    const Eigen::Vector2d zmp = x.head<2>() - x.z() * acc.head<2>() / (acc.z() + g);
+    const double e = (s[i].state.zmp - zmp).norm();
     if (e > c.max_error) c.max_error = e, c.at = s[i].t;
     ++c.samples;
   }
@@ -28,7 +33,7 @@ CentralZmpCheck central_zmp_check(const Pendulum& pendulum, const std::vector<Sa
 
 SlideCheck slide_check(const robot::Robot& robot, const std::vector<Sample>& s, double max_step) {
   SlideCheck c;
-  c.min_height_moving = robot.gait.via_z * 10;
+  c.min_height_moving = robot.gait.swing_heights.back() * 10;
   const double radius = std::hypot(robot.legs.foot_length, robot.legs.foot_width) / 2;
   for (std::size_t i = 0; i + 1 < s.size(); ++i) {
     for (int f = 0; f < 2; ++f) {

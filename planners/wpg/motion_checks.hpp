@@ -1,8 +1,10 @@
 #pragma once
 // Checks of a sampled walk (the 5 ms output), each simpler than and independent of the
 // generator: they read only the sampled CoM, ZMP and feet.
-//  (a) the pendulum: the ZMP recomputed from the sampled CoM by central differences,
-//      CoM - (z_c/g) CoM'', equals the ZMP column at every sample, junctions included; before
+//  (a) the pendulum: the ZMP recomputed from the sampled CoM by central differences, in the
+//      general form x - z x''/(z'' + g) of a CoM at height z = z_c + (waist_z - waist_height)
+//      (the waist is lowered during long steps), equals the ZMP column at every sample,
+//      junctions included; before
 //      the first and after the last sample the robot stands still (the walk starts and ends
 //      at rest), so the stencil is central there too;
 //  (b) no sliding: between two samples, a foot below h_clear moves horizontally (its sole's
@@ -16,11 +18,11 @@
 namespace footlab::planners::wpg {
 
 struct CentralZmpCheck {
-  double max_error = 0;  // max |ZMP - (CoM - CoM''/w^2)| (m)
+  double max_error = 0;  // max |ZMP - (x - z x''/(z'' + g))| (m)
   double at = 0;         // where (s)
   std::size_t samples = 0;
 };
-CentralZmpCheck central_zmp_check(const Pendulum& pendulum, const std::vector<Sample>& samples);
+CentralZmpCheck central_zmp_check(const robot::Robot& robot, const std::vector<Sample>& samples);
 
 struct SlideCheck {
   double max_low_motion = 0;  // largest per-sample horizontal motion of a foot below h_clear (m)

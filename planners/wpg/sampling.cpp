@@ -8,7 +8,7 @@
 namespace footlab::planners::wpg {
 
 robot::Pose waist_pose(const robot::Robot& robot, const State& s) {
-  return robot::yaw_pose(s.com.x(), s.com.y(), robot.gait.waist_height, s.waist_yaw);
+  return robot::yaw_pose(s.com.x(), s.com.y(), s.waist_z, s.waist_yaw);
 }
 
 robot::Pose foot_pose(const State& s, Side side) {
@@ -36,19 +36,19 @@ bool constant_field(const StateBlock& s, int f, int m) {
 }
 
 // The IK of both legs at the m samples of `s` (robot::flat_leg_ik, vectorised across the block):
-// the waist at the CoM, at the robot's constant waist height, with the waist yaw; each foot
+// the waist at the CoM horizontally, at the state's waist height, with the waist yaw; each foot
 // flat at its pose; the cosines and sines of the three yaws by robot::cos_sin. A leg whose input
 // (waist x, y, yaw; that foot's pose) is the same at every sample of the block (it stands still
 // while the other foot swings, and both do while the CoM rests between two ZMP shifts) is solved
 // at the first sample only: the IK is a function of its input, so the others repeat its angles
 // bit for bit.
 void solve_block(const robot::Robot& robot, const StateBlock& s, int m, LegBlock& out) {
-  alignas(64) double z[K], c[3][K], sn[3][K];  // cos, sin of the yaws: [side] of the feet, [2] of the waist
-  std::fill(z, z + m, robot.gait.waist_height);
+  alignas(64) double c[3][K], sn[3][K];  // cos, sin of the yaws: [side] of the feet, [2] of the waist
   robot::cos_sin(s.f[field::waist_yaw], m, c[2], sn[2]);
-  const robot::YawPoseFields waist{s.f[field::com_x], s.f[field::com_y], z, s.f[field::waist_yaw], c[2], sn[2]};
+  const robot::YawPoseFields waist{s.f[field::com_x], s.f[field::com_y], s.f[field::waist_z], s.f[field::waist_yaw],
+                                   c[2], sn[2]};
   const bool still_waist = constant_field(s, field::com_x, m) && constant_field(s, field::com_y, m) &&
-                           constant_field(s, field::waist_yaw, m);
+                           constant_field(s, field::waist_z, m) && constant_field(s, field::waist_yaw, m);
   for (Side side : {Side::right, Side::left}) {
     const int l = static_cast<int>(side), foot = field::foot + 4 * l;
     const bool still = still_waist && constant_field(s, foot, m) && constant_field(s, foot + 1, m) &&

@@ -1,7 +1,7 @@
 #pragma once
 // Sampled lower-body trajectories: the state of the 7 time functions at a fixed step and the
 // 12 joint angles by the analytic inverse kinematics (§4.2: the waist carries the CoM at the
-// constant waist height, pitch and roll zero; the feet stay flat: robot::flat_leg_ik).
+// state's waist height, pitch and roll zero; the feet stay flat: robot::flat_leg_ik).
 #include <vector>
 
 #include "planners/robot/body.hpp"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "planners/wpg/waist_drop.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::wpg {
@@ -129,17 +130,25 @@ std::vector<double> Sequence::breakpoints() const {
 }
 
 Sequence make_walk(const robot::Robot& robot, Side first_support, const std::vector<Placement>& steps,
-                   BoundarySolve solve) {
+                   BoundarySolve solve, const std::vector<double>& swing_heights) {
   ensure(!steps.empty(), "make_walk: no steps");
+  ensure(swing_heights.empty() || swing_heights.size() == steps.size() || swing_heights.size() == steps.size() + 1,
+         "make_walk: one swing height per step (and optionally the final rise's)");
+  auto height = [&](std::size_t k) { return k < swing_heights.size() ? swing_heights[k] : robot.gait.via_z; };
   std::vector<HalfStep> h;
   Side support = first_support;
   Placement support_pose{0, 0, 0};
-  for (const Placement& step : steps) {
-    h.emplace_back(robot, HalfStepKind::downward, support, support_pose, step, solve);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const Placement& step = steps[k];
+    // The mirrored step of a right support lowers the waist as much (waist_drop.hpp).
+    const double drop = waist_drop(robot, {step.x, robot::lateral_sign(support) * step.y,
+                                           robot::lateral_sign(support) * step.yaw});
+    // Swing k comes down from its via point; swing k + 1 (the old support foot's) rises to its own.
+    h.emplace_back(robot, HalfStepKind::downward, support, support_pose, step, solve, HalfStepShape{height(k), drop});
     const Placement landed = compose(support_pose, step);
     // The old support foot lifts from where it stands, seen from the landed foot.
-    h.emplace_back(robot, HalfStepKind::upward, robot::other(support), landed,
-                   relative(landed, support_pose), solve);
+    h.emplace_back(robot, HalfStepKind::upward, robot::other(support), landed, relative(landed, support_pose), solve,
+                   HalfStepShape{height(k + 1), drop});
     support = robot::other(support);
     support_pose = landed;
   }

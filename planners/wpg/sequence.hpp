@@ -51,8 +51,12 @@ class Sequence {
 
 // A walk: transitions <Q_s, (x, y, theta), Q_s'> (§5.1.1), each a downward half-step followed by
 // an upward one, each step in the current support foot's frame. The walk starts in the
-// via-point posture on `first_support` with that foot at the world origin.
+// via-point posture on `first_support` with that foot at the world origin. `swing_heights`
+// (empty: the gait's via_z throughout) gives the via-point height SF_z(T) of each step's swing:
+// swing k rises in the upward half-step of transition k - 1 (or is the start posture, k = 0) and
+// comes down in the downward one of transition k; the walk ends in the via-point posture at
+// via_z, or at swing_heights[n] when n + 1 heights are given (n steps). Each transition lowers the waist by its waist_drop (waist_drop.hpp).
 Sequence make_walk(const robot::Robot& robot, Side first_support, const std::vector<Placement>& steps,
-                   BoundarySolve solve = BoundarySolve::at_rest);
+                   BoundarySolve solve = BoundarySolve::at_rest, const std::vector<double>& swing_heights = {});
 
 }  // namespace footlab::planners::wpg

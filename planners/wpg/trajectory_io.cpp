@@ -15,7 +15,7 @@ constexpr double kDeg = std::numbers::pi / 180;
 StepsFile read_steps_file(const std::filesystem::path& path) {
   const support::Json doc = support::read_json_file(path);
   const support::JsonField root(doc, path.string());
-  root.expect_keys({"first_support", "steps"});
+  root.expect_keys({"first_support", "steps", "final_swing_height"});
   StepsFile f;
   const std::string side = root["first_support"].as_string();
   if (side == "left") f.first_support = Side::left;
@@ -25,10 +25,25 @@ StepsFile read_steps_file(const std::filesystem::path& path) {
   const std::size_t n = steps.expect_array(1);
   for (std::size_t i = 0; i < n; ++i) {
     const support::JsonField s = steps[i];
-    if (s.expect_array(3) != 3) s.fail("expected [x, y, theta_deg]");
+    const std::size_t m = s.expect_array(3);
+    if (m != 3 && m != 4) s.fail("expected [x, y, theta_deg] or [x, y, theta_deg, swing_height]");
     const double theta = s[2].as_double();
     if (!(theta > -180 && theta < 180)) s[2].fail("theta_deg must lie in (-180, 180)");
     f.steps.push_back({s[0].as_double(), s[1].as_double(), theta * kDeg});
+    if (m == 4) {
+      const double h = s[3].as_double();
+      if (!(h > 0)) s[3].fail("swing_height must be positive");
+      if (f.swing_heights.size() != i) s.fail("either every step or none gives a swing height");
+      f.swing_heights.push_back(h);
+    } else if (!f.swing_heights.empty()) {
+      s.fail("either every step or none gives a swing height");
+    }
+  }
+  if (root.has("final_swing_height")) {
+    const double h = root["final_swing_height"].as_double();
+    if (!(h > 0)) root["final_swing_height"].fail("must be positive");
+    if (f.swing_heights.empty()) root["final_swing_height"].fail("needs a swing height on every step");
+    f.swing_heights.push_back(h);
   }
   return f;
 }
@@ -55,7 +70,9 @@ std::vector<support::CsvTable::Cell> trajectory_row(const robot::Robot& robot, c
   const State& x = s.state;
   const Eigen::Vector4d& lf = x.foot[static_cast<int>(Side::left)];
   const Eigen::Vector4d& rf = x.foot[static_cast<int>(Side::right)];
-  std::vector<support::CsvTable::Cell> row = {s.t,   x.com.x(), x.com.y(), robot.gait.z_c, x.zmp.x(), x.zmp.y(),
+  // The CoM's height: the pendulum's z_c with the waist at waist_height, lowered with it.
+  const double com_z = robot.gait.z_c - (robot.gait.waist_height - x.waist_z);
+  std::vector<support::CsvTable::Cell> row = {s.t,   x.com.x(), x.com.y(), com_z,          x.zmp.x(), x.zmp.y(),
                                               lf[0], lf[1],     lf[2],     lf[3],          rf[0],     rf[1],
                                               rf[2], rf[3],     x.waist_yaw};
   for (double q : s.q) row.emplace_back(q);
@@ -65,11 +82,16 @@ std::vector<support::CsvTable::Cell> trajectory_row(const robot::Robot& robot, c
 support::Json trajectory_json(const robot::Robot& robot, const StepsFile& steps, const Sequence& seq,
                               bool smoothed, std::size_t samples, bool all_reachable) {
   support::Json step_list = support::Json::array();
-  for (const Placement& p : steps.steps) step_list.push_back({p.x, p.y, p.yaw / kDeg});
+  for (std::size_t k = 0; k < steps.steps.size(); ++k) {
+    const Placement& p = steps.steps[k];
+    step_list.push_back({p.x, p.y, p.yaw / kDeg});
+    if (!steps.swing_heights.empty()) step_list.back().push_back(steps.swing_heights[k]);
+  }
+
   const robot::GaitParameters& G = robot.gait;
   double raw = 0;
   for (std::size_t k = 0; k < seq.size(); ++k) raw += seq.half_step(k).duration();
-  return {{"z_c", G.z_c},
+  support::Json doc = {{"z_c", G.z_c},
           {"g", G.g},
           {"T", G.T},
           {"t1", G.t1},
@@ -85,6 +107,8 @@ support::Json trajectory_json(const robot::Robot& robot, const StepsFile& steps,
           {"first_support", robot::to_string(steps.first_support)},
           {"steps", step_list},
           {"robot", robot.to_json()}};
+  if (steps.swing_heights.size() > steps.steps.size()) doc["final_swing_height"] = steps.swing_heights.back();
+  return doc;
 }
 
 }  // namespace footlab::planners::wpg

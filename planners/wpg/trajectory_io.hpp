@@ -14,6 +14,9 @@ namespace footlab::planners::wpg {
 struct StepsFile {
   Side first_support = Side::left;
   std::vector<Placement> steps;  // yaw in radians (the file has degrees)
+  // Empty, or the via-point height of each step's swing (m), and then, when the file gives
+  // "final_swing_height", the last rise's (make_walk's swing_heights).
+  std::vector<double> swing_heights;
 };
 StepsFile read_steps_file(const std::filesystem::path& path);
 

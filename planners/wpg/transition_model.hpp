@@ -27,6 +27,9 @@ struct TransitionGrid {
 
 struct TransitionVerdict {
   Placement step;  // yaw in radians
+  // The via-point heights of the swing that comes down (downward half-step) and of the one that
+  // rises (upward half-step): SF_z(T) of Q_left and of Q_right.
+  double down_height = 0, up_height = 0;
   bool reachable = true;
   double min_self_distance = 0, min_joint_margin = 0;  // minima up to the first violation
   double min_zmp_margin = 0;  // the ZMP's smallest distance inside the support polygon (m)
@@ -36,13 +39,19 @@ struct TransitionVerdict {
 // One transition with the left foot as support, sampled at the gait's sample_dt. Beyond the
 // criteria of §5.1.1 a kept transition has its ZMP at least gait.zmp_margin inside the support
 // polygon at every sample, so that every transition of the model can be executed as it is.
+// Heights <= 0 stand for the gait's via_z.
 TransitionVerdict evaluate_transition(const robot::Robot& robot, const robot::SelfCollision& collision,
-                                      const Placement& step);
+                                      const Placement& step, double down_height = 0, double up_height = 0);
 
+// Every grid point at the gait's via_z (all_heights false), or at every pair (down, up) of the
+// gait's swing_heights: grid point i, pair (a, b) at index (i * H + a) * H + b.
 std::vector<TransitionVerdict> evaluate_grid(const robot::Robot& robot, const TransitionGrid& grid, int jobs,
-                                             bool progress);
+                                             bool progress, bool all_heights = false);
 
-// {"left": [[x, y, theta_deg], ...], "right": [...], "grid": ..., "robot": ..., "counts": ...}
+// {"left": [[x, y, theta_deg], ...], "right": [...], "grid": ..., "robot": ..., "counts": ...}:
+// "left" holds the points kept at the gait's via_z; verdicts of every height pair add "swings":
+// {"heights": [...], "left": [[x, y, theta_deg, down_height, up_height], ...], "right": ...,
+// "kept": {"a->b": count, ...}}.
 support::Json model_json(const robot::Robot& robot, const TransitionGrid& grid,
                          const std::vector<TransitionVerdict>& verdicts);
 

@@ -17,7 +17,7 @@ using namespace footlab::planners;
 const robot::Robot& R() { return robot::default_robot(); }
 
 const discrete::TransitionModel& model() {
-  static const discrete::TransitionModel m{discrete::default_transition_model(R(), 2)};
+  static const discrete::TransitionModel m{discrete::default_transition_model(R(), 2), R().gait.via_z};
   return m;
 }
 

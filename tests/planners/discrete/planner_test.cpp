@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 const robot::Robot& hrp2() { return robot::default_robot(); }
 
 const TransitionModel& model() {
-  static const TransitionModel m{default_transition_model(hrp2(), 2)};
+  static const TransitionModel m{default_transition_model(hrp2(), 2), hrp2().gait.via_z};
   return m;
 }
 
@@ -203,6 +203,71 @@ TEST(PlanCli, BadFlagsAndScenesGiveOneLine) {
     const auto r = testing::run_cli("plan discrete " + env + " " + args);
     EXPECT_TRUE(testing::is_one_line_input_error(r)) << args << ": " << r.err;
   }
+}
+
+}  // namespace
+}  // namespace footlab::planners::discrete
+
+namespace footlab::planners::discrete {
+namespace {
+
+// A model of two swing heights (0.10 and 0.20 m) over a few straight and turned steps.
+const TransitionModel& swing_model() {
+  static const TransitionModel m = [] {
+    std::vector<wpg::Placement> steps;
+    std::vector<SwingHeights> heights;
+    for (double x : {0.1, 0.2, 0.3, 0.35})
+      for (double y : {-0.17, -0.22})
+        for (double yaw : {0.0, 0.17})
+          for (double down : {0.10, 0.20})
+            for (double up : {0.10, 0.20}) steps.push_back({x, y, yaw}), heights.push_back({down, up});
+    return TransitionModel(std::move(steps), std::move(heights), hrp2().gait.via_z);
+  }();
+  return m;
+}
+
+TEST(SwingModel, FollowersBringDownTheSwingThatWasRaised) {
+  const TransitionModel& m = swing_model();
+  ASSERT_FALSE(m.single_height());
+  for (double h : {0.10, 0.20}) {
+    ASSERT_FALSE(m.followers(h).empty());
+    for (std::uint32_t i : m.followers(h)) EXPECT_EQ(m.swings[i].down, h);
+  }
+  EXPECT_TRUE(m.followers(0.15).empty());
+  EXPECT_EQ(m.followers(0.10).size() + m.followers(0.20).size(), m.size());
+}
+
+TEST(SwingModel, PlansOverACableChainTheirHeightsAndTheirMotionIsClear) {
+  // A cable 10 cm above the floor across the corridor: with swings of 0.10 m only nothing
+  // crosses it; with 0.20 m the plan must use them, and every step brings down the swing the
+  // previous one raised.
+  const scene::Scene scene = corridor({}, {scene::Box{{1.5, 0, 0.105}, {0.01, 1.6, 0.01}, 0}});
+  const TransitionModel& m = swing_model();
+  const SimpleSetup setup(hrp2(), scene, m, LowerLegModel::direct(hrp2(), m, 2), 0.02, 2);
+  Termination budget;
+  budget.time_limit_s = 60;
+  const SolveResult r = setup.solve("rrt", 1, budget);
+  ASSERT_TRUE(r.plan.found);
+  std::size_t high = 0;
+  double raised = m.start_height;
+  for (std::size_t k = 0; k < r.plan.steps.size(); ++k) {
+    EXPECT_EQ(r.plan.steps[k].swing_height, raised) << "step " << k;
+    raised = k + 1 < r.plan.steps.size() ? r.plan.steps[k + 1].swing_height : r.plan.final_swing_height;
+    high += r.plan.steps[k].swing_height > 0.15;
+  }
+  EXPECT_GE(high, 2u);  // both feet cross the cable
+  const scene::Plan again = scene::plan_from_json(scene::plan_to_json(r.plan), "round trip");
+  EXPECT_EQ(again.final_swing_height, r.plan.final_swing_height);
+  for (std::size_t k = 0; k < r.plan.steps.size(); ++k) EXPECT_EQ(again.steps[k].swing_height, r.plan.steps[k].swing_height);
+  const auto checker = setup.make_checker();
+  EXPECT_FALSE(plan_problem(again, scene, m, *checker).has_value());
+  // The swing that crosses the cable (from behind it to beyond it) lowered to 0.10 m meets it.
+  scene::Plan wrong = again;
+  bool lowered = false;
+  for (std::size_t k = 1; k < wrong.steps.size() && !lowered; ++k)
+    if (wrong.footprints[k - 1].x < 1.5 && wrong.footprints[k + 1].x > 1.5) wrong.steps[k].swing_height = 0.10, lowered = true;
+  ASSERT_TRUE(lowered);
+  EXPECT_TRUE(plan_problem(wrong, scene, m, *checker).has_value());
 }
 
 }  // namespace

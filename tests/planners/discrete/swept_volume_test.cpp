@@ -133,7 +133,7 @@ TEST(SweptVolume, BuildResumesFromItsJournal) {
   const SweptVolume v1 = build_volume(robot, kModel[1], o, support::derive_seed(o.seed, 1));
   const SweptVolume v2 = build_volume(robot, kModel[2], o, support::derive_seed(o.seed, 2));
   {
-    BuildJournal journal(o.journal, build_digest(robot, kModel, o));
+    BuildJournal journal(o.journal, build_digest(robot, TransitionModel(kModel, robot.gait.via_z), o));
     EXPECT_TRUE(journal.finished().empty());
     journal.append(1, serialise_volume(v1));
     journal.append(2, serialise_volume(v2));
@@ -152,12 +152,12 @@ TEST(SweptVolume, JournalOfOtherInputsIsStartedAfresh) {
   SweptBuildOptions o = small_options(1);
   o.journal = temp("foreign.journal");
   {
-    BuildJournal journal(o.journal, build_digest(robot, kModel, o));
+    BuildJournal journal(o.journal, build_digest(robot, TransitionModel(kModel, robot.gait.via_z), o));
     journal.append(0, serialise_volume(build_volume(robot, kModel[0], o, support::derive_seed(o.seed, 0))));
   }
   SweptBuildOptions other = o;
   other.seed = 4;
-  EXPECT_TRUE(BuildJournal(o.journal, build_digest(robot, kModel, other)).finished().empty());
+  EXPECT_TRUE(BuildJournal(o.journal, build_digest(robot, TransitionModel(kModel, robot.gait.via_z), other)).finished().empty());
   std::filesystem::remove(o.journal);
 }
 

@@ -22,7 +22,7 @@ const discrete::SimpleSetup& base() {
     s.goal = {3.0, 0.1, 0.2};
     return s;
   }();
-  static const discrete::TransitionModel model{discrete::default_transition_model(hrp2(), 2)};
+  static const discrete::TransitionModel model{discrete::default_transition_model(hrp2(), 2), hrp2().gait.via_z};
   static const discrete::SimpleSetup setup(hrp2(), empty, model, discrete::LowerLegModel::direct(hrp2(), model, 2), 0.1, 2);
   return setup;
 }

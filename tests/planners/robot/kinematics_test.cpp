@@ -190,9 +190,16 @@ TEST(RobotFile, GaitClearanceAndShiftGapAreCheckedAndOptional) {
   };
   expect_error("h_clear: 0.05", "h_clear: 0.12", "h_clear");               // above via_z
   expect_error("min_zmp_shift_gap: 0.8", "min_zmp_shift_gap: 1.5", "min_zmp_shift_gap");  // beyond 2 t1
+  expect_error("swing_heights: [0.10, 0.15, 0.20]", "swing_heights: [0.15, 0.20]", "swing_heights");  // no via_z
+  expect_error("swing_heights: [0.10, 0.15, 0.20]", "swing_heights: [0.10, 0.20, 0.15]", "swing_heights");
+  expect_error("swing_heights: [0.10, 0.15, 0.20]", "swing_heights: [0.04, 0.10]", "swing_heights");  // below h_clear
+  // A waist that moves vertically needs the shifts of two transitions apart (gap >= t1).
+  expect_error("min_zmp_shift_gap: 0.8", "min_zmp_shift_gap: 0.5", "max_waist_drop");
+  expect_error("knee_min_deg: 20", "knee_min_deg: 95", "knee_min_deg");
   // Without the optional keys: the defaults.
   std::string minimal = yaml;
-  for (const char* key : {"  h_clear:", "  rise_fraction:", "  min_zmp_shift_gap:", "  zmp_margin:"}) {
+  for (const char* key : {"  h_clear:", "  rise_fraction:", "  min_zmp_shift_gap:", "  zmp_margin:", "  swing_heights:",
+                          "  knee_min_deg:", "  max_waist_drop:"}) {
     const std::size_t a = minimal.find(key);
     minimal.erase(a, minimal.find('\n', a) + 1 - a);  // the line (a comment line after it stays)
   }

@@ -17,7 +17,7 @@ const robot::Robot& R() { return robot::default_robot(); }
 TEST(BoxSweep, EqualsThePerSampleTestAtEverySample) {
   support::Rng rng(5);
   std::size_t colliding = 0, free = 0, changes = 0;
-  for (int trial = 0; trial < 12; ++trial) {
+  for (int trial = 0; trial < 20; ++trial) {
     wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, wpg::random_steps(rng, robot::Side::left, 4));
     wpg::randomise_overlaps(rng, seq);
     const std::vector<wpg::Sample> samples = wpg::sample(R(), seq, R().gait.sample_dt);

@@ -41,7 +41,7 @@ TEST(MotionChecks, RawAndSmoothedWalksPassAllThree) {
     for (int smoothed = 0; smoothed < 2; ++smoothed) {
       if (smoothed) smooth(R(), seq, kinematic_check(R(), collision));
       const std::vector<Sample> s = samples(seq);
-      const CentralZmpCheck a = central_zmp_check(pendulum(), s);
+      const CentralZmpCheck a = central_zmp_check(R(), s);
       EXPECT_LT(a.max_error, 2e-4) << "walk " << i << " smoothed " << smoothed << " at " << a.at;
       const SlideCheck b = slide_check(R(), s);
       EXPECT_EQ(b.violations, 0u) << "walk " << i << " smoothed " << smoothed << " at " << b.at;
@@ -54,18 +54,20 @@ TEST(MotionChecks, RawAndSmoothedWalksPassAllThree) {
 }
 
 TEST(MotionChecks, RandomOverlapsKeepThePendulumExactAtEverySample) {  // (4.23) across every junction
+  // (4.23)'s premise: one pendulum height (the waist kept at its height), then any overlap.
+  const robot::Robot constant = constant_waist(R());
   support::Rng rng(5);
   for (int i = 0; i < 8; ++i) {
-    Sequence seq = make_walk(R(), Side::right, random_steps(rng, Side::right, 3));
+    Sequence seq = make_walk(constant, Side::right, random_steps(rng, Side::right, 3));
     randomise_overlaps(rng, seq);
-    EXPECT_LT(central_zmp_check(pendulum(), samples(seq)).max_error, 2e-4);
+    EXPECT_LT(central_zmp_check(constant, sample(constant, seq, constant.gait.sample_dt)).max_error, 2e-4);
   }
 }
 
 TEST(MotionChecks, TheThesisFormFailsTheCentralCheckAtItsJunctions) {
   const std::vector<Placement> steps = {{0.2, -0.19, 0}, {0.2, 0.19, 0}};
   const Sequence thesis = make_walk(R(), Side::left, steps, BoundarySolve::closed_form);
-  const CentralZmpCheck a = central_zmp_check(pendulum(), samples(thesis));
+  const CentralZmpCheck a = central_zmp_check(R(), samples(thesis));
   EXPECT_GT(a.max_error, 1e-2);
   // The largest error sits on a half-step boundary (a CoM velocity jump).
   const std::vector<double> b = thesis.breakpoints();

@@ -17,7 +17,12 @@
 namespace footlab::planners::wpg {
 namespace {
 
-const robot::Robot& R() { return robot::default_robot(); }
+// The frozen code keeps the waist at its height: compared on the robot without the waist drop
+// of long steps (with it, the poses differ by design).
+const robot::Robot& R() {
+  static const robot::Robot constant = constant_waist(robot::default_robot());
+  return constant;
+}
 
 std::uint64_t bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 

@@ -40,8 +40,9 @@ TEST(Sequence, OverlapOperatorsOfEq_4_21_4_22) {
 TEST(Sequence, ZmpIdentity_4_23_HoldsOnRandomSmoothedWalks) {
   support::Rng rng(5);
   const Pendulum p{R().gait.z_c, R().gait.g};
+  const robot::Robot constant = constant_waist(R());  // (4.23)'s premise: one pendulum height
   for (int i = 0; i < 4; ++i) {
-    Sequence seq = make_walk(R(), Side::right, random_steps(rng, Side::right, 3));
+    Sequence seq = make_walk(constant, Side::right, random_steps(rng, Side::right, 3));
     randomise_overlaps(rng, seq);
     // At rest: the central stencil holds everywhere, junctions included.
     const ZmpIdentityCheck c = check_zmp_identity(seq, p, 0.0002, false);
@@ -54,8 +55,9 @@ TEST(Sequence, ZmpIdentity_4_23_HoldsOnRandomSmoothedWalks) {
 TEST(Sequence, ThesisFormZmpIdentityHoldsOnlyBetweenItsVelocityJumps) {
   support::Rng rng(5);
   const Pendulum p{R().gait.z_c, R().gait.g};
+  const robot::Robot constant = constant_waist(R());
   for (int i = 0; i < 4; ++i) {
-    Sequence seq = make_walk(R(), Side::right, random_steps(rng, Side::right, 3), BoundarySolve::closed_form);
+    Sequence seq = make_walk(constant, Side::right, random_steps(rng, Side::right, 3), BoundarySolve::closed_form);
     randomise_overlaps(rng, seq);
     const ZmpIdentityCheck c = check_zmp_identity(seq, p, 0.0002);
     EXPECT_LT(c.max_analytic_error, 1e-12);

@@ -333,7 +333,11 @@ void solve_ik(const robot::Robot& robot, std::vector<Sample>& out) {
 std::vector<robot::BodyFrames> body_frames(const robot::Robot& robot, const std::vector<Sample>& samples) {
   std::vector<robot::BodyFrames> frames;
   frames.reserve(samples.size());
-  for (const Sample& s : samples) frames.push_back(robot::body_frames(robot, waist_pose(robot, s.state), s.q));
+  // The waist at the constant waist height, as when this code was frozen (wpg::waist_pose now
+  // reads the state's waist_z, which this code's half-steps leave at 0).
+  for (const Sample& s : samples)
+    frames.push_back(robot::body_frames(
+        robot, robot::yaw_pose(s.state.com.x(), s.state.com.y(), robot.gait.waist_height, s.state.waist_yaw), s.q));
   return frames;
 }
 
