@@ -26,7 +26,7 @@ void add_discrete(CLI::App& plan) {
     double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60;
     std::uint64_t iterations = 0, seed = kDefaultSeed;
     int jobs = support::hardware_jobs();
-    bool json = false, smooth = false;
+    bool json = false, smooth = false, lower_swings = false;
     discrete::SearchOptions search;
   };
   auto o = std::make_shared<Options>();
@@ -54,6 +54,8 @@ void add_discrete(CLI::App& plan) {
   cmd->add_option("-o,--output", o->output, "PLAN.json to write");
   cmd->add_option("--svg", o->svg, "picture of the plan (.svg or .png)");
   cmd->add_flag("--smooth", o->smooth, "smooth the motion (§5.3.2) before writing --traj");
+  cmd->add_flag("--lower-swings", o->lower_swings,
+                "lower each swing to the lowest height at which the real bodies stay clear of the boxes");
   cmd->add_option("--smooth-budget", o->smooth_budget, "anytime budget of the smoothing (s)")->capture_default_str();
   cmd->add_option("--traj", o->traj, "TRAJ.csv of the plan's motion (TRAJ.json beside it)");
   cmd->callback([o] {
@@ -93,7 +95,8 @@ void add_discrete(CLI::App& plan) {
     settings.path_factor = o->path_factor;
     settings.search = o->search;
     const discrete::SolveResult r = setup.solve(o->planner, o->seed, termination, settings);
-    const scene::Plan& plan = r.plan;
+    scene::Plan plan = r.plan;
+    const std::size_t lowered = o->lower_swings ? discrete::lower_swings(robot, scene, model, plan) : 0;
     if (!o->output.empty()) scene::write_plan(o->output, plan);
     if (!o->svg.empty()) scene::render_scene(o->svg, scene, robot, &plan);
     std::string motion;
@@ -123,6 +126,7 @@ void add_discrete(CLI::App& plan) {
                 static_cast<unsigned long long>(r.counts.sole_rejections),
                 static_cast<unsigned long long>(r.counts.upper_body_rejections),
                 static_cast<unsigned long long>(r.counts.lower_leg_rejections));
+    if (o->lower_swings) std::printf("%zu swings lowered\n", lowered);
     if (!motion.empty()) std::printf("%s\n", motion.c_str());
   });
 }

@@ -93,7 +93,7 @@ void side_view(const robot::Robot& robot, const scene::Scene& scene, const wpg::
 }
 
 struct SceneOutcome {
-  std::size_t plans = 0, found = 0, raw_free = 0, smoothed_free = 0, high_swings = 0;
+  std::size_t plans = 0, found = 0, raw_free = 0, smoothed_free = 0, high_swings = 0, high_drawn = 0;
   double mean_steps = 0, lower_bound = 0, mean_raw_s = 0, mean_smoothed_s = 0, mean_time_s = 0;
 };
 
@@ -136,8 +136,11 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
       std::size_t high = 0;
       if (plan.found) {
         ++o.found;
-        for (const scene::Step& s : plan.steps) high += s.swing_height > robot.gait.via_z;
-        const wpg::Sequence raw = plan_walk(robot, plan);
+        for (const scene::Step& s : plan.steps) o.high_drawn += s.swing_height > robot.gait.via_z;
+        scene::Plan lowered = plan;
+        lower_swings(robot, scene, model, lowered);
+        for (const scene::Step& s : lowered.steps) high += s.swing_height > robot.gait.via_z;
+        const wpg::Sequence raw = plan_walk(robot, lowered);
         wpg::Sequence smoothed = raw;
         smooth_plan(robot, scene, smoothed);
         raw_ok = motion_free(robot, scene, boxes, raw, 0, raw.duration());
@@ -171,10 +174,13 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
                                  " / " + std::to_string(o.smoothed_free)});
     r.comparisons.push_back({what + ": mean steps (lower bound: distance / longest step)", "not stated",
                              support::format_measured(o.mean_steps) + " (" + support::format_measured(o.lower_bound) + ")"});
+    r.comparisons.push_back({what + ": swings above via_z, as drawn by the RRT and after lowering", "not stated",
+                             std::to_string(o.high_drawn) + " -> " + std::to_string(o.high_swings)});
     r.measured[spec.file][swept ? "swept" : "direct"] = {{"plans", o.plans},           {"found", o.found},
                              {"raw_free", o.raw_free},     {"smoothed_free", o.smoothed_free},
                              {"mean_steps", o.mean_steps}, {"steps_lower_bound", o.lower_bound},
-                             {"high_swings", o.high_swings}, {"mean_time_s", o.mean_time_s},
+                             {"high_swings", o.high_swings}, {"high_swings_drawn", o.high_drawn},
+                             {"mean_time_s", o.mean_time_s},
                              {"mean_raw_duration_s", o.mean_raw_s}, {"mean_smoothed_duration_s", o.mean_smoothed_s}};
     r.ours += std::string(r.ours.empty() ? "" : "; ") + spec.file + " (" + mode + "): " + std::to_string(o.found) +
               "/" + std::to_string(o.plans) + " found, " + std::to_string(o.smoothed_free) + " clear after smoothing";
@@ -190,8 +196,9 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
               support::format_measured(robot.gait.swing_heights.back()) + " m (" + std::to_string(volumes->size()) +
               " volumes, " + (ctx.quick() ? "the coarse build" : "the full build") +
               "); the RRT (Algorithm 3) chooses each transition's swing among those that bring down the swing the "
-              "previous one raised. Obstacle points every 2 cm. Each found plan's raw walk and its smoothing (§5.3.2, "
-              "the real bodies against the boxes) are checked at every 5 ms sample: every link of the robot file "
+              "previous one raised, at random; each swing is then lowered to the lowest height at which the real "
+              "bodies stay clear (lower_swings). Obstacle points every 2 cm. Each found plan's raw walk and its "
+              "smoothing (§5.3.2, the real bodies against the boxes) are checked at every 5 ms sample: every link of the robot file "
               "(waist box, thigh and shin capsules, foot boxes) against every box by FCL, and every sole on the floor "
               "against the holes and bounds. The long steps lower the waist during their swings (waist_drop.hpp).";
   if (all_swept) {

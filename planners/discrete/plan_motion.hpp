@@ -8,6 +8,7 @@
 // worse than the raw plan (an overlap that is not accepted stays 0).
 #include <filesystem>
 
+#include "planners/discrete/transition_model.hpp"
 #include "planners/scene/box_collision.hpp"
 #include "planners/scene/plan.hpp"
 #include "planners/wpg/smoothing.hpp"
@@ -30,6 +31,15 @@ wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan);
 // sample's IK and body frames computed once.
 bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
                  const wpg::Sequence& seq, double t_begin, double t_end, const robot::SelfCollision* self = nullptr);
+
+// Lowers each swing of a found plan (after the first, which leaves the start posture) to the
+// lowest via-point height of the model at which both transitions it spans are still transitions
+// of the model and the robot's real bodies stay 1 cm (kThesisMargin) clear of the boxes along
+// their raw motion (motion_free: the classical checks of §5.3.2, no swept volumes), one swing after the other
+// from the start. The planner draws heights at random; this keeps a high swing only where it
+// steps over something. Returns the number of swings lowered.
+std::size_t lower_swings(const robot::Robot& robot, const scene::Scene& scene, const TransitionModel& model,
+                         scene::Plan& plan);
 
 struct PlanSmoothing {
   wpg::SmoothingResult result;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/simple_setup.hpp"
 #include "support/files.hpp"
 #include "tests/cli_runner.hpp"
@@ -261,6 +262,16 @@ TEST(SwingModel, PlansOverACableChainTheirHeightsAndTheirMotionIsClear) {
   for (std::size_t k = 0; k < r.plan.steps.size(); ++k) EXPECT_EQ(again.steps[k].swing_height, r.plan.steps[k].swing_height);
   const auto checker = setup.make_checker();
   EXPECT_FALSE(plan_problem(again, scene, m, *checker).has_value());
+  // Lowering the swings keeps a valid plan, and keeps high the ones that cross the cable.
+  scene::Plan low = again;
+  lower_swings(hrp2(), scene, m, low);
+  std::size_t still_high = 0;
+  for (std::size_t k = 0; k < low.steps.size(); ++k) {
+    EXPECT_LE(low.steps[k].swing_height, again.steps[k].swing_height);
+    still_high += low.steps[k].swing_height > 0.15;
+  }
+  EXPECT_GE(still_high, 2u);
+  EXPECT_FALSE(plan_problem(low, scene, m, *checker).has_value());
   // The swing that crosses the cable (from behind it to beyond it) lowered to 0.10 m meets it.
   scene::Plan wrong = again;
   bool lowered = false;
