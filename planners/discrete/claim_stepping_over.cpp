@@ -89,7 +89,7 @@ void side_view(const robot::Robot& robot, const scene::Scene& scene, const wpg::
     ++panel;
   }
   fig.set_title(title);
-  fig.save(path, 900);
+  fig.save(path, 1000);
 }
 
 struct SceneOutcome {
@@ -151,7 +151,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
         o.mean_raw_s += raw_s, o.mean_smoothed_s += smooth_s;
         if (!figure_drawn) {
           char title[240];
-          std::snprintf(title, sizeof title, "%s, %s: feet and shins, side view, every 40 ms (cf. Fig. 5.9)", spec.label,
+          std::snprintf(title, sizeof title, "%s, %s: side view (cf. Fig. 5.9)", spec.label,
                         mode);
           const std::string name = "side_view_" + std::to_string(figure_index++) + ".png";
           side_view(robot, scene, raw, smoothed, title, ctx.artifact(name));
