@@ -17,6 +17,7 @@
 #include "support/csv.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
+#include "support/output_paths.hpp"
 #include "support/progress.hpp"
 
 namespace footlab::experiments {
@@ -130,14 +131,14 @@ struct RenderOptions {
 
 void run_render(RenderOptions o) {
   const ax::CompiledApproximation c = ax::load(o.file);
+  const std::string mesh_path = o.mesh.empty() ? support::beside(o.output, ".obj").string() : o.mesh;
+  if (c.dimension() == 3) support::ensure_distinct_outputs({{"-o", o.output}, {o.mesh.empty() ? "-o's mesh" : "--mesh", mesh_path}});
   if (o.resolution == 0) o.resolution = c.dimension() == 2 ? 200 : 64;
   if (o.resolution < 2 || o.resolution > 1024) throw InputError("--resolution", "must lie in 2..1024");
   support::Json report = {{"figure", o.output}, {"seed", c.data().provenance.seed}};
   if (c.dimension() == 2) {
     ax::render_2d(c, o.output, o.resolution);
   } else if (c.dimension() == 3) {
-    const std::string mesh_path =
-        o.mesh.empty() ? std::filesystem::path(o.output).replace_extension(".obj").string() : o.mesh;
     const ax::Mesh mesh = ax::zero_level_mesh(c, o.resolution);
     ax::write_obj(mesh, mesh_path);
     // The picture from a coarser grid when the mesh is fine, to keep the figure small.

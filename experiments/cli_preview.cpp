@@ -8,6 +8,7 @@
 #include "planners/preview/trajectory_io.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
+#include "support/output_paths.hpp"
 
 namespace footlab::experiments {
 
@@ -37,20 +38,22 @@ void add_preview_commands(CLI::App& root) {
       throw InputError("--single-support", "must lie in (0.05, 5] s");
     if (!(o->p.timing.double_support > 0 && o->p.timing.double_support <= 5))
       throw InputError("--double-support", "must lie in (0, 5] s");
+    const std::filesystem::path json_path = support::beside(o->output, ".json"), plot_y = o->plot;
+    const std::filesystem::path plot_x =
+        o->plot.empty() ? "" : plot_y.parent_path() / (plot_y.stem().string() + "_x" + plot_y.extension().string());
+    support::ensure_distinct_outputs(
+        {{"-o", o->output}, {"-o's TRAJ.json", json_path}, {"--plot", plot_y}, {"--plot's FIG_x", plot_x}});
     const robot::Robot r = robot::load_robot(o->robot);
     const wpg::StepsFile steps = wpg::read_steps_file(o->steps);
     const preview::PreviewGenerator generator(r, o->p);
     const preview::PreviewWalk walk = generator.generate(preview::plan_from_steps(r, steps.first_support, steps.steps));
     preview::write_trajectory_csv(o->output, r, walk);
-    std::filesystem::path json_path = o->output;
-    json_path.replace_extension(".json");
     support::Json doc = preview::trajectory_json(r, generator, steps, walk);
     doc["csv"] = o->output;
     support::write_file_atomic(json_path, doc.dump(1) + "\n");
     if (!o->plot.empty()) {
-      const std::filesystem::path y = o->plot;
-      preview::plot_generators(r, steps, 1, y);
-      preview::plot_generators(r, steps, 0, y.parent_path() / (y.stem().string() + "_x" + y.extension().string()));
+      preview::plot_generators(r, steps, 1, plot_y);
+      preview::plot_generators(r, steps, 0, plot_x);
     }
     if (o->json) return print_json(doc);
     std::cout << steps.steps.size() << " steps, " << walk.samples.size() << " samples, duration "

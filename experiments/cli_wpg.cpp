@@ -11,6 +11,7 @@
 #include "planners/wpg/transition_model.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
+#include "support/output_paths.hpp"
 #include "support/parallel.hpp"
 
 namespace footlab::experiments {
@@ -116,6 +117,8 @@ void add_sequence(CLI::App& wpg) {
   cmd->add_flag("--smooth", o->smooth, "set the overlaps by the dichotomy of §4.2.2");
   cmd->add_flag("--json", o->json, "print TRAJ.json on stdout");
   cmd->callback([o] {
+    const std::filesystem::path json_path = support::beside(o->output, ".json");
+    support::ensure_distinct_outputs({{"-o", o->output}, {"-o's TRAJ.json", json_path}});
     const robot::Robot r = o->robot.load();
     const wpg::StepsFile steps = wpg::read_steps_file(o->steps);
     const wpg::BoundarySolve form = o->thesis_form ? wpg::BoundarySolve::closed_form : wpg::BoundarySolve::at_rest;
@@ -126,8 +129,6 @@ void add_sequence(CLI::App& wpg) {
     bool reachable = true;
     for (const auto& s : samples) reachable = reachable && s.reachable;
     wpg::write_trajectory_csv(o->output, r, samples);
-    std::filesystem::path json_path = o->output;
-    json_path.replace_extension(".json");
     support::Json doc = wpg::trajectory_json(r, steps, seq, o->smooth, samples.size(), reachable);
     doc["csv"] = o->output;
     doc["com_boundary"] = o->thesis_form ? "thesis" : "at_rest";
