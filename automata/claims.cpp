@@ -5,11 +5,13 @@
 
 #include "automata/random_machine.hpp"
 #include "automata/reach.hpp"
+#include "support/cpu_time.hpp"
 #include "support/csv.hpp"
 #include "support/figure.hpp"
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
 #include "support/text.hpp"
+#include "support/timing.hpp"
 
 namespace footlab::automata {
 
@@ -39,8 +41,9 @@ ScalingRow scaling_instance(std::size_t states, std::uint64_t seed, bool reachab
   Configuration target = random_walk_end(rm.machine, source, 5 * states, rng);
   if (!reachable) target = unreachable_target(rm, source, target, rng);
   ReachQuery q{&rm.machine, source, target};
+  const double t0 = support::thread_cpu_seconds();  // the instances run side by side: each its thread's time
   const ReachResult r = reach(q);
-  return ScalingRow{states, reachable, r.reachable, r.stats.method, r.stats.seconds};
+  return ScalingRow{states, reachable, r.reachable, r.stats.method, support::thread_cpu_seconds() - t0};
 }
 
 struct FarRow {
@@ -62,15 +65,19 @@ FarRow far_instance(std::uint64_t seed, std::size_t states) {
   const Configuration target = drifting_walk_end(scaled, source, 10000, rng);
   FarRow row;
   row.distance = abs(target.x) > abs(target.y) ? BigInt(abs(target.x)) : BigInt(abs(target.y));
+  // smt and bfs one after the other on the same thread, in thread CPU time: each far instance is
+  // a round of the two (support/timing.hpp), so a slow spell of the machine falls on both.
   ReachQuery q{&scaled, source, target};
-  const ReachResult smt = reach(q);
-  q.engine = Engine::bfs;
-  q.box = support::to_int64(row.distance) + 1000;
-  const ReachResult bfs = reach(q);
+  ReachQuery box = q;
+  box.engine = Engine::bfs;
+  box.box = support::to_int64(row.distance) + 1000;
+  ReachResult smt, bfs;
+  const std::vector<double> seconds =
+      support::interleaved_cpu_seconds(1, {[&] { smt = reach(q); }, [&] { bfs = reach(box); }});
   row.agree = smt.reachable == bfs.reachable;
   row.bfs_reachable = bfs.reachable;
-  row.smt_seconds = smt.stats.seconds;
-  row.bfs_seconds = bfs.stats.seconds;
+  row.smt_seconds = seconds[0];
+  row.bfs_seconds = seconds[1];
   row.configurations = bfs.stats.configurations;
   return row;
 }
@@ -141,10 +148,10 @@ support::ClaimResult run_reach_scaling(const support::ClaimContext& ctx) {
              std::to_string(n) + " answers as constructed; smt " + support::format_measured(median_ratio) +
              "x faster than bfs at distance >= 10^4";
   res.comparisons = {
-      {"median time of engine smt at |Q| = 200", "< 1 s (issue target; the thesis has no timing)",
+      {"median time of engine smt at |Q| = 200", "< 1 s (our target; the thesis has no timing)",
        support::format_measured(median200) + " s"},
       {"answers equal to the construction", "all", std::to_string(correct) + "/" + std::to_string(n)},
-      {"bfs / smt time, targets >= 10^4 away", ">= 100x (issue target)", support::format_measured(median_ratio) + "x"},
+      {"bfs / smt time, targets >= 10^4 away", ">= 100x (our target)", support::format_measured(median_ratio) + "x"},
       {"smt and bfs agree (far targets)", "all", std::to_string(far_agree) + "/" + std::to_string(far)},
   };
   res.measured = {{"median_seconds_q200", median200}, {"correct", correct}, {"instances", n},
@@ -173,7 +180,7 @@ support::ClaimResult run_reach_scaling(const support::ClaimContext& ctx) {
 
 std::vector<support::Claim> claims() {
   return {support::Claim{"reach-scaling", "§2.2, Def. 2.2.1", "Reachability at scale",
-                         "Reachability in 2-counter machines is decidable (NP-complete); the issue's targets: |Q| = "
+                         "Reachability in 2-counter machines is decidable (NP-complete); our targets: |Q| = "
                          "200 in < 1 s median, >= 100x faster than breadth-first search on far targets",
                          run_reach_scaling}};
 }

@@ -287,7 +287,7 @@ ClaimResult run_offline(const ClaimContext& ctx) {
       {"time to build all the volumes", "a bit less than 48 h (Xeon 2.00 GHz)",
        support::format_measured(wall) + " s wall on " + std::to_string(ctx.jobs) + " threads, " + support::format_measured(cpu) + " s CPU (" +
            support::format_measured(kThesisBuildSeconds / wall) + "x less)"},
-      {"target of the benchmark (issue 14)", "-", "all volumes in <= 300 s on 2 cores"},
+      {"our target for the build", "-", "all volumes in <= 300 s on 2 cores"},
       {"volumes", "276", std::to_string(volumes.size()) + " (our transition model)"},
       {"samples of C_z per volume", "not reported", std::to_string(volumes.samples_per_volume())},
       {"misclassified share of the boxes (uniform points)", "not reported", percent(uniform)},

@@ -1,7 +1,7 @@
 #pragma once
 // The 4-parameter space of §3.4.2: the swing foot's initial and final positions (x_i, y_i,
-// x_f, y_f) in the stable foot's frame, orientations 0. The box: x in [-0.25, 0.25] m (the
-// issue's minimum), y in [0.16, 0.29] m (the thesis's bounds on the lateral distance, §3.4.2).
+// x_f, y_f) in the stable foot's frame, orientations 0. The box: x in [-0.25, 0.25] m (our
+// minimum), y in [0.16, 0.29] m (the thesis's bounds on the lateral distance, §3.4.2).
 #include <cmath>
 #include <string>
 

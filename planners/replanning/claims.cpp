@@ -146,7 +146,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   r.comparisons = {
       {"Fig. 5.11: bar moved across the path while walking", "the robot replans and goes on",
        runs[0].events.empty() ? "-" : runs[0].events[0].repair + " repair, goal " + fig},
-      {"repairs on the very next step", "typically 1 or 2 steps after the current one (goal of the issue: >= 95 %)",
+      {"repairs on the very next step", "typically 1 or 2 steps after the current one (our target: >= 95 %)",
        percent(next_fraction) + " of " + std::to_string(repairs)},
       {"repairs 1 or 2 steps after the current one", "typical", percent(two_fraction)},
       {"collisions of executed samples (audit)", "0 (the robot walks safely)", std::to_string(collisions)},

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 #include <libxml/parser.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
+#include <set>
 
 #include "experiments/catalog.hpp"
 #include "experiments/reproduce.hpp"
@@ -121,4 +124,38 @@ TEST(Report, AnnouncedButMissingArtifactFailsTheClaim) {
 TEST(Report, SelectingAnUnknownClaimIsAnInputError) {
   EXPECT_THROW(select_claims(all_claims(), {"no-such-claim"}), InputError);
   EXPECT_EQ(select_claims({plotting_claim(), throwing_claim()}, {"test-throws"}).size(), 1u);
+}
+
+namespace {
+
+// Quick claims whose texts state our own targets (where a reader could meet the word).
+const std::vector<std::string> kQuickClaimsWithTargets = {"reach-scaling", "app-a-linear"};
+
+// Whether `html` speaks of an "issue" (any case): a reader of the report has no issues.
+std::size_t issue_at(const std::string& html) {
+  std::string lower = html;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  return lower.find("issue");
+}
+
+}  // namespace
+
+TEST(Report, NoClaimTextSpeaksOfAnIssue) {
+  // Every registered claim's own texts (title, reference, the thesis's statement).
+  ReproduceSummary registry;
+  for (const auto& c : all_claims()) registry.records.push_back({c, support::ClaimResult{}, 0.0});
+  const std::string texts = render_report_html(registry, ReproduceOptions{});
+  const std::size_t at = issue_at(texts);
+  EXPECT_EQ(at, std::string::npos) << texts.substr(at == std::string::npos ? 0 : at - std::min<std::size_t>(at, 200), 300);
+  // The report of claims run at the quick scale: their comparison rows, reasons and details too.
+  ReproduceOptions options;
+  options.out = fresh("no-issue");
+  options.progress = false;
+  options.jobs = 2;
+  const auto summary = reproduce(select_claims(all_claims(), kQuickClaimsWithTargets), options);
+  for (const auto& r : summary.records) EXPECT_NE(r.result.verdict, support::Verdict::failed) << r.claim.id << ": " << r.result.reason;
+  const std::string html = support::read_file(options.out / "index.html");
+  const std::size_t run_at = issue_at(html);
+  EXPECT_EQ(run_at, std::string::npos) << html.substr(run_at == std::string::npos ? 0 : run_at - std::min<std::size_t>(run_at, 200), 300);
+  fs::remove_all(options.out);
 }
