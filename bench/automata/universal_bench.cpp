@@ -2,12 +2,7 @@
 // baselines measured in the same binary:
 //   - Scan: one pass reading every transition's two big integers (the floor of any algorithm
 //     that looks at its input); compare the `transitions_per_s` counters of both.
-//   - AppendixABaseline: the implementation before the flat layout (bench/automata/
-//     app_a_baseline.cpp); BM_FlatVsBaseline times both and the scan in every iteration and
-//     reports `speedup` = baseline / flat and `ratio_to_scan` = flat / scan.
-//   - flat_v1: the flat layout before the two-level sort (bench/automata/app_a_flat_v1.cpp);
-//     BM_FlatVsBaseline times it too and reports `speedup_vs_v1` = v1 / flat.
-//   - flat_v2: the code before the third round of issue 19 (bench/automata/app_a_flat_v2.cpp);
+//   - flat_v2: the code before the third round of the layout (bench/automata/app_a_flat_v2.cpp);
 //     BM_WarmVsV2 times it beside the current code and the scan, both laid out into the memory
 //     of their previous run as app-a-linear does, and reports `speedup_vs_v2` = v2 / new.
 //     BM_Warm times the current code alone that way, phase by phase (layout, conditions 1-2,
@@ -22,8 +17,6 @@
 #include "automata/baselines.hpp"
 #include "automata/flat_machine.hpp"
 #include "automata/reach.hpp"
-#include "bench/automata/app_a_baseline.hpp"
-#include "bench/automata/app_a_flat_v1.hpp"
 #include "bench/automata/app_a_flat_v2.hpp"
 #include "automata/universal.hpp"
 #include "automata/uturn_random.hpp"
@@ -63,9 +56,6 @@ bool appendix_a(const RandomUturnMachine& rm) {
   const FlatMachine flat(rm.machine);
   return check_involution(flat, rm.involution).ok && decide_universal(flat, 0).universal;
 }
-bool appendix_a_baseline(const RandomUturnMachine& rm) {
-  return baseline::check_involution(rm.machine, rm.involution) && baseline::decide_universal(rm.machine, 0).universal;
-}
 
 void BM_AppendixA(benchmark::State& state) {
   const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
@@ -75,36 +65,6 @@ void BM_AppendixA(benchmark::State& state) {
   state.counters["transitions_per_s"] = benchmark::Counter(n, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_AppendixA)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
-
-void BM_AppendixABaseline(benchmark::State& state) {
-  const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(appendix_a_baseline(rm));
-  state.counters["transitions_per_s"] =
-      benchmark::Counter(static_cast<double>(rm.machine.transition_count()), benchmark::Counter::kIsIterationInvariantRate);
-}
-BENCHMARK(BM_AppendixABaseline)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
-
-// Flat, baseline and scan on the same machine in every iteration: the ratios are taken from
-// the same moments of a possibly loaded machine.
-void BM_FlatVsBaseline(benchmark::State& state) {
-  const RandomUturnMachine& rm = machine_of_size(static_cast<std::size_t>(state.range(0)));
-  double flat = 0, v1 = 0, old = 0, scan = 0;
-  for (auto _ : state) {
-    flat += seconds_of([&] { return appendix_a(rm); });
-    v1 += seconds_of([&] { return flat_v1::appendix_a(rm.machine, rm.involution); });
-    old += seconds_of([&] { return appendix_a_baseline(rm); });
-    scan += scan_seconds(rm.machine);
-  }
-  const double n = static_cast<double>(rm.machine.transition_count()) * static_cast<double>(state.iterations());
-  state.counters["flat_ns_per_transition"] = flat / n * 1e9;
-  state.counters["v1_ns_per_transition"] = v1 / n * 1e9;
-  state.counters["baseline_ns_per_transition"] = old / n * 1e9;
-  state.counters["scan_ns_per_transition"] = scan / n * 1e9;
-  state.counters["speedup"] = old / flat;
-  state.counters["speedup_vs_v1"] = v1 / flat;
-  state.counters["ratio_to_scan"] = flat / scan;
-}
-BENCHMARK(BM_FlatVsBaseline)->RangeMultiplier(10)->Range(1000, 1000000)->Unit(benchmark::kMillisecond);
 
 // What app-a-linear times, the way it times it: the layout rebuilt into the memory of the
 // previous run, then conditions 1-2 and steps 1-4; counters per phase (thread CPU time).
