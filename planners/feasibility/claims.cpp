@@ -27,7 +27,7 @@ using support::ClaimContext;
 using support::ClaimResult;
 using support::Verdict;
 
-// The scales: quick runs in well under a minute on 2 cores, full is the issue's.
+// The scales: quick runs in well under a minute on 2 cores, full is our target's.
 // Full: what fits in 10 minutes on 2 cores with the default target, terms (0.57 ms of CPU per
 // sample, 2026-12-17: 2,000,000 samples took 1,144 s of CPU, 628 s on two idle cores; 1,800,000
 // leave 5 % for the rest of the machine; docs/feasibility.md).
@@ -283,6 +283,10 @@ ClaimResult run_gamepad(const ClaimContext& ctx) {
   r.comparisons = {
       {"requests filtered (every 20 ms)", "minutes of teleoperation", std::to_string(ts.requests)},
       {"judged feasible (thesis's mechanism / verified)", "-", pair_text(ts.judged_feasible, vs.judged_feasible)},
+      {"requests turned into the approximation's domain (thesis's / verified)", "-",
+       pair_text(ts.turned_into_domain, vs.turned_into_domain)},
+      {"requests judged from outside the domain (thesis's / verified)", "0 (our target: the robot never stranded)",
+       pair_text(ts.out_of_domain, vs.out_of_domain)},
       {"steps executed (thesis's / verified)", "-", pair_text(ts.steps.size(), vs.steps.size())},
       {"idle step periods (thesis's / verified)", "-", pair_text(ts.idle_periods, vs.idle_periods)},
       {"executed steps infeasible by f_sigma, re-checked on the walk (thesis's / verified)",
@@ -306,6 +310,9 @@ ClaimResult run_gamepad(const ClaimContext& ctx) {
   } else if (!consistent) {
     r.verdict = Verdict::failed;
     r.reason = "the steps read back from the walk are not the executed ones";
+  } else if (ts.out_of_domain + vs.out_of_domain > 0) {
+    r.verdict = Verdict::failed;
+    r.reason = "requests were judged from outside the approximation's domain";
   } else if (v.walked.infeasible > 0) {
     r.verdict = Verdict::failed;
     r.reason = std::to_string(v.walked.infeasible) + " steps executed by the verified mechanism are infeasible by f_sigma";

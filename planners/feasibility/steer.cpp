@@ -68,6 +68,33 @@ Mechanism parse_mechanism(const std::string& text, const std::string& where) {
 
 const char* mechanism_name(Mechanism m) { return m == Mechanism::thesis ? "thesis" : "verified"; }
 
+Placement next_swing(const Placement& to) {
+  const Placement back = wpg::relative(to, {0, 0, 0});
+  return {back.x, -back.y, -back.yaw};
+}
+
+namespace {
+
+bool in_box(double x, double y) { return x >= kXMin && x <= kXMax && y >= kYMin && y <= kYMax; }
+
+}  // namespace
+
+Request into_domain(const Request& q) {
+  Request r{std::clamp(q.x, kXMin, kXMax), std::clamp(q.y, kYMin, kYMax), q.yaw};
+  auto leaves_in_box = [&](double yaw) {
+    const Placement s = next_swing({r.x, r.y, yaw});
+    return in_box(s.x, s.y);
+  };
+  if (leaves_in_box(r.yaw)) return r;
+  double lo = 0, hi = 1;  // fractions of the requested turn: lo's next swing foot lies in the box, hi's does not
+  for (int i = 0; i < 40; ++i) {
+    const double mid = (lo + hi) / 2;
+    (leaves_in_box(mid * q.yaw) ? lo : hi) = mid;
+  }
+  r.yaw = lo * q.yaw;
+  return r;
+}
+
 namespace {
 
 // The posture between two boundaries, in the thesis's frame (left swing foot): the swing foot
@@ -85,11 +112,9 @@ struct Posture {
     e.approximation = value;
     return e;
   }
-  // After the step: the old support foot becomes the swing foot, seen from the landed foot,
-  // mirrored to the thesis's frame since the sides swap.
+  // After the step: the old support foot becomes the swing foot.
   void advance(const ExecutedStep& e) {
-    const Placement back = wpg::relative(e.step.to, {0, 0, 0});
-    swing = {back.x, -back.y, -back.yaw};
+    swing = next_swing(e.step.to);
     left_swing = !left_swing;
   }
 };
@@ -181,8 +206,10 @@ SteerResult steer(const approx::CompiledApproximation& f, const StepEvaluator& e
   std::vector<ExecutedStep> judged;  // the requests of the current period judged feasible, in order
   const std::size_t per_step = static_cast<std::size_t>(std::lround(stream.step_period / stream.period));
   for (std::size_t i = 0; i < stream.requests.size(); ++i) {
-    const Request& q = stream.requests[i];
+    const Request& asked = stream.requests[i];
+    const Request q = into_domain(asked);
     ++r.requests;
+    r.turned_into_domain += q.x != asked.x || q.y != asked.y || q.yaw != asked.yaw;
     // Every 20 ms: the request is judged from the current posture (Fig. 3.9).
     const double x[4] = {posture.swing.x, posture.swing.y, q.x, q.y};
     if (!box.contains(x)) {
@@ -235,6 +262,7 @@ support::Json SteerResult::to_json() const {
   support::Json doc = {{"mechanism", mechanism_name(mechanism)},
                        {"requests", requests},
                        {"judged_feasible", judged_feasible},
+                       {"turned_into_domain", turned_into_domain},
                        {"out_of_domain", out_of_domain},
                        {"idle_step_periods", idle_periods},
                        {"idle_no_candidate", idle_no_candidate},

@@ -30,6 +30,16 @@ struct Stream {
   std::vector<Request> requests;
 };
 Stream read_stream(const std::string& path);  // STREAM.json; InputError naming the field
+// The swing foot of the next step after landing at `to`: the old support foot, seen from the
+// landed foot, mirrored to a left swing foot since the sides swap.
+Placement next_swing(const Placement& to);
+// The request turned into the domain of the approximation (the box of §3.4.2): its landing
+// clamped into the box, as a gamepad's axes saturate, and its turn reduced towards 0 (by
+// bisection) until the foot it leaves behind, next_swing, lies in the box too, so that the next
+// requests can be judged; a turn of 0 always does, the box being symmetric in x. Unchanged when
+// the request is inside.
+Request into_domain(const Request& q);
+
 // A scripted user: the two axes swept slowly (forward within +-0.22 m, lateral 0.165 to 0.285 m,
 // turning within +-5 degrees), with jitter, from `seed`: `seconds` of requests.
 Stream scripted_stream(double seconds, std::uint64_t seed);
@@ -78,7 +88,9 @@ struct VerificationStats {
 struct SteerResult {
   Mechanism mechanism = Mechanism::verified;
   double step_period = 0.8;
-  std::size_t requests = 0, judged_feasible = 0, out_of_domain = 0;
+  std::size_t requests = 0, judged_feasible = 0;
+  std::size_t turned_into_domain = 0;  // requests changed by into_domain
+  std::size_t out_of_domain = 0;       // judged from outside the box: 0 since into_domain
   std::size_t idle_periods = 0;       // all of them
   std::size_t idle_no_candidate = 0;  // no request of the period judged feasible
   VerificationStats verification;     // verified only

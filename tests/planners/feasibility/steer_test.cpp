@@ -8,6 +8,7 @@
 #include "planners/feasibility/parameter_space.hpp"
 #include "planners/feasibility/steer.hpp"
 #include "support/error.hpp"
+#include "support/rng.hpp"
 #include "tests/planners/feasibility/permissive_approximation.hpp"
 
 namespace footlab::planners::feasibility {
@@ -89,9 +90,11 @@ TEST(Steer, TheVerifiedMechanismVetoesItAndFallsBack) {
 }
 
 TEST(Steer, TheVerifiedMechanismStandsWhenTheBudgetRunsOut) {
-  // Distinct turned requests: each one costs an evaluation.
+  // Distinct turned requests: each one costs an evaluation (turned by at most 23.8 degrees, so
+  // that the foot left behind stays in the box: into_domain leaves them as they are).
   std::vector<Request> turned;
-  for (int k = 0; k < 20; ++k) turned.push_back({0.0, 0.175, (-20 - 0.5 * k) * kDeg});
+  for (int k = 0; k < 20; ++k) turned.push_back({0.0, 0.175, (-20 - 0.2 * k) * kDeg});
+  for (const Request& q : turned) ASSERT_EQ(into_domain(q).yaw, q.yaw);
   for (const Request& q : {turned.front(), turned.back()}) ASSERT_LE(f_sigma_from_start(q), 0);
   SteerResult r = run(one_period(20, turned), Mechanism::verified, 5);
   EXPECT_TRUE(r.steps.empty());
@@ -112,6 +115,49 @@ TEST(Steer, TheVerifiedMechanismStandsWhenTheBudgetRunsOut) {
   EXPECT_TRUE(r.steps.empty());
   EXPECT_EQ(r.verification.evaluations, 1u);
   EXPECT_EQ(r.verification.budget_exhausted, 0u);
+}
+
+bool in_box(const Placement& p) { return p.x >= kXMin && p.x <= kXMax && p.y >= kYMin && p.y <= kYMax; }
+
+TEST(Steer, RequestsAreTurnedIntoTheDomainOfTheApproximation) {
+  support::Rng rng(7);
+  std::size_t changed = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Request q{rng.uniform(-0.4, 0.4), rng.uniform(0.1, 0.35), rng.uniform(-30, 30) * kDeg};
+    const Request r = into_domain(q);
+    ASSERT_TRUE(in_box({r.x, r.y, 0})) << q.x << " " << q.y;
+    ASSERT_TRUE(in_box(next_swing({r.x, r.y, r.yaw}))) << q.x << " " << q.y << " " << q.yaw;
+    // The turn is reduced towards 0, never reversed or increased.
+    ASSERT_GE(r.yaw * q.yaw, 0);
+    ASSERT_LE(std::abs(r.yaw), std::abs(q.yaw));
+    const bool inside = in_box({q.x, q.y, 0}) && in_box(next_swing({q.x, q.y, q.yaw}));
+    if (inside) {
+      ASSERT_TRUE(r.x == q.x && r.y == q.y && r.yaw == q.yaw);
+    }
+    changed += !inside;
+  }
+  EXPECT_GT(changed, 1000u);  // the sample does exercise the projection
+}
+
+TEST(Steer, ATurnedStepAtTheEdgeOfTheBoxNoLongerStrandsTheRobot) {
+  // Landing at (0.24, 0.27) turned by 10 degrees leaves the old support foot at x = -0.28 from
+  // the new one, outside the box: every later request would be out of domain. Turned by about
+  // 2 degrees, it stays inside.
+  const Request edge{0.24, 0.27, 10 * kDeg};
+  ASSERT_FALSE(in_box(next_swing({edge.x, edge.y, edge.yaw})));
+  Stream s;
+  s.requests.assign(400, edge);  // ten step periods
+  const SteerResult t = run(s, Mechanism::thesis);
+  EXPECT_EQ(t.out_of_domain, 0u);
+  EXPECT_EQ(t.turned_into_domain, 400u);
+  EXPECT_EQ(t.steps.size(), 10u);  // the permissive approximation: a step at every boundary
+  for (const ExecutedStep& e : t.steps) {
+    EXPECT_TRUE(in_box(e.step.from)) << e.t;
+    EXPECT_TRUE(in_box(next_swing(e.step.to))) << e.t;
+    EXPECT_GT(e.step.to.yaw, 1 * kDeg);  // turned less than asked, but turned
+    EXPECT_LT(e.step.to.yaw, edge.yaw);
+  }
+  EXPECT_EQ(run(s, Mechanism::verified).out_of_domain, 0u);
 }
 
 TEST(Steer, BadMechanismNamesAreInputErrors) {
