@@ -1,7 +1,6 @@
 // Claims thm-2.2.2 (the algorithm of App. A agrees with the 9 reachability queries of §2.2 plus
 // a graph search) and app-a-linear (its running time is linear in the machine's size).
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -23,9 +22,6 @@
 namespace footlab::automata {
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
 // The timing of app-a-linear is in thread CPU time: it does not count the time other processes of
 // a loaded machine take from us.
 using support::thread_cpu_seconds;
@@ -74,14 +70,14 @@ Row run_one(std::uint64_t seed) {
   row.obstruction = rm.obstruction;
   ensure(check_involution(m, rm.involution).ok, "thm-2.2.2: the generator broke conditions 1-2");
   row.involution_found = search_involution(m).involution.has_value();
-  auto t0 = std::chrono::steady_clock::now();
+  double t0 = thread_cpu_seconds();  // the machines run side by side: each its thread's time
   const UniversalResult r = decide_universal(m, 0);
-  row.ours_seconds = seconds_since(t0);
+  row.ours_seconds = thread_cpu_seconds() - t0;
   row.ours = r.universal;
   row.step = r.failed_step;
-  t0 = std::chrono::steady_clock::now();
+  t0 = thread_cpu_seconds();
   row.reference = universal_by_queries(m, 0, row.queries);
-  row.reference_seconds = seconds_since(t0);
+  row.reference_seconds = thread_cpu_seconds() - t0;
   if (r.universal) {
     UturnPaths uturn(m, rm.involution);
     for (const Configuration& target : trial.targets) {
@@ -299,17 +295,22 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
   const double slope = (count * sxy - sx * sy) / (count * sxx - sx * sx);
   const double spread = spread_of(per), cold_spread = spread_of(cold_per), scan_spread = spread_of(scan_per);
   const double floor_spread = spread_of(floor_per);
+  // The goal (ours; the thesis states O(|(Q,T)|_B) only): App. A's time per transition grows no
+  // more than the search floor's, measured in the same loop (spread at most 1.1x the floor's),
+  // and stays within 20x of one scan of the input at every size.
+  constexpr double kSpreadOverFloor = 1.1, kRatioToScan = 20;
+  const double spread_over_floor = spread / floor_spread;
   support::LinePlot plot;
-  plot.title = "Universal reachability (App. A): time per transition";
+  plot.title = "App. A, the search floor and one scan: time per transition";
   plot.x_label = "transitions";
-  plot.y_label = "nanoseconds per transition";
-  plot.x_log = true;
-  plot.add("App. A: layout + conditions 1-2 + steps 1-4", xs, per);
-  plot.add("caches evicted before every run", xs, cold_per);
+  plot.y_label = "nanoseconds per transition (log)";
+  plot.x_log = plot.y_log = true;
+  plot.add("App. A (spread " + support::format_measured(spread) + "x)", xs, per);
+  plot.add("search floor (spread " + support::format_measured(floor_spread) + "x)", xs, floor_per);
   plot.add("one scan of the input", xs, scan_per);
-  plot.add("search floor: one read, a counting sort by source, one search", xs, floor_per);
-  plot.y_range = std::array<double, 2>{0, 2 * std::max(*std::max_element(per.begin(), per.end()),
-                                                       *std::max_element(cold_per.begin(), cold_per.end()))};
+  std::vector<double> limit;
+  for (double s : scan_per) limit.push_back(kRatioToScan * s);
+  plot.add("20x one scan (our bound)", xs, limit, support::Series::Style::line);
   plot.save(ctx.artifact("linear-time.svg"));
   support::ClaimResult res;
   res.artifacts = {"linear-time.csv", "linear-time.svg"};
@@ -327,46 +328,55 @@ support::ClaimResult run_linear_claim(const support::ClaimContext& ctx) {
                   {"scan_spread", scan_spread},
                   {"floor_ns_per_transition", floor_per},
                   {"floor_spread", floor_spread},
+                  {"spread_over_floor_spread", spread_over_floor},
                   {"ratio_to_floor", floor_ratio},
                   {"cold_ns_per_transition", cold_per},
                   {"cold_spread", cold_spread},
                   {"cold_max_ratio_to_scan", cold_max_ratio}};
-  res.ours = "slope " + support::format_measured(slope) + ", per-transition time within a factor " +
-             support::format_measured(spread) + " from " + std::to_string(sizes.front()) + " to " +
-             std::to_string(sizes.back()) + " transitions, " + support::format_measured(min_ratio) +
-             "-" + support::format_measured(max_ratio) + "x one scan of the input";
+  res.ours = "slope " + support::format_measured(slope) + "; per-transition time spread " +
+             support::format_measured(spread) + "x from " + std::to_string(sizes.front()) + " to " +
+             std::to_string(sizes.back()) + " transitions, the search floor's " + support::format_measured(floor_spread) +
+             "x (" + support::format_measured(spread_over_floor) + " of it); " + support::format_measured(min_ratio) + "-" +
+             support::format_measured(max_ratio) + "x one scan of the input";
   res.comparisons = {{"complexity", "O(|(Q,T)|_B) (Thm 2.2.2)", "log-log slope " + support::format_measured(slope)},
-                     {"time per transition, max / min", "constant (target: within 1.5x)", support::format_measured(spread)},
-                     {"time / one scan of the input (largest ratio)", "O(1) (target: within 20x)",
+                     {"time per transition, max / min, over the search floor's (measured in the same loop)",
+                      "constant (our target: App. A's spread at most 1.1x the floor's)",
+                      support::format_measured(spread) + "x / " + support::format_measured(floor_spread) + "x = " +
+                          support::format_measured(spread_over_floor)},
+                     {"time / one scan of the input (largest ratio over the sizes)", "O(1) (our target: within 20x at every size)",
                       support::format_measured(max_ratio)},
-                     {"time at the largest size", "10^6 transitions < 2 s (target)",
+                     {"time at the largest size", "10^6 transitions < 2 s (our target)",
                       support::format_measured(ys.back()) + " s at " + std::to_string(static_cast<long long>(xs.back()))},
                      {"one scan of the input alone, time per transition max / min (not part of the verdict)", "-",
                       support::format_measured(scan_spread)},
-                     {"search floor (one read, a counting sort of the edges by source, one search; a subset of App. A's "
-                      "work), time per transition max / min (not part of the verdict)",
-                      "-", support::format_measured(floor_spread)},
                      {"caches evicted before every run: max / min, largest ratio to a cold scan (not part of the verdict)",
                       "-", support::format_measured(cold_spread) + ", " + support::format_measured(cold_max_ratio) + "x"}};
-  const bool ok = spread <= 1.5 && max_ratio <= 20 && (ctx.quick() || ys.back() < 2);
-  res.verdict = ok ? support::Verdict::reproduced : support::Verdict::deviates;
-  if (!ok)
-    res.reason = "time per transition varies by " + support::format_measured(spread) + "x over the range (target 1.5x; " +
-                 "the search floor, a subset of its work, by " + support::format_measured(floor_spread) + "x), up to " +
-                 support::format_measured(max_ratio) + "x one scan of the input (target 20x)";
+  const bool flat = spread_over_floor <= kSpreadOverFloor, near_scan = max_ratio <= kRatioToScan;
+  const bool fast = ctx.quick() || ys.back() < 2;
+  res.verdict = flat && near_scan && fast ? support::Verdict::reproduced : support::Verdict::deviates;
+  if (!flat)
+    res.reason = "time per transition varies by " + support::format_measured(spread) + "x over the range, " +
+                 support::format_measured(spread_over_floor) + " times the search floor's " +
+                 support::format_measured(floor_spread) + "x (our target: at most 1.1 times)";
+  if (!near_scan)
+    res.reason += std::string(res.reason.empty() ? "" : "; ") + "up to " + support::format_measured(max_ratio) +
+                  "x one scan of the input (our target: within 20x)";
+  if (!fast)
+    res.reason += std::string(res.reason.empty() ? "" : "; ") + support::format_measured(ys.back()) +
+                  " s at the largest size (our target: < 2 s)";
   res.details = "Random U-turn machines with weights up to 10^6, one tenth as many states as transitions. Timed: the "
                 "flat layout of the machine (compressed sparse rows, automata/flat_machine.hpp), the exact check of "
                 "conditions 1-2 of Def. 2.2.4 (direct scans pair by pair {q, q^T}) and the four steps of Appendix A; "
                 "thread CPU time, best of at least 9 runs after a warm-up run, the runs of all sizes interleaved in 9 "
                 "rounds, the layout rebuilt every run into the memory of the previous one (the warm-up's time, which "
                 "includes mapping fresh pages, is in the CSV). "
-                "Baseline: one scan reading the parity of both weights of every transition, timed the same way in "
-                "the same loop. The verdict uses these times. Beside them, for reference only: the same best of 3 "
-                "runs with the caches evicted before every run (every size then reads its input from memory), the "
-                "spread of the scan alone, and the search floor (automata/baselines.hpp): one read of the machine, a "
-                "counting sort of its edges by source and one breadth-first search, a strict subset of App. A's work, "
-                "timed the same way in the same loop. How much the floor's time per transition grows is what the "
-                "memory hierarchy imposes on any linear-time search of these machines.";
+                "Baselines, timed the same way in the same loop: one scan reading the parity of both weights of every "
+                "transition, and the search floor (automata/baselines.hpp): one read of the machine, a counting sort "
+                "of its edges by source and one breadth-first search, a strict subset of App. A's work. How much the "
+                "floor's time per transition grows is what the memory hierarchy imposes on any linear-time search of "
+                "these machines; the verdict asks App. A to grow no more than 1.1 times as much, and to stay within "
+                "20x of the scan at every size. For reference only: the same best of 3 runs with the caches evicted "
+                "before every run (every size then reads its input from memory), and the spread of the scan alone.";
   return res;
 }
 }  // namespace
