@@ -9,6 +9,7 @@
 #include "planners/replanning/run_files.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
+#include "support/output_paths.hpp"
 #include "support/parallel.hpp"
 
 namespace footlab::experiments {
@@ -35,6 +36,9 @@ void add_replan_commands(CLI::App& root) {
   cmd->add_option("--jobs", o->jobs, "threads for the transition model and the sweeps (the run does not depend on it)")
       ->capture_default_str();
   cmd->callback([o] {
+    const std::filesystem::path json = support::beside(o->output, ".json");
+    support::ensure_distinct_outputs(
+        {{"-o", o->output}, {"-o's RUN.json", json}, {"--svg", o->svg}, {"--html", o->html}});
     const robot::Robot robot = robot::load_robot(o->robot);
     const replanning::Scenario scenario = replanning::read_scenario(o->scenario, robot);
     discrete::TransitionModel model;
@@ -51,9 +55,7 @@ void add_replan_commands(CLI::App& root) {
     support::Json audit = support::Json::array();
     for (const auto& h : hits) audit.push_back({{"t", h.t}, {"link", robot::link_name(h.link)}, {"box", h.box}});
     doc["audit_collisions"] = audit;
-    std::filesystem::path json = o->output;
-    json.replace_extension(".json");
-    replanning::write_run_csv(o->output, robot, run);
+    replanning::write_run_csv(o->output, robot, run, scenario);
     support::write_file_atomic(json, doc.dump(1) + "\n");
     if (!o->svg.empty()) replanning::write_run_svg(o->svg, robot, run, scenario);
     if (!o->html.empty()) replanning::write_run_html(o->html, robot, run, scenario);

@@ -8,6 +8,7 @@
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/sampling.hpp"
 #include "support/files.hpp"
+#include "support/output_paths.hpp"
 
 namespace footlab::planners::discrete {
 
@@ -87,11 +88,12 @@ void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, c
   const std::vector<wpg::Sample> samples = wpg::sample(robot, seq, robot.gait.sample_dt);
   bool reachable = true;
   for (const auto& s : samples) reachable = reachable && s.reachable;
-  wpg::write_trajectory_csv(csv, robot, samples);
-  std::filesystem::path json = csv;
-  json.replace_extension(".json");
+  // The walk is in the frame of the start's support foot; the file in the scene's.
+  wpg::write_trajectory_csv(csv, robot, samples, {scene.start.x, scene.start.y, scene.start.theta_deg * std::numbers::pi / 180});
+  const std::filesystem::path json = support::beside(csv, ".json");
   support::Json doc = wpg::trajectory_json(robot, steps_file(plan), seq, smoothed, samples.size(), reachable);
   doc["csv"] = csv.string();
+  doc["frame"] = "scene";
   doc["start"] = {{"support", robot::to_string(scene.start.foot)}, {"x", scene.start.x}, {"y", scene.start.y},
                   {"theta_deg", scene.start.theta_deg}};
   support::write_file_atomic(json, doc.dump(1) + "\n");

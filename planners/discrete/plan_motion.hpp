@@ -43,8 +43,9 @@ struct PlanSmoothing {
 PlanSmoothing smooth_plan(const robot::Robot& robot, const scene::Scene& scene, wpg::Sequence& seq,
                           double time_budget_s = 1e9);
 
-// Writes TRAJ.csv and TRAJ.json beside it (the files of `footlab wpg sequence`, in the frame of
-// the start's support foot; TRAJ.json also records the start's world pose).
+// Writes TRAJ.csv and TRAJ.json beside it (the files of `footlab wpg sequence`), in the scene's
+// frame: the first sample's support foot on the start, footprints[0] of the plan (TRAJ.json
+// also records the start's pose).
 void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Plan& plan,
                   const scene::Scene& scene, const wpg::Sequence& seq, bool smoothed);
 

@@ -74,8 +74,11 @@ support::Json run_json(const Run& run, const Scenario& scenario, const RunOption
                           {"per_setup_s", options.cost.per_setup_s}}}};
 }
 
-void write_run_csv(const std::filesystem::path& path, const robot::Robot& robot, const Run& run) {
-  wpg::write_trajectory_csv(path, robot, run.executed);
+void write_run_csv(const std::filesystem::path& path, const robot::Robot& robot, const Run& run,
+                   const Scenario& scenario) {
+  // The run is in the frame of the start's support foot (to_world); the file in the scene's.
+  const scene::Footprint& start = scenario.scene.start;
+  wpg::write_trajectory_csv(path, robot, run.executed, {start.x, start.y, start.theta_deg * std::numbers::pi / 180});
 }
 
 void write_run_svg(const std::filesystem::path& path, const robot::Robot& robot, const Run& run,

@@ -35,7 +35,8 @@ StepsFile read_steps_file(const std::filesystem::path& path) {
 
 std::vector<std::string> trajectory_columns() {
   std::vector<std::string> c = {"t",    "com_x", "com_y", "com_z", "zmp_x",    "zmp_y",   "lf_x", "lf_y",
-                                "lf_z", "lf_theta", "rf_x", "rf_y", "rf_z", "rf_theta", "waist_theta"};
+                                "lf_z", "lf_theta", "rf_x", "rf_y", "rf_z", "rf_theta", "waist_x", "waist_y",
+                                "waist_z", "waist_theta"};
   for (int i = 0; i < robot::kJoints; ++i) {
     char name[8];
     std::snprintf(name, sizeof name, "q%d", i);
@@ -45,19 +46,24 @@ std::vector<std::string> trajectory_columns() {
 }
 
 void write_trajectory_csv(const std::filesystem::path& path, const robot::Robot& robot,
-                          const std::vector<Sample>& samples) {
+                          const std::vector<Sample>& samples, const Placement& frame) {
   support::CsvTable table(trajectory_columns());
-  for (const Sample& s : samples) table.add_row(trajectory_row(robot, s));
+  for (const Sample& s : samples) table.add_row(trajectory_row(robot, s, frame));
   table.write(path);
 }
 
-std::vector<support::CsvTable::Cell> trajectory_row(const robot::Robot& robot, const Sample& s) {
+std::vector<support::CsvTable::Cell> trajectory_row(const robot::Robot& robot, const Sample& s, const Placement& frame) {
   const State& x = s.state;
-  const Eigen::Vector4d& lf = x.foot[static_cast<int>(Side::left)];
-  const Eigen::Vector4d& rf = x.foot[static_cast<int>(Side::right)];
-  std::vector<support::CsvTable::Cell> row = {s.t,   x.com.x(), x.com.y(), robot.gait.z_c, x.zmp.x(), x.zmp.y(),
-                                              lf[0], lf[1],     lf[2],     lf[3],          rf[0],     rf[1],
-                                              rf[2], rf[3],     x.waist_yaw};
+  auto placed = [&](double px, double py, double yaw) { return compose(frame, {px, py, yaw}); };
+  const Eigen::Vector4d& l = x.foot[static_cast<int>(Side::left)];
+  const Eigen::Vector4d& r = x.foot[static_cast<int>(Side::right)];
+  const Placement com = placed(x.com.x(), x.com.y(), 0), zmp = placed(x.zmp.x(), x.zmp.y(), 0);
+  const Placement lf = placed(l[0], l[1], l[3]), rf = placed(r[0], r[1], r[3]);
+  const Eigen::Vector3d waist = waist_pose(robot, x).p;  // where the IK put the floating base
+  const Placement w = placed(waist.x(), waist.y(), x.waist_yaw);
+  std::vector<support::CsvTable::Cell> row = {s.t,  com.x, com.y, robot.gait.z_c, zmp.x, zmp.y, lf.x,       lf.y,
+                                              l[2], lf.yaw, rf.x, rf.y,           r[2],  rf.yaw, w.x,       w.y,
+                                              waist.z(), w.yaw};
   for (double q : s.q) row.emplace_back(q);
   return row;
 }

@@ -5,7 +5,9 @@
 #include <filesystem>
 
 #include "support/json.hpp"
+#include "planners/robot/robot_model.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/planners/motion_file.hpp"
 
 namespace footlab::testing {
 namespace {
@@ -17,8 +19,9 @@ std::filesystem::path temp(const std::string& name) {
 }
 
 TEST(PlanContinuousCli, RoomPlanHasTheDiscretePlannersFieldsAndTheContinuousPath) {
-  const auto plan = temp("room.json");
-  const CliResult r = run_cli("plan continuous " + kExamples + "room.json --planner rrtconnect --time-limit 20 --seed 3 -o " + plan.string());
+  const auto plan = temp("room.json"), traj = temp("room.csv");
+  const CliResult r = run_cli("plan continuous " + kExamples + "room.json --planner rrtconnect --time-limit 20 --seed 3 -o " +
+                              plan.string() + " --traj " + traj.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const support::Json j = support::read_json_file(plan);
   EXPECT_TRUE(j.at("found").get<bool>()) << j.dump();
@@ -27,7 +30,15 @@ TEST(PlanContinuousCli, RoomPlanHasTheDiscretePlannersFieldsAndTheContinuousPath
   EXPECT_EQ(j.at("footprints").size(), j.at("steps").size() + 1);
   EXPECT_GE(j.at("continuous_path").size(), 2u);
   EXPECT_EQ(j.at("seed").get<std::uint64_t>(), 3u);
+  // The motion in the scene's frame (the room's start is turned by 45 degrees, away from the
+  // origin): the first sample's support foot on footprints[0]; the legs replay from the file.
+  const MotionFile f = read_motion_file(traj);
+  const support::Json& first = j.at("footprints").at(0);
+  expect_first_support_at(f, first.at("foot") == "left" ? planners::robot::Side::left : planners::robot::Side::right,
+                          first.at("x").get<double>(), first.at("y").get<double>(), first.at("theta_deg").get<double>());
+  expect_legs_replay(f, planners::robot::default_robot());
   std::filesystem::remove(plan);
+  std::filesystem::remove(traj);
 }
 
 TEST(PlanContinuousCli, ClosedRoomIsFoundFalse) {

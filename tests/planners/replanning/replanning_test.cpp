@@ -6,8 +6,10 @@
 #include "planners/discrete/swept_volume.hpp"
 #include "planners/replanning/collision_audit.hpp"
 #include "planners/replanning/loop.hpp"
+#include "planners/replanning/run_files.hpp"
 #include "support/files.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/planners/motion_file.hpp"
 
 namespace footlab::planners::replanning {
 namespace {
@@ -88,6 +90,19 @@ TEST(Replanning, AnEventThatDoesNotTouchThePlanChangesNothing) {
   ASSERT_EQ(quiet.executed.size(), moved.executed.size());
   for (std::size_t i = 0; i < quiet.executed.size(); ++i)
     ASSERT_TRUE(same_state(quiet.executed[i].state, moved.executed[i].state));
+}
+
+TEST(Replanning, RunCsvIsInTheScenesFrameWithTheFloatingBase) {
+  const Scenario s = scenario("[]");
+  const auto run = run_scenario(s, base(), {});
+  ASSERT_TRUE(run.planned);
+  const auto csv = testing::fresh_dir("run-frame") / "RUN.csv";
+  write_run_csv(csv, hrp2(), run, s);
+  const testing::MotionFile f = testing::read_motion_file(csv);
+  const scene::Footprint& start = s.scene.start;
+  testing::expect_first_support_at(f, start.foot, start.x, start.y, start.theta_deg);
+  testing::expect_legs_replay(f, hrp2());
+  std::filesystem::remove_all(csv.parent_path());
 }
 
 TEST(Replanning, RemovingEveryObstacleLeavesThePlanValid) {

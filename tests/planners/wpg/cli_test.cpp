@@ -8,6 +8,7 @@
 #include "support/files.hpp"
 #include "support/json.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/planners/motion_file.hpp"
 
 namespace footlab::planners::wpg {
 namespace {
@@ -42,6 +43,10 @@ TEST(Cli, SequenceWritesTheCsvColumnsAndTrajJson) {
   EXPECT_EQ(traj["overlaps"].size(), 3u);
   EXPECT_LT(traj["duration_s"].get<double>(), 0.8 * 4 * robot::default_robot().gait.T);  // smoothed: faster than raw
   EXPECT_EQ(rows, traj["samples"].get<int>());
+  // A bare STEPS.json: the first support foot at the origin; the legs replay from the file.
+  const testing::MotionFile f = testing::read_motion_file(csv);
+  testing::expect_first_support_at(f, robot::Side::left, 0, 0, 0);
+  testing::expect_legs_replay(f, robot::default_robot());
 }
 
 TEST(Cli, StepAndBadInput) {
