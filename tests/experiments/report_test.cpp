@@ -7,6 +7,7 @@
 #include <set>
 
 #include "experiments/catalog.hpp"
+#include "experiments/cli_common.hpp"
 #include "experiments/reproduce.hpp"
 #include "support/error.hpp"
 #include "support/figure.hpp"
@@ -152,6 +153,7 @@ TEST(Report, NoClaimTextSpeaksOfAnIssue) {
   options.out = fresh("no-issue");
   options.progress = false;
   options.jobs = 2;
+  options.seed = kDefaultSeed;  // the instances of `footlab reproduce`, which run in a second
   const auto summary = reproduce(select_claims(all_claims(), kQuickClaimsWithTargets), options);
   for (const auto& r : summary.records) EXPECT_NE(r.result.verdict, support::Verdict::failed) << r.claim.id << ": " << r.result.reason;
   const std::string html = support::read_file(options.out / "index.html");
