@@ -13,6 +13,14 @@ inline double thread_cpu_seconds() {
 
 inline double thread_cpu_ns() { return 1e9 * thread_cpu_seconds(); }
 
+// CPU time of the whole process: for work that a library runs in threads of its own (OMPL's
+// benchmark solves in a thread it starts), while this process does nothing else.
+inline double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // Mean thread CPU time of one call of f, in ns, over enough calls (a growing number, times 4
 // each round) to last about `seconds`.
 template <class F>

@@ -16,7 +16,7 @@
 #include "support/progress.hpp"
 #include "support/rng.hpp"
 #include "support/text.hpp"
-#include "support/cpu_time.hpp"
+#include "support/timing.hpp"
 
 namespace footlab::planners::approx {
 
@@ -164,24 +164,17 @@ ClaimResult run_convergence(const ClaimContext& ctx) {
   return result;
 }
 
-// CPU time of this thread in nanoseconds: the machine is shared, so wall time would count
-// other processes.
-
-// Nanoseconds (thread CPU time) per call of `eval` over the points, best of a few rounds.
+// The calls of `eval` on every point of `pts` (m coordinates each), repeated to at least
+// `min_calls` calls: one contender of an interleaved timing (support/timing.hpp).
 template <class Eval>
-double nanoseconds_per_query(const std::vector<double>& pts, std::size_t m, std::size_t min_calls, Eval eval) {
+std::function<void()> query_loop(const std::vector<double>& pts, std::size_t m, std::size_t min_calls, Eval eval,
+                                 double& sink, std::size_t& calls) {
   const std::size_t n = pts.size() / m;
-  double best = 1e300, sink = 0;
-  for (int round = 0; round < 3; ++round) {
-    const double start = support::thread_cpu_ns();
-    std::size_t calls = 0;
-    while (calls < min_calls)
-      for (std::size_t i = 0; i < n; ++i, ++calls) sink += eval(&pts[i * m]);
-    const double ns = support::thread_cpu_ns() - start;
-    best = std::min(best, ns / static_cast<double>(calls));
-  }
-  if (sink == 12345.678) best += 0;  // keeps the calls observable
-  return best;
+  calls = (min_calls + n - 1) / n * n;
+  return [&pts, m, n, eval, &sink, min_calls] {
+    for (std::size_t done = 0; done < min_calls; done += n)
+      for (std::size_t i = 0; i < n; ++i) sink += eval(&pts[i * m]);
+  };
 }
 
 ClaimResult run_swept_cube(const ClaimContext& ctx) {
@@ -209,9 +202,15 @@ ClaimResult run_swept_cube(const ClaimContext& ctx) {
   const SignAccuracy acc = measure(c, pts, truth);
 
   const std::vector<double> timing_pts(pts.begin(), pts.begin() + 3 * std::min<std::size_t>(test_points, 4096));
-  const double ns_compiled =
-      nanoseconds_per_query(timing_pts, 3, 2000000, [&](const double* x) { return c.evaluate(x); });
-  const double ns_direct = nanoseconds_per_query(timing_pts, 3, 20000, [&](const double* x) { return direct(x); });
+  // Both in 3 interleaved rounds of thread CPU time, the best round of each.
+  double sink = 0;
+  std::size_t compiled_calls = 0, direct_calls = 0;
+  const std::vector<double> best = support::interleaved_cpu_seconds(
+      3, {query_loop(timing_pts, 3, 2000000, [&](const double* x) { return c.evaluate(x); }, sink, compiled_calls),
+          query_loop(timing_pts, 3, 20000, [&](const double* x) { return direct(x); }, sink, direct_calls)});
+  if (sink == 12345.678) sink = 0;  // keeps the calls observable
+  const double ns_compiled = 1e9 * best[0] / static_cast<double>(compiled_calls);
+  const double ns_direct = 1e9 * best[1] / static_cast<double>(direct_calls);
   const double ratio = ns_direct / ns_compiled;
 
   ClaimResult r;

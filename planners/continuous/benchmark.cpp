@@ -10,6 +10,7 @@
 #include <sqlite3.h>
 
 #include "planners/continuous/ompl_problem.hpp"
+#include "support/cpu_time.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::continuous {
@@ -29,8 +30,12 @@ BenchmarkExperiment run_benchmark(const Checkers& c, const PhiConfig& start_conf
     b.addPlanner(p);
   }
   BenchmarkExperiment result;
+  double cpu0 = 0;
+  b.setPreRunEvent([&](const ob::PlannerPtr&) { cpu0 = support::process_cpu_seconds(); });
   b.setPostRunEvent([&](const ob::PlannerPtr& planner, ompl::tools::Benchmark::RunProperties& run) {
     BenchmarkRun r;
+    r.cpu_s = support::process_cpu_seconds() - cpu0;
+    run["time CPU REAL"] = std::to_string(r.cpu_s);
     const ob::ProblemDefinitionPtr& pdef = planner->getProblemDefinition();
     r.solved = pdef->hasExactSolution();
     r.time_s = std::stod(run["time REAL"]);

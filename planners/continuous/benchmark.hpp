@@ -25,6 +25,7 @@ struct BenchmarkRequest {
 struct BenchmarkRun {
   bool solved = false, steps_complete = false;
   double time_s = 0, phase_two_s = 0;
+  double cpu_s = 0;  // phase 1's CPU time (the process's: OMPL solves in a thread of its own)
   std::size_t steps = 0;
 };
 

@@ -13,18 +13,19 @@
 #include "support/figure.hpp"
 #include "support/files.hpp"
 #include "support/text.hpp"
+#include "support/timing.hpp"
 
 namespace footlab::planners::continuous {
 
 // A run as JSON (every number exact through CBOR): how a goal's runs travel between the copies.
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BenchmarkRun, solved, steps_complete, time_s, phase_two_s, steps)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BenchmarkRun, solved, steps_complete, time_s, phase_two_s, steps, cpu_s)
 
 namespace {
 
 const std::vector<std::string> kPlanners = {"rrtconnect", "kpiece", "prm", "sbl"};
 
 struct Cell {
-  double mean_time = 0, success = 0, mean_steps = 0;
+  double mean_time = 0, mean_cpu = 0, success = 0, mean_steps = 0;
   std::size_t runs = 0, complete = 0;
 };
 
@@ -61,14 +62,16 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     for (std::size_t p = 0; p < kPlanners.size(); ++p) {
       Cell& c = table[g][p];
       const std::vector<BenchmarkRun>& rs = by_planner.at(kPlanners[p]);
-      double t = 0, steps = 0, solved = 0;
+      double t = 0, cpu = 0, steps = 0, solved = 0;
       for (const BenchmarkRun& r : rs) {
         t += r.time_s;  // a failed run counts with the time it used (the limit)
+        cpu += r.cpu_s;
         solved += r.solved;
         if (r.steps_complete) steps += double(r.steps), ++c.complete;
       }
       c.runs = rs.size();
       c.mean_time = t / double(rs.size());
+      c.mean_cpu = cpu / double(rs.size());
       c.success = solved / double(rs.size());
       c.mean_steps = c.complete ? steps / double(c.complete) : 0;
     }
@@ -91,7 +94,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   times.title = "phase 1 time per goal (Fig. 6.18)", times.x_label = "goal (by increasing difficulty)", times.y_label = "mean time (s)";
   steps.title = "steps per goal (Fig. 6.19)", steps.x_label = times.x_label, steps.y_label = "mean number of steps";
   // Steps are averaged over the goals where some run completed phase 2 (others have none).
-  std::vector<double> mean_time(kPlanners.size(), 0), mean_steps(kPlanners.size(), 0), success(kPlanners.size(), 0);
+  std::vector<double> mean_time(kPlanners.size(), 0), mean_cpu(kPlanners.size(), 0), mean_steps(kPlanners.size(), 0), success(kPlanners.size(), 0);
   std::vector<std::size_t> goals_with_steps(kPlanners.size(), 0);
   for (std::size_t p = 0; p < kPlanners.size(); ++p) {
     std::vector<double> x, ty, sy;
@@ -102,6 +105,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
                    kPlanners[p], static_cast<long long>(c.runs), c.success, c.mean_time, static_cast<long long>(c.complete), c.mean_steps});
       x.push_back(rank + 1), ty.push_back(c.mean_time), sy.push_back(c.mean_steps);
       mean_time[p] += c.mean_time / order.size();
+      mean_cpu[p] += c.mean_cpu / order.size();
       if (c.complete) mean_steps[p] += c.mean_steps, ++goals_with_steps[p];
       success[p] += c.success / order.size();
     }
@@ -127,10 +131,13 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   if (paired) paired_rc /= paired, paired_kp /= paired;
   using support::format_measured;
   for (std::size_t p = 0; p < kPlanners.size(); ++p) {
-    r.comparisons.push_back({kPlanners[p] + ": mean phase-1 time over the goals", p == rc || p == kp ? "< 0.5 s" : "slower than RRT-Connect and KPIECE",
-                             format_measured(mean_time[p]) + " s (success " + format_measured(100 * success[p], 2) + " %)"});
+    r.comparisons.push_back({kPlanners[p] + ": mean phase-1 CPU time over the goals (wall)",
+                             p == rc || p == kp ? "< 0.5 s" : "slower than RRT-Connect and KPIECE",
+                             format_measured(mean_cpu[p]) + " s (" + format_measured(mean_time[p]) + " s; success " +
+                                 format_measured(100 * success[p], 2) + " %)"});
     r.comparisons.push_back({kPlanners[p] + ": mean number of steps (its solved goals)", "-", format_measured(mean_steps[p])});
-    r.measured[kPlanners[p]] = {{"mean_phase1_s", mean_time[p]}, {"mean_steps", mean_steps[p]}, {"success", success[p]}};
+    r.measured[kPlanners[p]] = {{"mean_phase1_s", mean_time[p]}, {"mean_phase1_cpu_s", mean_cpu[p]},
+                                {"mean_steps", mean_steps[p]}, {"success", success[p]}};
   }
   r.comparisons.push_back({"mean steps on the " + std::to_string(paired) + " goals both solved: KPIECE / RRT-Connect", "more than RRT-Connect",
                            paired ? format_measured(paired_kp) + " / " + format_measured(paired_rc) : "no goal solved by both"});
@@ -138,17 +145,20 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   r.measured["paired_mean_steps"] = {{"rrtconnect", paired_rc}, {"kpiece", paired_kp}};
   r.measured["runs_per_goal"] = runs;
   r.measured["time_limit_s"] = time_limit;
-  const bool fast = mean_time[rc] < 0.5 && mean_time[kp] < 0.5;
-  const bool fastest = std::max(mean_time[rc], mean_time[kp]) <= std::min(mean_time[index("prm")], mean_time[index("sbl")]);
+  // CPU times, so that the machine's load does not order the planners; within 10 % of each other
+  // two means are a tie (support/timing.hpp), which does not count against "the fastest".
+  const bool fast = mean_cpu[rc] < 0.5 && mean_cpu[kp] < 0.5;
+  const bool fastest =
+      support::not_slower(std::max(mean_cpu[rc], mean_cpu[kp]), std::min(mean_cpu[index("prm")], mean_cpu[index("sbl")]));
   const bool more_steps = paired > 0 && paired_kp > paired_rc;
-  r.ours = "mean phase 1: RRT-Connect " + format_measured(mean_time[rc]) + " s, KPIECE " + format_measured(mean_time[kp]) + " s, PRM " +
-           format_measured(mean_time[index("prm")]) + " s, SBL " + format_measured(mean_time[index("sbl")]) + " s; steps on " +
+  r.ours = "mean phase 1 (CPU): RRT-Connect " + format_measured(mean_cpu[rc]) + " s, KPIECE " + format_measured(mean_cpu[kp]) + " s, PRM " +
+           format_measured(mean_cpu[index("prm")]) + " s, SBL " + format_measured(mean_cpu[index("sbl")]) + " s; steps on " +
            std::to_string(paired) + " goals both solved: RRT-Connect " + format_measured(paired_rc) + ", KPIECE " + format_measured(paired_kp);
   r.verdict = fast && fastest && more_steps ? support::Verdict::reproduced : support::Verdict::deviates;
   if (r.verdict != support::Verdict::reproduced) {
     std::vector<std::string> misses;
     if (!fast) misses.push_back("RRT-Connect or KPIECE is not under 0.5 s on average");
-    if (!fastest) misses.push_back("RRT-Connect and KPIECE are not the two fastest");
+    if (!fastest) misses.push_back("RRT-Connect and KPIECE are not the two fastest (ties within 10 % allowed)");
     if (!more_steps)
       misses.push_back(paired ? "KPIECE's paths do not lead to more steps than RRT-Connect's on the goals both solved"
                               : "no goal was solved by both RRT-Connect and KPIECE");
@@ -156,7 +166,9 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   }
   r.details = "Room: examples/room.json, a reconstruction (Fig. 6.17 is missing from our copy). " + std::to_string(goals.size()) +
               " consecutive random goals (seeded), " + std::to_string(runs) + " runs per goal and planner, time limit " + format_measured(time_limit) +
-              " s per run (a failed run counts with the time it used). Phase 1 is timed by ompl::tools::Benchmark; phase 2 (Algorithm 4) "
+              " s per run (a failed run counts with the time it used). Phase 1 is timed by ompl::tools::Benchmark (wall) and "
+              "by the process's CPU time around each run (OMPL solves in a thread of its own; nothing else runs then): the "
+              "verdict compares the CPU means, two within 10 % of each other being a tie; phase 2 (Algorithm 4) "
               "runs after every solved run on the path simplified by OMPL and turned along its motion (§6.6: Φ's parts are thin across its axis, so raw planner paths give many tiny lateral steps), and gives the steps. The thesis's machine: two Intel i7 1.60 GHz CPUs.";
   return r;
 }

@@ -16,6 +16,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   Termination budget;
   budget.max_iterations = ctx.quick() ? 20000 : 200000;
   budget.time_limit_s = 60.0;
+  budget.thread_cpu_clock = true;  // the load and the thread count do not change what a trial can do
   PlannerSettings first_solution;
   first_solution.path_factor = 1e9;
   support::ClaimResult r;

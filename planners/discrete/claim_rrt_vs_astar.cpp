@@ -20,6 +20,9 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   Termination rrt_budget, astar_budget;
   rrt_budget.time_limit_s = ctx.quick() ? 5.0 : 60.0;
   astar_budget.time_limit_s = ctx.quick() ? 10.0 : 60.0;
+  // Budgets and times in the solving thread's CPU time: whether A* finishes Setup 2 within its
+  // budget, and the Setup 1 ratio, do not depend on the machine's load.
+  rrt_budget.thread_cpu_clock = astar_budget.thread_cpu_clock = true;
 
   support::ClaimResult r;
   support::CsvTable table = runs_table();

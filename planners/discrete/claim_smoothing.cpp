@@ -17,6 +17,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const std::size_t plans = ctx.quick() ? 2 : 10;
   Termination budget;
   budget.time_limit_s = ctx.quick() ? 5.0 : 30.0;
+  budget.thread_cpu_clock = true;  // the load and the thread count do not change what a trial can do
   support::ClaimResult r;
   support::CsvTable table({"setup", "seed", "steps", "smoothing_s", "raw_duration_s", "smoothed_duration_s",
                            "overlaps_set", "overlaps"});

@@ -15,6 +15,9 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const std::size_t trials = ctx.quick() ? 100 : 1000;
   Termination budget;
   budget.time_limit_s = ctx.quick() ? 5.0 : 30.0;
+  // Thread CPU time: the trials run side by side on ctx.jobs threads, and neither their number
+  // nor the machine's load changes what a trial can do within its budget.
+  budget.thread_cpu_clock = true;
   const scene::Scene& scene = reconstructed_setup(2);
   const SimpleSetup setup(robot, scene, model_of(*volumes), LowerLegModel::mesh(volumes), kSetupPointSpacing, ctx.jobs);
   const auto runs = run_trials(ctx, setup, "rrt", trials, budget, "setup2 rrt mesh");

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "support/cpu_time.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::discrete {
@@ -25,12 +26,15 @@ void Planner::setup(const ProblemDefinition& problem) {
 }
 
 double Planner::elapsed() const {
+  if (cpu_clock_) return support::thread_cpu_seconds() - start_cpu_;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
 Status Planner::solve(const Termination& termination) {
   ensure(set_up_, "Planner::solve before setup");
   start_ = std::chrono::steady_clock::now();
+  start_cpu_ = support::thread_cpu_seconds();
+  cpu_clock_ = termination.thread_cpu_clock;
   iterations_ = 0;
   const scene::Scene& scene = *problem_.scene;
   const std::uint64_t checks_before = problem_.checker->counts().checks;

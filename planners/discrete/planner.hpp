@@ -31,6 +31,10 @@ struct Termination {
   std::optional<double> time_limit_s;
   std::optional<std::uint64_t> max_iterations;
   const std::atomic<bool>* stop = nullptr;
+  // The clock of time_limit_s and of the plan's time_s: wall-clock time (the default), or the
+  // solving thread's CPU time, which the machine's load and the number of runs side by side do
+  // not change (the claims' budgets).
+  bool thread_cpu_clock = false;
 };
 
 enum class Status { exact_solution, timeout, invalid_start, invalid_goal, infeasible };
@@ -57,7 +61,7 @@ class Planner {
   // The best solution so far (empty: none), as the sequence of transition indices from the start.
   virtual std::optional<std::vector<std::size_t>> solution() const = 0;
   virtual std::uint64_t stored_states() const = 0;
-  // Seconds since solve() started.
+  // Seconds since solve() started, on the termination's clock.
   double elapsed() const;
 
   const ProblemDefinition& problem() const { return problem_; }
@@ -70,6 +74,8 @@ class Planner {
   Status status_ = Status::timeout;
   std::uint64_t iterations_ = 0;
   std::chrono::steady_clock::time_point start_;
+  double start_cpu_ = 0;
+  bool cpu_clock_ = false;
   bool set_up_ = false;
 };
 
