@@ -13,6 +13,7 @@
 #include "planners/wpg/trajectory_io.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
+#include "support/output_paths.hpp"
 
 namespace footlab::experiments {
 
@@ -30,7 +31,7 @@ void add_continuous(CLI::App& plan) {
     double time_limit = 5, resolution = pc::PhaseOneOptions{}.resolution, range = pc::PhaseOneOptions{}.range,
            playback_speed = 100;
     std::uint64_t seed = kDefaultSeed;
-    bool json = false, smooth = false, simplify = false;
+    bool json = false, smooth = false, simplify = false, realtime = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("env", o->env, "ENV.json")->required();
@@ -50,6 +51,9 @@ void add_continuous(CLI::App& plan) {
   cmd->add_option("--traj", o->traj, "TRAJ.csv: the walking motion (raw ∩-shaped steps, or smoothed with --smooth)");
   cmd->add_option("--playback-speed", o->playback_speed, "the executor thread plays the motion this many times faster than real time")
       ->capture_default_str();
+  cmd->add_flag("--realtime", o->realtime,
+                "phases 2-3 as two threads on the wall clock, the executor really playing the motion (default: a simulated "
+                "clock, the builder's CPU time)");
   cmd->add_option("--robot", o->robot, "Robot file (YAML) with its \"continuous\" section")->capture_default_str();
   cmd->callback([o, range] {
     if (!pc::is_planner_name(o->planner)) throw InputError("--planner", "unknown planner '" + o->planner + "'");
@@ -60,6 +64,7 @@ void add_continuous(CLI::App& plan) {
     if (!o->svg.empty() && extension_of(o->svg) != ".svg" && extension_of(o->svg) != ".png")
       throw InputError("--svg", "expected a .svg or .png file");
     if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj (the smoothed motion is written there)");
+    support::ensure_distinct_outputs({{"-o", o->output}, {"--svg", o->svg}, {"--traj", o->traj}});
     const robot::Robot r = robot::load_robot(o->robot);
     const pc::ContinuousModel model = pc::load_continuous_model(o->robot);
     const planners::scene::Scene scene = planners::scene::read_scene(o->env, r);
@@ -75,6 +80,7 @@ void add_continuous(CLI::App& plan) {
     options.online = !o->traj.empty();
     options.online_options.smooth = o->smooth;
     options.online_options.playback_speed = o->playback_speed;
+    options.online_options.realtime = o->realtime;
     const robot::Robot raw = pc::raw_step_robot(r, model);
     const robot::SelfCollision self(raw);
     const planners::scene::RobotBoxCollision boxes(raw, scene);

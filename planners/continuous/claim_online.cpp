@@ -78,7 +78,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
       {"phases 2 + 3 per step / step duration (worst step)", "much less than 1", format_measured(worst_ratio)},
       {"mean builder time per step", "-", steps ? format_measured(sum_build / steps) + " s" : "-"},
       {"mean step duration (smoothed)", "-", steps ? format_measured(sum_duration / steps) + " s" : "-"},
-      {"steps final after the executor needed them", "0", std::to_string(late) + " of " + std::to_string(steps) + " (played " + format_measured(speed) + "x real time)"},
+      {"steps final after the executor needed them", "0", std::to_string(late) + " of " + std::to_string(steps) + " (played " + format_measured(speed) + "x real time, simulated clock)"},
       {"smoothed / raw duration", "up to 3x faster", raw_total > 0 ? format_measured(raw_total / final_total) + "x faster" : "-"}};
   r.measured = {{"goals", goal_count}, {"planned", planned}, {"steps", steps}, {"worst_first_step_s", worst_first},
                 {"worst_build_over_duration", worst_ratio}, {"late_steps", late}, {"incomplete", incomplete},
@@ -91,7 +91,10 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     r.reason = (planned < goal_count ? "phase 1 failed on some goals; " : std::string()) + (incomplete ? "phase 2 stopped on some goals; " : "") +
                (worst_first >= 0.5 ? "the first step took 0.5 s or more; " : "") + (worst_ratio >= 1 ? "a step took longer to build than to play; " : "") +
                (late ? "some steps were late; " : "");
-  r.details = "Builder and executor are two std::threads (planners/continuous/online.cpp). Step k is final when the overlaps up to the "
+  r.details = "Builder and executor (planners/continuous/online.cpp) on a simulated clock, as the replanner's: the builder's "
+              "time is its thread's CPU time and the executor's schedule is computed from it, so that the deadlines are checked "
+              "without playing the walk and the machine's load does not move them (`plan continuous --realtime` runs them as two "
+              "threads on the wall clock). Step k is final when the overlaps up to the "
               "one joining it to step k + 1 are set; the executor plays " + format_measured(speed) + " times faster than real time, so "
               "'ready before needed' is checked with that much less slack than on the robot. Raw steps are ∩-shaped half-steps "
               "(T = " + format_measured(raw.gait.T) + " s); smoothing checks the real bodies against the room's boxes with FCL.";

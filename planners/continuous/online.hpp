@@ -6,6 +6,11 @@
 // later half-steps in time). The executor starts as soon as step 0 is final and then needs step
 // k + 1 when it finishes playing step k; it plays `playback_speed` times faster than real time
 // (a speed above 1 makes "ready before needed" a stricter test).
+// The clock: simulated by default, as the replanner's (planners/replanning): the builder runs
+// alone and its time is its thread's CPU time, and the executor's schedule is computed from the
+// builder's times, so that checking the deadlines costs no waiting and the machine's load does
+// not move them. With `realtime`, builder and executor are two threads on the wall clock, the
+// executor really waiting for each step's end.
 #include <vector>
 
 #include "planners/continuous/motion.hpp"
@@ -16,13 +21,14 @@ struct OnlineOptions {
   bool smooth = true;
   int max_evaluations = 8;      // per overlap (the dichotomy of §4.2.2)
   double playback_speed = 1;
+  bool realtime = false;
 };
 
 struct OnlineStep {
   double build_s = 0;      // builder time spent on this step (Algorithm 4 + smoothing)
   double duration_s = 0;   // the step's duration in the final motion (real time)
-  double ready_at_s = 0;   // wall time since the start when it became final
-  double needed_at_s = 0;  // wall time since the start when the executor wanted it
+  double ready_at_s = 0;   // time since the start (on the clock above) when it became final
+  double needed_at_s = 0;  // time since the start when the executor wanted it
 };
 
 struct OnlineResult {
