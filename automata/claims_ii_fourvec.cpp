@@ -66,7 +66,8 @@ DecisionRow decide_one(std::uint64_t seed) {
     RandomUturnMachine candidate = random_app_c_machine(rng, 4, 1, obstruction);
     UturnPaths paths(candidate.machine, candidate.involution);
     const FourVectorsAttempt attempt = four_vectors_app_c(candidate.machine, paths);
-    ensure(attempt.property.has_value(), "thm-2.3.2: App. C failed on a machine meeting its hypotheses: " + attempt.reason);
+    ensure(attempt.property.has_value(),
+           [&] { return "thm-2.3.2: App. C failed on a machine meeting its hypotheses: " + attempt.reason; });
     if (attempt.property->d_delta <= 24) {
       rm = std::move(candidate);
       fv = attempt;

@@ -336,7 +336,7 @@ class Procedure {
     r_.reachable = w.has_value();
     if (w) {
       const WitnessCheck check = check_guarded_witness(m_, g_, s, t, *w);
-      ensure(check.ok, "reach_fourvec: the witness does not replay against the guards: " + check.failure);
+      ensure(check.ok, [&] { return "reach_fourvec: the witness does not replay against the guards: " + check.failure; });
       r_.witness = std::move(w);
     }
     r_.reason = std::string(r_.reachable ? "reachable" : "unreachable") + " (App. B, case " +

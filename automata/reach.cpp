@@ -32,15 +32,15 @@ ReachResult reach(const ReachQuery& query) {
   ensure(!result.unknown || (!result.reachable && !result.certificate), "reach: an unknown answer with a certificate");
   // Without a limit the engine must decide: callers that set none never see unknown.
   ensure(!result.unknown || query.budget > 0 || query.time_limit > 0,
-         "reach: Z3 answered unknown without a limit (" + result.unknown_reason + ")");
+         [&] { return "reach: Z3 answered unknown without a limit (" + result.unknown_reason + ")"; });
   if (result.certificate) {
     ensure(!result.reachable, "reach: a certificate of unreachability on a reachable answer");
     const CertificateCheck check = check_unreachability(m, query.source, query.target, *result.certificate);
-    ensure(check.ok, "reach: unreachability certificate failed its check: " + check.failure);
+    ensure(check.ok, [&] { return "reach: unreachability certificate failed its check: " + check.failure; });
   }
   if (result.witness) {
     const WitnessCheck check = check_witness(m, query.source, query.target, *result.witness);
-    ensure(check.ok, "reach (" + to_string(query.engine) + "): witness failed its replay: " + check.failure);
+    ensure(check.ok, [&] { return "reach (" + to_string(query.engine) + "): witness failed its replay: " + check.failure; });
   }
   result.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -443,7 +443,7 @@ Witness universal_witness(const Machine& m, const UniversalResult& r, UturnPaths
   for (const auto& [t, count] : doubled) add(gen.doubled(t), count);
   append(w, witness_of_walk(std::move(to_target)));
   const WitnessCheck check = check_witness(m, Configuration{r.source, 0, 0}, target, w);
-  ensure(check.ok, "universal_witness: the witness does not replay: " + check.failure);
+  ensure(check.ok, [&] { return "universal_witness: the witness does not replay: " + check.failure; });
   return w;
 }
 

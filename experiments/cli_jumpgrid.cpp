@@ -70,8 +70,8 @@ void run_solve(const SolveOptions& o) {
   const JumpSolution s = solve_instance(instance, parse_solver(o.solver), o.instance, o.max_cells);
   if (s.jumps) {
     const auto error = path_error(instance, s.path);
-    ensure(!error && std::int64_t(s.path.size()) - 1 == *s.jumps, "jumpgrid solve: path failed its check: " +
-                                                                       error.value_or("wrong length"));
+    ensure(!error && std::int64_t(s.path.size()) - 1 == *s.jumps,
+           [&] { return "jumpgrid solve: path failed its check: " + error.value_or("wrong length"); });
   }
   const double seconds = s.stats.raster_seconds + s.stats.search_seconds;
   support::Json doc = {{"instance", o.instance},

@@ -86,7 +86,9 @@ std::vector<CoverPiece> build_cover(const Environment& env, const std::vector<Ve
       double disc = B * B - A * C;
       double t1 = disc >= 0 && A > 0 ? (-B + std::sqrt(disc)) / A : t;
       t1 = std::min(1.0, t1);
-      ensure(t1 > t, "flea: cannot certify the disk path near (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")");
+      ensure(t1 > t, [&] {
+        return "flea: cannot certify the disk path near (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+      });
       cover.push_back({k, t, t1, w});
       if (t1 >= 1.0) break;
       t = t1;
@@ -125,7 +127,7 @@ std::vector<Vec2> greedy_jumps(const Environment& env, const ArcLengthPath& path
       while (s + radius / 64 <= path.length() && reachable(s + radius / 64)) s += radius / 64;
       lo = s;
     }
-    ensure(lo > s_cur, "flea: the greedy conversion is stuck at arc length " + std::to_string(s_cur));
+    ensure(lo > s_cur, [&] { return "flea: the greedy conversion is stuck at arc length " + std::to_string(s_cur); });
     jumps.push_back(witness_point(env, path.at(lo), push));
     f = exact(jumps.back());
     s_cur = lo;

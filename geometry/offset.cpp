@@ -69,8 +69,10 @@ std::vector<InsetComponent> cgal_inset(const std::vector<RationalPoint>& polygon
       for (Vec2 p : {c.source, c.target}) {
         double d = boundary_distance(p, poly_d);
         ensure(std::abs(d - r) <= 100 * eps + 1e-9 * (1 + r),
-               "cgal_inset: CGAL returned a curve endpoint at distance " + std::to_string(d) +
-                   " from the boundary, expected " + std::to_string(r));
+               [&] {
+                 return "cgal_inset: CGAL returned a curve endpoint at distance " + std::to_string(d) +
+                        " from the boundary, expected " + std::to_string(r);
+               });
       }
       component.push_back(c);
     }

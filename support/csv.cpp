@@ -37,8 +37,9 @@ std::string cell_text(const CsvTable::Cell& cell) {
 CsvTable::CsvTable(std::vector<std::string> header) : header_(std::move(header)) {}
 
 void CsvTable::add_row(std::vector<Cell> cells) {
-  ensure(cells.size() == header_.size(), "CsvTable: row of " + std::to_string(cells.size()) +
-                                             " cells for a header of " + std::to_string(header_.size()));
+  ensure(cells.size() == header_.size(), [&] {
+    return "CsvTable: row of " + std::to_string(cells.size()) + " cells for a header of " + std::to_string(header_.size());
+  });
   rows_.push_back(std::move(cells));
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 // Errors of footlab. Bad input names its file or flag (CLI exit code 2); a broken internal
 // invariant is an InternalError (exit code 3).
+#include <concepts>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace footlab {
 
@@ -24,9 +26,21 @@ class InternalError : public std::runtime_error {
   explicit InternalError(const std::string& what) : std::runtime_error(what) {}
 };
 
-// Throws InternalError with `what` unless `condition` holds.
+// Throws InternalError with `what` unless `condition` holds. The message is made only when it
+// is thrown: a literal stays a pointer until then, and a message put together from values is
+// given as a function that returns it, `ensure(ok, [&] { return "row of " + std::to_string(n); })`.
+inline void ensure(bool condition, const char* what) {
+  if (!condition) [[unlikely]]
+    throw InternalError(what);
+}
 inline void ensure(bool condition, const std::string& what) {
-  if (!condition) throw InternalError(what);
+  if (!condition) [[unlikely]]
+    throw InternalError(what);
+}
+template <std::invocable MakeMessage>
+inline void ensure(bool condition, MakeMessage&& what) {
+  if (!condition) [[unlikely]]
+    throw InternalError(std::string(std::forward<MakeMessage>(what)()));
 }
 
 }  // namespace footlab

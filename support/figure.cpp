@@ -338,7 +338,7 @@ void BarChart::save(const std::filesystem::path& path) const {
   Frame f;
   f.bottom = 80;
   for (const auto& g : groups)
-    ensure(g.values.size() == categories.size(), "BarChart: group '" + g.name + "' has a wrong number of values");
+    ensure(g.values.size() == categories.size(), [&] { return "BarChart: group '" + g.name + "' has a wrong number of values"; });
   double lo = y_log ? INFINITY : 0, hi = -INFINITY;
   for (const auto& g : groups)
     for (double v : g.values) {
