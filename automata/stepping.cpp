@@ -3,6 +3,7 @@
 #include <cmath>
 #include <deque>
 #include <map>
+#include <tuple>
 
 #include "support/error.hpp"
 
@@ -21,8 +22,15 @@ Rational reduce_angle(Rational a) {
   return r;
 }
 
-// cos and sin of pi * a, exact at multiples of 1/2.
+// cos and sin of pi * a (a in [0, 2)), exact at multiples of 1/2, and exactly opposite at a and
+// a + 1: the half turn of Def. 2.2.4 negates every snapped displacement, bit for bit.
 void cos_sin_pi(const Rational& a, long double& c, long double& s) {
+  if (a >= 1) {
+    cos_sin_pi(Rational(a - 1), c, s);
+    c = -c;
+    s = -s;
+    return;
+  }
   const Rational twice = a * 2;
   if (twice.get_den() == 1) {
     const long k = static_cast<long>(mpz_class(twice.get_num() % 4).get_si());
@@ -85,7 +93,8 @@ SteppingCapabilities stepping_from_json(const support::JsonField& root) {
     const support::JsonField s = sequences[i];
     s.expect_keys({"from", "to", "x", "y", "theta"});
     caps.sequences.push_back(TwoStepSequence{posture_of(s["from"]), posture_of(s["to"]), s["x"].as_double(),
-                                             s["y"].as_double(), parse_angle(s["theta"])});
+                                             s["y"].as_double(), parse_angle(s["theta"]),
+                                             "sequences[" + std::to_string(i) + "]", 0});
   }
   if (auto init = root.find("initial")) {
     init->expect_keys({"posture", "theta"});
@@ -100,7 +109,8 @@ SteppingCapabilities read_stepping(const std::filesystem::path& path) {
   return stepping_from_json(support::JsonField(doc, support::json_root_name(path)));
 }
 
-SteppingMachine stepping_to_machine(const SteppingCapabilities& caps, double resolution) {
+SteppingMachine stepping_to_machine(const SteppingCapabilities& caps, double resolution, std::size_t max_states,
+                                    const std::string& angles_where) {
   if (!(resolution > 0) || !std::isfinite(resolution)) throw InputError("--resolution", "expected a number > 0");
   SteppingMachine out;
   out.resolution = resolution;
@@ -111,31 +121,51 @@ SteppingMachine stepping_to_machine(const SteppingCapabilities& caps, double res
     auto key = std::make_pair(posture, theta);
     auto it = state_of.find(key);
     if (it != state_of.end()) return it->second;
+    if (state_of.size() == max_states)
+      throw InputError(angles_where, "the orientations generate more than " + std::to_string(max_states) +
+                                         " states (angles with large denominators)");
     const StateId q = out.machine.add_state(caps.postures[posture].name + "@" + format_angle(theta));
     state_of.emplace(key, q);
+    out.posture.push_back(posture);
+    out.theta.push_back(theta);
     queue.push_back(key);
     return q;
   };
   visit(caps.initial_posture, reduce_angle(caps.initial_theta));
+  std::map<std::tuple<StateId, long long, long long, StateId>, TransitionId> seen;
   while (!queue.empty()) {
     const auto [posture, theta] = queue.front();
     queue.pop_front();
     const StateId from = state_of.at({posture, theta});
     long double c = 0, s = 0;
     cos_sin_pi(theta, c, s);
-    for (const TwoStepSequence& seq : caps.sequences) {
+    for (std::size_t i = 0; i < caps.sequences.size(); ++i) {
+      const TwoStepSequence& seq = caps.sequences[i];
       if (seq.from != posture) continue;
       const StateId to = visit(seq.to, reduce_angle(theta + seq.theta));
       // Displacement rotated into the absolute frame (the left foot's orientation theta).
       const long double X = c * seq.x - s * seq.y, Y = s * seq.x + c * seq.y;
       const long long nx = snap(X / resolution), ny = snap(Y / resolution);
+      if (!seen.emplace(std::make_tuple(from, nx, ny, to), out.machine.transition_count()).second) {
+        ++out.merged;
+        continue;
+      }
       const double error = static_cast<double>(std::hypot(X - nx * static_cast<long double>(resolution),
                                                           Y - ny * static_cast<long double>(resolution)));
       out.machine.add_transition(from, BigInt(std::to_string(nx)), BigInt(std::to_string(ny)), to);
       out.snapping_error.push_back(error);
+      out.sequence.push_back(i);
       out.max_snapping_error = std::max(out.max_snapping_error, error);
     }
   }
+  // The half turn about the reference foot, when it maps states to states (Def. 2.2.4).
+  std::vector<StateId> half_turn(out.machine.state_count());
+  for (const auto& [key, q] : state_of) {
+    auto it = state_of.find({key.first, reduce_angle(key.second + 1)});
+    if (it == state_of.end()) return out;
+    half_turn[q] = it->second;
+  }
+  out.machine.uturn = std::move(half_turn);
   return out;
 }
 

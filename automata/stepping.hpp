@@ -37,6 +37,8 @@ struct TwoStepSequence {
   std::size_t from = 0, to = 0;  // posture indices
   double x = 0, y = 0;           // left foot displacement in its initial frame
   Rational theta;                // left foot rotation, in units of pi
+  std::string label;             // where it comes from in the input ("sequences[3]", "left[12]")
+  double theta_rounding_deg = 0; // |theta - the input's angle| when angles were rounded (degrees)
 };
 
 struct SteppingCapabilities {
@@ -44,20 +46,32 @@ struct SteppingCapabilities {
   std::vector<TwoStepSequence> sequences;
   std::size_t initial_posture = 0;
   Rational initial_theta = 0;  // absolute orientation of the left foot at the start, units of pi
+  std::string source = "stepping";  // "stepping" (this file format) or "wpg-model" (stepping_model.hpp)
 };
 
 SteppingCapabilities stepping_from_json(const support::JsonField& root);
 SteppingCapabilities read_stepping(const std::filesystem::path& path);
 
 struct SteppingMachine {
-  Machine machine;                     // states named "<posture>@<theta>" (theta in units of pi)
+  // States named "<posture>@<theta>" (theta in units of pi). T is a set: sequences that snap to
+  // the same (q, x, y, q') give one transition. `machine.uturn` is the half turn
+  // (posture, theta) -> (posture, theta + 1) of Def. 2.2.4 (the rotation by 180 degrees about the
+  // reference foot) when every state's image is a state; conditions 1-3 are not checked here.
+  Machine machine;
+  std::vector<std::size_t> posture;    // per state
+  std::vector<Rational> theta;         // per state: the reference foot's absolute orientation (units of pi)
   std::vector<double> snapping_error;  // per transition, in the input's length unit
+  std::vector<std::size_t> sequence;   // per transition: the first sequence that gave it
+  std::size_t merged = 0;              // sequence applications that repeated a transition
   double max_snapping_error = 0;
   double resolution = 0;
 };
 
-// InputError naming "--resolution" unless rho > 0.
-SteppingMachine stepping_to_machine(const SteppingCapabilities& capabilities, double resolution);
+// InputError naming "--resolution" unless rho > 0; InputError naming `angles_where` when the
+// orientations generate more than `max_states` states (angles with large denominators).
+SteppingMachine stepping_to_machine(const SteppingCapabilities& capabilities, double resolution,
+                                    std::size_t max_states = 100'000,
+                                    const std::string& angles_where = "theta");
 
 // Angle in units of pi: "p/q", "p" or a JSON integer; reduced to [0, 2).
 Rational parse_angle(const support::JsonField& field);

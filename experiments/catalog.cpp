@@ -2,6 +2,7 @@
 
 #include "automata/claims.hpp"
 #include "automata/claims_ii.hpp"
+#include "experiments/hrp2_sources.hpp"
 #include "reductions/subset_sum_claims.hpp"
 #include "bounds/claims.hpp"
 #include "geometry/claims.hpp"
@@ -29,6 +30,7 @@ std::vector<support::Claim> all_claims() {
   append(claims, geometry::claims());
   append(claims, automata::claims());
   append(claims, automata::claims_ii());
+  claims.push_back(automata::hrp2_as_2cm_claim(hrp2_sources()));
   append(claims, reductions::subset_sum_claims());
   append(claims, planners::wpg::claims());
   append(claims, reductions::jumpgrid_claims());

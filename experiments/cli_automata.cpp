@@ -1,8 +1,12 @@
 // footlab 2cm reach|check|from-steps and footlab reduce subset-sum (Chapter 2).
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <optional>
 
 #include "automata/reach.hpp"
 #include "automata/stepping.hpp"
+#include "automata/stepping_model.hpp"
 #include "automata/witness_check.hpp"
 #include "experiments/cli_automata_ii.hpp"
 #include "experiments/cli_common.hpp"
@@ -88,22 +92,41 @@ void run_check(const CheckOptions& o) {
 struct FromStepsOptions {
   std::string steps, output;
   double resolution = 0;
+  std::optional<double> angle_resolution;  // absent: exact angles
   bool json = false;
 };
 
 void run_from_steps(const FromStepsOptions& o) {
-  const automata::SteppingCapabilities caps = automata::read_stepping(o.steps);
-  const automata::SteppingMachine sm = automata::stepping_to_machine(caps, o.resolution);
+  const std::optional<double> angle_step = o.angle_resolution;
+  const automata::SteppingCapabilities caps = automata::read_capabilities(o.steps, angle_step);
+  const automata::SteppingMachine sm =
+      automata::stepping_to_machine(caps, o.resolution, 100'000, caps.source == "wpg-model" ? "--angle-resolution" : "theta");
   if (!o.output.empty()) automata::write_machine(o.output, sm.machine);
-  support::Json report = {{"states", sm.machine.state_count()},
+  double max_angle_rounding = 0;
+  for (const automata::TwoStepSequence& s : caps.sequences) max_angle_rounding = std::max(max_angle_rounding, s.theta_rounding_deg);
+  // §2.1's rounding: each transition's displacement, rotated into the absolute frame, snapped
+  // to the grid: a converted step is within rho / sqrt 2 of the input's (and, the rotation being
+  // an isometry, so is its displacement in the support foot's frame).
+  support::Json report = {{"source", caps.source},
+                          {"sequences", caps.sequences.size()},
+                          {"states", sm.machine.state_count()},
                           {"transitions", sm.machine.transition_count()},
+                          {"merged", sm.merged},
                           {"resolution", sm.resolution},
                           {"max_snapping_error", sm.max_snapping_error},
+                          {"snapping_error_bound", sm.resolution * std::sqrt(0.5)},
+                          {"angle_resolution_deg", angle_step.value_or(1e-9)},
+                          {"max_angle_rounding_deg", max_angle_rounding},
+                          {"half_turn", sm.machine.uturn.has_value()},
                           {"output", o.output.empty() ? support::Json(nullptr) : support::Json(o.output)}};
   if (o.output.empty()) report["machine"] = automata::machine_to_json(sm.machine);
   if (o.json || o.output.empty()) return print_json(report);
-  std::cout << sm.machine.state_count() << " states, " << sm.machine.transition_count()
-            << " transitions, largest snapping error " << sm.max_snapping_error << " -> " << o.output << "\n";
+  std::cout << sm.machine.state_count() << " states, " << sm.machine.transition_count() << " transitions ("
+            << caps.sequences.size() << " " << (caps.source == "wpg-model" ? "model rows" : "sequences") << ", "
+            << sm.merged << " merged), largest snapping error " << sm.max_snapping_error << " (bound rho/sqrt 2 = "
+            << sm.resolution * std::sqrt(0.5) << ")";
+  if (caps.source == "wpg-model") std::cout << ", largest angle rounding " << max_angle_rounding << " deg";
+  std::cout << " -> " << o.output << "\n";
 }
 
 struct SubsetSumOptions {
@@ -197,9 +220,11 @@ void add_automata_commands(CLI::App& root) {
   check->callback([check_opts] { run_check(*check_opts); });
 
   auto steps_opts = std::make_shared<FromStepsOptions>();
-  CLI::App* steps = cm->add_subcommand("from-steps", "Stepping capabilities -> 2-counter machine (§2.1)");
-  steps->add_option("steps", steps_opts->steps, "Stepping capabilities JSON")->required();
+  CLI::App* steps = cm->add_subcommand("from-steps", "Stepping capabilities or MODEL.json -> 2-counter machine (§2.1)");
+  steps->add_option("steps", steps_opts->steps, "Stepping capabilities JSON, or MODEL.json of wpg transitions")->required();
   steps->add_option("--resolution", steps_opts->resolution, "Grid resolution rho (length unit of the input)")->required();
+  steps->add_option("--angle-resolution", steps_opts->angle_resolution,
+                    "MODEL.json: round the angles to multiples of this many degrees (360 / n); default 1e-9");
   steps->add_option("-o,--output", steps_opts->output, "Machine JSON to write");
   steps->add_flag("--json", steps_opts->json, "Print the report as JSON");
   steps->callback([steps_opts] { run_from_steps(*steps_opts); });
