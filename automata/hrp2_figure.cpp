@@ -54,12 +54,17 @@ ReachableFigure draw_reachable_set(const SteppingCapabilities& caps, const Stepp
   }
   scene.point({0, 0}, support::Style{support::Color{0, 0, 0, 1}, support::Color{1, 1, 1, 1}, 1.5, 5, false});
   static const char* names[] = {"blue", "red", "green", "orange", "purple", "brown", "pink", "grey"};
-  std::string title = "Support-foot positions reached from L@0 (rho = " + support::format_measured(rho) +
-                      "), least steps:";
-  for (int k = 0; k <= steps; ++k) title += std::string(k ? ", " : " ") + names[k % 8] + " " + std::to_string(k);
-  title += "; dots: the robot's real steps after 1 and 2 steps";
+  std::string title = "From L@0, rho = " + support::format_measured(100 * rho) + " cm: least steps";
+  for (int k = 1; k <= steps; ++k) title += std::string(k > 1 ? ", " : " ") + names[k % 8] + " " + std::to_string(k);
+  title += "; dots: real steps (1, 2)";
+  // A 1 m scale bar below the figure's lowest cell.
+  double ymin = 0, xmin = 0;
+  for (const auto& [cell, k] : cell_steps) ymin = std::min(ymin, cell.second * rho), xmin = std::min(xmin, cell.first * rho);
+  const support::Style bar{support::Color{0, 0, 0, 1}, std::nullopt, 2, 0, false};
+  scene.polyline({{xmin, ymin - 0.1}, {xmin + 1, ymin - 0.1}}, bar);
+  scene.label({xmin + 0.45, ymin - 0.16}, "1 m", bar, 13);
   scene.set_title(title);
-  scene.save(path, 900);
+  scene.save(path, 1000);
   return out;
 }
 

@@ -53,7 +53,7 @@ struct KeyHash {
 // The least k >= 0 with k^2 * longest_sq >= d2 (exact).
 std::int64_t steps_lower_bound(__int128 d2, std::int64_t longest_sq) {
   if (d2 == 0) return 0;
-  if (longest_sq == 0) return std::numeric_limits<std::int32_t>::max();
+  if (longest_sq == 0) return std::numeric_limits<std::int32_t>::max();  // kFar
   std::int64_t k = static_cast<std::int64_t>(std::sqrt(static_cast<long double>(d2) / longest_sq));
   while (k > 0 && static_cast<__int128>(k - 1) * (k - 1) * longest_sq >= d2) --k;
   while (static_cast<__int128>(k) * k * longest_sq < d2) ++k;
@@ -65,6 +65,31 @@ std::int64_t small(const BigInt& v, const char* what) {
   return v.get_si();
 }
 
+constexpr std::int64_t kFar = std::numeric_limits<std::int32_t>::max();
+
+// The lengths of the shortest walks of each parity from every state to `target` in the graph of
+// states: walks[2 q + p] (kFar if none). Every walk of the machine from (q, ...) to the target
+// state is at least as long as the one of its parity: with the distance bound above, an
+// admissible and consistent heuristic (the alternation of supports and the turns the target's
+// orientation needs count as well as the distance).
+std::vector<std::int64_t> walks_to(const Machine& m, StateId target) {
+  std::vector<std::vector<StateId>> into(m.state_count());
+  for (const Transition& t : m.transitions()) into[t.to].push_back(t.from);
+  std::vector<std::int64_t> d(2 * m.state_count(), kFar);
+  std::vector<std::size_t> queue{2 * target};
+  d[2 * target] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const std::size_t v = queue[head];
+    for (StateId from : into[v / 2]) {
+      const std::size_t u = 2 * from + (1 - v % 2);
+      if (d[u] != kFar) continue;
+      d[u] = d[v] + 1;
+      queue.push_back(u);
+    }
+  }
+  return d;
+}
+
 }  // namespace
 
 LatticeAstarResult lattice_astar(const Machine& m, const Configuration& source, const Configuration& target,
@@ -72,9 +97,19 @@ LatticeAstarResult lattice_astar(const Machine& m, const Configuration& source, 
   std::int64_t longest_sq = 0;
   const auto adjacency = small_adjacency(m, longest_sq);
   const std::int64_t tx = small(target.x, "target"), ty = small(target.y, "target");
-  auto h = [&](std::int64_t x, std::int64_t y) {
+  const auto walks = walks_to(m, target.state);
+  auto h = [&](StateId q, std::int64_t x, std::int64_t y) {
     const __int128 dx = tx - x, dy = ty - y;
-    return steps_lower_bound(dx * dx + dy * dy, longest_sq);
+    const std::int64_t a = steps_lower_bound(dx * dx + dy * dy, longest_sq);
+    std::int64_t best = kFar;
+    for (int parity = 0; parity < 2; ++parity) {
+      const std::int64_t b = walks[2 * q + parity];
+      if (b == kFar) continue;
+      std::int64_t v = std::max(a, b);
+      if ((v - parity) % 2 != 0) ++v;
+      best = std::min(best, v);
+    }
+    return best;
   };
   struct Node {
     std::int64_t g;
@@ -92,7 +127,7 @@ LatticeAstarResult lattice_astar(const Machine& m, const Configuration& source, 
   std::uint64_t order = 0;
   const Key start{source.state, small(source.x, "source"), small(source.y, "source")};
   nodes.emplace(start, Node{0, kNone, start});
-  open.emplace(h(start.x, start.y), 0, order++, start);
+  open.emplace(h(start.q, start.x, start.y), 0, order++, start);
   const Key goal{target.state, tx, ty};
   LatticeAstarResult r;
   while (!open.empty()) {
@@ -119,7 +154,16 @@ LatticeAstarResult lattice_astar(const Machine& m, const Configuration& source, 
         if (it->second.g <= g) continue;
         it->second = Node{g, s.id, key};
       }
-      open.emplace(g + h(next.x, next.y), -g, order++, next);
+      // A target generated at the popped configuration's f is optimal: no walk is shorter than f.
+      if (next == goal && g <= f) {
+        r.found = true;
+        for (Key k = next; nodes.at(k).parent != kNone; k = nodes.at(k).from) r.walk.push_back(nodes.at(k).parent);
+        std::reverse(r.walk.begin(), r.walk.end());
+        r.stored = nodes.size();
+        return r;
+      }
+      const std::int64_t hn = h(next.q, next.x, next.y);
+      if (hn < kFar) open.emplace(g + hn, -g, order++, next);
     }
   }
   r.stored = nodes.size();

@@ -1,10 +1,14 @@
 #pragma once
 // A* on the lattice of configurations (q, x, y) of a 2-counter machine, the planners' way of
-// answering a reachability query on the free floor: cost 1 per transition, the heuristic
-// h(p) = the least k with k^2 L^2 >= |target - p|^2, L the longest displacement of a transition
-// (exact integers: admissible and consistent, so the first target popped is a shortest walk).
-// The lattice is infinite: a query that would never end (an unreachable target) stops after
-// `max_expansions` configurations, without an answer. Weights must fit in 32 bits.
+// answering a reachability query on the free floor: cost 1 per transition, and the heuristic
+// h = the least k >= the distance bound (k^2 L^2 >= |target - p|^2, L the longest displacement
+// of a transition, exact integers) and >= the shortest walk of the graph of states from q to
+// the target's state, with that walk's parity (alternating supports need an even or odd number
+// of steps). Admissible and consistent: the first target popped (or generated at the popped
+// f) ends a shortest walk. The lattice is infinite: a query that would never end (a target
+// unreachable for a reason the heuristic does not see) stops after `max_expansions`
+// configurations, without an answer; a target whose state no walk of the graph reaches is
+// answered "not found" at once. Weights must fit in 31 bits, coordinates in 40.
 // The result's walk is replayed by check_witness (automata/witness_check.hpp) by the caller.
 #include <cstdint>
 #include <vector>
