@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 
+#include "automata/hrp2_figure.hpp"
 #include "automata/reach.hpp"
 #include "automata/stepping.hpp"
 #include "automata/stepping_model.hpp"
@@ -129,6 +130,29 @@ void run_from_steps(const FromStepsOptions& o) {
   std::cout << " -> " << o.output << "\n";
 }
 
+struct ReachableOptions {
+  FromStepsOptions convert;
+  int steps = 3;
+};
+
+// The reachable set from the initial configuration within --steps transitions, drawn.
+void run_reachable(const ReachableOptions& o) {
+  if (o.steps < 1 || o.steps > 6) throw InputError("--steps", "expected 1 to 6");
+  if (o.convert.output.empty()) throw InputError("--output", "expected a .png or .svg file");
+  const automata::SteppingCapabilities caps = automata::read_capabilities(o.convert.steps, o.convert.angle_resolution);
+  const automata::SteppingMachine sm = automata::stepping_to_machine(
+      caps, o.convert.resolution, 100'000, caps.source == "wpg-model" ? "--angle-resolution" : "theta");
+  const automata::ReachableFigure fig = automata::draw_reachable_set(caps, sm, o.steps, o.convert.output);
+  support::Json counts = support::Json::array();
+  for (std::size_t k = 0; k < fig.cells.size(); ++k)
+    counts.push_back({{"steps", k}, {"configurations", fig.configurations[k]}, {"cells", fig.cells[k]}});
+  if (o.convert.json) return print_json({{"first_reached", counts}, {"output", o.convert.output}});
+  for (std::size_t k = 0; k < fig.cells.size(); ++k)
+    std::cout << k << " steps: " << fig.configurations[k] << " configurations, " << fig.cells[k]
+              << " grid points first reached\n";
+  std::cout << "-> " << o.convert.output << "\n";
+}
+
 struct SubsetSumOptions {
   std::string items, target, output;
   bool json = false, solve = false;
@@ -228,6 +252,16 @@ void add_automata_commands(CLI::App& root) {
   steps->add_option("-o,--output", steps_opts->output, "Machine JSON to write");
   steps->add_flag("--json", steps_opts->json, "Print the report as JSON");
   steps->callback([steps_opts] { run_from_steps(*steps_opts); });
+
+  auto reachable_opts = std::make_shared<ReachableOptions>();
+  CLI::App* reachable = cm->add_subcommand("reachable", "Draw the reachable set of converted stepping capabilities within a few steps (§2.1)");
+  reachable->add_option("steps", reachable_opts->convert.steps, "Stepping capabilities JSON, or MODEL.json of wpg transitions")->required();
+  reachable->add_option("--resolution", reachable_opts->convert.resolution, "Grid resolution rho")->required();
+  reachable->add_option("--angle-resolution", reachable_opts->convert.angle_resolution, "MODEL.json: as for from-steps");
+  reachable->add_option("--steps", reachable_opts->steps, "Number of steps (1 to 6)")->capture_default_str();
+  reachable->add_option("-o,--output", reachable_opts->convert.output, "Figure to write (.png or .svg)")->required();
+  reachable->add_flag("--json", reachable_opts->convert.json, "Print the counts as JSON");
+  reachable->callback([reachable_opts] { run_reachable(*reachable_opts); });
 
   auto ss_opts = std::make_shared<SubsetSumOptions>();
   CLI::App* ss = reduce_command(root).add_subcommand("subset-sum", "SUBSET-SUM -> 2-counter machine (Fig. 2.5, Thm 2.2.1)");

@@ -172,6 +172,16 @@ TEST(SteppingModel, CliConvertsAModelAndRejectsAFlagItCannotUse) {
   const auto u = testing::run_cli("2cm universal " + out + " --from L@0 --json");
   ASSERT_EQ(u.exit_code, 0) << u.err;
   EXPECT_TRUE(support::Json::parse(u.out).contains("universal"));
+  const std::string fig = (dir / "footlab-automata-reachable.png").string();
+  std::filesystem::remove(fig);
+  const auto f = testing::run_cli("2cm reachable " + path + " --resolution 0.05 --steps 2 -o " + fig + " --json");
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  const support::Json counts = support::Json::parse(f.out)["first_reached"];
+  ASSERT_EQ(counts.size(), 3u);
+  EXPECT_EQ(counts[0]["configurations"], 1);
+  EXPECT_EQ(counts[1]["configurations"], 5);  // the five left rows, five distinct states and points
+  EXPECT_TRUE(std::filesystem::exists(fig));
+  EXPECT_TRUE(testing::is_one_line_input_error(testing::run_cli("2cm reachable " + path + " --resolution 0.05 --steps 9 -o " + fig)));
   const std::string steps = (dir / "footlab-automata-steps-angle.json").string();
   std::ofstream(steps) << R"({"postures": {"P": {"u": 0, "v": 0, "psi": 0}}, "sequences": []})";
   EXPECT_TRUE(testing::is_one_line_input_error(testing::run_cli("2cm from-steps " + steps + " --resolution 0.1 --angle-resolution 5")));
