@@ -7,6 +7,7 @@
 #include "automata/reach.hpp"
 #include "support/csv.hpp"
 #include "support/figure.hpp"
+#include "support/median.hpp"
 #include "support/parallel.hpp"
 #include "support/progress.hpp"
 #include "support/text.hpp"
@@ -15,11 +16,7 @@ namespace footlab::automata {
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
+using support::median;
 
 struct ScalingRow {
   std::size_t states = 0;

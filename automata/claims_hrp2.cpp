@@ -18,6 +18,7 @@
 #include "support/csv.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
+#include "support/median.hpp"
 #include "support/rng.hpp"
 #include "support/text.hpp"
 
@@ -180,12 +181,7 @@ Goal compare_goal(const SteppingCapabilities& caps, const SteppingMachine& sm, c
   return g;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
+using support::median;
 
 std::string cm(double metres) { return support::format_measured(100 * metres) + " cm"; }
 

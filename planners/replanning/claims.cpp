@@ -16,8 +16,9 @@
 #include "planners/replanning/random_scenarios.hpp"
 #include "planners/replanning/run_files.hpp"
 #include "support/csv.hpp"
-#include "support/files.hpp"
 #include "support/figure.hpp"
+#include "support/files.hpp"
+#include "support/median.hpp"
 #include "support/rng.hpp"
 #include "support/text.hpp"
 
@@ -25,12 +26,7 @@ namespace footlab::planners::replanning {
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
-}
+using support::median;
 
 std::string percent(double fraction) { return support::format_measured(100 * fraction) + " %"; }
 
