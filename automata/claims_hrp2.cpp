@@ -82,8 +82,7 @@ std::vector<Configuration> random_goals(const Machine& m, double rho, std::size_
   return out;
 }
 
-Resolution decide_resolution(const SteppingCapabilities& caps, const SteppingMachine& sm, double convert_s,
-                             std::uint64_t seed) {
+Resolution decide_resolution(const SteppingMachine& sm, double convert_s, std::uint64_t seed) {
   const Machine& m = sm.machine;
   Resolution r;
   r.rho = sm.resolution;
@@ -92,7 +91,6 @@ Resolution decide_resolution(const SteppingCapabilities& caps, const SteppingMac
   r.merged = sm.merged;
   r.max_snapping_error = sm.max_snapping_error;
   r.convert_s = convert_s;
-  (void)caps;
   // Def. 2.2.4 with the half turn about the support foot (stepping.hpp): conditions 1-2 exactly,
   // condition 3 by the engine, each U-turn path replayed again here.
   auto t0 = std::chrono::steady_clock::now();
@@ -215,7 +213,7 @@ support::ClaimResult run(const Hrp2Sources& sources, const support::ClaimContext
     const SteppingMachine sm = stepping_to_machine(caps, rho);
     const double convert_s = seconds_since(t0);
     rounding_ok = rounding_ok && sm.max_snapping_error <= rho * std::sqrt(0.5) + 1e-12;
-    Resolution r = decide_resolution(caps, sm, convert_s, support::derive_seed(ctx.seed, 1000 + ri));
+    Resolution r = decide_resolution(sm, convert_s, support::derive_seed(ctx.seed, 1000 + ri));
     // The free floor: the exact engine against A* on the same lattice, one goal per item.
     const std::vector<Configuration> targets =
         random_goals(sm.machine, rho, goals_per_resolution, support::derive_seed(ctx.seed, 2000 + ri));
@@ -376,8 +374,9 @@ support::ClaimResult run(const Hrp2Sources& sources, const support::ClaimContext
       " random configurations per resolution (a state, a grid point within 1.5 m) are asked to the exact engine "
       "(witness replayed by the checker and again as footsteps: each step within rho/sqrt 2 of the robot's, turning by "
       "its angle) and to A* on the same lattice (cost 1 per step, exact admissible heuristic, at most 3*10^6 "
-      "expansions); the planners' A* (planners/discrete, real transitions, empty floor) is asked for a disk of radius "
-      "rho/sqrt 2 about the same point, whatever the foot and orientation. Drift: where the robot's own steps of the "
+      "expansions); the planners' A* (planners/discrete, real transitions, empty floor, at most 10^4 (quick) or "
+      "2*10^4 (full) expansions) is asked for a disk of radius rho/sqrt 2 about the same point, whatever the foot and "
+      "orientation. Drift: where the robot's own steps of the "
       "lattice A* walk end, from the grid goal.";
   const bool checks = replays_ok == replays && engine_ok == total_goals && astar_ok == total_goals && rounding_ok;
   if (!checks || agree + exhausted != total_goals) {

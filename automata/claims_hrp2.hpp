@@ -32,7 +32,7 @@ struct Hrp2Sources {
   // MODEL.json of `footlab wpg transitions` (the default robot and grid).
   std::function<support::Json(const support::ClaimContext&)> model;
   // The planners' A* from the left foot at the origin facing x, on an empty floor, on the
-  // model's real transitions, one plan per query (in order).
+  // model's real transitions, one plan per query (in order), within an expansion budget.
   std::function<std::vector<FloorPlan>(const support::ClaimContext&, const support::Json& model,
                                        const std::vector<FloorQuery>&)>
       plan;

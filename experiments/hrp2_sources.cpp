@@ -31,7 +31,8 @@ automata::Hrp2Sources hrp2_sources() {
     std::vector<discrete::FreeFloorGoal> goals;
     for (const automata::FloorQuery& q : queries) goals.push_back({q.x, q.y, q.radius});
     const std::vector<discrete::FreeFloorPlan> plans =
-        discrete::plan_on_free_floor(planners::robot::default_robot(), left_model(model), goals, ctx.quick() ? 1.0 : 2.0, ctx.jobs);
+        discrete::plan_on_free_floor(planners::robot::default_robot(), left_model(model), goals,
+                                     ctx.quick() ? 10'000 : 20'000, 120.0, ctx.jobs);
     std::vector<automata::FloorPlan> out;
     for (const discrete::FreeFloorPlan& p : plans)
       out.push_back({p.found, discrete::to_string(p.status), p.steps, p.seconds, p.end_x, p.end_y});

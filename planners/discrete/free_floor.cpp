@@ -9,7 +9,8 @@
 namespace footlab::planners::discrete {
 
 std::vector<FreeFloorPlan> plan_on_free_floor(const robot::Robot& robot, const TransitionModel& model,
-                                              const std::vector<FreeFloorGoal>& goals, double time_limit_s, int jobs) {
+                                              const std::vector<FreeFloorGoal>& goals, std::uint64_t max_iterations,
+                                              double time_limit_s, int jobs) {
   std::vector<FreeFloorPlan> out(goals.size());
   if (goals.empty()) return out;
   double extent = 1;
@@ -26,6 +27,7 @@ std::vector<FreeFloorPlan> plan_on_free_floor(const robot::Robot& robot, const T
   const SimpleSetup base(robot, first, model, LowerLegModel::direct(robot, model, jobs), 0.1, jobs);
   Termination termination;
   termination.time_limit_s = time_limit_s;
+  termination.max_iterations = max_iterations;
   support::parallel_for(goals.size(), jobs, [&](std::size_t i) {
     const scene::Scene scene = scene_of(goals[i]);
     const SimpleSetup setup(base, scene);

@@ -20,9 +20,11 @@ struct FreeFloorPlan {
   double end_x = 0, end_y = 0;  // the last footprint's sole centre
 };
 
-// One plan per goal, in order, with `time_limit_s` each; the floor extends 1 m beyond the
-// farthest goal. Goals are planned on `jobs` threads (each plan single-threaded, deterministic).
+// One plan per goal, in order, each within `max_iterations` A* expansions (the answer does not
+// depend on the machine's load) and `time_limit_s` as a safety net; the floor extends 1 m
+// beyond the farthest goal. Goals are planned on `jobs` threads (each plan single-threaded).
 std::vector<FreeFloorPlan> plan_on_free_floor(const robot::Robot& robot, const TransitionModel& model,
-                                              const std::vector<FreeFloorGoal>& goals, double time_limit_s, int jobs);
+                                              const std::vector<FreeFloorGoal>& goals, std::uint64_t max_iterations,
+                                              double time_limit_s, int jobs);
 
 }  // namespace footlab::planners::discrete
