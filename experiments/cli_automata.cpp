@@ -1,8 +1,13 @@
 // footlab 2cm reach|check|from-steps and footlab reduce subset-sum (Chapter 2).
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <optional>
 
+#include "automata/hrp2_figure.hpp"
 #include "automata/reach.hpp"
 #include "automata/stepping.hpp"
+#include "automata/stepping_model.hpp"
 #include "automata/witness_check.hpp"
 #include "experiments/cli_automata_ii.hpp"
 #include "experiments/cli_common.hpp"
@@ -88,22 +93,64 @@ void run_check(const CheckOptions& o) {
 struct FromStepsOptions {
   std::string steps, output;
   double resolution = 0;
+  std::optional<double> angle_resolution;  // absent: exact angles
   bool json = false;
 };
 
 void run_from_steps(const FromStepsOptions& o) {
-  const automata::SteppingCapabilities caps = automata::read_stepping(o.steps);
-  const automata::SteppingMachine sm = automata::stepping_to_machine(caps, o.resolution);
+  const std::optional<double> angle_step = o.angle_resolution;
+  const automata::SteppingCapabilities caps = automata::read_capabilities(o.steps, angle_step);
+  const automata::SteppingMachine sm =
+      automata::stepping_to_machine(caps, o.resolution, 100'000, caps.source == "wpg-model" ? "--angle-resolution" : "theta");
   if (!o.output.empty()) automata::write_machine(o.output, sm.machine);
-  support::Json report = {{"states", sm.machine.state_count()},
+  double max_angle_rounding = 0;
+  for (const automata::TwoStepSequence& s : caps.sequences) max_angle_rounding = std::max(max_angle_rounding, s.theta_rounding_deg);
+  // §2.1's rounding: each transition's displacement, rotated into the absolute frame, snapped
+  // to the grid: a converted step is within rho / sqrt 2 of the input's (and, the rotation being
+  // an isometry, so is its displacement in the support foot's frame).
+  support::Json report = {{"source", caps.source},
+                          {"sequences", caps.sequences.size()},
+                          {"states", sm.machine.state_count()},
                           {"transitions", sm.machine.transition_count()},
+                          {"merged", sm.merged},
                           {"resolution", sm.resolution},
                           {"max_snapping_error", sm.max_snapping_error},
+                          {"snapping_error_bound", sm.resolution * std::sqrt(0.5)},
+                          {"angle_resolution_deg", angle_step.value_or(1e-9)},
+                          {"max_angle_rounding_deg", max_angle_rounding},
+                          {"half_turn", sm.machine.uturn.has_value()},
                           {"output", o.output.empty() ? support::Json(nullptr) : support::Json(o.output)}};
   if (o.output.empty()) report["machine"] = automata::machine_to_json(sm.machine);
   if (o.json || o.output.empty()) return print_json(report);
-  std::cout << sm.machine.state_count() << " states, " << sm.machine.transition_count()
-            << " transitions, largest snapping error " << sm.max_snapping_error << " -> " << o.output << "\n";
+  std::cout << sm.machine.state_count() << " states, " << sm.machine.transition_count() << " transitions ("
+            << caps.sequences.size() << " " << (caps.source == "wpg-model" ? "model rows" : "sequences") << ", "
+            << sm.merged << " merged), largest snapping error " << sm.max_snapping_error << " (bound rho/sqrt 2 = "
+            << sm.resolution * std::sqrt(0.5) << ")";
+  if (caps.source == "wpg-model") std::cout << ", largest angle rounding " << max_angle_rounding << " deg";
+  std::cout << " -> " << o.output << "\n";
+}
+
+struct ReachableOptions {
+  FromStepsOptions convert;
+  int steps = 3;
+};
+
+// The reachable set from the initial configuration within --steps transitions, drawn.
+void run_reachable(const ReachableOptions& o) {
+  if (o.steps < 1 || o.steps > 6) throw InputError("--steps", "expected 1 to 6");
+  if (o.convert.output.empty()) throw InputError("--output", "expected a .png or .svg file");
+  const automata::SteppingCapabilities caps = automata::read_capabilities(o.convert.steps, o.convert.angle_resolution);
+  const automata::SteppingMachine sm = automata::stepping_to_machine(
+      caps, o.convert.resolution, 100'000, caps.source == "wpg-model" ? "--angle-resolution" : "theta");
+  const automata::ReachableFigure fig = automata::draw_reachable_set(caps, sm, o.steps, o.convert.output);
+  support::Json counts = support::Json::array();
+  for (std::size_t k = 0; k < fig.cells.size(); ++k)
+    counts.push_back({{"steps", k}, {"configurations", fig.configurations[k]}, {"cells", fig.cells[k]}});
+  if (o.convert.json) return print_json({{"first_reached", counts}, {"output", o.convert.output}});
+  for (std::size_t k = 0; k < fig.cells.size(); ++k)
+    std::cout << k << " steps: " << fig.configurations[k] << " configurations, " << fig.cells[k]
+              << " grid points first reached\n";
+  std::cout << "-> " << o.convert.output << "\n";
 }
 
 struct SubsetSumOptions {
@@ -197,12 +244,24 @@ void add_automata_commands(CLI::App& root) {
   check->callback([check_opts] { run_check(*check_opts); });
 
   auto steps_opts = std::make_shared<FromStepsOptions>();
-  CLI::App* steps = cm->add_subcommand("from-steps", "Stepping capabilities -> 2-counter machine (§2.1)");
-  steps->add_option("steps", steps_opts->steps, "Stepping capabilities JSON")->required();
+  CLI::App* steps = cm->add_subcommand("from-steps", "Stepping capabilities or MODEL.json -> 2-counter machine (§2.1)");
+  steps->add_option("steps", steps_opts->steps, "Stepping capabilities JSON, or MODEL.json of wpg transitions")->required();
   steps->add_option("--resolution", steps_opts->resolution, "Grid resolution rho (length unit of the input)")->required();
+  steps->add_option("--angle-resolution", steps_opts->angle_resolution,
+                    "MODEL.json: round the angles to multiples of this many degrees (360 / n); default 1e-9");
   steps->add_option("-o,--output", steps_opts->output, "Machine JSON to write");
   steps->add_flag("--json", steps_opts->json, "Print the report as JSON");
   steps->callback([steps_opts] { run_from_steps(*steps_opts); });
+
+  auto reachable_opts = std::make_shared<ReachableOptions>();
+  CLI::App* reachable = cm->add_subcommand("reachable", "Draw the reachable set of converted stepping capabilities within a few steps (§2.1)");
+  reachable->add_option("steps", reachable_opts->convert.steps, "Stepping capabilities JSON, or MODEL.json of wpg transitions")->required();
+  reachable->add_option("--resolution", reachable_opts->convert.resolution, "Grid resolution rho")->required();
+  reachable->add_option("--angle-resolution", reachable_opts->convert.angle_resolution, "MODEL.json: as for from-steps");
+  reachable->add_option("--steps", reachable_opts->steps, "Number of steps (1 to 6)")->capture_default_str();
+  reachable->add_option("-o,--output", reachable_opts->convert.output, "Figure to write (.png or .svg)")->required();
+  reachable->add_flag("--json", reachable_opts->convert.json, "Print the counts as JSON");
+  reachable->callback([reachable_opts] { run_reachable(*reachable_opts); });
 
   auto ss_opts = std::make_shared<SubsetSumOptions>();
   CLI::App* ss = reduce_command(root).add_subcommand("subset-sum", "SUBSET-SUM -> 2-counter machine (Fig. 2.5, Thm 2.2.1)");
