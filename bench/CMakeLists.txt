@@ -10,6 +10,7 @@ footlab_benchmark(planners/feasibility DEPENDS footlab_planners_feasibility)
 footlab_benchmark(planners/discrete DEPENDS footlab_planners_discrete)
 footlab_benchmark(planners/continuous DEPENDS footlab_planners_continuous footlab_planners_discrete)
 footlab_benchmark(planners/replanning DEPENDS footlab_planners_replanning)
+footlab_benchmark(planners/simulation DEPENDS footlab_planners_simulation)
 # The sampling and f_sigma of commit 068dd43, the baseline bench_planners_wpg measures the
 # current code against (also compared bit for bit by tests/planners/wpg).
 if(TARGET bench_planners_wpg)

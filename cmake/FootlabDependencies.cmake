@@ -79,3 +79,11 @@ if(MPI_CXX_FOUND)
 else()
   message(STATUS "footlab: MPI not found: `mpirun footlab sweep` will be refused (install libopenmpi-dev)")
 endif()
+
+# DART 6.12 (libdart-dev): the rigid-body simulation of planners/simulation (`footlab simulate`).
+# Only that module links it; its headers stay inside planners/simulation's .cpp files.
+find_package(DART 6.12 CONFIG QUIET COMPONENTS dart)
+if(NOT DART_FOUND)
+  footlab_missing("DART 6.12 (rigid-body simulation, planners/simulation)" libdart-dev)
+endif()
+message(STATUS "footlab: DART ${DART_VERSION} found: `footlab simulate` runs walks in a rigid-body simulation")

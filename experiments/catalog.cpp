@@ -13,6 +13,7 @@
 #include "planners/discrete/planning_claims.hpp"
 #include "planners/discrete/swept_claims.hpp"
 #include "planners/replanning/claims.hpp"
+#include "planners/simulation/claims.hpp"
 
 namespace footlab::experiments {
 
@@ -38,6 +39,7 @@ std::vector<support::Claim> all_claims() {
   append(claims, planners::discrete::planning_claims());
   append(claims, planners::discrete::swept_claims());
   append(claims, planners::replanning::claims());
+  append(claims, planners::simulation::claims());
   return claims;
 }
 

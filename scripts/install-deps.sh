@@ -11,6 +11,7 @@ PACKAGES=(
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libcairo2-dev libmuparser-dev
   libnanoflann-dev libgtest-dev libbenchmark-dev libxml2-dev
   libopenmpi-dev openmpi-bin
+  libdart-dev
   chromium fonts-dejavu-core
   clang libclang-rt-14-dev
 )

@@ -17,6 +17,7 @@ footlab_test_suite(planners/scene DEPENDS footlab_planners_scene)
 footlab_test_suite(planners/discrete DEPENDS footlab_planners_discrete)
 footlab_test_suite(planners/continuous DEPENDS footlab_planners_continuous)
 footlab_test_suite(planners/replanning DEPENDS footlab_planners_replanning)
+footlab_test_suite(planners/simulation DEPENDS footlab_planners_simulation)
 
 # Every command of the README's tour runs, with the binary where the README says it is
 # (<build folder>/footlab).

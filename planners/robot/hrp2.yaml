@@ -88,3 +88,30 @@ continuous:
   lower_box: {length: 0.28, width: 0.19, centre_x: 0.02}              # measured up to 0.255 x 0.172, centre 0.017
   upper_box: {length: 0.68, width: 1.04, centre_x: 0.03, top: 1.539}  # measured up to 0.635 x 1.008, centre 0.028 (1000 pairs);
   # top: HRP-2's height, published (1539 mm)
+
+# The rigid-body simulation (planners/simulation, docs/simulation.md; DART 6.12). The links, masses,
+# centres of mass and collision shapes are the ones above; what a multibody model needs beyond
+# them is assumed here. Inertias: principal moments (kg m^2) about the link's centre of mass, along
+# the link frame's axes, of a uniform solid of the link's mass: the waist and upper body a box
+# 0.30 x 0.40 x 0.60 m, the thigh a cylinder of radius 0.05 m and length 0.30 m, the shin one of
+# 0.045 m and 0.30 m, the foot its collision box. The hip yaw joint and the hip roll-pitch pair need
+# a link between them: hip_link, 0.1 kg at the hip centre (the model weighs 58.2 kg). Torque limits
+# per joint (N m, both signs; of the order of HRP-2's joint drives, not published values) and the
+# gains of the joint PD controller, run at control_rate (Hz) with the physics step 1/control_rate:
+# tau = kp (q_ref - q) + kd (dq_ref - dq), clamped to the torque limit. All assumed.
+simulation:
+  inertia:
+    waist: [1.56, 1.35, 0.75]
+    thigh: [0.0447, 0.0447, 0.0069]
+    shin:  [0.0200, 0.0200, 0.0025]
+    foot:  [0.0029, 0.0077, 0.0097]
+  hip_link: {mass: 0.1, inertia: [0.0001, 0.0001, 0.0001]}
+  # hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll (the joint order above)
+  torque_limit: [100, 200, 200, 300, 200, 150]
+  # Explicit at 1 kHz, the damping is bounded by the lightest subtree (a swing foot about its ankle,
+  # 0.01 kg m^2: kd dt / I < 2); the stiffness holds a single stance within its sole (standing test).
+  kp: [6000, 6000, 6000, 6000, 6000, 6000]   # N m / rad
+  kd: [20, 20, 20, 20, 20, 20]               # N m s / rad
+  control_rate: 1000
+  settle_time: 0.2   # s: the first posture held before the motion starts, for the contacts to settle
+  hold_time: 1.0     # s: the last posture held after the motion ends (does the robot end standing?)

@@ -58,7 +58,7 @@ Capsule capsule(const JsonField& f) {
 Robot load_robot(const std::filesystem::path& path) {
   const support::Json doc = support::read_yaml_file(path);
   const JsonField root(doc, path.string());
-  root.expect_keys({"name", "legs", "joints", "masses", "collision", "gait", "continuous"});  // "continuous": planners/continuous
+  root.expect_keys({"name", "legs", "joints", "masses", "collision", "gait", "continuous", "simulation"});  // "continuous": planners/continuous; "simulation": planners/simulation
   Robot r;
   r.source = path.string();
   r.name = root["name"].as_string();

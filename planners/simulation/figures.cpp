@@ -1,0 +1,36 @@
+#include "planners/simulation/figures.hpp"
+
+#include "support/figure.hpp"
+
+namespace footlab::planners::simulation {
+
+void plot_simulation(const SimulationTrace& trace, const robot::Robot& robot, const std::filesystem::path& path) {
+  support::LinePlot zmp;
+  zmp.title = "Planned ZMP and the ZMP of the simulated contact forces";
+  zmp.x_label = "t (s)";
+  zmp.y_label = "m";
+  zmp.width = 1000;
+  std::vector<double> t, px, py, sx, sy, st, wt, wz;
+  for (const SimulatedSample& s : trace.samples) {
+    wt.push_back(s.t), wz.push_back(s.waist.p.z());
+    if (s.planned_zmp) t.push_back(s.t), px.push_back(s.planned_zmp->x()), py.push_back(s.planned_zmp->y());
+    if (s.zmp) st.push_back(s.t), sx.push_back(s.zmp->x()), sy.push_back(s.zmp->y());
+  }
+  using Style = support::Series::Style;
+  zmp.add("simulated x", st, sx, Style::line).color = support::Color{0.55, 0.7, 0.95, 1};
+  zmp.add("simulated y", st, sy, Style::line).color = support::Color{0.95, 0.65, 0.55, 1};
+  zmp.add("planned x", t, px, Style::line).color = support::Color{0.1, 0.25, 0.7, 1};
+  zmp.add("planned y", t, py, Style::line).color = support::Color{0.7, 0.15, 0.1, 1};
+  zmp.save(path);
+
+  support::LinePlot waist;
+  waist.title = "Simulated waist height (planned: the gait's waist height)";
+  waist.x_label = "t (s)";
+  waist.y_label = "z (m)";
+  waist.width = 1000;
+  waist.add("simulated", wt, wz, Style::line);
+  waist.add("planned", {wt.front(), wt.back()}, {robot.gait.waist_height, robot.gait.waist_height}, Style::line).dashed = true;
+  waist.save(path.parent_path() / (path.stem().string() + "_waist" + path.extension().string()));
+}
+
+}  // namespace footlab::planners::simulation

@@ -1,0 +1,83 @@
+#include "planners/simulation/model.hpp"
+
+#include "support/error.hpp"
+#include "support/yaml.hpp"
+
+namespace footlab::planners::simulation {
+
+using support::JsonField;
+
+namespace {
+
+double positive(const JsonField& f) {
+  const double v = f.as_double();
+  if (!(v > 0)) f.fail("must be positive");
+  return v;
+}
+double non_negative(const JsonField& f) {
+  const double v = f.as_double();
+  if (!(v >= 0)) f.fail("must not be negative");
+  return v;
+}
+Eigen::Vector3d moments(const JsonField& f) {
+  if (f.expect_array(3) != 3) f.fail("expected [Ixx, Iyy, Izz]");
+  return {positive(f[0]), positive(f[1]), positive(f[2])};
+}
+LegArray per_joint(const JsonField& f, bool zero_allowed) {
+  if (f.expect_array(robot::kLegJoints) != robot::kLegJoints) f.fail("expected 6 values, one per joint of a leg");
+  LegArray a{};
+  for (int j = 0; j < robot::kLegJoints; ++j) a[j] = zero_allowed ? non_negative(f[j]) : positive(f[j]);
+  return a;
+}
+support::Json leg_json(const LegArray& a) { return support::Json(std::vector<double>(a.begin(), a.end())); }
+
+}  // namespace
+
+SimulationModel load_simulation_model(const std::filesystem::path& robot_file) {
+  const support::Json doc = support::read_yaml_file(robot_file);
+  const JsonField root(doc, robot_file.string());
+  if (!root.has("simulation")) root.fail("no \"simulation\" section (the rigid-body model: docs/simulation.md)");
+  const JsonField s = root["simulation"];
+  s.expect_keys({"inertia", "hip_link", "torque_limit", "kp", "kd", "control_rate", "settle_time", "hold_time"});
+  SimulationModel m;
+  m.source = robot_file.string();
+  const JsonField inertia = s["inertia"];
+  inertia.expect_keys({"waist", "thigh", "shin", "foot"});
+  m.inertia[robot::waist] = moments(inertia["waist"]);
+  for (int thigh : {robot::right_thigh, robot::left_thigh}) {
+    m.inertia[thigh] = moments(inertia["thigh"]);
+    m.inertia[thigh + 1] = moments(inertia["shin"]);
+    m.inertia[thigh + 2] = moments(inertia["foot"]);
+  }
+  const JsonField hip = s["hip_link"];
+  hip.expect_keys({"mass", "inertia"});
+  m.hip_link_mass = positive(hip["mass"]);
+  m.hip_link_inertia = moments(hip["inertia"]);
+  m.torque_limit = per_joint(s["torque_limit"], false);
+  m.kp = per_joint(s["kp"], true);
+  m.kd = per_joint(s["kd"], true);
+  m.control_rate = positive(s["control_rate"]);
+  if (m.control_rate < 100) s["control_rate"].fail("must be at least 100 Hz");
+  m.settle_time = non_negative(s["settle_time"]);
+  m.hold_time = non_negative(s["hold_time"]);
+  return m;
+}
+
+support::Json SimulationModel::to_json() const {
+  return {{"file", source},          {"control_rate_hz", control_rate}, {"kp", leg_json(kp)},
+          {"kd", leg_json(kd)},      {"torque_limit", leg_json(torque_limit)},
+          {"settle_time_s", settle_time}, {"hold_time_s", hold_time}, {"hip_link_mass", hip_link_mass}};
+}
+
+std::string to_string(Detector d) {
+  return d == Detector::fcl ? "fcl" : d == Detector::fcl_mesh ? "fcl-mesh" : "dart";
+}
+
+Detector parse_detector(const std::string& text, const std::string& where) {
+  if (text == "fcl") return Detector::fcl;
+  if (text == "fcl-mesh") return Detector::fcl_mesh;
+  if (text == "dart") return Detector::dart;
+  throw InputError(where, "expected \"fcl\", \"fcl-mesh\" or \"dart\", got \"" + text + "\"");
+}
+
+}  // namespace footlab::planners::simulation
