@@ -30,6 +30,7 @@ void BM_Simulate30StepWalk(benchmark::State& state) {
   const simulation::SimulationModel model = simulation::load_simulation_model(robot::default_robot_path());
   simulation::SimulationOptions options;
   options.detector = static_cast<simulation::Detector>(state.range(0));
+  options.stop_at_fall = false;  // the whole walk is simulated, whether or not the robot stays up
   const simulation::PlannedMotion& walk = thirty_step_walk();
   double cpu = 0;
   simulation::SimulationTrace trace;
@@ -42,8 +43,9 @@ void BM_Simulate30StepWalk(benchmark::State& state) {
   const simulation::SimulationVerdict v = simulation::judge(R(), trace);
   state.SetLabel(simulation::to_string(options.detector) + (v.passed() ? ", passed" : ", failed: " + v.reasons.front()));
   state.counters["walk_s"] = walk.duration();
+  state.counters["simulated_s"] = trace.simulated_seconds;  // settling and the held posture included
   state.counters["cpu_s"] = per_run;
-  state.counters["cpu_share"] = per_run / walk.duration();
+  state.counters["cpu_share"] = per_run / trace.simulated_seconds;
   state.counters["us_per_step"] = 1e6 * per_run / static_cast<double>(trace.steps);
 }
 BENCHMARK(BM_Simulate30StepWalk)
