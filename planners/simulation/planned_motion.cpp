@@ -74,6 +74,7 @@ PlannedMotion read_planned_motion(const std::filesystem::path& path, const robot
       wpg::State state;
       state.com = {cell(cx), cell(cy)};
       state.waist_yaw = cell(yaw);
+      state.waist_z = robot.gait.waist_height;  // files without waist columns kept the waist at its height
       s.waist = wpg::waist_pose(robot, state);
     }
     for (int j = 0; j < robot::kJoints; ++j) s.q[j] = cell(q_col[j]);
