@@ -51,7 +51,11 @@ PlannedMotion read_planned_motion(const std::filesystem::path& path, const robot
   const std::size_t t_col = required("t"), cx = required("com_x"), cy = required("com_y"), zx = required("zmp_x"),
                     zy = required("zmp_y"), yaw = required("waist_theta");
   std::array<std::size_t, robot::kJoints> q_col{};
-  for (int j = 0; j < robot::kJoints; ++j) q_col[j] = required("q" + std::to_string(j));
+  for (int j = 0; j < robot::kJoints; ++j) {
+    std::string name = "q";  // appended, not "q" + ...: GCC 12 warns (-Wrestrict) on the latter
+    name += std::to_string(j);
+    q_col[j] = required(name);
+  }
   std::optional<std::array<std::size_t, 3>> waist_col;
   if (column.count("waist_x") || column.count("waist_y") || column.count("waist_z"))
     waist_col = std::array<std::size_t, 3>{required("waist_x"), required("waist_y"), required("waist_z")};
