@@ -12,11 +12,12 @@ namespace {
 namespace discrete = planners::discrete;
 
 // The left-support rows of a MODEL.json, their first three numbers (yaw in radians).
+// All at the robot's via_z, the height of the model's "left" rows.
 discrete::TransitionModel left_model(const support::Json& model) {
-  discrete::TransitionModel m;
+  std::vector<planners::wpg::Placement> steps;
   for (const support::Json& row : model.at("left"))
-    m.left.push_back({row.at(0).get<double>(), row.at(1).get<double>(), row.at(2).get<double>() * std::numbers::pi / 180});
-  return m;
+    steps.push_back({row.at(0).get<double>(), row.at(1).get<double>(), row.at(2).get<double>() * std::numbers::pi / 180});
+  return discrete::TransitionModel(std::move(steps), planners::robot::default_robot().gait.via_z);
 }
 }  // namespace
 

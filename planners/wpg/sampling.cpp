@@ -7,7 +7,7 @@
 
 namespace footlab::planners::wpg {
 
-robot::Pose waist_pose(const robot::Robot& robot, const State& s) {
+robot::Pose waist_pose(const robot::Robot&, const State& s) {
   return robot::yaw_pose(s.com.x(), s.com.y(), s.waist_z, s.waist_yaw);
 }
 

@@ -13,7 +13,7 @@ namespace {
 
 TEST(FreeFloor, PlansEndInTheirDiskAndDoNotDependOnThreads) {
   const robot::Robot& robot = robot::default_robot();
-  const TransitionModel model{default_transition_model(robot, 2)};
+  const TransitionModel model{default_transition_model(robot, 2), robot.gait.via_z};
   const std::vector<FreeFloorGoal> goals{{0.6, -0.3, 0.05}, {-0.4, 0.5, 0.05}, {1.2, 0.9, 0.03}};
   const std::vector<FreeFloorPlan> one = plan_on_free_floor(robot, model, goals, 20'000, 120, 1);
   ASSERT_EQ(one.size(), goals.size());

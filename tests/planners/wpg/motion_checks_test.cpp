@@ -11,7 +11,6 @@ namespace footlab::planners::wpg {
 namespace {
 
 const robot::Robot& R() { return robot::default_robot(); }
-Pendulum pendulum() { return {R().gait.z_c, R().gait.g}; }
 std::vector<Sample> samples(const Sequence& seq) { return sample(R(), seq, R().gait.sample_dt); }
 
 std::vector<Eigen::Vector3d> as_vectors(const std::vector<Placement>& steps) {
