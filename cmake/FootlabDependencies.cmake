@@ -48,6 +48,14 @@ footlab_pkg_config(FCL fcl libfcl-dev)
 footlab_pkg_config(OMPL ompl libompl-dev)
 footlab_pkg_config(SQLITE3 sqlite3 libsqlite3-dev)
 footlab_pkg_config(MUPARSER muparser libmuparser-dev)
+footlab_find_package(TinyGLTF libtinygltf-dev)
+
+# three.js r111 and its GLTFLoader/OrbitControls (libjs-three): inlined into the viewer page.
+find_path(THREEJS_DIR three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+if(NOT THREEJS_DIR OR NOT EXISTS "${THREEJS_DIR}/examples/js/loaders/GLTFLoader.js"
+   OR NOT EXISTS "${THREEJS_DIR}/examples/js/controls/OrbitControls.js")
+  footlab_missing(three.js libjs-three)
+endif()
 
 
 find_path(NANOFLANN_INCLUDE nanoflann.hpp)

@@ -2,6 +2,7 @@
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
 #include "planners/scene/plan.hpp"
+#include "planners/scene/plan_on_scene.hpp"
 #include "planners/scene/render.hpp"
 #include "support/error.hpp"
 
@@ -27,11 +28,7 @@ void add_render(CLI::App& env) {
     std::optional<planners::scene::Plan> plan;
     if (!o->plan.empty()) {
       plan = planners::scene::read_plan(o->plan);
-      if (plan->first_support != scene.start.foot) throw InputError(o->plan + ": first_support", "not the scene's start support");
-      const auto& f = plan->footprints[0];
-      if (std::hypot(f.x - scene.start.x, f.y - scene.start.y) > 1e-6 ||
-          std::abs(std::remainder(f.theta_deg - scene.start.theta_deg, 360.0)) > 1e-6)
-        throw InputError(o->plan + ": footprints[0]", "not the scene's start");
+      planners::scene::check_plan_on_scene(*plan, scene, o->plan);
     }
     planners::scene::render_scene(o->output, scene, robot, plan ? &*plan : nullptr);
   });

@@ -30,7 +30,7 @@ void add_replan_commands(CLI::App& root) {
   cmd->add_flag("--json", o->json, "print RUN.json");
   cmd->add_option("-o,--output", o->output, "RUN.csv of the executed samples (RUN.json beside it)")->required();
   cmd->add_option("--svg", o->svg, "picture of the run (.svg or .png)");
-  cmd->add_option("--html", o->html, "self-contained replay with a time slider");
+  cmd->add_option("--html", o->html, "self-contained replay with a time slider, and RUN.3d.html beside it: the 3D view");
   cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "threads for the transition model and the sweeps (the run does not depend on it)")
       ->capture_default_str();
@@ -56,7 +56,11 @@ void add_replan_commands(CLI::App& root) {
     replanning::write_run_csv(o->output, robot, run);
     support::write_file_atomic(json, doc.dump(1) + "\n");
     if (!o->svg.empty()) replanning::write_run_svg(o->svg, robot, run, scenario);
-    if (!o->html.empty()) replanning::write_run_html(o->html, robot, run, scenario);
+    if (!o->html.empty()) {
+      const std::filesystem::path view = replanning::run_view_path(o->html);
+      replanning::write_run_view(view, robot, run, scenario);
+      replanning::write_run_html(o->html, robot, run, scenario, view.filename().string());
+    }
     if (o->json) return print_json(doc);
     std::printf("%s: %s, %zu steps executed in %.2f s (%s clock)\n", scenario.scene.name.c_str(),
                 run.reached_goal ? "goal reached" : "goal NOT reached", run.final_motion.steps.size(), run.duration_s,

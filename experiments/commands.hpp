@@ -20,5 +20,6 @@ void add_env_commands(CLI::App& root);
 void add_swept_commands(CLI::App& root);
 void add_plan_commands(CLI::App& root);  // `plan discrete`; the group is shared (cli_group.hpp)
 void add_replan_commands(CLI::App& root);  // `replan` (planners/replanning)
+void add_view_commands(CLI::App& root);  // `view` (planners/view)
 
 }  // namespace footlab::experiments

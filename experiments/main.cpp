@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   experiments::add_plan_commands(app);
   experiments::add_plan_continuous_commands(app);  // after add_plan_commands: fetches the "plan" group
   experiments::add_replan_commands(app);
+  experiments::add_view_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "experiments/reproduce.hpp"
+#include "support/base64.hpp"
 #include "support/files.hpp"
 #include "support/text.hpp"
 
@@ -26,26 +27,6 @@ std::string escape(const std::string& text) {
         // Control characters are not allowed in XML; show them as spaces.
         out += (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\t') ? ' ' : c;
     }
-  }
-  return out;
-}
-
-std::string base64(const std::string& bytes) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    out += table[v >> 18], out += table[(v >> 12) & 63], out += table[(v >> 6) & 63], out += table[v & 63];
-  }
-  if (i + 1 == bytes.size()) {
-    const unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    out += table[v >> 18], out += table[(v >> 12) & 63], out += "==";
-  } else if (i + 2 == bytes.size()) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8);
-    out += table[v >> 18], out += table[(v >> 12) & 63], out += table[(v >> 6) & 63], out += '=';
   }
   return out;
 }
@@ -110,7 +91,7 @@ std::string artifact_html(const std::filesystem::path& dir, const std::string& c
   if (ext == ".svg" || ext == ".png") {
     const std::string mime = ext == ".svg" ? "image/svg+xml" : "image/png";
     return "<figure><img alt=\"" + escape(name) + "\" src=\"data:" + mime + ";base64," +
-           base64(support::read_file(file)) + "\"/><figcaption><a href=\"" + escape(link) + "\">" + escape(name) +
+           support::base64(support::read_file(file)) + "\"/><figcaption><a href=\"" + escape(link) + "\">" + escape(name) +
            "</a></figcaption></figure>";
   }
   if (ext == ".csv") return csv_preview(file, link);

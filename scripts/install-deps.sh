@@ -12,6 +12,7 @@ PACKAGES=(
   libnanoflann-dev libgtest-dev libbenchmark-dev libxml2-dev
   libopenmpi-dev openmpi-bin
   chromium fonts-dejavu-core
+  libtinygltf-dev libjs-three
   clang libclang-rt-14-dev
 )
 

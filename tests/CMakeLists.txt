@@ -17,6 +17,7 @@ footlab_test_suite(planners/scene DEPENDS footlab_planners_scene)
 footlab_test_suite(planners/discrete DEPENDS footlab_planners_discrete)
 footlab_test_suite(planners/continuous DEPENDS footlab_planners_continuous)
 footlab_test_suite(planners/replanning DEPENDS footlab_planners_replanning)
+footlab_test_suite(planners/view DEPENDS footlab_planners_view)
 
 # Every command of the README's tour runs, with the binary where the README says it is
 # (<build folder>/footlab).
@@ -26,6 +27,9 @@ set_tests_properties(readme_examples PROPERTIES TIMEOUT 600)
 # The report in a real browser (headless Chromium): images, links, no overflow at 800 px.
 add_test(NAME report_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_browser_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(report_in_browser PROPERTIES TIMEOUT 600)
+# The 3D viewer page in a real browser with software WebGL: loads, draws, the slider moves the robot.
+add_test(NAME viewer_in_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/viewer_browser_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(viewer_in_browser PROPERTIES TIMEOUT 300)
 
 # One fuzz target per input format; CTest replays each corpus (fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)

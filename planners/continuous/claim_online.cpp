@@ -6,7 +6,10 @@
 #include <algorithm>
 
 #include "planners/continuous/claims.hpp"
+#include "planners/continuous/pipeline.hpp"
 #include "planners/continuous/room_goals.hpp"
+#include "planners/view/walk_view.hpp"
+#include "planners/wpg/sampling.hpp"
 #include "support/csv.hpp"
 #include "support/figure.hpp"
 #include "support/progress.hpp"
@@ -35,6 +38,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   double worst_ratio = 0, worst_first = 0, sum_build = 0, sum_duration = 0, raw_total = 0, final_total = 0;
   std::size_t steps = 0, late = 0, incomplete = 0, planned = 0;
   std::vector<double> xs, builds, durations;
+  std::vector<std::string> views;  // the 3D view of the first goal's motion
   for (std::size_t g = 0; g < goal_count; ++g) {
     PhaseOneOptions p1;
     p1.time_limit = 10;
@@ -49,6 +53,15 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     incomplete += !on.complete;
     worst_first = std::max(worst_first, on.first_step_ready_s);
     raw_total += on.raw_duration_s, final_total += on.final_duration_s;
+    if (views.empty() && on.complete && on.motion.size() > 0) {
+      // The online motion is in the room's frame (its first sample's support foot on the start).
+      view::WalkView v;
+      v.scene = &room;
+      for (const Footprint& f : on.footprints) v.footprints.push_back(to_scene(f));
+      v.title = "room, goal " + std::to_string(g + 1) + ": the online motion";
+      views = view::walk_view_artifacts(ctx, "online-walk", raw,
+                                        view::motion_of(raw, wpg::sample(raw, on.motion, raw.gait.sample_dt)), v);
+    }
     for (std::size_t k = 0; k < on.steps.size(); ++k) {
       const OnlineStep& s = on.steps[k];
       csv.add_row({static_cast<long long>(g + 1), static_cast<long long>(k), s.build_s, s.duration_s, s.ready_at_s, s.needed_at_s});
@@ -73,6 +86,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   support::ClaimResult r;
   r.artifacts = {"ch6-online.csv"};
   if (!xs.empty()) r.artifacts.push_back("ch6-online.png");
+  r.artifacts.insert(r.artifacts.end(), views.begin(), views.end());
   r.comparisons = {
       {"time until the first step can start (worst goal)", "< 0.5 s", format_measured(worst_first) + " s"},
       {"phases 2 + 3 per step / step duration (worst step)", "much less than 1", format_measured(worst_ratio)},

@@ -7,7 +7,7 @@ if(TARGET footlab_planners_discrete)
 endif()
 # The planners (§5.2-5.4): scenes, Boost.Geometry's R-tree of obstacle points, nanoflann kd-trees.
 if(TARGET footlab_planners_discrete)
-  target_link_libraries(footlab_planners_discrete PUBLIC footlab_planners_scene)
+  target_link_libraries(footlab_planners_discrete PUBLIC footlab_planners_scene footlab_planners_view)
   target_include_directories(footlab_planners_discrete SYSTEM PRIVATE ${NANOFLANN_INCLUDE})
   # Boost.Geometry includes Boost headers that announce their own deprecation.
   set_source_files_properties(lower_legs.cpp PROPERTIES COMPILE_DEFINITIONS BOOST_ALLOW_DEPRECATED_HEADERS)

@@ -4,6 +4,7 @@
 // over 10 plans each).
 #include "planners/discrete/claim_common.hpp"
 #include "planners/discrete/plan_motion.hpp"
+#include "planners/discrete/plan_view.hpp"
 #include "planners/discrete/planning_claims.hpp"
 #include "support/text.hpp"
 
@@ -23,17 +24,29 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const char* thesis[2][2] = {{"14.4 s", "31.1 s"}, {"13.4 s", "41.6 s"}};
   bool all_faster = true;
   std::size_t smoothed_count = 0;
+  std::vector<std::string> views;  // the 3D views' artifacts
   for (int which = 1; which <= 2; ++which) {
     const scene::Scene& scene = reconstructed_setup(which);
     const SimpleSetup setup(robot, scene, model_of(*volumes), LowerLegModel::approximate(volumes), kSetupPointSpacing,
                             ctx.jobs);
     const auto runs = run_trials(ctx, setup, "rrt", plans, budget, "setup" + std::to_string(which) + " plans");
     std::vector<PlanSmoothing> smoothings(runs.size());
+    std::vector<wpg::Sequence> walks(runs.size());
     support::for_each_item(ctx, "setup" + std::to_string(which) + " smoothing", runs.size(), [&](std::size_t i) {
       if (!runs[i].plan.found) return;
-      wpg::Sequence seq = plan_walk(robot, runs[i].plan);
-      smoothings[i] = smooth_plan(robot, scene, seq);
+      walks[i] = plan_walk(robot, runs[i].plan);
+      smoothings[i] = smooth_plan(robot, scene, walks[i]);
     });
+    // The 3D view of the setup's first smoothed plan.
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      if (runs[i].plan.found) {
+        const std::string stem = "setup" + std::to_string(which) + "-walk";
+        for (const std::string& a : plan_view_artifacts(ctx, stem, robot, scene, runs[i].plan, walks[i],
+                                                        "Setup " + std::to_string(which) + ", smoothed plan (seed " +
+                                                            std::to_string(runs[i].plan.seed) + ")"))
+          views.push_back(a);
+        break;
+      }
     double mean_smoothing = 0, mean_execution = 0;
     std::size_t n = 0;
     for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -61,6 +74,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   }
   table.write(ctx.artifact("smoothing.csv"));
   r.artifacts = {"smoothing.csv"};
+  r.artifacts.insert(r.artifacts.end(), views.begin(), views.end());
   r.details = "Each plan is the first of an RRT run (swept-volume approximation); the smoothing checks the robot's FCL "
               "bodies against the boxes, the soles on the floor against the holes, joint limits and self-collision "
               "at every 5 ms sample of each overlap's window, 12 dichotomy evaluations per overlap at most.";

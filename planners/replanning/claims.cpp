@@ -120,7 +120,10 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
                                scenario_to_json(scenarios[i]).dump(1) + "\n");
   table.write(ctx.artifact("runs.csv"));
   write_run_svg(ctx.artifact("bar.svg"), robot, bar_run, bar);
-  write_run_html(ctx.artifact("bar.html"), robot, bar_run, bar);
+  // The 3D view of the bar run (bar-walk.html, its still bar-walk.png), linked from bar.html.
+  const std::vector<std::string> bar_view = view::walk_view_artifacts(
+      ctx, "bar-walk", robot, view::motion_of(robot, bar_run.executed, bar.scene.start), run_walk_view(bar_run, bar));
+  write_run_html(ctx.artifact("bar.html"), robot, bar_run, bar, "bar-walk.html");
   support::BarChart chart;
   chart.title = "repairs by steps after the current one";
   chart.y_label = "repairs";
@@ -157,6 +160,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
            std::to_string(collisions) + " collisions, " + std::to_string(reached) + "/" + std::to_string(runs.size()) +
            " reach the goal";
   r.artifacts = {"runs.csv", "events.csv", "bar.svg"};
+  r.artifacts.insert(r.artifacts.end(), bar_view.begin(), bar_view.end());
   if (!latency.empty()) r.artifacts.push_back("latency.svg");
   r.details = "Simulated clock: a planner job takes the time charged by the cost model (" +
               support::format_measured(cost.per_check_s * 1e6) + " us per transition check, " +

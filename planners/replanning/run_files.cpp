@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "planners/scene/render.hpp"
+#include "planners/view/walk_view.hpp"
 #include "planners/wpg/trajectory_io.hpp"
 #include "support/figure.hpp"
 #include "support/files.hpp"
@@ -112,7 +113,7 @@ void write_run_svg(const std::filesystem::path& path, const robot::Robot& robot,
 }
 
 void write_run_html(const std::filesystem::path& path, const robot::Robot& robot, const Run& run,
-                    const Scenario& scenario) {
+                    const Scenario& scenario, const std::string& view_link) {
   support::Json epochs = support::Json::array();  // boxes and goal after 0, 1, ... events
   for (std::size_t k = 0; k <= scenario.events.size(); ++k) {
     const scene::Scene s = scene_of(scenario, world_after(scenario, k));
@@ -164,7 +165,7 @@ void write_run_html(const std::filesystem::path& path, const robot::Robot& robot
 #bar{width:100%}.hole{fill:#555;fill-opacity:.5}.box{fill:#c84;fill-opacity:.6;stroke:#642;stroke-width:.005}.bar{fill:#c84;fill-opacity:.3;stroke:#642;stroke-width:.005;stroke-dasharray:.03 .015}
 .fp{fill:none;stroke-width:.006}.left{stroke:#36c}.right{stroke:#c33}.swing{fill-opacity:.35}.com{fill:#2a2}.path{fill:none;stroke:#2a2;stroke-width:.006}</style></head>
 <body><h2>footlab replan: replay seen from above</h2>
-<p>Footprints executed (left blue, right red), the boxes as they are at the time shown (bars above the floor dashed),
+)" + (view_link.empty() ? std::string() : "<p><a href=\"" + view_link + "\">3D view of the executed motion</a> (the robot's links, the boxes as they change)</p>\n") + R"(<p>Footprints executed (left blue, right red), the boxes as they are at the time shown (bars above the floor dashed),
 the goal (circle), the feet (filled: in the air, with their height), the CoM (green) and its path so far.</p>
 <input id="bar" type="range" min="0" value="0"><p id="info"></p>
 <svg id="view" xmlns="http://www.w3.org/2000/svg"></svg>
@@ -208,6 +209,30 @@ draw(0);
 </script></body></html>
 )";
   support::write_file_atomic(path, html);
+}
+
+std::filesystem::path run_view_path(const std::filesystem::path& html) {
+  std::filesystem::path p = html;
+  p.replace_extension(".3d.html");
+  return p;
+}
+
+view::WalkView run_walk_view(const Run& run, const Scenario& scenario) {
+  view::WalkView v;
+  v.scene = &scenario.scene;
+  // The boxes after k events from the first executed sample that has them applied.
+  for (std::size_t i = 0; i < run.executed.size(); ++i)
+    if (i == 0 || run.events_applied[i] != run.events_applied[i - 1])
+      v.epochs.push_back({run.executed[i].t, scene_of(scenario, world_after(scenario, run.events_applied[i]))});
+  v.footprints = run.final_motion.footprints;
+  v.title = "footlab replan: " + scenario.scene.name;
+  return v;
+}
+
+void write_run_view(const std::filesystem::path& path, const robot::Robot& robot, const Run& run,
+                    const Scenario& scenario) {
+  view::write_walk_view(path, {}, robot, view::motion_of(robot, run.executed, scenario.scene.start),
+                        run_walk_view(run, scenario));
 }
 
 }  // namespace footlab::planners::replanning

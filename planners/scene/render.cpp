@@ -27,6 +27,11 @@ const support::Color kLeft{0.10, 0.35, 0.85, 1}, kRight{0.85, 0.20, 0.15, 1};
 
 }  // namespace
 
+support::Color box_fill(const Box& box, double tallest) {
+  const double shade = 0.85 - 0.55 * (tallest > 0 ? box.top() / tallest : 0);  // higher: darker
+  return {0.95, shade, shade * 0.6, box.bottom() > 0 ? 0.55 : 0.9};
+}
+
 void draw_scene(support::Scene& figure, const Scene& scene, const robot::Robot& robot) {
   const Bounds& b = scene.bounds;
   figure.box({b.xmin, b.ymin}, {b.xmax, b.ymax}, {support::Color{0.3, 0.3, 0.3, 1}, support::Color{0.97, 0.96, 0.93, 1}, 1.5});
@@ -35,10 +40,8 @@ void draw_scene(support::Scene& figure, const Scene& scene, const robot::Robot& 
   double top = 0;
   for (const Box& box : scene.boxes) top = std::max(top, box.top());
   for (const Box& box : scene.boxes) {
-    const double shade = 0.85 - 0.55 * (top > 0 ? box.top() / top : 0);  // higher: darker
     const bool raised = box.bottom() > 0;
-    support::Style style{support::Color{0.45, 0.25, 0.05, 1}, support::Color{0.95, shade, shade * 0.6, raised ? 0.55 : 0.9},
-                         1.2};
+    support::Style style{support::Color{0.45, 0.25, 0.05, 1}, box_fill(box, top), 1.2};
     style.dashed = raised;
     figure.polygon(outline(box.outline()), style);
     char text[64];

@@ -11,6 +11,9 @@
 
 namespace footlab::planners::scene {
 
+// A box's fill: the higher its top (against the tallest box's), the darker; bars above the floor
+// (bottom > 0) more transparent. The same shading in the 3D view (planners/view).
+support::Color box_fill(const Box& box, double tallest);
 // Draws into `figure` (so that callers can add to it).
 void draw_scene(support::Scene& figure, const Scene& scene, const robot::Robot& robot);
 void draw_footprints(support::Scene& figure, const std::vector<Footprint>& footprints, const robot::Robot& robot,
