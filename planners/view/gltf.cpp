@@ -82,33 +82,34 @@ std::vector<float> flat(const std::vector<Eigen::Vector3f>& v) {
   return out;
 }
 
-int add_mesh(tinygltf::Model& model, Writer& w, const Mesh& mesh, bool double_sided) {
+// A mesh of one primitive: `points` (POSITION), coloured, drawn in `mode`.
+tinygltf::Primitive primitive(Writer& w, const std::vector<Eigen::Vector3f>& points, const std::string& name,
+                              const Rgba& color, bool double_sided, int mode) {
   tinygltf::Primitive p;
-  p.attributes["POSITION"] = w.accessor(flat(mesh.positions), TINYGLTF_TYPE_VEC3, 3, mesh.positions.size(),
-                                        TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  p.attributes["NORMAL"] = w.accessor(flat(mesh.normals), TINYGLTF_TYPE_VEC3, 3, mesh.normals.size(),
-                                      TINYGLTF_TARGET_ARRAY_BUFFER, false);
-  p.indices = w.indices(mesh.triangles);
-  p.material = w.material(mesh.name, mesh.color, double_sided);
-  p.mode = TINYGLTF_MODE_TRIANGLES;
+  p.attributes["POSITION"] = w.accessor(flat(points), TINYGLTF_TYPE_VEC3, 3, points.size(), TINYGLTF_TARGET_ARRAY_BUFFER, true);
+  p.material = w.material(name, color, double_sided);
+  p.mode = mode;
+  return p;
+}
+
+int add_mesh(tinygltf::Model& model, const std::string& name, const tinygltf::Primitive& p) {
   tinygltf::Mesh m;
-  m.name = mesh.name;
+  m.name = name;
   m.primitives.push_back(p);
   model.meshes.push_back(m);
   return static_cast<int>(model.meshes.size() - 1);
 }
 
+int add_mesh(tinygltf::Model& model, Writer& w, const Mesh& mesh, bool double_sided) {
+  tinygltf::Primitive p = primitive(w, mesh.positions, mesh.name, mesh.color, double_sided, TINYGLTF_MODE_TRIANGLES);
+  p.attributes["NORMAL"] = w.accessor(flat(mesh.normals), TINYGLTF_TYPE_VEC3, 3, mesh.normals.size(),
+                                      TINYGLTF_TARGET_ARRAY_BUFFER, false);
+  p.indices = w.indices(mesh.triangles);
+  return add_mesh(model, mesh.name, p);
+}
+
 int add_line(tinygltf::Model& model, Writer& w, const Polyline& line) {
-  tinygltf::Primitive p;
-  p.attributes["POSITION"] = w.accessor(flat(line.points), TINYGLTF_TYPE_VEC3, 3, line.points.size(),
-                                        TINYGLTF_TARGET_ARRAY_BUFFER, true);
-  p.material = w.material(line.name, line.color, false);
-  p.mode = TINYGLTF_MODE_LINE_STRIP;
-  tinygltf::Mesh m;
-  m.name = line.name;
-  m.primitives.push_back(p);
-  model.meshes.push_back(m);
-  return static_cast<int>(model.meshes.size() - 1);
+  return add_mesh(model, line.name, primitive(w, line.points, line.name, line.color, false, TINYGLTF_MODE_LINE_STRIP));
 }
 
 // A node under `parent` (0: the root "world").

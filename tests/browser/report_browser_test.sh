@@ -4,16 +4,7 @@
 # that every image and link resolves, that nothing overflows an 800 px window and that no script
 # error was raised. Usage: report_browser_test.sh SOURCE_DIR BUILD_DIR [KEEP_DIR]
 set -euo pipefail
-source_dir=$1
-build_dir=$2
-keep=${3:-}
-browser=$(command -v chromium || true)
-if [ -z "$browser" ]; then
-  echo "chromium is not installed (scripts/install-deps.sh installs it)" >&2
-  exit 1
-fi
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
+source "$(dirname "$0")/browser_common.sh"
 "$build_dir/footlab" reproduce --scale quick --jobs 2 --out "$scratch/report" \
   --only flea-greedy --only thm-4.3.1-empirical --only transition-model --only eq-4.23 >/dev/null 2>&1
 cp "$source_dir/tests/browser/report_check.html" "$scratch/check.html"

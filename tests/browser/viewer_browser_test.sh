@@ -5,16 +5,7 @@
 # pictures, play advances), no console error, and two screenshots at two times differ.
 # Usage: viewer_browser_test.sh SOURCE_DIR BUILD_DIR [KEEP_DIR]
 set -euo pipefail
-source_dir=$1
-build_dir=$2
-keep=${3:-}
-browser=$(command -v chromium || true)
-if [ -z "$browser" ]; then
-  echo "chromium is not installed (scripts/install-deps.sh installs it)" >&2
-  exit 1
-fi
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
+source "$(dirname "$0")/browser_common.sh"
 "$build_dir/footlab" wpg sequence "$source_dir/examples/walk.json" --smooth -o "$scratch/TRAJ.csv" >/dev/null
 "$build_dir/footlab" view "$scratch/TRAJ.csv" --env "$source_dir/examples/bar-5cm.json" -o "$scratch/WALK.html" \
   --gltf "$scratch/WALK.glb"
