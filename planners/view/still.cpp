@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>
+
 #include "support/figure.hpp"
 
 namespace footlab::planners::view {

@@ -16,8 +16,13 @@ cp "$source_dir/tests/browser/viewer_check.html" "$scratch/check.html"
 flags=(--headless --no-sandbox --no-first-run --user-data-dir="$scratch/profile" --allow-file-access-from-files
        --use-angle=swiftshader --enable-unsafe-swiftshader --enable-logging=stderr --v=0 --proxy-server=127.0.0.1:9
        --hide-scrollbars)
-"$browser" "${flags[@]}" --virtual-time-budget=30000 --window-size=1000,800 --dump-dom \
-  "file://$scratch/check.html" >"$scratch/dom.html" 2>"$scratch/browser.log" || true
+# Under a heavy load the virtual-time budget can end before the check does ("pending: <stage>"):
+# up to three tries.
+for try in 1 2 3; do
+  "$browser" "${flags[@]}" --virtual-time-budget=300000 --window-size=1000,800 --dump-dom \
+    "file://$scratch/check.html" >"$scratch/dom.html" 2>>"$scratch/browser.log" || true
+  grep -q '<pre id="result">pending' "$scratch/dom.html" || break
+done
 for t in 2 9; do
   "$browser" "${flags[@]}" --virtual-time-budget=15000 --window-size=1200,800 --screenshot="$scratch/walk-t$t.png" \
     "file://$scratch/WALK.html#t=$t" >/dev/null 2>>"$scratch/browser.log" || true
@@ -29,7 +34,7 @@ result=$(sed -n 's:.*<pre id="result">\(.*\)</pre>.*:\1:p' "$scratch/dom.html")
 echo "DOM check: $result"
 case "$result" in
   *'"problems":[]'*) ;;
-  "" | pending) echo "the DOM check did not run" >&2; status=1 ;;
+  "" | pending*) echo "the DOM check did not finish" >&2; status=1 ;;
   *) echo "the viewer has problems (above)" >&2; status=1 ;;
 esac
 if grep -E 'CONSOLE.*(Uncaught|Error|error)' "$scratch/browser.log" >&2; then

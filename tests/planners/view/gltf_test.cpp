@@ -136,7 +136,7 @@ TEST(Gltf, LinkPosesAreTheCollisionCheckersFrames) {
   const tinygltf::Model g = read_back(glb_bytes(walk_gltf(R(), motion, scene_model(R(), nullptr, {}, motion))));
   double worst_p = 0, worst_R = 0;
   std::size_t checked = 0;
-  for (std::size_t i = 0; i < samples.size(); i += 97) {
+  for (std::size_t i = 0; i < samples.size(); i += 37) {
     const robot::BodyFrames expected =
         scene::to_world(start, robot::body_frames(R(), wpg::waist_pose(R(), samples[i].state), samples[i].q));
     for (int link = 0; link < robot::kLinks; ++link) {
