@@ -10,7 +10,7 @@ namespace footlab::experiments {
 void add_view_commands(CLI::App& root) {
   auto* cmd = root.add_subcommand("view", "3D view of a motion: WALK.html (three.js, self-contained) and/or WALK.glb");
   struct Options {
-    std::string traj, env, plan, html, glb, robot = planners::robot::default_robot_path().string();
+    std::string traj, env, plan, html, glb, still, robot = planners::robot::default_robot_path().string();
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("traj", o->traj, "TRAJ.csv (or RUN.csv): t, CoM, ZMP, feet, waist_theta, q0..q11")->required();
@@ -19,16 +19,18 @@ void add_view_commands(CLI::App& root) {
                                      "frame of the start's support foot");
   cmd->add_option("-o,--output", o->html, "WALK.html to write");
   cmd->add_option("--gltf", o->glb, "WALK.glb to write (glTF 2.0 binary)");
+  cmd->add_option("--still", o->still, "STILL.png or .svg: the robot at its highest swing, drawn with Cairo");
   cmd->add_option("--robot", o->robot, "Robot and gait file (YAML): link shapes, kinematics")->capture_default_str();
   cmd->callback([o] {
     namespace pl = planners;
-    if (o->html.empty() && o->glb.empty()) throw InputError("--output", "give -o WALK.html, --gltf WALK.glb or both");
+    if (o->html.empty() && o->glb.empty() && o->still.empty())
+      throw InputError("--output", "give -o WALK.html, --gltf WALK.glb or --still STILL.png");
+    const std::string still_ext = std::filesystem::path(o->still).extension().string();
+    if (!o->still.empty() && still_ext != ".png" && still_ext != ".svg") throw InputError("--still", "expected a .png or .svg file");
     if (!o->html.empty() && std::filesystem::path(o->html).extension() != ".html")
       throw InputError("--output", "expected an .html file");
     if (!o->glb.empty() && std::filesystem::path(o->glb).extension() != ".glb")
       throw InputError("--gltf", "expected a .glb file");
-    if (!o->html.empty() && !o->glb.empty() && std::filesystem::weakly_canonical(o->html) == std::filesystem::weakly_canonical(o->glb))
-      throw InputError("--gltf", "the same file as --output");
     const pl::robot::Robot robot = pl::robot::load_robot(o->robot);
     pl::view::Motion motion = pl::view::read_trajectory_csv(robot, o->traj);
     std::optional<pl::scene::Scene> scene;
@@ -45,7 +47,7 @@ void add_view_commands(CLI::App& root) {
     view.scene = scene ? &*scene : nullptr;
     if (plan) view.footprints = plan->footprints;
     view.title = "footlab view: " + std::filesystem::path(o->traj).filename().string();
-    pl::view::write_walk_view(o->html, o->glb, robot, motion, view);
+    pl::view::write_walk_view(o->html, o->glb, robot, motion, view, o->still);
   });
 }
 

@@ -52,13 +52,17 @@ void paint(support::Scene& figure, const Camera& camera, const Triangle& t) {
 }  // namespace
 
 std::size_t highest_swing_sample(const robot::Robot& robot, const Motion& motion) {
-  std::size_t best = 0;
-  double height = -1e9;
+  std::vector<double> height(motion.size());
   for (std::size_t i = 0; i < motion.size(); ++i) {
     const robot::BodyFrames f = motion.frames(robot, i);
-    const double z = std::max(f.link[robot::left_foot].p.z(), f.link[robot::right_foot].p.z());
-    if (z > height) height = z, best = i;
+    height[i] = std::max(f.link[robot::left_foot].p.z(), f.link[robot::right_foot].p.z());
   }
+  const double top = *std::max_element(height.begin(), height.end());
+  const double middle = (motion.t.front() + motion.t.back()) / 2;
+  std::size_t best = motion.size();
+  for (std::size_t i = 0; i < motion.size(); ++i)
+    if (height[i] >= top - 1e-3 && (best == motion.size() || std::abs(motion.t[i] - middle) < std::abs(motion.t[best] - middle)))
+      best = i;
   return best;
 }
 

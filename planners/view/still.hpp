@@ -9,7 +9,8 @@
 
 namespace footlab::planners::view {
 
-// The sample where a foot is highest above the floor: the step over an obstacle, if any.
+// A sample where a foot is highest above the floor (within 1 mm: every step of a flat walk), the
+// one nearest the middle of the motion: the step over an obstacle, if any.
 std::size_t highest_swing_sample(const robot::Robot& robot, const Motion& motion);
 
 void render_still(const std::filesystem::path& path, const robot::Robot& robot, const Motion& motion,

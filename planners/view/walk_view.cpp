@@ -20,11 +20,12 @@ std::string default_caption(const Motion& motion, const WalkView& view) {
   return caption + ". Drag to orbit, wheel to zoom.";
 }
 
-void write_files(const std::filesystem::path& html, const std::filesystem::path& glb, const robot::Robot& robot,
-                 const Motion& motion, const SceneModel& model, const WalkView& view) {
+void write_files(const std::filesystem::path& html, const std::filesystem::path& glb, const std::filesystem::path& still,
+                 const robot::Robot& robot, const Motion& motion, const SceneModel& model, const WalkView& view) {
   const std::string bytes = glb_bytes(walk_gltf(robot, motion, model));
   const std::string caption = view.caption.empty() ? default_caption(motion, view) : view.caption;
   const std::string page = html.empty() ? std::string() : viewer_page(bytes, view.title, caption);
+  if (!still.empty()) render_still(still, robot, motion, model, highest_swing_sample(robot, motion), view.title);
   if (!glb.empty()) support::write_file_atomic(glb, bytes);
   if (!html.empty()) support::write_file_atomic(html, page);
 }
@@ -32,15 +33,13 @@ void write_files(const std::filesystem::path& html, const std::filesystem::path&
 }  // namespace
 
 void write_walk_view(const std::filesystem::path& html, const std::filesystem::path& glb, const robot::Robot& robot,
-                     const Motion& motion, const WalkView& view) {
-  write_files(html, glb, robot, motion, scene_model(robot, view.scene, view.footprints, motion, view.epochs), view);
+                     const Motion& motion, const WalkView& view, const std::filesystem::path& still) {
+  write_files(html, glb, still, robot, motion, scene_model(robot, view.scene, view.footprints, motion, view.epochs), view);
 }
 
 std::vector<std::string> walk_view_artifacts(const support::ClaimContext& ctx, const std::string& stem,
                                              const robot::Robot& robot, const Motion& motion, const WalkView& view) {
-  const SceneModel model = scene_model(robot, view.scene, view.footprints, motion, view.epochs);
-  write_files(ctx.artifact(stem + ".html"), {}, robot, motion, model, view);
-  render_still(ctx.artifact(stem + ".png"), robot, motion, model, highest_swing_sample(robot, motion), view.title);
+  write_walk_view(ctx.artifact(stem + ".html"), {}, robot, motion, view, ctx.artifact(stem + ".png"));
   return {stem + ".png", stem + ".html"};
 }
 

@@ -17,10 +17,10 @@ struct WalkView {
   std::string title = "footlab view", caption;
 };
 
-// Writes WALK.html (and the .glb when `glb` is not empty). Both are written only once both are
-// built, each atomically.
+// Writes WALK.html, the .glb and the still image (PNG or SVG, at the highest swing), each when
+// its path is not empty. All are written only once all are built, each atomically.
 void write_walk_view(const std::filesystem::path& html, const std::filesystem::path& glb, const robot::Robot& robot,
-                     const Motion& motion, const WalkView& view);
+                     const Motion& motion, const WalkView& view, const std::filesystem::path& still = {});
 
 // A claim's artifacts: <stem>.html in ctx.dir and the still <stem>.png at the highest swing
 // (shown in the report, the page linked). Returns their names, the still first.
