@@ -60,6 +60,22 @@ Motion motion_of(const robot::Robot& robot, const std::vector<wpg::Sample>& samp
   return m;
 }
 
+Motion thinned(const Motion& motion, double dt) {
+  Motion out;
+  out.first_feet = motion.first_feet;
+  out.start = motion.start;
+  for (std::size_t i = 0; i < motion.size(); ++i) {
+    const bool last = i + 1 == motion.size();
+    if (i > 0 && !last && motion.t[i] - out.t.back() < dt - 1e-9) continue;
+    out.t.push_back(motion.t[i]);
+    out.waist.push_back(motion.waist[i]);
+    out.q.push_back(motion.q[i]);
+    out.com.push_back(motion.com[i]);
+    out.zmp.push_back(motion.zmp[i]);
+  }
+  return out;
+}
+
 Motion read_trajectory_csv(const robot::Robot& robot, const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path.string(), "cannot be read");

@@ -39,6 +39,10 @@ struct Motion {
 Motion motion_of(const robot::Robot& robot, const std::vector<wpg::Sample>& samples,
                  std::optional<scene::Footprint> start = std::nullopt);
 
+// The samples at least `dt` apart from the previous one kept, and the last one (a lighter glTF for
+// reports: 20 ms is 50 frames a second).
+Motion thinned(const Motion& motion, double dt);
+
 // TRAJ.csv (docs/formats-wpg.md) or RUN.csv: the columns by name, extra columns ignored. The
 // waist is (waist_x, waist_y, waist_z, waist_theta) when the file has the first three, otherwise
 // wpg::waist_pose of the row's CoM and waist_theta. InputError naming the file and line.

@@ -69,10 +69,10 @@ std::size_t highest_swing_sample(const robot::Robot& robot, const Motion& motion
 void render_still(const std::filesystem::path& path, const robot::Robot& robot, const Motion& motion,
                   const SceneModel& scene, std::size_t sample, const std::string& title) {
   const robot::BodyFrames frames = motion.frames(robot, sample);
-  // From the front right of the robot's heading, 25 degrees above.
+  // From the robot's right, a little to the front, 15 degrees above.
   const Eigen::Vector3d heading = frames.link[robot::waist].R.col(0);
   const double yaw = std::atan2(heading.y(), heading.x());
-  const Camera camera = Camera::from(yaw - 60 * std::numbers::pi / 180, 25 * std::numbers::pi / 180);
+  const Camera camera = Camera::from(yaw - 70 * std::numbers::pi / 180, 15 * std::numbers::pi / 180);
 
   support::Scene figure;
   std::vector<Triangle> flat, raised;
@@ -83,6 +83,8 @@ void render_still(const std::filesystem::path& path, const robot::Robot& robot, 
   for (const TimedGroup& g : scene.timed)
     if (g.shown_at(motion.t[sample]))
       for (const Mesh& m : g.meshes) add_triangles(raised, m, {}, true);
+  // Boxes see-through, so that one in front does not hide the robot.
+  for (Triangle& t : raised) t.color.a = std::min(t.color.a, 0.6f);
   for (int link = 0; link < robot::kLinks; ++link) add_triangles(raised, link_mesh(robot, link), frames.link[link], true);
   // The floor's layers in their order (floor, holes, soles), then the rest far to near.
   for (const Triangle& t : flat) paint(figure, camera, t);

@@ -39,7 +39,7 @@ void write_walk_view(const std::filesystem::path& html, const std::filesystem::p
 
 std::vector<std::string> walk_view_artifacts(const support::ClaimContext& ctx, const std::string& stem,
                                              const robot::Robot& robot, const Motion& motion, const WalkView& view) {
-  write_walk_view(ctx.artifact(stem + ".html"), {}, robot, motion, view, ctx.artifact(stem + ".png"));
+  write_walk_view(ctx.artifact(stem + ".html"), {}, robot, thinned(motion, 0.02), view, ctx.artifact(stem + ".png"));
   return {stem + ".png", stem + ".html"};
 }
 

@@ -22,8 +22,9 @@ struct WalkView {
 void write_walk_view(const std::filesystem::path& html, const std::filesystem::path& glb, const robot::Robot& robot,
                      const Motion& motion, const WalkView& view, const std::filesystem::path& still = {});
 
-// A claim's artifacts: <stem>.html in ctx.dir and the still <stem>.png at the highest swing
-// (shown in the report, the page linked). Returns their names, the still first.
+// A claim's artifacts: <stem>.html in ctx.dir (the motion thinned to 20 ms, for the report's size)
+// and the still <stem>.png at the highest swing (shown in the report, the page linked). Returns
+// their names, the still first.
 std::vector<std::string> walk_view_artifacts(const support::ClaimContext& ctx, const std::string& stem,
                                              const robot::Robot& robot, const Motion& motion, const WalkView& view);
 
