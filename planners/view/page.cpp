@@ -130,6 +130,11 @@ const char* kPlayer = R"(<script>
     requestAnimationFrame(frame);
   }
 
+  function failed(error) {
+    status.textContent = 'error';
+    console.error('footlab view: the glTF did not load: ' + error);
+  }
+  try {
   new THREE.GLTFLoader().parse(bytes.buffer, '', function (gltf) {
     scene.add(gltf.scene);
     const clip = gltf.animations[0];
@@ -152,10 +157,10 @@ const char* kPlayer = R"(<script>
     ui.time.addEventListener('input', () => { setPlaying(false); setTime(Number(ui.time.value)); });
     status.textContent = 'ready';
     requestAnimationFrame(frame);
-  }, function (error) {
-    status.textContent = 'error';
-    console.error('footlab view: the glTF did not load: ' + error);
-  });
+  }, failed);
+  } catch (error) {
+    failed(error);
+  }
 })();
 </script>)";
 

@@ -37,7 +37,7 @@ case "$result" in
   "" | pending*) echo "the DOM check did not finish" >&2; status=1 ;;
   *) echo "the viewer has problems (above)" >&2; status=1 ;;
 esac
-if grep -E 'CONSOLE.*(Uncaught|Error|error)' "$scratch/browser.log" >&2; then
+if grep -aE 'CONSOLE.*(Uncaught|Error|error)' "$scratch/browser.log" >&2; then
   echo "the viewer raised console errors" >&2
   status=1
 fi
