@@ -13,6 +13,7 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin
   libdart-dev
   chromium fonts-dejavu-core
+  libtinygltf-dev libjs-three
   clang libclang-rt-14-dev
 )
 
