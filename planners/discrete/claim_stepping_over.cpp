@@ -12,6 +12,7 @@
 
 #include "planners/discrete/claim_common.hpp"
 #include "planners/discrete/plan_motion.hpp"
+#include "planners/discrete/plan_view.hpp"
 #include "planners/discrete/planning_claims.hpp"
 #include "planners/robot/link_geometry.hpp"
 #include "planners/wpg/sampling.hpp"
@@ -156,6 +157,9 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
           const std::string name = "side_view_" + std::to_string(figure_index++) + ".png";
           side_view(robot, scene, raw, smoothed, title, ctx.artifact(name));
           r.artifacts.push_back(name);
+          for (const std::string& a : plan_view_artifacts(ctx, "walk_" + std::to_string(figure_index - 1), robot, scene,
+                                                          lowered, smoothed, std::string(spec.label) + ", " + mode))
+            r.artifacts.push_back(a);
           figure_drawn = true;
         }
       }
