@@ -7,32 +7,10 @@
 #include <optional>
 #include <string>
 
+#include "support/csv_read.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::simulation {
-
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t comma = line.find(',', start);
-    cells.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return cells;
-    start = comma + 1;
-  }
-}
-
-double parse_number(const std::string& cell, const std::string& where) {
-  double v = 0;
-  const char* end = cell.data() + cell.size();
-  const auto [ptr, ec] = std::from_chars(cell.data(), end, v);
-  if (ec != std::errc() || ptr != end || !std::isfinite(v)) throw InputError(where, "expected a number, got \"" + cell + "\"");
-  return v;
-}
-
-}  // namespace
 
 PlannedMotion read_planned_motion(const std::filesystem::path& path, const robot::Robot& robot) {
   std::ifstream in(path);
@@ -41,7 +19,7 @@ PlannedMotion read_planned_motion(const std::filesystem::path& path, const robot
   if (!std::getline(in, line)) throw InputError(path.string(), "empty file (expected the TRAJ.csv header)");
   if (!line.empty() && line.back() == '\r') line.pop_back();
   std::map<std::string, std::size_t> column;
-  const std::vector<std::string> header = split(line);
+  const std::vector<std::string> header = support::split_csv_line(line);
   for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
   auto required = [&](const std::string& name) {
     const auto it = column.find(name);
@@ -64,11 +42,11 @@ PlannedMotion read_planned_motion(const std::filesystem::path& path, const robot
   for (int line_no = 2; std::getline(in, line); ++line_no) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = support::split_csv_line(line);
     const std::string row = path.string() + ": line " + std::to_string(line_no);
     if (cells.size() != header.size())
       throw InputError(row, std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
-    auto cell = [&](std::size_t c) { return parse_number(cells[c], row + ", column " + header[c]); };
+    auto cell = [&](std::size_t c) { return support::parse_csv_number(cells[c], row + ", column " + header[c]); };
     PlannedSample s;
     s.t = cell(t_col);
     if (!motion.samples.empty() && !(s.t > motion.samples.back().t)) throw InputError(row + ", column t", "times must increase");

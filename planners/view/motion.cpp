@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "planners/scene/box_collision.hpp"
+#include "support/csv_read.hpp"
 #include "support/error.hpp"
 #include "support/text.hpp"
 
@@ -15,23 +16,6 @@ namespace footlab::planners::view {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-
-std::vector<std::string> split_cells(const std::string& line) {
-  std::vector<std::string> cells(1);
-  for (char c : line) {
-    if (c == ',') cells.emplace_back();
-    else if (c != '\r') cells.back() += c;
-  }
-  return cells;
-}
-
-double parse_number(const std::string& cell, const std::string& where) {
-  double v = 0;
-  const char* end = cell.data() + cell.size();
-  const auto [ptr, ec] = std::from_chars(cell.data(), end, v);
-  if (ec != std::errc() || ptr != end || !std::isfinite(v)) throw InputError(where, "expected a number, got \"" + cell + "\"");
-  return v;
-}
 
 }  // namespace
 
@@ -81,7 +65,7 @@ Motion read_trajectory_csv(const robot::Robot& robot, const std::filesystem::pat
   if (!in) throw InputError(path.string(), "cannot be read");
   std::string line;
   if (!std::getline(in, line)) throw InputError(path.string(), "empty (expected a header line)");
-  const std::vector<std::string> header = split_cells(line);
+  const std::vector<std::string> header = support::split_csv_line(line);
   std::map<std::string, std::size_t> column;
   for (std::size_t i = 0; i < header.size(); ++i) column[header[i]] = i;
   auto index = [&](const std::string& name) {
@@ -106,10 +90,10 @@ Motion read_trajectory_csv(const robot::Robot& robot, const std::filesystem::pat
   for (std::size_t row = 2; std::getline(in, line); ++row) {
     if (line.empty() || line == "\r") continue;
     const std::string where = path.string() + ": line " + std::to_string(row);
-    const std::vector<std::string> cells = split_cells(line);
+    const std::vector<std::string> cells = support::split_csv_line(line);
     if (cells.size() != header.size())
       throw InputError(where, std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
-    auto at = [&](std::size_t c) { return parse_number(cells[c], where + ", column " + header[c]); };
+    auto at = [&](std::size_t c) { return support::parse_csv_number(cells[c], where + ", column " + header[c]); };
     const double time = at(t);
     if (!m.t.empty() && !(time > m.t.back())) throw InputError(where + ", column t", "times must increase");
     m.t.push_back(time);
