@@ -7,7 +7,7 @@
 #include "experiments/cli_group.hpp"
 #include "experiments/commands.hpp"
 #include "planners/discrete/plan_motion.hpp"
-#include "planners/discrete/simple_setup.hpp"
+#include "planners/discrete/plan_request.hpp"
 #include "planners/scene/render.hpp"
 #include "support/error.hpp"
 #include "support/parallel.hpp"
@@ -57,41 +57,25 @@ void add_discrete(CLI::App& plan) {
   cmd->add_option("--smooth-budget", o->smooth_budget, "anytime budget of the smoothing (s)")->capture_default_str();
   cmd->add_option("--traj", o->traj, "TRAJ.csv of the plan's motion (TRAJ.json beside it)");
   cmd->callback([o] {
-    if (!(o->time_limit > 0)) throw InputError("--time-limit", "must be positive");
-    if (!(o->point_spacing > 0)) throw InputError("--point-spacing", "must be positive");
-    if (!(o->path_factor >= 1)) throw InputError("--path-factor", "must be at least 1");
-    if (!(o->search.cell_xy > 0) || !(o->search.cell_theta_deg > 0)) throw InputError("--cell-xy", "cells must be positive");
     if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj");
-    if (std::find(discrete::kPlannerNames.begin(), discrete::kPlannerNames.end(), o->planner) ==
-        discrete::kPlannerNames.end())
-      throw InputError("--planner", "unknown planner '" + o->planner + "' (rrt, rrt-global, astar, arastar)");
-    const std::string collision = o->collision.empty() ? (o->swept.empty() ? "direct" : "points") : o->collision;
-    const discrete::CollisionMode mode = discrete::parse_collision_mode(collision, "--collision");
-    if (mode != discrete::CollisionMode::direct && o->swept.empty()) throw InputError("--collision", collision + " needs --swept");
     const robot::Robot robot = robot::load_robot(o->robot);
     const scene::Scene scene = scene::read_scene(o->env, robot);
-    std::shared_ptr<const discrete::SweptVolumes> volumes;
-    discrete::TransitionModel model;
-    if (!o->swept.empty()) {
-      volumes = std::make_shared<discrete::SweptVolumes>(discrete::SweptVolumes::load(o->swept));
-      model = discrete::model_of(*volumes);
-      if (!o->model.empty() && discrete::read_transition_model(o->model).size() != model.size())
-        throw InputError("--model", "not the transitions of " + o->swept);
-    } else {
-      model.left = o->model.empty() ? discrete::default_transition_model(robot, o->jobs)
-                                    : discrete::read_transition_model(o->model);
-    }
-    discrete::LowerLegModel legs = mode == discrete::CollisionMode::direct ? discrete::LowerLegModel::direct(robot, model, o->jobs)
-                                   : mode == discrete::CollisionMode::points ? discrete::LowerLegModel::approximate(volumes)
-                                                                             : discrete::LowerLegModel::mesh(volumes);
-    const discrete::SimpleSetup setup(robot, scene, model, legs, o->point_spacing, o->jobs);
-    discrete::Termination termination;
-    termination.time_limit_s = o->time_limit;
-    if (o->iterations > 0) termination.max_iterations = o->iterations;
-    discrete::PlannerSettings settings;
-    settings.path_factor = o->path_factor;
-    settings.search = o->search;
-    const discrete::SolveResult r = setup.solve(o->planner, o->seed, termination, settings);
+    discrete::PlanRequest request;
+    request.robot = &robot;
+    request.scene = &scene;
+    request.planner = o->planner;
+    request.swept = o->swept;
+    request.model = o->model;
+    request.collision = o->collision;
+    request.time_limit = o->time_limit;
+    request.point_spacing = o->point_spacing;
+    request.path_factor = o->path_factor;
+    request.iterations = o->iterations;
+    request.seed = o->seed;
+    request.jobs = o->jobs;
+    request.search = o->search;
+    const discrete::PlanAnswer answer = discrete::plan_request(request);
+    const discrete::SolveResult& r = answer.result;
     const scene::Plan& plan = r.plan;
     if (!o->output.empty()) scene::write_plan(o->output, plan);
     if (!o->svg.empty()) scene::render_scene(o->svg, scene, robot, &plan);
@@ -116,7 +100,7 @@ void add_discrete(CLI::App& plan) {
     std::printf("%s: %s, %s in %.3f s, %llu collision checks (%s), %llu states, %llu iterations\n", plan.planner.c_str(),
                 discrete::to_string(r.status),
                 plan.found ? (std::to_string(plan.steps.size()) + " steps").c_str() : "not found", plan.time_s,
-                static_cast<unsigned long long>(plan.collision_checks), setup.make_checker()->lower_leg_mode(),
+                static_cast<unsigned long long>(plan.collision_checks), answer.lower_leg_mode.c_str(),
                 static_cast<unsigned long long>(plan.tree_nodes), static_cast<unsigned long long>(r.iterations));
     std::printf("rejected transitions: %llu by the sole, %llu by the upper body, %llu by the lower legs\n",
                 static_cast<unsigned long long>(r.counts.sole_rejections),

@@ -5,6 +5,8 @@
 
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/planner_flags.hpp"
+#include "experiments/wpg_reports.hpp"
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/smoothing.hpp"
 #include "planners/wpg/trajectory_io.hpp"
@@ -27,12 +29,6 @@ struct RobotOption {
   robot::Robot load() const { return robot::load_robot(path); }
 };
 
-robot::Side parse_side(const std::string& text, const std::string& flag) {
-  if (text == "left") return robot::Side::left;
-  if (text == "right") return robot::Side::right;
-  throw InputError(flag, "expected left or right, got '" + text + "'");
-}
-
 void add_step(CLI::App& wpg) {
   auto* cmd = wpg.add_subcommand("step", "f_sigma (eq. 3.3) of one transition <Q_support, (x, y, theta), Q_other>");
   struct Options {
@@ -53,17 +49,9 @@ void add_step(CLI::App& wpg) {
     const std::vector<double> v = parse_number_list(o->step, "--step");
     if (v.size() != 3) throw InputError("--step", "expected x,y,theta_deg");
     const robot::Robot r = o->robot.load();
-    const robot::Side support = parse_side(o->support, "--support");
-    const wpg::Placement step{v[0], v[1], v[2] * std::numbers::pi / 180};
-    const wpg::Sequence seq = wpg::make_walk(r, support, {step});
-    const robot::SelfCollision collision(r);
-    const wpg::Feasibility f = wpg::evaluate_feasibility(r, collision, wpg::sample(r, seq, r.gait.sample_dt), o->margins);
-    support::Json doc = f.to_json();
-    doc["step"] = {{"x", v[0]}, {"y", v[1]}, {"theta_deg", v[2]}, {"support", o->support}};
-    doc["margins"] = {{"sigma_sc_m", o->margins.sc}, {"sigma_jl_rad", o->margins.jl},
-                      {"sigma_zd_m", o->margins.zd}, {"sigma_vz_m2", o->margins.vz}};
-    doc["feasible"] = f.f_sigma > 0;
-    doc["robot"] = r.to_json();
+    const StepReport report = step_report(r, parse_side(o->support, "--support"), v[0], v[1], v[2], o->margins);
+    const support::Json& doc = report.doc;
+    const wpg::Feasibility& f = report.feasibility;
     if (o->json) return print_json(doc);
     std::cout << "f_sigma = " << (f.reachable ? std::to_string(f.f_sigma) : std::string("-inf (unreachable)"))
               << (f.f_sigma > 0 ? "  (feasible)\n" : "  (infeasible)\n")
@@ -118,19 +106,15 @@ void add_sequence(CLI::App& wpg) {
   cmd->callback([o] {
     const robot::Robot r = o->robot.load();
     const wpg::StepsFile steps = wpg::read_steps_file(o->steps);
-    const wpg::BoundarySolve form = o->thesis_form ? wpg::BoundarySolve::closed_form : wpg::BoundarySolve::at_rest;
-    wpg::Sequence seq = wpg::make_walk(r, steps.first_support, steps.steps, form);
-    const robot::SelfCollision collision(r);
-    if (o->smooth) wpg::smooth(r, seq, wpg::kinematic_check(r, collision));
-    const std::vector<wpg::Sample> samples = wpg::sample(r, seq, r.gait.sample_dt);
-    bool reachable = true;
-    for (const auto& s : samples) reachable = reachable && s.reachable;
+    SequenceReport report = sequence_report(r, steps, o->smooth, o->thesis_form);
+    const wpg::Sequence& seq = report.sequence;
+    const std::vector<wpg::Sample>& samples = report.samples;
+    const bool reachable = report.reachable;
     wpg::write_trajectory_csv(o->output, r, samples);
     std::filesystem::path json_path = o->output;
     json_path.replace_extension(".json");
-    support::Json doc = wpg::trajectory_json(r, steps, seq, o->smooth, samples.size(), reachable);
+    support::Json& doc = report.doc;
     doc["csv"] = o->output;
-    doc["com_boundary"] = o->thesis_form ? "thesis" : "at_rest";
     support::write_file_atomic(json_path, doc.dump(1) + "\n");
     if (o->json) return print_json(doc);
     std::cout << seq.size() << " half-steps, " << samples.size() << " samples, duration " << seq.duration()

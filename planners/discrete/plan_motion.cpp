@@ -82,19 +82,26 @@ PlanSmoothing smooth_plan(const robot::Robot& robot, const scene::Scene& scene, 
   return out;
 }
 
+PlanMotion plan_motion(const robot::Robot& robot, const scene::Plan& plan, const scene::Scene& scene,
+                       const wpg::Sequence& seq, bool smoothed) {
+  PlanMotion m;
+  m.samples = wpg::sample(robot, seq, robot.gait.sample_dt);
+  bool reachable = true;
+  for (const auto& s : m.samples) reachable = reachable && s.reachable;
+  m.doc = wpg::trajectory_json(robot, steps_file(plan), seq, smoothed, m.samples.size(), reachable);
+  m.doc["start"] = {{"support", robot::to_string(scene.start.foot)}, {"x", scene.start.x}, {"y", scene.start.y},
+                    {"theta_deg", scene.start.theta_deg}};
+  return m;
+}
+
 void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Plan& plan,
                   const scene::Scene& scene, const wpg::Sequence& seq, bool smoothed) {
-  const std::vector<wpg::Sample> samples = wpg::sample(robot, seq, robot.gait.sample_dt);
-  bool reachable = true;
-  for (const auto& s : samples) reachable = reachable && s.reachable;
-  wpg::write_trajectory_csv(csv, robot, samples);
+  PlanMotion m = plan_motion(robot, plan, scene, seq, smoothed);
+  wpg::write_trajectory_csv(csv, robot, m.samples);
   std::filesystem::path json = csv;
   json.replace_extension(".json");
-  support::Json doc = wpg::trajectory_json(robot, steps_file(plan), seq, smoothed, samples.size(), reachable);
-  doc["csv"] = csv.string();
-  doc["start"] = {{"support", robot::to_string(scene.start.foot)}, {"x", scene.start.x}, {"y", scene.start.y},
-                  {"theta_deg", scene.start.theta_deg}};
-  support::write_file_atomic(json, doc.dump(1) + "\n");
+  m.doc["csv"] = csv.string();
+  support::write_file_atomic(json, m.doc.dump(1) + "\n");
 }
 
 }  // namespace footlab::planners::discrete

@@ -43,6 +43,14 @@ struct PlanSmoothing {
 PlanSmoothing smooth_plan(const robot::Robot& robot, const scene::Scene& scene, wpg::Sequence& seq,
                           double time_budget_s = 1e9);
 
+// The samples of the plan's motion and its TRAJ.json (without "csv"): the trajectory of
+// wpg::trajectory_json with the start's world pose.
+struct PlanMotion {
+  std::vector<wpg::Sample> samples;
+  support::Json doc;
+};
+PlanMotion plan_motion(const robot::Robot& robot, const scene::Plan& plan, const scene::Scene& scene,
+                       const wpg::Sequence& seq, bool smoothed);
 // Writes TRAJ.csv and TRAJ.json beside it (the files of `footlab wpg sequence`, in the frame of
 // the start's support foot; TRAJ.json also records the start's world pose).
 void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Plan& plan,
