@@ -1,7 +1,7 @@
 # The footlab Python module (pybind11): build/python/footlab.<abi>.so and its type stub, a thin
 # skin over the module libraries, one binding file per module (docs/python.md).
 file(GLOB python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-pybind11_add_module(footlab_python MODULE ${python_sources})
+pybind11_add_module(footlab_python MODULE NO_EXTRAS ${python_sources})
 target_compile_options(footlab_python PRIVATE -Wall -Wextra)
 target_link_libraries(footlab_python PRIVATE footlab_experiments)
 set_target_properties(footlab_python PROPERTIES OUTPUT_NAME footlab
