@@ -68,9 +68,7 @@ void bind_planners(py::module_& m) {
             q.stop = &stop;
             return discrete::plan_request(q);
           });
-          py::dict plan = to_python(scene::plan_to_json(a.result.plan));
-          plan["status"] = discrete::to_string(a.result.status);
-          return plan;
+          return to_python(scene::plan_to_json(a.result.plan));
         },
         py::arg("env"), py::kw_only(), py::arg("planner") = "rrt", py::arg("seed") = experiments::kDefaultSeed,
         py::arg("time_limit") = 30.0, py::arg("iterations") = 0, py::arg("swept") = py::none(),
@@ -79,7 +77,7 @@ void bind_planners(py::module_& m) {
         py::arg("cell_theta") = discrete::SearchOptions{}.cell_theta_deg, py::arg("jobs") = support::hardware_jobs(),
         py::arg("robot") = py::none(),
         "A discrete plan (rrt, rrt-global, astar, arastar) of an ENV.json scene (dict or path): the PLAN.json of "
-        "`footlab plan discrete --json`, and its \"status\"");
+        "`footlab plan discrete --json`");
 
   m.def("plan_motion", [](py::handle env, py::handle plan, bool smooth, double smooth_budget, py::handle robot) {
           const robot::Robot r = load_robot(robot);
