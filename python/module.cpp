@@ -23,16 +23,21 @@ PYBIND11_MODULE(footlab, m) {
       PyErr_SetString(PyExc_RuntimeError, e.what());
     }
   });
-  py::module_ automata = m.def_submodule("automata", "2-counter machines (Chapter 2)");
-  bind_automata(automata);
-  py::module_ reduce = m.def_submodule("reduce", "reductions to 2-counter machines (Chapter 2)");
-  bind_reduce(reduce);
-  py::module_ wpg = m.def_submodule("wpg", "half-step walking pattern generator, f_sigma, transition model (Ch. 3-5)");
-  bind_wpg(wpg);
-  py::module_ approx = m.def_submodule("approx", "feasibility and swept-volume approximations (Ch. 3)");
-  bind_approx(approx);
-  py::module_ planners = m.def_submodule("planners", "footstep planners on ENV.json scenes (Ch. 5-6)");
-  bind_planners(planners);
-  py::module_ claims = m.def_submodule("claims", "the thesis's claims and footlab reproduce");
-  bind_claims(claims);
+  struct Submodule {
+    const char* name;
+    const char* doc;
+    void (*bind)(py::module_&);
+  };
+  const Submodule submodules[] = {
+      {"automata", "2-counter machines (Chapter 2)", bind_automata},
+      {"reduce", "reductions to 2-counter machines (Chapter 2)", bind_reduce},
+      {"wpg", "half-step walking pattern generator, f_sigma, transition model (Ch. 3-5)", bind_wpg},
+      {"approx", "feasibility and swept-volume approximations (Ch. 3, §5.1.2)", bind_approx},
+      {"planners", "footstep planners on ENV.json scenes (Ch. 5-6)", bind_planners},
+      {"claims", "the thesis's claims and footlab reproduce", bind_claims},
+  };
+  for (const Submodule& sub : submodules) {
+    py::module_ module = m.def_submodule(sub.name, sub.doc);
+    sub.bind(module);
+  }
 }
