@@ -72,7 +72,10 @@ void run_universal(const UniversalOptions& o) {
   const Machine m = read_machine(o.machine);
   const auto q0 = m.find_state(o.from);
   if (!q0) throw InputError("--from", "unknown state '" + o.from + "'");
-  UniversalQuery query{&m, *q0, given_involution(m, o.machine, o.involution)};
+  UniversalQuery query;
+  query.machine = &m;
+  query.source = *q0;
+  query.involution = given_involution(m, o.machine, o.involution);
   query.involution_source = !o.involution.empty() ? "--involution" : "uturn key";
   if (!o.witness.empty()) query.target = parse_target(m, *q0, o.witness);
   UniversalReport report = universal_report(query);

@@ -72,7 +72,7 @@ def test_two_threads_plan_at_once():
     assert without(results["a"], "time_s") == without(results["b"], "time_s") == without(alone, "time_s")
     (a0, a1), (b0, b1) = spans["a"], spans["b"]
     assert a0 < b1 and b0 < a1  # the two calls overlapped in time
-    assert ticks > 0
+    assert ticks > 10
 
 
 def test_ctrl_c_interrupts_a_long_plan():
