@@ -56,8 +56,9 @@ support::Json to_json(py::handle value, const std::string& where) {
   if (py::isinstance<py::bool_>(value)) return value.cast<bool>();
   if (py::isinstance<py::int_>(value)) {
     const mpz_class v = value.cast<mpz_class>();
-    if (v.fits_slong_p()) return v.get_si();
+    // As nlohmann's parser reads JSON text: non-negative integers unsigned, negative ones signed.
     if (v.fits_ulong_p()) return static_cast<std::uint64_t>(v.get_ui());
+    if (v.fits_slong_p()) return static_cast<std::int64_t>(v.get_si());
     return v.get_str();
   }
   if (py::isinstance<py::float_>(value)) return value.cast<double>();

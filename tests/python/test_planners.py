@@ -25,8 +25,8 @@ def test_plan_discrete_matches_the_cli():
 
 def test_plan_discrete_from_a_dict_and_errors():
     env = json.loads(SETUP2.read_text())
-    got = P.plan_discrete(env, planner="astar", seed=1, time_limit=20)
-    assert got["planner"] == "astar" and got["found"]
+    got = P.plan_discrete(env, planner="rrt", seed=11, time_limit=20, jobs=1)
+    assert without(got, "time_s") == without(P.plan_discrete(SETUP2, planner="rrt", seed=11, time_limit=20, jobs=1), "time_s")
     expected = cli_error("plan", "discrete", SETUP2, "--planner", "dijkstra")
     with pytest.raises(ValueError) as e:
         P.plan_discrete(SETUP2, planner="dijkstra")
