@@ -37,7 +37,7 @@ def test_plan_discrete_from_a_dict_and_errors():
 
 def test_plan_motion_matches_the_clis_traj(tmp_path):
     plan = tmp_path / "plan.json"
-    traj = tmp_path / "plan.csv"
+    traj = tmp_path / "motion.csv"  # TRAJ.json beside it: motion.json
     run_cli("plan", "discrete", SETUP2, "--seed", 11, "--time-limit", 20, "--jobs", 1, "-o", plan, "--traj", traj)
     got = P.plan_motion(SETUP2, plan)
     doc = json.loads(traj.with_suffix(".json").read_text())
