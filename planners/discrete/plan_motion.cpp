@@ -1,6 +1,5 @@
 #include "planners/discrete/plan_motion.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -70,28 +69,9 @@ bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const sce
   return true;
 }
 
-namespace {
-
-// Whether transition (step from `support`, down, up) is one of the model's.
-bool in_model(const TransitionModel& model, const scene::Step& step, Side support, double down, double up) {
-  for (std::size_t i = 0; i < model.size(); ++i) {
-    const scene::Step m = model.step(i, support);
-    if (m.x == step.x && m.y == step.y && m.theta_deg == step.theta_deg && model.swings[i].down == down &&
-        model.swings[i].up == up)
-      return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 std::size_t lower_swings(const robot::Robot& robot, const scene::Scene& scene, const TransitionModel& model,
                          scene::Plan& plan) {
   if (!plan.found || plan.steps.empty() || model.single_height()) return 0;
-  std::vector<double> heights;
-  for (const SwingHeights& h : model.swings) heights.push_back(h.down);
-  std::sort(heights.begin(), heights.end());
-  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
   // The boxes grown by the lower-leg test's margin (§5.1.2's 1 cm) on every side: a lowered
   // swing keeps the clearance the planner asked of the raised one.
   scene::Scene grown = scene;
@@ -104,10 +84,10 @@ std::size_t lower_swings(const robot::Robot& robot, const scene::Scene& scene, c
   std::size_t lowered = 0;
   for (std::size_t k = 1; k <= n; ++k) {
     const double current = height(k);
-    for (double h : heights) {
+    for (double h : model.heights()) {
       if (h >= current) break;
-      if (!in_model(model, plan.steps[k - 1], plan.footprints[k - 1].foot, height(k - 1), h)) continue;
-      if (k < n && !in_model(model, plan.steps[k], plan.footprints[k].foot, h, height(k + 1))) continue;
+      if (!model.find(plan.steps[k - 1], plan.footprints[k - 1].foot, {height(k - 1), h})) continue;
+      if (k < n && !model.find(plan.steps[k], plan.footprints[k].foot, {h, height(k + 1)})) continue;
       height(k) = h;
       const wpg::Sequence walk = plan_walk(robot, plan);
       const double t0 = walk.start(2 * k - 1), t1 = k < n ? walk.start(2 * k) + walk.half_step(2 * k).duration() : walk.duration();

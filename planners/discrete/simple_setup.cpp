@@ -126,13 +126,7 @@ std::optional<std::string> plan_problem(const scene::Plan& plan, const scene::Sc
     // bringing down the swing the previous one raised, and raising the next step's.
     const double down = s.swing_height > 0 ? s.swing_height : model.start_height;
     const double up = k + 1 < plan.steps.size() ? plan.steps[k + 1].swing_height : plan.final_swing_height;
-    std::optional<std::size_t> index;
-    for (std::size_t i = 0; i < model.size() && !index; ++i) {
-      const scene::Step m = model.step(i, from.foot);
-      if (m.x == s.x && m.y == s.y && m.theta_deg == s.theta_deg && model.swings[i].down == down &&
-          model.swings[i].up == (up > 0 ? up : model.start_height))
-        index = i;
-    }
+    const std::optional<std::size_t> index = model.find(s, from.foot, {down, up > 0 ? up : model.start_height});
     if (!index) return "steps[" + std::to_string(k) + "] is not a transition of the model";
     const scene::Footprint to = scene::successor(from, s);
     const scene::Footprint& got = plan.footprints[k + 1];

@@ -43,6 +43,14 @@ std::size_t TransitionModel::height_index(double h) const {
   return it != heights_.end() && *it == h ? static_cast<std::size_t>(it - heights_.begin()) : heights_.size();
 }
 
+std::optional<std::size_t> TransitionModel::find(const scene::Step& s, robot::Side support, SwingHeights h) const {
+  for (std::size_t i = 0; i < size(); ++i) {
+    const scene::Step m = step(i, support);
+    if (m.x == s.x && m.y == s.y && m.theta_deg == s.theta_deg && swings[i] == h) return i;
+  }
+  return std::nullopt;
+}
+
 bool TransitionModel::single_height() const {
   return std::all_of(swings.begin(), swings.end(),
                      [&](const SwingHeights& s) { return s.down == start_height && s.up == start_height; });

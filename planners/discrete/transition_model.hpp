@@ -6,6 +6,7 @@
 // transition may follow another only if it brings down the swing that one raised (the height of
 // the via-point posture between them).
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "planners/scene/scene.hpp"
@@ -46,6 +47,11 @@ struct TransitionModel {
   bool single_height() const;
   // The rank of `h` among the heights transitions bring down (their count if it is none of them).
   std::size_t height_index(double h) const;
+  // The heights transitions bring down, increasing.
+  const std::vector<double>& heights() const { return heights_; }
+  // The transition that is `step` from a `support` foot (exactly: plans store the model's values)
+  // with these swing heights, if the model has it.
+  std::optional<std::size_t> find(const scene::Step& step, robot::Side support, SwingHeights heights) const;
 
  private:
   void index();
