@@ -40,8 +40,13 @@ wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan) {
 
 bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
                  const wpg::Sequence& seq, double t_begin, double t_end, const robot::SelfCollision* self) {
+  return walk_free(robot, scene, boxes, seq, scene.start, t_begin, t_end, self);
+}
+
+bool walk_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
+               const wpg::Sequence& seq, const scene::Footprint& start, double t_begin, double t_end,
+               const robot::SelfCollision* self) {
   const double dt = robot.gait.sample_dt;
-  const scene::Footprint& start = scene.start;
   const double yaw0 = start.theta_deg * std::numbers::pi / 180, c = std::cos(yaw0), s = std::sin(yaw0);
   scene::RobotBoxCollision::Sweep sweep(robot, boxes);  // consecutive samples: carried bounds
   std::optional<wpg::KinematicScan> kinematic;

@@ -31,6 +31,10 @@ wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan);
 // sample's IK and body frames computed once.
 bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
                  const wpg::Sequence& seq, double t_begin, double t_end, const robot::SelfCollision* self = nullptr);
+// The same for a walk that starts on `start` instead of the scene's start (one transition's walk).
+bool walk_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
+               const wpg::Sequence& seq, const scene::Footprint& start, double t_begin, double t_end,
+               const robot::SelfCollision* self = nullptr);
 
 // Lowers each swing of a found plan (after the first, which leaves the start posture) to the
 // lowest via-point height of the model at which both transitions it spans are still transitions

@@ -30,14 +30,22 @@ double Planner::elapsed() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
+void Planner::record_solution(std::size_t steps) {
+  if (steps_first_) return;
+  steps_first_ = steps;
+  time_first_ = elapsed();
+}
+
 Status Planner::solve(const Termination& termination) {
   ensure(set_up_, "Planner::solve before setup");
   start_ = std::chrono::steady_clock::now();
   start_cpu_ = support::thread_cpu_seconds();
   cpu_clock_ = termination.thread_cpu_clock;
   iterations_ = 0;
+  steps_first_.reset();
+  time_first_.reset();
   const scene::Scene& scene = *problem_.scene;
-  const std::uint64_t checks_before = problem_.checker->counts().checks;
+  const CheckCounts counts_before = problem_.checker->counts();
   plan_ = scene::Plan{};
   plan_.planner = name();
   plan_.first_support = scene.start.foot;
@@ -63,6 +71,8 @@ Status Planner::solve(const Termination& termination) {
     if (transitions) {
       plan_ = make_plan(problem_, *transitions);
       plan_.planner = name();
+      plan_.steps_first = steps_first_ ? *steps_first_ : transitions->size();
+      plan_.time_first_s = time_first_ ? *time_first_ : elapsed();
       status_ = Status::exact_solution;
     } else {
       status_ = finished ? finished_status_ : Status::timeout;
@@ -70,7 +80,10 @@ Status Planner::solve(const Termination& termination) {
   }
   plan_.seed = seed_;
   plan_.time_s = elapsed();
-  plan_.collision_checks = problem_.checker->counts().checks - checks_before;
+  const CheckCounts& counts = problem_.checker->counts();
+  plan_.collision_checks = counts.checks - counts_before.checks;
+  plan_.exact_checks = counts.exact_checks - counts_before.exact_checks;
+  plan_.exact_rejections = counts.exact_rejections - counts_before.exact_rejections;
   plan_.tree_nodes = stored_states();
   return status_;
 }
@@ -78,6 +91,15 @@ Status Planner::solve(const Termination& termination) {
 std::size_t step_bound(const scene::Scene& scene, const TransitionModel& model, double path_factor) {
   const double d = std::hypot(scene.start.x - scene.goal.x, scene.start.y - scene.goal.y) - scene.goal.radius;
   return static_cast<std::size_t>(std::ceil(path_factor * std::max(1.0, d / model.reach())));
+}
+
+std::optional<std::size_t> first_invalid_step(const ProblemDefinition& problem, const std::vector<std::size_t>& transitions) {
+  scene::Footprint at = problem.scene->start;
+  for (std::size_t k = 0; k < transitions.size(); ++k) {
+    if (!problem.checker->verified(at, transitions[k])) return k;
+    at = problem.model().landing(at, transitions[k]);
+  }
+  return std::nullopt;
 }
 
 scene::Plan make_plan(const ProblemDefinition& problem, const std::vector<std::size_t>& transitions) {

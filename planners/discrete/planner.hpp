@@ -63,6 +63,9 @@ class Planner {
   virtual std::uint64_t stored_states() const = 0;
   // Seconds since solve() started, on the termination's clock.
   double elapsed() const;
+  // A planner calls this when it has a new best plan of `steps` steps (verified): the first one's
+  // steps and time go into the plan (steps_first, time_first_s).
+  void record_solution(std::size_t steps);
 
   const ProblemDefinition& problem() const { return problem_; }
   Status finished_status_ = Status::infeasible;
@@ -73,6 +76,8 @@ class Planner {
   scene::Plan plan_;
   Status status_ = Status::timeout;
   std::uint64_t iterations_ = 0;
+  std::optional<std::size_t> steps_first_;
+  std::optional<double> time_first_;
   std::chrono::steady_clock::time_point start_;
   double start_cpu_ = 0;
   bool cpu_clock_ = false;
@@ -82,6 +87,10 @@ class Planner {
 // The stop rule's bound on the number of steps (rrt.hpp): ceil(path_factor * max(1, (|start -
 // goal| - radius) / reach)), reach being the largest |(x, y)| of a transition.
 std::size_t step_bound(const scene::Scene& scene, const TransitionModel& model, double path_factor);
+
+// The exact check of every step of a candidate plan from the scene's start, in order (the
+// checker's verified()): the index of the first step that fails, none if all pass.
+std::optional<std::size_t> first_invalid_step(const ProblemDefinition& problem, const std::vector<std::size_t>& transitions);
 
 // The plan of a sequence of transitions from the scene's start.
 scene::Plan make_plan(const ProblemDefinition& problem, const std::vector<std::size_t>& transitions);

@@ -47,18 +47,61 @@ Rrt::~Rrt() = default;
 void Rrt::add(const Node& node) {
   const std::uint32_t id = static_cast<std::uint32_t>(nodes_.size());
   nodes_.push_back(node);
+  children_.emplace_back();
+  if (node.parent >= 0) children_[node.parent].push_back(id);
   const int k = options_.alternate ? static_cast<int>(node.state.foot) : 0;
   Cloud& cloud = trees_->clouds[k];
+  nodes_[id].cloud_index = static_cast<std::uint32_t>(cloud.ids.size());
   cloud.xy.push_back({node.state.x, node.state.y});
   cloud.ids.push_back(id);
   trees_->trees[k]->addPoints(cloud.ids.size() - 1, cloud.ids.size() - 1);
   const scene::Scene& scene = *problem().scene;
-  if (scene.reaches_goal(node.state.x, node.state.y) && (!best_goal_ || node.depth < nodes_[*best_goal_].depth))
+  if (scene.reaches_goal(node.state.x, node.state.y) && (!best_goal_ || node.depth < nodes_[*best_goal_].depth) &&
+      verify_branch(id)) {
     best_goal_ = id;
+    record_solution(node.depth);
+  }
+}
+
+std::vector<std::size_t> Rrt::branch(std::uint32_t id) const {
+  std::vector<std::size_t> transitions;
+  for (std::int64_t n = id; nodes_[n].parent >= 0; n = nodes_[n].parent) transitions.push_back(nodes_[n].transition);
+  return std::vector<std::size_t>(transitions.rbegin(), transitions.rend());
+}
+
+bool Rrt::verify_branch(std::uint32_t id) {
+  std::vector<std::uint32_t> path;  // the nodes not yet verified, from the goal node up
+  for (std::int64_t n = id; n >= 0 && !nodes_[n].verified && nodes_[n].parent >= 0; n = nodes_[n].parent)
+    path.push_back(static_cast<std::uint32_t>(n));
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    Node& node = nodes_[*it];
+    if (!problem().checker->verified(nodes_[node.parent].state, node.transition)) {
+      remove_subtree(*it);
+      return false;
+    }
+    node.verified = true;
+  }
+  return true;
+}
+
+void Rrt::remove_subtree(std::uint32_t id) {
+  std::vector<std::uint32_t> stack{id};
+  while (!stack.empty()) {
+    const std::uint32_t n = stack.back();
+    stack.pop_back();
+    Node& node = nodes_[n];
+    if (node.removed) continue;
+    node.removed = true;
+    const int k = options_.alternate ? static_cast<int>(node.state.foot) : 0;
+    trees_->trees[k]->removePoint(node.cloud_index);
+    stack.insert(stack.end(), children_[n].begin(), children_[n].end());
+  }
 }
 
 void Rrt::reset() {
   nodes_.clear();
+  children_.clear();
+  shortener_.reset();
   trees_ = std::make_unique<Trees>();
   rng_.emplace(options_.seed);
   best_goal_.reset();
@@ -68,6 +111,7 @@ void Rrt::reset() {
 }
 
 bool Rrt::step() {
+  if (shortener_) return shortener_->step();
   const scene::Scene& scene = *problem().scene;
   support::Rng& rng = *rng_;
   const double query[2] = {rng.uniform(scene.bounds.xmin, scene.bounds.xmax),
@@ -91,15 +135,18 @@ bool Rrt::step() {
   const std::size_t transition = options[rng.below(options.size())];
   if (!problem().checker->free(near.state, transition)) return true;
   add({problem().model().landing(near.state, transition), near_id, transition, near.depth + 1});
-  return !(best_goal_ && nodes_[*best_goal_].depth <= step_bound_);
+  if (!best_goal_) return true;
+  if (options_.shorten) {  // the strict stop rule: shorten the first verified plan
+    shortener_ = std::make_unique<PlanShortener>(problem(), branch(static_cast<std::uint32_t>(*best_goal_)));
+    return true;
+  }
+  return nodes_[*best_goal_].depth > step_bound_;
 }
 
 std::optional<std::vector<std::size_t>> Rrt::solution() const {
+  if (shortener_) return shortener_->best();
   if (!best_goal_) return std::nullopt;
-  std::vector<std::size_t> transitions;
-  for (std::int64_t n = static_cast<std::int64_t>(*best_goal_); nodes_[n].parent >= 0; n = nodes_[n].parent)
-    transitions.push_back(nodes_[n].transition);
-  return std::vector<std::size_t>(transitions.rbegin(), transitions.rend());
+  return branch(static_cast<std::uint32_t>(*best_goal_));
 }
 
 }  // namespace footlab::planners::discrete

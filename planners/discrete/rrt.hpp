@@ -6,17 +6,26 @@
 // nanoflann kd-tree per support foot. Global: among all states (one kd-tree), the variant of
 // Fig. 5.4 (left) that the alternation fixes.
 //
-// Stop rule ("close enough to the goal and path short enough", §5.2, our heuristic): a new state
-// whose sole centre is in the goal disk, reached in at most
+// Every goal-reaching branch is checked exactly before it counts (first_invalid_step, the lazy
+// validation of OMPL's lazy planners): a transition that fails is refused by the checker from
+// then on, and the node it reached is removed from the tree with everything grown from it.
+//
+// Stop rule ("close enough to the goal and path short enough", §5.2, our heuristic): a verified
+// branch whose last sole centre is in the goal disk, with at most
 //   ceil(path_factor * max(1, (|start - goal| - radius) / reach))
 // steps, where reach is the largest |(x, y)| of a transition (so the bracket is a lower bound on
 // the number of steps). Until then the search goes on; at the end of the budget the shortest
-// goal-reaching branch found, if any, is the answer.
+// verified goal-reaching branch found, if any, is the answer.
+//
+// With shortening (the default), the stop rule is strict: the tree stops growing at its first
+// verified branch to the goal, and the rest of the budget shortens it (shortening.hpp) until
+// nothing shorter is found; the thesis's rule (path_factor) applies without shortening.
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "planners/discrete/planner.hpp"
+#include "planners/discrete/shortening.hpp"
 #include "support/rng.hpp"
 
 namespace footlab::planners::discrete {
@@ -27,8 +36,9 @@ inline constexpr double kDefaultPathFactor = 6.0;
 
 struct RrtOptions {
   bool alternate = true;     // Algorithm 3; false: the global nearest neighbour of Fig. 5.4 (left)
-  double path_factor = kDefaultPathFactor;  // the stop rule's constant
+  double path_factor = kDefaultPathFactor;  // the stop rule's constant (without shortening)
   std::uint64_t seed = 1;
+  bool shorten = true;                      // the strict stop rule, then shortening.hpp
 };
 
 class Rrt : public Planner {
@@ -50,16 +60,25 @@ class Rrt : public Planner {
     scene::Footprint state;
     std::int64_t parent = -1;
     std::size_t transition = 0, depth = 0;
+    std::uint32_t cloud_index = 0;  // in its kd-tree's cloud
+    bool verified = false, removed = false;
   };
   struct Trees;
   void add(const Node& node);
+  // Checks the branch to goal node `id` exactly from the root; false (and the failing node's
+  // subtree removed) if a transition fails.
+  bool verify_branch(std::uint32_t id);
+  void remove_subtree(std::uint32_t id);
+  std::vector<std::size_t> branch(std::uint32_t id) const;
 
   RrtOptions options_;
   std::vector<Node> nodes_;
   std::unique_ptr<Trees> trees_;
   std::optional<support::Rng> rng_;
   std::size_t step_bound_ = 0;
-  std::optional<std::size_t> best_goal_;  // the goal-reaching node with the fewest steps
+  std::vector<std::vector<std::uint32_t>> children_;
+  std::optional<std::size_t> best_goal_;  // the verified goal-reaching node with the fewest steps
+  std::unique_ptr<PlanShortener> shortener_;
 };
 
 }  // namespace footlab::planners::discrete

@@ -47,6 +47,7 @@ struct LatticeSearch::Data {
   bool has_solution = false;
   double solution_cost = kInf;
   double reach = 1;
+  bool restart = false;  // a candidate failed the exact check
 };
 
 LatticeSearch::LatticeSearch(std::string name, SearchOptions options)
@@ -127,14 +128,41 @@ bool LatticeSearch::publish_if_valid(std::size_t goal_state) {
   if (!problem().scene->reaches_goal(at.x, at.y)) return false;
   const double cost = static_cast<double>(transitions.size());
   if (cost >= d.solution_cost) return false;
+  // The exact check (step_verifier.hpp); a transition that fails is refused by the checker from
+  // then on, and this inflation's search starts again without it.
+  if (first_invalid_step(problem(), transitions)) {
+    d.restart = true;
+    return false;
+  }
   d.solution = transitions;
   d.solution_cost = cost;
   d.has_solution = true;
   published_.push_back({elapsed(), cost, options_.inflations[d.round]});
+  record_solution(transitions.size());
   return true;
 }
 
+void LatticeSearch::restart() {
+  // Everything but the solutions published and the inflation reached.
+  const auto published = published_;
+  const std::size_t round = d_->round;
+  auto solution = d_->solution;
+  const bool has_solution = d_->has_solution;
+  const double cost = d_->solution_cost;
+  reset();
+  published_ = published;
+  d_->solution = std::move(solution);
+  d_->has_solution = has_solution;
+  d_->solution_cost = cost;
+  d_->round = round;
+  begin_inflation();
+}
+
 bool LatticeSearch::step() {
+  if (d_->restart) {
+    restart();
+    return true;
+  }
   Data& d = *d_;
   const scene::Scene& scene = *problem().scene;
   const double eps = options_.inflations[d.round];

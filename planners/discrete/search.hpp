@@ -14,7 +14,8 @@
 //
 // A plan is published only after its transitions are replayed from the start and each checked
 // again (a reparented cell moves its footprint, so a branch below it may be stale); those checks
-// are counted like the others.
+// are counted like the others. It is then checked exactly (first_invalid_step); when a transition
+// fails, the checker refuses it from then on and the current inflation's search starts again.
 #include <optional>
 #include <vector>
 
@@ -50,6 +51,7 @@ class LatticeSearch : public Planner {
  private:
   struct Data;
   bool publish_if_valid(std::size_t goal_state);
+  void restart();
   void begin_inflation();
   std::string name_;
   SearchOptions options_;

@@ -51,7 +51,8 @@ TransitionModel model_of(const SweptVolumes& volumes) { return volumes.model(); 
 
 std::unique_ptr<Planner> make_planner(const std::string& name, const scene::Scene& scene, const TransitionModel& model,
                                       std::uint64_t seed, const PlannerSettings& settings, const std::string& where) {
-  if (name == "rrt" || name == "rrt-global") return std::make_unique<Rrt>(RrtOptions{name == "rrt", settings.path_factor, seed});
+  if (name == "rrt" || name == "rrt-global")
+    return std::make_unique<Rrt>(RrtOptions{name == "rrt", settings.path_factor, seed, settings.shorten});
   if (name == "astar") {
     SearchOptions o = settings.search;
     o.inflations = {1.0};
@@ -83,6 +84,7 @@ SimpleSetup::SimpleSetup(const SimpleSetup& other, const scene::Scene& scene)
 }
 
 void SimpleSetup::make_lower_legs() {
+  verifier_ = std::make_shared<StepVerifier>(robot_, scene_, model_);
   if (legs_.mode == CollisionMode::mesh)
     lower_ = std::make_shared<MeshLowerLegs>(*legs_.volumes, scene_);
   else
@@ -95,7 +97,9 @@ std::uint64_t SimpleSetup::point_tests() const {
 }
 
 std::unique_ptr<TransitionChecker> SimpleSetup::make_checker() const {
-  return std::make_unique<TransitionChecker>(robot_, scene_, model_, lower_, upper_);
+  auto checker = std::make_unique<TransitionChecker>(robot_, scene_, model_, lower_, upper_);
+  checker->set_verifier(verifier_);
+  return checker;
 }
 
 SolveResult SimpleSetup::solve(const std::string& planner, std::uint64_t seed, const Termination& termination,

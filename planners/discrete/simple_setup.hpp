@@ -12,6 +12,7 @@
 #include "planners/discrete/planner.hpp"
 #include "planners/discrete/rrt.hpp"
 #include "planners/discrete/search.hpp"
+#include "planners/discrete/step_verifier.hpp"
 
 namespace footlab::planners::discrete {
 
@@ -37,6 +38,7 @@ inline const std::vector<std::string> kPlannerNames{"rrt", "rrt-global", "astar"
 
 struct PlannerSettings {
   double path_factor = kDefaultPathFactor;  // the stop rule's constant (rrt.hpp), also A*'s stop bound
+  bool shorten = true;       // the RRT's strict stop rule and shortening (rrt.hpp)
   SearchOptions search;      // cell sizes for A* and ARA*
 };
 // InputError naming `where` for an unknown planner.
@@ -64,7 +66,8 @@ class SimpleSetup {
   SimpleSetup(const SimpleSetup& other, const scene::Scene& scene);
   SolveResult solve(const std::string& planner, std::uint64_t seed, const Termination& termination,
                     const PlannerSettings& settings = {}) const;
-  // A checker of this setup (fresh counts): to check a plan, or for a planner of one's own.
+  // A checker of this setup (fresh counts, the exact check of plans included): to check a plan,
+  // or for a planner of one's own.
   std::unique_ptr<TransitionChecker> make_checker() const;
   const TransitionModel& model() const { return model_; }
   const robot::Robot& robot() const { return robot_; }
@@ -84,6 +87,7 @@ class SimpleSetup {
   std::shared_ptr<const ObstaclePoints> points_;
   std::shared_ptr<const UpperBodyBoxes> upper_;
   std::shared_ptr<const LowerLegTest> lower_;
+  std::shared_ptr<const StepVerifier> verifier_;
 };
 
 // Replays a plan against the scene (an independent check, for tests and claims): footprints[0]

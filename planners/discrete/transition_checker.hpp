@@ -6,6 +6,7 @@
 // the upper body (above the knees) against the boxes by one bounding box. Counts its checks.
 #include <cstdint>
 #include <memory>
+#include <unordered_map>
 #include <vector>
 
 #include "planners/discrete/transition_model.hpp"
@@ -32,7 +33,11 @@ struct CheckCounts {
   std::uint64_t sole_rejections = 0;  // landing sole on a hole or off the floor
   std::uint64_t upper_body_rejections = 0;
   std::uint64_t lower_leg_rejections = 0;
+  std::uint64_t exact_checks = 0;      // transitions of candidate plans checked exactly (verified)
+  std::uint64_t exact_rejections = 0;  // of which failed: the fast tests had let them through
 };
+
+class StepVerifier;
 
 class TransitionChecker {
  public:
@@ -40,8 +45,15 @@ class TransitionChecker {
   TransitionChecker(const robot::Robot& robot, const scene::Scene& scene, TransitionModel model,
                     std::shared_ptr<const LowerLegTest> lower_legs, std::shared_ptr<const UpperBodyBoxes> upper);
 
-  // Is transition `transition` from the support foot `support` collision-free? (counted)
+  // Is transition `transition` from the support foot `support` collision-free? (counted) The fast
+  // tests above, and false for a transition `verified` has rejected from that footprint.
   bool free(const scene::Footprint& support, std::size_t transition);
+  // The exact check of a transition of a candidate plan (step_verifier.hpp), remembered per
+  // footprint and transition; true when the checker has no verifier. A planner calls it on every
+  // step of a plan before returning it.
+  bool verified(const scene::Footprint& support, std::size_t transition);
+  void set_verifier(std::shared_ptr<const StepVerifier> verifier) { verifier_ = std::move(verifier); }
+  bool has_verifier() const { return verifier_ != nullptr; }
   const TransitionModel& model() const { return model_; }
   const CheckCounts& counts() const { return counts_; }
   const char* lower_leg_mode() const { return lower_legs_->name(); }
@@ -52,6 +64,19 @@ class TransitionChecker {
   TransitionModel model_;
   std::shared_ptr<const LowerLegTest> lower_legs_;
   std::shared_ptr<const UpperBodyBoxes> upper_;
+  std::shared_ptr<const StepVerifier> verifier_;
+  // verified()'s answers, by the exact footprint and transition.
+  struct Edge {
+    Side foot;
+    double x, y, theta_deg;
+    std::size_t transition;
+    bool operator==(const Edge&) const = default;
+    static Edge of(const scene::Footprint& f, std::size_t t) { return {f.foot, f.x, f.y, f.theta_deg, t}; }
+  };
+  struct EdgeHash {
+    std::size_t operator()(const Edge& e) const;
+  };
+  std::unordered_map<Edge, bool, EdgeHash> verdicts_;
   CheckCounts counts_;
 };
 

@@ -33,6 +33,10 @@ support::Json plan_to_json(const Plan& plan) {
           {"footprints", footprints},
           {"cost", plan.cost ? support::Json(*plan.cost) : support::Json(nullptr)}};
   if (heights) doc["final_swing_height"] = plan.final_swing_height;
+  if (plan.steps_first) doc["steps_first"] = *plan.steps_first;
+  if (plan.time_first_s) doc["time_first_s"] = *plan.time_first_s;
+  doc["exact_checks"] = plan.exact_checks;
+  doc["exact_rejections"] = plan.exact_rejections;
   return doc;
 }
 
@@ -40,7 +44,8 @@ Plan plan_from_json(const support::Json& json, const std::string& where) {
   support::JsonField root(json, where);
   root.expect_object();
   root.expect_keys({"found", "planner", "seed", "time_s", "collision_checks", "tree_nodes", "first_support", "steps",
-                    "footprints", "cost", "final_swing_height"});
+                    "footprints", "cost", "final_swing_height", "steps_first", "time_first_s", "exact_checks",
+                    "exact_rejections"});
   Plan plan;
   plan.found = root["found"].as_bool();
   plan.planner = root["planner"].as_string();
@@ -61,6 +66,10 @@ Plan plan_from_json(const support::Json& json, const std::string& where) {
     plan.final_swing_height = root["final_swing_height"].as_double();
     if (!(plan.final_swing_height > 0)) root["final_swing_height"].fail("must be positive");
   }
+  if (root.has("steps_first")) plan.steps_first = root["steps_first"].as_uint64();
+  if (root.has("time_first_s")) plan.time_first_s = root["time_first_s"].as_double();
+  if (root.has("exact_checks")) plan.exact_checks = root["exact_checks"].as_uint64();
+  if (root.has("exact_rejections")) plan.exact_rejections = root["exact_rejections"].as_uint64();
   const support::JsonField fps = root["footprints"];
   const std::size_t n = fps.expect_array(1);
   if (n != plan.steps.size() + 1) fps.fail("expected one footprint more than there are steps");

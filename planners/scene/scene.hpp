@@ -85,6 +85,12 @@ std::array<Eigen::Vector2d, 4> sole_outline(const robot::Robot& robot, const Foo
 // sole lies inside the floor's bounds.
 bool sole_meets_holes(const Scene& scene, const std::array<Eigen::Vector2d, 4>& sole);
 bool sole_inside_bounds(const Scene& scene, const std::array<Eigen::Vector2d, 4>& sole);
+// The foot's collision box seen from above (robot.foot_box, centred where the robot file puts it
+// in the sole frame), each side pushed out by `margin`.
+std::array<Eigen::Vector2d, 4> foot_outline(const robot::Robot& robot, const Footprint& foot, double margin);
+// Exactly (the same predicates): that outline meets the outline of a box that comes lower than
+// the top of the foot box plus `margin` (a foot standing there would touch the box).
+bool foot_meets_boxes(const Scene& scene, const robot::Robot& robot, const Footprint& foot, double margin);
 // Both tests: the foot may stand there.
 bool sole_free(const Scene& scene, const robot::Robot& robot, const Footprint& foot);
 

@@ -92,6 +92,25 @@ bool sole_inside_bounds(const Scene& scene, const std::array<Eigen::Vector2d, 4>
   return std::all_of(sole.begin(), sole.end(), [&](const V& p) { return scene.bounds.contains(p.x(), p.y()); });
 }
 
+std::array<Eigen::Vector2d, 4> foot_outline(const robot::Robot& robot, const Footprint& foot, double margin) {
+  const double yaw = foot.theta_deg * std::numbers::pi / 180;
+  const V u{std::cos(yaw), std::sin(yaw)}, v{-u.y(), u.x()};
+  const robot::Box& box = robot.foot_box;
+  const double hl = box.size.x() / 2 + margin, hw = box.size.y() / 2 + margin;
+  const V c = V{foot.x, foot.y} + box.centre.x() * u + box.centre.y() * v;
+  return {c - hl * u - hw * v, c + hl * u - hw * v, c + hl * u + hw * v, c - hl * u + hw * v};
+}
+
+bool foot_meets_boxes(const Scene& scene, const robot::Robot& robot, const Footprint& foot, double margin) {
+  const auto outline = foot_outline(robot, foot, margin);
+  const double top = robot.foot_box.centre.z() + robot.foot_box.size.z() / 2;
+  for (const Box& box : scene.boxes) {
+    if (box.bottom() >= top + margin) continue;  // the foot passes below it
+    if (polygons_meet(outline, box.outline())) return true;
+  }
+  return false;
+}
+
 bool sole_free(const Scene& scene, const robot::Robot& robot, const Footprint& foot) {
   const auto sole = sole_outline(robot, foot);
   return sole_inside_bounds(scene, sole) && !sole_meets_holes(scene, sole);

@@ -1,0 +1,212 @@
+#include "planners/discrete/shortening.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+namespace footlab::planners::discrete {
+
+namespace {
+
+struct State {
+  scene::Footprint f;
+  double height = 0;  // of the swing in the air
+  std::int64_t parent = -1;
+  std::uint32_t transition = 0, g = 0;
+};
+
+// An edge waiting to be checked: transition `transition` from state `from`.
+struct Edge {
+  double key;
+  std::uint32_t g, from, transition;
+  // Smallest key first; ties: deeper first, then by state and transition (a total order, so the
+  // search is deterministic).
+  bool operator>(const Edge& o) const {
+    if (key != o.key) return key > o.key;
+    if (g != o.g) return g < o.g;
+    if (from != o.from) return from > o.from;
+    return transition > o.transition;
+  }
+};
+
+double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - a - t * ab).norm();
+}
+
+}  // namespace
+
+// The distance to the goal disk inside the tube, on a grid of `cell` (8-connected Dijkstra from
+// the cells whose centre is in the disk, through the cells whose centre is in the tube): the
+// order of the tube's search, which follows the corridor instead of being lured into its dead ends
+// by the straight-line distance (the pruning keeps the Euclidean bound, which is admissible).
+class TubeField {
+ public:
+  template <class InTube>
+  TubeField(const std::vector<Eigen::Vector2d>& polyline, double tube, const scene::Goal& goal, InTube in_tube) {
+    lo_ = hi_ = polyline.front();
+    for (const auto& p : polyline) lo_ = lo_.cwiseMin(p), hi_ = hi_.cwiseMax(p);
+    lo_.array() -= tube + kCell;
+    hi_.array() += tube + kCell;
+    nx_ = static_cast<int>(std::ceil((hi_.x() - lo_.x()) / kCell));
+    ny_ = static_cast<int>(std::ceil((hi_.y() - lo_.y()) / kCell));
+    d_.assign(static_cast<std::size_t>(nx_) * ny_, kInf);
+    std::vector<char> inside(d_.size(), 0);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) {
+        const Eigen::Vector2d c = centre(i, j);
+        const int k = j * nx_ + i;
+        inside[k] = in_tube(c.x(), c.y());
+        if (inside[k] && std::hypot(c.x() - goal.x, c.y() - goal.y) <= goal.radius + kCell) queue.push({d_[k] = 0, k});
+      }
+    while (!queue.empty()) {
+      const auto [d, k] = queue.top();
+      queue.pop();
+      if (d > d_[k]) continue;
+      const int i = k % nx_, j = k / nx_;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
+          const int n = b * nx_ + a;
+          const double w = d + kCell * std::hypot(di, dj);
+          if (inside[n] && w < d_[n]) queue.push({d_[n] = w, n});
+        }
+    }
+  }
+  // The field at the cell of (x, y) (infinite outside the tube or where the goal is not reached).
+  double at(double x, double y) const {
+    const int i = static_cast<int>(std::floor((x - lo_.x()) / kCell)), j = static_cast<int>(std::floor((y - lo_.y()) / kCell));
+    if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return kInf;
+    return d_[static_cast<std::size_t>(j) * nx_ + i];
+  }
+
+ private:
+  static constexpr double kCell = 0.05;  // m
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d centre(int i, int j) const { return lo_ + Eigen::Vector2d(i + 0.5, j + 0.5) * kCell; }
+  Eigen::Vector2d lo_, hi_;
+  int nx_ = 0, ny_ = 0;
+  std::vector<double> d_;
+};
+
+struct PlanShortener::Search {
+  std::optional<TubeField> field;
+  std::vector<State> states;
+  std::size_t pops = 0;
+  std::unordered_map<std::uint64_t, std::uint32_t> closed;
+  std::priority_queue<Edge, std::vector<Edge>, std::greater<>> open;
+};
+
+PlanShortener::PlanShortener(const ProblemDefinition& problem, std::vector<std::size_t> plan, ShorteningOptions options)
+    : problem_(problem), options_(options), best_(std::move(plan)), tube_(options.tube) {
+  begin_round();
+}
+
+PlanShortener::~PlanShortener() = default;
+
+bool PlanShortener::in_tube(double x, double y) const {
+  const Eigen::Vector2d p{x, y};
+  for (std::size_t i = 0; i + 1 < polyline_.size(); ++i)
+    if (segment_distance(p, polyline_[i], polyline_[i + 1]) <= tube_) return true;
+  return polyline_.size() == 1 && (p - polyline_[0]).norm() <= tube_;
+}
+
+void PlanShortener::begin_round() {
+  ++rounds_;
+  const TransitionModel& model = problem_.model();
+  polyline_.clear();
+  scene::Footprint at = problem_.scene->start;
+  polyline_.push_back({at.x, at.y});
+  for (std::size_t t : best_) {
+    at = model.landing(at, t);
+    polyline_.push_back({at.x, at.y});
+  }
+  search_ = std::make_unique<Search>();
+  search_->field.emplace(polyline_, tube_, problem_.scene->goal, [this](double x, double y) { return in_tube(x, y); });
+  State start;
+  start.f = problem_.scene->start;
+  start.height = model.start_height;
+  search_->states.push_back(start);
+  search_->closed.emplace(options_.cells.key(start.f, model.height_index(start.height)), 0);
+  // The start's edges, as for any state closed (expand below).
+  const double reach = model.reach();
+  const scene::Scene& scene = *problem_.scene;
+  for (std::uint32_t t : model.followers(start.height)) {
+    const scene::Footprint to = model.landing(start.f, t);
+    const double h = std::max(0.0, std::hypot(to.x - scene.goal.x, to.y - scene.goal.y) - scene.goal.radius) / reach;
+    if (1 + h > static_cast<double>(best_.size()) - 1) continue;
+    const double order = search_->field->at(to.x, to.y) / reach;
+    if (std::isfinite(order)) search_->open.push({1 + options_.inflation * order, 1, 0, t});
+  }
+}
+
+bool PlanShortener::finish_round(std::optional<std::vector<std::size_t>> found) {
+  if (found) {
+    if (first_invalid_step(problem_, *found)) {
+      // The edge that failed is now refused by the checker: the same tube again.
+      begin_round();
+      return true;
+    }
+    best_ = std::move(*found);
+    improved_ = true;
+    begin_round();
+    return true;
+  }
+  if (tube_ * 2 > options_.max_tube + 1e-12) {
+    done_ = true;
+    search_.reset();
+    return false;
+  }
+  tube_ *= 2;
+  begin_round();
+  return true;
+}
+
+bool PlanShortener::step() {
+  improved_ = false;
+  if (done_) return false;
+  Search& s = *search_;
+  const TransitionModel& model = problem_.model();
+  const scene::Scene& scene = *problem_.scene;
+  while (!s.open.empty() && s.pops < options_.pops_per_step * best_.size()) {
+    const Edge e = s.open.top();
+    s.open.pop();
+    const State from = s.states[e.from];
+    const scene::Footprint to = model.landing(from.f, e.transition);
+    const double height = model.height_after(e.transition);
+    const std::uint64_t key = options_.cells.key(to, model.height_index(height));
+    if (s.closed.count(key)) continue;  // reached already by a key no larger
+    ++s.pops;
+    if (!problem_.checker->free(from.f, e.transition)) return true;  // one check: one unit of work
+    const auto id = static_cast<std::uint32_t>(s.states.size());
+    s.closed.emplace(key, id);
+    s.states.push_back({to, height, e.from, e.transition, e.g});
+    if (scene.reaches_goal(to.x, to.y)) {
+      std::vector<std::size_t> plan;
+      for (std::int64_t n = id; s.states[n].parent >= 0; n = s.states[n].parent) plan.push_back(s.states[n].transition);
+      std::reverse(plan.begin(), plan.end());
+      return finish_round(std::move(plan));
+    }
+    const double reach = model.reach();
+    const double limit = static_cast<double>(best_.size()) - 1;  // the plan to find has at most this many steps
+    for (std::uint32_t t : model.followers(height)) {
+      const scene::Footprint next = model.landing(to, t);
+      const double h = std::max(0.0, std::hypot(next.x - scene.goal.x, next.y - scene.goal.y) - scene.goal.radius) / reach;
+      if (e.g + 1 + h > limit) continue;
+      if (s.closed.count(options_.cells.key(next, model.height_index(model.height_after(t))))) continue;
+      const double order = s.field->at(next.x, next.y) / reach;
+      if (std::isfinite(order)) s.open.push({e.g + 1 + options_.inflation * order, e.g + 1, id, t});
+    }
+    return true;
+  }
+  return finish_round(std::nullopt);
+}
+
+}  // namespace footlab::planners::discrete

@@ -1,0 +1,160 @@
+// Plans that never touch an obstacle: thin bars and a raised cable across a corridor at several
+// angles, and small boxes whose edges fall between the obstacle points of the fast test (points
+// every 10 cm). Every returned plan is checked here independently of the planner's exact check:
+// each landing foot's box, seen from above, sampled every 5 mm against the boxes' outlines, and
+// the robot's bodies along the plan's whole raw walk against the boxes (not grown).
+// Without the exact check, some of these plans do touch a box (the last test), so the checks
+// here can fail.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "planners/discrete/plan_motion.hpp"
+#include "planners/discrete/shortening.hpp"
+#include "planners/discrete/simple_setup.hpp"
+
+namespace footlab::planners::discrete {
+namespace {
+
+const robot::Robot& hrp2() { return robot::default_robot(); }
+
+const TransitionModel& model() {
+  static const TransitionModel m{default_transition_model(hrp2(), 2), hrp2().gait.via_z};
+  return m;
+}
+
+const LowerLegModel& direct_legs() {
+  static const LowerLegModel legs = LowerLegModel::direct(hrp2(), model(), 2);
+  return legs;
+}
+
+scene::Box box(double x, double y, double z, double lx, double ly, double lz, double yaw = 0) {
+  scene::Box b;
+  b.centre = {x, y, z};
+  b.size = {lx, ly, lz};
+  b.yaw_deg = yaw;
+  return b;
+}
+
+// A corridor x in [0, 3], y in [-0.8, 0.8] with these boxes.
+scene::Scene corridor(std::vector<scene::Box> boxes) {
+  scene::Scene s;
+  s.bounds = {0, 3, -0.8, 0.8};
+  s.boxes = std::move(boxes);
+  s.start = {Side::left, 0.4, 0.1, 0};
+  s.goal = {2.6, 0.1, 0.2};
+  scene::validate_scene(s, "test scene");
+  return s;
+}
+
+// A bar of section width x height across the corridor through (1.5, 0), turned by `yaw` degrees
+// from the corridor's cross direction, long enough to span it.
+scene::Box bar(double width, double bottom, double height, double yaw) {
+  const double length = 1.6 / std::cos(yaw * std::numbers::pi / 180) + 0.2;
+  return box(1.5, 0, bottom + height / 2, width, length, height, yaw);
+}
+
+// How many samples of a 5 mm grid over the foot box's outline lie inside a box that comes below
+// the foot box's top.
+int foot_samples_in_boxes(const scene::Scene& s, const scene::Footprint& f) {
+  const robot::Box& foot = hrp2().foot_box;
+  const double yaw = f.theta_deg * std::numbers::pi / 180, c = std::cos(yaw), sn = std::sin(yaw);
+  int inside = 0;
+  for (double u = -foot.size.x() / 2; u <= foot.size.x() / 2 + 1e-9; u += 0.005)
+    for (double v = -foot.size.y() / 2; v <= foot.size.y() / 2 + 1e-9; v += 0.005) {
+      const double lx = foot.centre.x() + u, ly = foot.centre.y() + v;
+      const double x = f.x + c * lx - sn * ly, y = f.y + sn * lx + c * ly;
+      for (const scene::Box& b : s.boxes) {
+        if (b.bottom() >= foot.centre.z() + foot.size.z() / 2) continue;
+        const double by = b.yaw_deg * std::numbers::pi / 180;
+        const double dx = x - b.centre.x(), dy = y - b.centre.y();
+        const double bx = std::cos(by) * dx + std::sin(by) * dy, bl = -std::sin(by) * dx + std::cos(by) * dy;
+        if (std::abs(bx) <= b.size.x() / 2 && std::abs(bl) <= b.size.y() / 2) ++inside;
+      }
+    }
+  return inside;
+}
+
+// Empty if the plan touches nothing; otherwise what touches.
+std::string contact(const scene::Scene& s, const scene::Plan& plan) {
+  for (std::size_t k = 1; k < plan.footprints.size(); ++k)
+    if (const int n = foot_samples_in_boxes(s, plan.footprints[k])) return "footprint " + std::to_string(k) + " on a box (" + std::to_string(n) + " samples)";
+  const scene::RobotBoxCollision boxes(hrp2(), s);
+  const wpg::Sequence walk = plan_walk(hrp2(), plan);
+  if (!motion_free(hrp2(), s, boxes, walk, 0, walk.duration())) return "a body meets a box along the raw walk";
+  return "";
+}
+
+std::vector<scene::Scene> thin_obstacle_scenes() {
+  std::vector<scene::Scene> scenes;
+  for (double yaw : {0.0, 20.0, 40.0}) scenes.push_back(corridor({bar(0.04, 0, 0.05, yaw)}));  // a bar on the floor
+  scenes.push_back(corridor({bar(0.02, 0.03, 0.02, 10)}));  // a cable 3 cm above the floor
+  // Toys 6 cm wide and 12 cm tall: with points every 10 cm only their corners carry points.
+  scenes.push_back(corridor({box(1.2, 0.15, 0.06, 0.06, 0.06, 0.12, 30), box(1.6, -0.05, 0.06, 0.06, 0.06, 0.12, 10),
+                             box(2.0, 0.2, 0.06, 0.06, 0.06, 0.12, 50), box(1.4, -0.35, 0.06, 0.06, 0.06, 0.12)}));
+  return scenes;
+}
+
+TEST(ExactCheck, NoReturnedPlanTouchesAThinObstacle) {
+  std::uint64_t rejected = 0;
+  for (const scene::Scene& s : thin_obstacle_scenes()) {
+    const SimpleSetup setup(hrp2(), s, model(), direct_legs(), 0.10);
+    for (std::uint64_t seed : {1, 2, 3}) {
+      Termination t;
+      t.max_iterations = 60000;
+      const SolveResult r = setup.solve("rrt", seed, t);
+      ASSERT_TRUE(r.plan.found) << "seed " << seed;
+      EXPECT_EQ(contact(s, r.plan), "") << "seed " << seed;
+      rejected += r.plan.exact_rejections;
+    }
+  }
+  // The fast test lets some transitions through that the exact check refuses.
+  EXPECT_GT(rejected, 0u);
+}
+
+TEST(ExactCheck, WithoutItSomePlanTouches) {
+  // The same planners with the exact check switched off: the independent check above must find a
+  // plan that touches a box, or it could not fail.
+  int touching = 0;
+  for (const scene::Scene& s : thin_obstacle_scenes()) {
+    const SimpleSetup setup(hrp2(), s, model(), direct_legs(), 0.10);
+    for (std::uint64_t seed : {1, 2, 3}) {
+      auto checker = setup.make_checker();
+      checker->set_verifier(nullptr);
+      auto planner = make_planner("rrt", s, model(), seed);
+      planner->setup({&s, &hrp2(), checker.get()});
+      Termination t;
+      t.max_iterations = 60000;
+      planner->solve(t);
+      if (planner->plan().found && !contact(s, planner->plan()).empty()) ++touching;
+    }
+  }
+  EXPECT_GT(touching, 0);
+}
+
+TEST(Shortening, NeverLongerNeverInvalid) {
+  // Shortened plans have at most the first plan's steps, and every step passes a fresh exact
+  // check and the replay of plan_problem.
+  const scene::Scene s = corridor({box(1.5, -0.3, 0.3, 0.3, 0.9, 0.6), bar(0.04, 0, 0.05, 20)});
+  const SimpleSetup setup(hrp2(), s, model(), direct_legs(), 0.05);
+  const StepVerifier verifier(hrp2(), s, model());
+  for (std::uint64_t seed : {1, 2, 3, 4}) {
+    Termination t;
+    t.max_iterations = 200000;
+    const SolveResult r = setup.solve("rrt", seed, t);
+    ASSERT_TRUE(r.plan.found);
+    ASSERT_TRUE(r.plan.steps_first);
+    EXPECT_LE(r.plan.steps.size(), *r.plan.steps_first) << "seed " << seed;
+    auto checker = setup.make_checker();
+    EXPECT_FALSE(plan_problem(r.plan, s, model(), *checker)) << "seed " << seed;
+    for (std::size_t k = 0; k < r.plan.steps.size(); ++k) {
+      const auto t_index = model().find(r.plan.steps[k], r.plan.footprints[k].foot, model().swings[0]);
+      ASSERT_TRUE(t_index);
+      EXPECT_TRUE(verifier.free(r.plan.footprints[k], *t_index)) << "seed " << seed << " step " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace footlab::planners::discrete
