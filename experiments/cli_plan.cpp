@@ -27,7 +27,7 @@ void add_discrete(CLI::App& plan) {
     double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60;
     std::uint64_t iterations = 0, seed = kDefaultSeed;
     int jobs = support::hardware_jobs();
-    bool json = false, smooth = false, lower_swings = false;
+    bool json = false, smooth = false, lower_swings = false, no_shorten = false;
     discrete::SearchOptions search;
   };
   auto o = std::make_shared<Options>();
@@ -45,8 +45,10 @@ void add_discrete(CLI::App& plan) {
   add_seed_flag(*cmd, o->seed);
   cmd->add_option("--point-spacing", o->point_spacing, "spacing of the obstacle points on the boxes (m)")
       ->capture_default_str();
-  cmd->add_option("--path-factor", o->path_factor, "stop rule: steps <= ceil(factor * distance / reach)")
+  cmd->add_option("--path-factor", o->path_factor, "with --no-shorten, the stop rule: steps <= ceil(factor * distance / reach)")
       ->capture_default_str();
+  cmd->add_flag("--no-shorten", o->no_shorten,
+                "RRT: the thesis's stop rule (--path-factor) instead of stopping at the first plan and shortening it");
   cmd->add_option("--cell-xy", o->search.cell_xy, "A*/ARA* lattice cell in x and y (m)")->capture_default_str();
   cmd->add_option("--cell-theta", o->search.cell_theta_deg, "A*/ARA* lattice cell in theta (degrees)")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "threads for the model and the sweeps (the plan does not depend on it)")
@@ -96,6 +98,7 @@ void add_discrete(CLI::App& plan) {
     if (o->iterations > 0) termination.max_iterations = o->iterations;
     discrete::PlannerSettings settings;
     settings.path_factor = o->path_factor;
+    settings.shorten = !o->no_shorten;
     settings.search = o->search;
     const discrete::SolveResult r = setup.solve(o->planner, o->seed, termination, settings);
     scene::Plan plan = r.plan;

@@ -46,9 +46,11 @@ const scene::Scene& reconstructed_setup(int which) {
 TrialSummary summarise(const std::vector<SolveResult>& runs) {
   TrialSummary s;
   s.trials = runs.size();
-  std::vector<double> times, iterations;
+  std::vector<double> times, iterations, steps, checks, times_first;
   for (const SolveResult& r : runs) {
     times.push_back(r.plan.time_s);
+    checks.push_back(static_cast<double>(r.plan.collision_checks));
+    s.exact_rejections += r.plan.exact_rejections;
     iterations.push_back(static_cast<double>(r.iterations));
     s.mean_time_s += r.plan.time_s / runs.size();
     s.mean_checks += static_cast<double>(r.plan.collision_checks) / runs.size();
@@ -56,8 +58,11 @@ TrialSummary summarise(const std::vector<SolveResult>& runs) {
     if (!r.plan.found) continue;
     ++s.successes;
     s.mean_steps += static_cast<double>(r.plan.steps.size());
+    steps.push_back(static_cast<double>(r.plan.steps.size()));
+    s.mean_steps_first += static_cast<double>(r.plan.steps_first.value_or(r.plan.steps.size()));
+    times_first.push_back(r.plan.time_first_s.value_or(r.plan.time_s));
   }
-  if (s.successes) s.mean_steps /= s.successes;
+  if (s.successes) s.mean_steps /= s.successes, s.mean_steps_first /= s.successes;
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -65,6 +70,9 @@ TrialSummary summarise(const std::vector<SolveResult>& runs) {
   };
   s.median_time_s = median(times);
   s.median_iterations = median(iterations);
+  s.median_steps = median(steps);
+  s.median_checks = median(checks);
+  s.median_time_first_s = median(times_first);
   return s;
 }
 
@@ -78,7 +86,7 @@ std::vector<SolveResult> run_trials(const support::ClaimContext& ctx, const Simp
 
 support::CsvTable runs_table() {
   return support::CsvTable({"setup", "planner", "seed", "found", "status", "time_s", "steps", "collision_checks",
-                            "tree_nodes", "iterations"});
+                            "tree_nodes", "iterations", "steps_first", "time_first_s", "exact_checks", "exact_rejections"});
 }
 
 void add_runs(support::CsvTable& table, const std::string& setup, const std::vector<SolveResult>& runs) {
@@ -86,7 +94,10 @@ void add_runs(support::CsvTable& table, const std::string& setup, const std::vec
     table.add_row({setup, r.plan.planner, std::to_string(r.plan.seed), r.plan.found ? "true" : "false",
                    std::string(to_string(r.status)), r.plan.time_s, static_cast<long long>(r.plan.steps.size()),
                    static_cast<long long>(r.plan.collision_checks), static_cast<long long>(r.plan.tree_nodes),
-                   static_cast<long long>(r.iterations)});
+                   static_cast<long long>(r.iterations),
+                   r.plan.steps_first ? std::to_string(*r.plan.steps_first) : std::string(),
+                   r.plan.time_first_s ? support::CsvTable::Cell(*r.plan.time_first_s) : support::CsvTable::Cell(std::string()),
+                   static_cast<long long>(r.plan.exact_checks), static_cast<long long>(r.plan.exact_rejections)});
 }
 
 }  // namespace footlab::planners::discrete

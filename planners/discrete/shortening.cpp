@@ -21,6 +21,7 @@ struct State {
 struct Edge {
   double key;
   std::uint32_t g, from, transition;
+  std::int32_t plan_step = -1;  // an edge of the plan itself: the index of the footprint it lands
   // Smallest key first; ties: deeper first, then by state and transition (a total order, so the
   // search is deterministic).
   bool operator>(const Edge& o) const {
@@ -99,6 +100,7 @@ class TubeField {
 struct PlanShortener::Search {
   std::optional<TubeField> field;
   std::vector<State> states;
+  std::vector<char> plan_closed;  // by footprint index of the plan
   std::size_t pops = 0;
   std::unordered_map<std::uint64_t, std::uint32_t> closed;
   std::priority_queue<Edge, std::vector<Edge>, std::greater<>> open;
@@ -135,16 +137,31 @@ void PlanShortener::begin_round() {
   start.height = model.start_height;
   search_->states.push_back(start);
   search_->closed.emplace(options_.cells.key(start.f, model.height_index(start.height)), 0);
-  // The start's edges, as for any state closed (expand below).
-  const double reach = model.reach();
+  search_->plan_closed.assign(best_.size() + 1, 0);
+  search_->plan_closed[0] = 1;
+  expand(0, 0);
+}
+
+void PlanShortener::expand(std::uint32_t id, std::int32_t plan_step) {
+  Search& s = *search_;
+  const TransitionModel& model = problem_.model();
   const scene::Scene& scene = *problem_.scene;
-  for (std::uint32_t t : model.followers(start.height)) {
-    const scene::Footprint to = model.landing(start.f, t);
-    const double h = std::max(0.0, std::hypot(to.x - scene.goal.x, to.y - scene.goal.y) - scene.goal.radius) / reach;
-    if (1 + h > static_cast<double>(best_.size()) - 1) continue;
-    const double order = search_->field->at(to.x, to.y) / reach;
-    if (std::isfinite(order)) search_->open.push({1 + options_.inflation * order, 1, 0, t});
-  }
+  const State at = s.states[id];
+  const double reach = model.reach();
+  const double limit = static_cast<double>(best_.size()) - 1;  // the plan to find has at most this many steps
+  auto push = [&](std::uint32_t t, std::int32_t on_plan) {
+    const scene::Footprint next = model.landing(at.f, t);
+    const double h = std::max(0.0, std::hypot(next.x - scene.goal.x, next.y - scene.goal.y) - scene.goal.radius) / reach;
+    if (at.g + 1 + h > limit) return;
+    if (on_plan < 0 && s.closed.count(options_.cells.key(next, model.height_index(model.height_after(t))))) return;
+    const double order = s.field->at(next.x, next.y) / reach;
+    if (std::isfinite(order)) s.open.push({at.g + 1 + options_.inflation * order, at.g + 1, id, t, on_plan});
+  };
+  for (std::uint32_t t : model.followers(at.height)) push(t, -1);
+  // The plan's own next step: its states are kept apart from the lattice's cells, so that the
+  // search can always follow the plan through a passage where the cells' footprints cannot pass.
+  if (plan_step >= 0 && static_cast<std::size_t>(plan_step) < best_.size())
+    push(static_cast<std::uint32_t>(best_[plan_step]), plan_step + 1);
 }
 
 bool PlanShortener::finish_round(std::optional<std::vector<std::size_t>> found) {
@@ -182,11 +199,13 @@ bool PlanShortener::step() {
     const scene::Footprint to = model.landing(from.f, e.transition);
     const double height = model.height_after(e.transition);
     const std::uint64_t key = options_.cells.key(to, model.height_index(height));
-    if (s.closed.count(key)) continue;  // reached already by a key no larger
+    // Reached already (by a key no larger).
+    if (e.plan_step >= 0 ? s.plan_closed[e.plan_step] != 0 : s.closed.count(key) != 0) continue;
     ++s.pops;
     if (!problem_.checker->free(from.f, e.transition)) return true;  // one check: one unit of work
     const auto id = static_cast<std::uint32_t>(s.states.size());
-    s.closed.emplace(key, id);
+    if (e.plan_step >= 0) s.plan_closed[e.plan_step] = 1;
+    s.closed.try_emplace(key, id);
     s.states.push_back({to, height, e.from, e.transition, e.g});
     if (scene.reaches_goal(to.x, to.y)) {
       std::vector<std::size_t> plan;
@@ -194,16 +213,7 @@ bool PlanShortener::step() {
       std::reverse(plan.begin(), plan.end());
       return finish_round(std::move(plan));
     }
-    const double reach = model.reach();
-    const double limit = static_cast<double>(best_.size()) - 1;  // the plan to find has at most this many steps
-    for (std::uint32_t t : model.followers(height)) {
-      const scene::Footprint next = model.landing(to, t);
-      const double h = std::max(0.0, std::hypot(next.x - scene.goal.x, next.y - scene.goal.y) - scene.goal.radius) / reach;
-      if (e.g + 1 + h > limit) continue;
-      if (s.closed.count(options_.cells.key(next, model.height_index(model.height_after(t))))) continue;
-      const double order = s.field->at(next.x, next.y) / reach;
-      if (std::isfinite(order)) s.open.push({e.g + 1 + options_.inflation * order, e.g + 1, id, t});
-    }
+    expand(id, e.plan_step);
     return true;
   }
   return finish_round(std::nullopt);

@@ -26,12 +26,12 @@ namespace footlab::planners::discrete {
 
 struct ShorteningOptions {
   double tube = 0.3;       // m: the first tube's radius around the plan
-  double max_tube = 1.2;   // m: the widest tube tried
+  double max_tube = 0.6;   // m: the widest tube tried
   double inflation = 1.5;  // of the heuristic in the tube's search
   // A round gives up after this many pops per step of the plan to beat (each pop is one check):
   // the last steps saved cost the most, and a search that cannot beat the plan would otherwise
   // exhaust the tube.
-  std::size_t pops_per_step = 200;
+  std::size_t pops_per_step = 100;
   LatticeCells cells;
 };
 
@@ -49,6 +49,9 @@ class PlanShortener {
  private:
   struct Search;
   void begin_round();
+  // Pushes the edges out of state `id` (`plan_step`: its index in the plan if it is one of the
+  // plan's own states, -1 otherwise).
+  void expand(std::uint32_t id, std::int32_t plan_step);
   bool in_tube(double x, double y) const;
   bool finish_round(std::optional<std::vector<std::size_t>> found);
 
