@@ -10,6 +10,7 @@
 #include "reductions/jumpgrid_claims.hpp"
 #include "planners/approx/claims.hpp"
 #include "planners/feasibility/claims.hpp"
+#include "planners/compare/claims.hpp"
 #include "planners/continuous/claims.hpp"
 #include "planners/discrete/planning_claims.hpp"
 #include "planners/discrete/swept_claims.hpp"
@@ -39,6 +40,7 @@ std::vector<support::Claim> all_claims() {
   append(claims, planners::feasibility::claims());
   append(claims, planners::continuous::claims());
   append(claims, planners::discrete::planning_claims());
+  append(claims, planners::compare::claims());
   append(claims, planners::discrete::swept_claims());
   append(claims, planners::replanning::claims());
   append(claims, planners::simulation::claims());

@@ -19,6 +19,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   budget.thread_cpu_clock = true;  // the load and the thread count do not change what a trial can do
   PlannerSettings first_solution;
   first_solution.path_factor = 1e9;
+  first_solution.shorten = false;  // the tree's growth alone
   support::ClaimResult r;
   support::CsvTable table = runs_table();
   TrialSummary s[2][2];  // [setup][alternate, global]

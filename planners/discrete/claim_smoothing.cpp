@@ -23,7 +23,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   support::CsvTable table({"setup", "seed", "steps", "smoothing_s", "raw_duration_s", "smoothed_duration_s",
                            "overlaps_set", "overlaps"});
   const char* thesis[2][2] = {{"14.4 s", "31.1 s"}, {"13.4 s", "41.6 s"}};
-  bool all_faster = true;
+  const double thesis_execution[2] = {31.1, 41.6};
+  bool all_faster = true, executions_within = true;
   std::size_t smoothed_count = 0;
   std::vector<std::string> views;  // the 3D views' artifacts
   for (int which = 1; which <= 2; ++which) {
@@ -68,22 +69,27 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     r.measured[name] = {{"plans", n}, {"mean_smoothing_s", mean_smoothing}, {"mean_execution_s", mean_execution}};
     r.comparisons.push_back({"Setup " + std::to_string(which) + ": mean smoothing time", thesis[which - 1][0],
                              support::format_measured(mean_smoothing) + " s (" + std::to_string(n) + " plans)"});
+    const double ratio = mean_execution / thesis_execution[which - 1];
+    executions_within = executions_within && n > 0 && ratio <= 1.5;
     r.comparisons.push_back({"Setup " + std::to_string(which) + ": mean execution time of the final motion",
-                             thesis[which - 1][1], support::format_measured(mean_execution) + " s"});
+                             std::string(thesis[which - 1][1]) + " (ours within 1.5x)",
+                             support::format_measured(mean_execution) + " s (" + support::format_measured(ratio) + "x)"});
     r.ours += (which == 1 ? "" : "; ") + name + ": smoothing " + support::format_measured(mean_smoothing) + " s vs execution " +
               support::format_measured(mean_execution) + " s";
   }
   table.write(ctx.artifact("smoothing.csv"));
   r.artifacts = {"smoothing.csv"};
   r.artifacts.insert(r.artifacts.end(), views.begin(), views.end());
-  r.details = "Each plan is the first of an RRT run (swept-volume approximation); the smoothing checks the robot's FCL "
+  r.details = "Each plan is an RRT run's (swept-volume approximation, shortened); the smoothing checks the robot's FCL "
               "bodies against the boxes, the soles on the floor against the holes, joint limits and self-collision "
               "at every 5 ms sample of each overlap's window, 12 dichotomy evaluations per overlap at most.";
-  if (all_faster && smoothed_count == 2 * plans) {
+  if (all_faster && executions_within && smoothed_count == 2 * plans) {
     r.verdict = support::Verdict::reproduced;
   } else {
     r.verdict = support::Verdict::deviates;
-    r.reason = smoothed_count < 2 * plans ? "some runs found no plan to smooth" : "a smoothing took longer than its motion";
+    r.reason = smoothed_count < 2 * plans ? "some runs found no plan to smooth"
+               : !all_faster             ? "a smoothing took longer than its motion"
+                                         : "a mean execution time is more than 1.5 times the thesis's";
   }
   return r;
 }

@@ -27,11 +27,11 @@ namespace footlab::planners::discrete {
 struct ShorteningOptions {
   double tube = 0.3;       // m: the first tube's radius around the plan
   double max_tube = 0.6;   // m: the widest tube tried
-  double inflation = 1.5;  // of the heuristic in the tube's search
+  double inflation = 3.0;  // of the heuristic in the tube's search
   // A round gives up after this many pops per step of the plan to beat (each pop is one check):
   // the last steps saved cost the most, and a search that cannot beat the plan would otherwise
   // exhaust the tube.
-  std::size_t pops_per_step = 100;
+  std::size_t pops_per_step = 300;
   LatticeCells cells;
 };
 

@@ -19,8 +19,9 @@ StepVerifier::StepVerifier(const robot::Robot& robot, const scene::Scene& scene,
 
 bool StepVerifier::free(const scene::Footprint& support, std::size_t transition) const {
   const scene::Footprint landing = model_.landing(support, transition);
-  if (!scene::sole_free(scene_, robot_, landing) || scene::foot_meets_boxes(scene_, robot_, landing, margin_))
+  if (!scene::sole_free(scene_, robot_, landing) || scene::foot_meets_boxes(scene_, robot_, landing, margin_)) {
     return false;
+  }
   const SwingHeights h = model_.swings[transition];
   // The left-support transition, mirrored for a right support (§5.1.1), in radians.
   const wpg::Placement& left = model_.left[transition];

@@ -158,3 +158,22 @@ TEST(Shortening, NeverLongerNeverInvalid) {
 
 }  // namespace
 }  // namespace footlab::planners::discrete
+
+namespace footlab::planners::discrete {
+namespace {
+
+TEST(ExactCheck, EveryTransitionOfTheSwingModelIsFreeOnAnEmptyFloor) {
+  // The exact check refuses only what the scene forbids: on a floor with no box and no hole
+  // every transition of the planners' model passes, from either foot.
+  static const TransitionModel swing = default_swing_model(hrp2(), 2);
+  scene::Scene s = corridor({});
+  s.bounds = {-5, 5, -5, 5};
+  const StepVerifier verifier(hrp2(), s, swing);
+  std::size_t refused = 0;
+  for (std::size_t t = 0; t < swing.size(); ++t)
+    for (Side side : {Side::left, Side::right}) refused += !verifier.free({side, 0, 0, 0}, t);
+  EXPECT_EQ(refused, 0u) << "of " << 2 * swing.size();
+}
+
+}  // namespace
+}  // namespace footlab::planners::discrete
