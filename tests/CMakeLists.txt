@@ -19,6 +19,7 @@ footlab_test_suite(planners/continuous DEPENDS footlab_planners_continuous)
 footlab_test_suite(planners/replanning DEPENDS footlab_planners_replanning)
 footlab_test_suite(planners/simulation DEPENDS footlab_planners_simulation)
 footlab_test_suite(planners/view DEPENDS footlab_planners_view)
+footlab_test_suite(planners/compare DEPENDS footlab_planners_compare PkgConfig::SQLITE3)
 
 # Every command of the README's tour runs, with the binary where the README says it is
 # (<build folder>/footlab).
