@@ -1,6 +1,7 @@
 // footlab plan discrete: the discrete footstep planners of Ch. 5 on a scene (ENV.json), with the
 // plan (PLAN.json), its picture and its motion, raw or smoothed (§5.3.2).
 #include <cstdio>
+#include <optional>
 #include <iostream>
 
 #include "experiments/cli_common.hpp"
@@ -8,6 +9,8 @@
 #include "experiments/commands.hpp"
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/simple_setup.hpp"
+#include "planners/preview/trajectory_io.hpp"
+#include "planners/wpg/motion_report.hpp"
 #include "planners/scene/render.hpp"
 #include "support/error.hpp"
 #include "support/output_paths.hpp"
@@ -19,10 +22,40 @@ namespace {
 
 using namespace planners;
 
+// The plan's motion by the execution generator (planners/preview/execution.hpp), checked body
+// by body against the scene's boxes and holes and for IK, joint limits and self-collision before
+// it is written; the summary line.
+std::string write_preview_motion(const robot::Robot& robot, const scene::Scene& scene, const scene::Plan& plan,
+                                 const std::string& traj) {
+  const wpg::StepsFile steps = discrete::steps_file(robot, plan);
+  const preview::ExecutionGenerator generator(robot);
+  const preview::Execution walk = generator.generate(steps);
+  const robot::SelfCollision self(robot);
+  const scene::RobotBoxCollision boxes(robot, scene);
+  const std::optional<double> clash = discrete::first_collision(robot, scene, boxes, walk.samples, &self);
+  const wpg::MotionReport checks = wpg::check_motion(robot, self, walk.samples, steps.first_support, steps.steps);
+  char text[320];
+  if (clash) {
+    const std::size_t k = preview::step_at(walk.timeline, *clash);
+    std::snprintf(text, sizeof text,
+                  "preview motion: meets the scene at t = %.3f s (%s %zu of %zu, swing height %.2f m): not written", *clash,
+                  k < steps.steps.size() ? "step" : "final rise after step", k < steps.steps.size() ? k + 1 : k,
+                  steps.steps.size(), preview::swing_height(robot, steps, std::min(k, steps.steps.size())));
+    return text;
+  }
+  support::Json doc = preview::execution_json(robot, generator, steps, walk);
+  doc["checks"] = checks.to_json(robot);
+  doc["scene_clear"] = true;
+  discrete::write_motion(traj, robot, scene, walk.samples, doc);
+  std::snprintf(text, sizeof text, "preview motion, execution %.2f s (%.2f s a step), clear of the scene, checks %s",
+                walk.duration, walk.seconds_per_step(steps.steps.size()), checks.passes(robot) ? "pass" : "FAIL");
+  return text;
+}
+
 void add_discrete(CLI::App& plan) {
   auto* cmd = plan.add_subcommand("discrete", "RRT variant (Algorithm 3), its global-nearest-neighbour variant, A*, ARA*");
   struct Options {
-    std::string env, planner = "rrt", swept, collision, model, output, svg, traj;
+    std::string env, planner = "rrt", swept, collision, model, output, svg, traj, generator = "halfstep";
     std::string robot = robot::default_robot_path().string();
     double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60;
     std::uint64_t iterations = 0, seed = kDefaultSeed;
@@ -59,12 +92,20 @@ void add_discrete(CLI::App& plan) {
                 "lower each swing to the lowest height at which the real bodies stay clear of the boxes");
   cmd->add_option("--smooth-budget", o->smooth_budget, "anytime budget of the smoothing (s)")->capture_default_str();
   cmd->add_option("--traj", o->traj, "TRAJ.csv of the plan's motion (TRAJ.json beside it)");
+  cmd->add_option("--generator", o->generator,
+                  "the motion of --traj: halfstep (the half-steps of §4.2.1, raw or --smooth) or preview (the CoM of "
+                  "the whole walk by preview control, docs/wpg.md \"Speed\")")
+      ->capture_default_str();
   cmd->callback([o] {
     if (!(o->time_limit > 0)) throw InputError("--time-limit", "must be positive");
     if (!(o->point_spacing > 0)) throw InputError("--point-spacing", "must be positive");
     if (!(o->path_factor >= 1)) throw InputError("--path-factor", "must be at least 1");
     if (!(o->search.cell_xy > 0) || !(o->search.cell_theta_deg > 0)) throw InputError("--cell-xy", "cells must be positive");
     if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj");
+    const bool preview = o->generator == "preview";
+    if (!preview && o->generator != "halfstep")
+      throw InputError("--generator", "expected halfstep or preview, got '" + o->generator + "'");
+    if (preview && o->smooth) throw InputError("--generator", "preview does not take --smooth (the half-steps' smoothing)");
     if (std::find(discrete::kPlannerNames.begin(), discrete::kPlannerNames.end(), o->planner) ==
         discrete::kPlannerNames.end())
       throw InputError("--planner", "unknown planner '" + o->planner + "' (rrt, rrt-global, astar, arastar)");
@@ -103,7 +144,9 @@ void add_discrete(CLI::App& plan) {
     if (!o->output.empty()) scene::write_plan(o->output, plan);
     if (!o->svg.empty()) scene::render_scene(o->svg, scene, robot, &plan);
     std::string motion;
-    if (!o->traj.empty() && plan.found) {
+    if (!o->traj.empty() && plan.found && preview) {
+      motion = write_preview_motion(robot, scene, plan, o->traj);
+    } else if (!o->traj.empty() && plan.found) {
       wpg::Sequence seq = discrete::plan_walk(robot, plan);
       char text[256];
       if (o->smooth) {

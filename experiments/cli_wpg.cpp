@@ -5,7 +5,9 @@
 
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
+#include "planners/preview/trajectory_io.hpp"
 #include "planners/wpg/feasibility.hpp"
+#include "planners/wpg/motion_report.hpp"
 #include "planners/wpg/smoothing.hpp"
 #include "planners/wpg/trajectory_io.hpp"
 #include "planners/wpg/transition_model.hpp"
@@ -107,41 +109,89 @@ void add_transitions(CLI::App& wpg) {
   });
 }
 
+// --generator preview: the execution generator of planners/preview/execution.hpp on the same
+// steps, into the same TRAJ.csv columns.
+void write_preview_sequence(const robot::Robot& r, const wpg::StepsFile& steps, const preview::ExecutionParameters& p,
+                            const std::string& csv, support::Json& doc, std::vector<wpg::Sample>& samples) {
+  const preview::ExecutionGenerator generator(r, p);
+  preview::Execution walk = generator.generate(steps);
+  wpg::write_trajectory_csv(csv, r, walk.samples);
+  doc = preview::execution_json(r, generator, steps, walk);
+  doc["csv"] = csv;
+  samples = std::move(walk.samples);
+}
+
 void add_sequence(CLI::App& wpg) {
   auto* cmd = wpg.add_subcommand("sequence", "sample a walk of transitions (STEPS.json) at 5 ms into TRAJ.csv");
   struct Options {
     RobotOption robot;
-    std::string steps, output;
+    std::string steps, output, generator = "halfstep";
     bool smooth = false, json = false, thesis_form = false;
+    preview::ExecutionParameters preview;
   };
   auto o = std::make_shared<Options>();
   o->robot.add(*cmd);
   cmd->add_option("steps", o->steps, "STEPS.json")->required();
+  cmd->add_option("--generator", o->generator,
+                  "halfstep: the half-steps of §4.2.1 (raw, or --smooth); preview: the CoM of the whole walk by "
+                  "preview control (docs/wpg.md \"Speed\")")
+      ->capture_default_str();
   cmd->add_flag("--thesis-form", o->thesis_form,
                 "half-steps of the thesis's form (cubic ZMP shift, CoM velocity not zero at the ends) instead of at rest");
   cmd->add_option("-o,--output", o->output, "TRAJ.csv to write (TRAJ.json beside it)")->required();
   cmd->add_flag("--smooth", o->smooth, "set the overlaps by the dichotomy of §4.2.2");
+  cmd->add_option("--single-support", o->preview.timing.single_support, "preview: a swing's duration (s)")
+      ->capture_default_str();
+  cmd->add_option("--double-support", o->preview.timing.double_support, "preview: a ZMP shift's duration (s)")
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "print TRAJ.json on stdout");
   cmd->callback([o] {
+    const bool preview = o->generator == "preview";
+    if (!preview && o->generator != "halfstep")
+      throw InputError("--generator", "expected halfstep or preview, got '" + o->generator + "'");
+    if (preview && (o->smooth || o->thesis_form))
+      throw InputError("--generator", "preview takes neither --smooth nor --thesis-form (they are the half-steps')");
+    const preview::ExecutionTiming& T = o->preview.timing;
+    if (!(T.single_support >= 2 * T.rise && T.single_support <= 5))
+      throw InputError("--single-support", "must lie in [" + std::to_string(2 * T.rise) + ", 5] s");
+    if (!(T.double_support > 0 && T.double_support <= 5)) throw InputError("--double-support", "must lie in (0, 5] s");
     const std::filesystem::path json_path = support::beside(o->output, ".json");
     support::ensure_distinct_outputs({{"-o", o->output}, {"-o's TRAJ.json", json_path}});
     const robot::Robot r = o->robot.load();
     const wpg::StepsFile steps = wpg::read_steps_file(o->steps);
-    const wpg::BoundarySolve form = o->thesis_form ? wpg::BoundarySolve::closed_form : wpg::BoundarySolve::at_rest;
-    wpg::Sequence seq = wpg::make_walk(r, steps.first_support, steps.steps, form, steps.swing_heights);
     const robot::SelfCollision collision(r);
-    if (o->smooth) wpg::smooth(r, seq, wpg::kinematic_check(r, collision));
-    const std::vector<wpg::Sample> samples = wpg::sample(r, seq, r.gait.sample_dt);
-    bool reachable = true;
-    for (const auto& s : samples) reachable = reachable && s.reachable;
-    wpg::write_trajectory_csv(o->output, r, samples);
-    support::Json doc = wpg::trajectory_json(r, steps, seq, o->smooth, samples.size(), reachable);
-    doc["csv"] = o->output;
-    doc["com_boundary"] = o->thesis_form ? "thesis" : "at_rest";
+    std::vector<wpg::Sample> samples;
+    support::Json doc;
+    double duration = 0;
+    std::size_t pieces = 0;
+    if (preview) {
+      write_preview_sequence(r, steps, o->preview, o->output, doc, samples);
+      duration = doc["duration_s"].get<double>(), pieces = steps.steps.size();
+    } else {
+      const wpg::BoundarySolve form = o->thesis_form ? wpg::BoundarySolve::closed_form : wpg::BoundarySolve::at_rest;
+      wpg::Sequence seq = wpg::make_walk(r, steps.first_support, steps.steps, form, steps.swing_heights);
+      if (o->smooth) wpg::smooth(r, seq, wpg::kinematic_check(r, collision));
+      samples = wpg::sample(r, seq, r.gait.sample_dt);
+      bool reachable = true;
+      for (const auto& s : samples) reachable = reachable && s.reachable;
+      wpg::write_trajectory_csv(o->output, r, samples);
+      doc = wpg::trajectory_json(r, steps, seq, o->smooth, samples.size(), reachable);
+      doc["generator"] = "halfstep";
+      doc["csv"] = o->output;
+      doc["com_boundary"] = o->thesis_form ? "thesis" : "at_rest";
+      doc["seconds_per_step"] = seq.duration() / static_cast<double>(steps.steps.size());
+      duration = seq.duration(), pieces = seq.size();
+    }
+    const wpg::MotionReport checks = wpg::check_motion(r, collision, samples, steps.first_support, steps.steps);
+    doc["checks"] = checks.to_json(r);
     support::write_file_atomic(json_path, doc.dump(1) + "\n");
     if (o->json) return print_json(doc);
-    std::cout << seq.size() << " half-steps, " << samples.size() << " samples, duration " << seq.duration()
-              << " s -> " << o->output << ", " << json_path.string()
+    bool reachable = true;
+    for (const auto& s : samples) reachable = reachable && s.reachable;
+    std::cout << (preview ? std::to_string(pieces) + " steps (preview)" : std::to_string(pieces) + " half-steps") << ", "
+              << samples.size() << " samples, duration " << duration << " s ("
+              << duration / static_cast<double>(steps.steps.size()) << " s a step), checks "
+              << (checks.passes(r) ? "pass" : "FAIL") << " -> " << o->output << ", " << json_path.string()
               << (reachable ? "" : "  (warning: IK failed at some samples; their joint angles are 0)") << "\n";
   });
 }

@@ -41,32 +41,37 @@ wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan) {
 bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
                  const wpg::Sequence& seq, double t_begin, double t_end, const robot::SelfCollision* self) {
   const double dt = robot.gait.sample_dt;
+  return !first_collision(robot, scene, boxes, wpg::sample(robot, seq, dt, std::ceil(t_begin / dt - 1e-9) * dt, t_end), self);
+}
+
+std::optional<double> first_collision(const robot::Robot& robot, const scene::Scene& scene,
+                                      const scene::RobotBoxCollision& boxes, const std::vector<wpg::Sample>& samples,
+                                      const robot::SelfCollision* self) {
   const scene::Footprint& start = scene.start;
   const double yaw0 = start.theta_deg * std::numbers::pi / 180, c = std::cos(yaw0), s = std::sin(yaw0);
   scene::RobotBoxCollision::Sweep sweep(robot, boxes);  // consecutive samples: carried bounds
   std::optional<wpg::KinematicScan> kinematic;
   if (self) kinematic.emplace(robot, *self);
-  const std::vector<wpg::Sample> samples = wpg::sample(robot, seq, dt, std::ceil(t_begin / dt - 1e-9) * dt, t_end);
   robot::BodyFrames frames;  // of the sample, in the walk's frame
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const wpg::Sample& sample = samples[i];
-    if (!sample.reachable) return false;
+    if (!sample.reachable) return sample.t;
     for (Side side : {Side::left, Side::right}) {
       const Eigen::Vector4d& f = sample.state.foot[static_cast<int>(side)];
       if (f.z() >= kOnFloor) continue;
       const scene::Footprint world{side, start.x + c * f.x() - s * f.y(), start.y + s * f.x() + c * f.y(),
                                    start.theta_deg + f.w() * 180 / std::numbers::pi};
-      if (!scene::sole_free(scene, robot, world)) return false;
+      if (!scene::sole_free(scene, robot, world)) return sample.t;
     }
     if (i == 0) frames = robot::body_frames(robot, wpg::waist_pose(robot, sample.state), sample.q);
     else wpg::next_body_frames(robot, samples[i - 1], sample, frames);  // only what changed
-    if (sweep.collides(scene::to_world(start, frames))) return false;
+    if (sweep.collides(scene::to_world(start, frames))) return sample.t;
     if (kinematic) {
       kinematic->add(sample, frames);
-      if (!kinematic->summary().feasible()) return false;
+      if (!kinematic->summary().feasible()) return sample.t;
     }
   }
-  return true;
+  return std::nullopt;
 }
 
 std::size_t lower_swings(const robot::Robot& robot, const scene::Scene& scene, const TransitionModel& model,
@@ -130,10 +135,15 @@ void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, c
   const std::vector<wpg::Sample> samples = wpg::sample(robot, seq, robot.gait.sample_dt);
   bool reachable = true;
   for (const auto& s : samples) reachable = reachable && s.reachable;
+  write_motion(csv, robot, scene, samples,
+               wpg::trajectory_json(robot, steps_file(robot, plan), seq, smoothed, samples.size(), reachable));
+}
+
+void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Scene& scene,
+                  const std::vector<wpg::Sample>& samples, support::Json doc) {
   // The walk is in the frame of the start's support foot; the file in the scene's.
   wpg::write_trajectory_csv(csv, robot, samples, {scene.start.x, scene.start.y, scene.start.theta_deg * std::numbers::pi / 180});
   const std::filesystem::path json = support::beside(csv, ".json");
-  support::Json doc = wpg::trajectory_json(robot, steps_file(robot, plan), seq, smoothed, samples.size(), reachable);
   doc["csv"] = csv.string();
   doc["frame"] = "scene";
   doc["start"] = {{"support", robot::to_string(scene.start.foot)}, {"x", scene.start.x}, {"y", scene.start.y},

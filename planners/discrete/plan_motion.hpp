@@ -7,6 +7,8 @@
 // thesis says. Anytime: a time budget ends the smoothing with the overlaps set so far, never
 // worse than the raw plan (an overlap that is not accepted stays 0).
 #include <filesystem>
+#include <optional>
+#include <vector>
 
 #include "planners/discrete/transition_model.hpp"
 #include "planners/scene/box_collision.hpp"
@@ -31,6 +33,12 @@ wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan);
 // sample's IK and body frames computed once.
 bool motion_free(const robot::Robot& robot, const scene::Scene& scene, const scene::RobotBoxCollision& boxes,
                  const wpg::Sequence& seq, double t_begin, double t_end, const robot::SelfCollision* self = nullptr);
+// The same test on samples of any generator (the preview execution's among them), in order:
+// the time of the first sample that fails it (bodies against the boxes, soles against the holes
+// and bounds, and with `self` IK, joint limits and self-collision), or none.
+std::optional<double> first_collision(const robot::Robot& robot, const scene::Scene& scene,
+                                      const scene::RobotBoxCollision& boxes, const std::vector<wpg::Sample>& samples,
+                                      const robot::SelfCollision* self = nullptr);
 
 // Lowers each swing of a found plan (after the first, which leaves the start posture) to the
 // lowest via-point height of the model at which both transitions it spans are still transitions
@@ -58,5 +66,9 @@ PlanSmoothing smooth_plan(const robot::Robot& robot, const scene::Scene& scene, 
 // also records the start's pose).
 void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Plan& plan,
                   const scene::Scene& scene, const wpg::Sequence& seq, bool smoothed);
+// The same for samples of any generator, with `doc` (the generator's TRAJ.json) completed by the
+// file, the frame and the start.
+void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Scene& scene,
+                  const std::vector<wpg::Sample>& samples, support::Json doc);
 
 }  // namespace footlab::planners::discrete

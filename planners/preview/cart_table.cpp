@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planners/wpg/profile.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::preview {
@@ -33,13 +34,15 @@ PreviewController::PreviewController(CartTable model, ControllerWeights weights)
   for (std::size_t j = f_.size(); j-- > 0;) tail_[j] = tail_[j + 1] + f_[j];
 }
 
-AxisTrajectory PreviewController::track(const std::vector<double>& reference) const {
+AxisTrajectory PreviewController::track(const std::vector<double>& reference, int soft_start,
+                                        std::vector<double>* jerk) const {
   ensure(!reference.empty(), "PreviewController::track: empty reference");
   const std::size_t n = reference.size(), N = gains_.f.size();
   const Eigen::Matrix3d A = model_.A();
   const Eigen::Vector3d B = model_.B();
   const Eigen::RowVector3d C = model_.C(), K = gains_.K;
   AxisTrajectory out;
+  if (jerk) jerk->clear();
   for (auto* v : {&out.c, &out.cd, &out.cdd, &out.p}) v->resize(n);
   Eigen::Vector3d x(reference[0], 0, 0);
   for (std::size_t k = 0; k < n; ++k) {
@@ -49,6 +52,8 @@ AxisTrajectory PreviewController::track(const std::vector<double>& reference) co
     const std::size_t inside = k + 1 < n ? std::min(N, n - 1 - k) : 0;
     for (std::size_t j = 1; j <= inside; ++j) u += f_[j - 1] * reference[k + j];
     u += tail_[inside] * reference[n - 1];
+    if (static_cast<int>(k) < soft_start) u *= wpg::smooth_profile(static_cast<double>(k) / soft_start).v;
+    if (jerk) jerk->push_back(u);
     x = A * x + B * u;
   }
   return out;

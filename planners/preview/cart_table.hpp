@@ -37,8 +37,11 @@ class PreviewController {
   int horizon_samples() const { return static_cast<int>(gains_.f.size()); }
 
   // From the cart at rest at `reference[0]`, one tick per reference sample; the reference
-  // is held at its last value beyond its end.
-  AxisTrajectory track(const std::vector<double>& reference) const;
+  // is held at its last value beyond its end. With soft_start > 0 ticks, the jerk the controller
+  // asks for is applied times F's profile B(k / soft_start) (§4.3.2) over the first soft_start
+  // ticks, so that it rises from 0 without a jump where the cart leaves rest.
+  // `jerk`, when given, receives the jerk applied over [k dt, (k + 1) dt] at every tick k.
+  AxisTrajectory track(const std::vector<double>& reference, int soft_start = 0, std::vector<double>* jerk = nullptr) const;
 
  private:
   CartTable model_;

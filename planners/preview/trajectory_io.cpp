@@ -1,5 +1,6 @@
 #include "planners/preview/trajectory_io.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -63,6 +64,49 @@ support::Json trajectory_json(const robot::Robot& robot, const PreviewGenerator&
           {"zmp_tracking_error_m", {{"max", e.max}, {"rms", e.rms}}},
           {"first_support", robot::to_string(steps.first_support)},
           {"steps", steps_list},
+          {"robot", robot.to_json()}};
+}
+
+}  // namespace footlab::planners::preview
+
+namespace footlab::planners::preview {
+
+support::Json execution_json(const robot::Robot& robot, const ExecutionGenerator& generator, const wpg::StepsFile& steps,
+                             const Execution& walk) {
+  const ExecutionParameters& P = generator.parameters();
+  const ExecutionTiming& T = P.timing;
+  support::Json steps_list = support::Json::array();
+  for (std::size_t k = 0; k < steps.steps.size(); ++k) {
+    const Placement& p = steps.steps[k];
+    steps_list.push_back({p.x, p.y, p.yaw * 180 / std::numbers::pi, swing_height(robot, steps, k)});
+  }
+  double max_error = 0;
+  for (std::size_t k = 0; k < walk.samples.size(); ++k)
+    max_error = std::max(max_error, (walk.samples[k].state.zmp - walk.zmp_reference[k]).norm());
+  return {{"generator", "preview"},
+          {"method", "cart-table preview control (Kajita et al. 2003) of the steps' ZMP reference"},
+          {"z_c", robot.gait.z_c},
+          {"g", robot.gait.g},
+          {"dt", P.dt},
+          {"preview", {{"horizon_s", P.weights.horizon}, {"Qe", P.weights.Qe}, {"R", P.weights.R}, {"soft_start_s", P.soft_start}}},
+          {"timing",
+           {{"single_support_s", T.single_support},
+            {"double_support_s", T.double_support},
+            {"first_descent_s", T.first_descent},
+            {"final_rise_s", T.final_rise},
+            {"settle_s", T.settle},
+            {"rise_s", T.rise}}},
+          {"waist_z_m", walk.waist_z},
+          {"waist_drop_m", walk.waist_drop},
+          {"pendulum_height_m", walk.cart_height},
+          {"duration_s", walk.duration},
+          {"seconds_per_step", walk.seconds_per_step(steps.steps.size())},
+          {"samples", walk.samples.size()},
+          {"all_reachable", walk.all_reachable},
+          {"zmp_tracking_error_max_m", max_error},
+          {"first_support", robot::to_string(steps.first_support)},
+          {"steps", steps_list},
+          {"final_swing_height", swing_height(robot, steps, steps.steps.size())},
           {"robot", robot.to_json()}};
 }
 

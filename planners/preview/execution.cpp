@@ -1,0 +1,170 @@
+#include "planners/preview/execution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/LU>
+
+#include "planners/wpg/profile.hpp"
+#include "planners/wpg/waist_drop.hpp"
+#include "support/error.hpp"
+
+namespace footlab::planners::preview {
+
+ExecutionGenerator::ExecutionGenerator(const robot::Robot& robot, ExecutionParameters parameters)
+    : robot_(robot), parameters_(parameters) {
+  ensure(parameters.dt > 0 && parameters.soft_start >= 0 && parameters.timing.settle >= 2 * parameters.dt,
+         "ExecutionGenerator: dt and the settle must be positive, the soft start not negative");
+}
+
+namespace {
+
+// The swing foot of a single-support phase (§4.2.1's rule, as in wpg::HalfStep): from the floor
+// it rises to its height over `rise` s and moves horizontally only once h_clear high; in the air
+// (a via-point posture) it moves from the phase's start; it comes down the same way reversed.
+void swing_foot(const robot::Robot& robot, const Phase& p, double rise, double t, Eigen::Vector4d& f,
+                Eigen::Vector4d& v) {
+  const double h = p.swing_height;
+  const double clear = rise * wpg::inverse_smooth_profile(std::min(1.0, robot.gait.h_clear / h));
+  const bool lifts = p.swing_from_z == 0, lands = p.swing_to_z == 0;
+  wpg::Jet z{h, 0, 0};
+  if (lifts && t < p.begin + rise) z = wpg::SmoothRamp(0, h, p.begin, p.begin + rise).at(t);
+  if (lands && t > p.end - rise) z = wpg::SmoothRamp(h, 0, p.end - rise, p.end).at(t);
+  const double b = lifts ? p.begin + clear : p.begin, e = lands ? p.end - clear : p.end;
+  const wpg::Jet x = wpg::SmoothRamp(p.swing_from.x, p.swing_to.x, b, e).at(t);
+  const wpg::Jet y = wpg::SmoothRamp(p.swing_from.y, p.swing_to.y, b, e).at(t);
+  const wpg::Jet yaw = wpg::SmoothRamp(p.swing_from.yaw, p.swing_to.yaw, b, e).at(t);
+  f << x.v, y.v, z.v, yaw.v;
+  v << x.d, y.d, z.d, yaw.d;
+}
+
+// The ZMP reference: constant in single support, F from sole centre to sole centre in double
+// support (C^2, so the controller's jerk has no jump for the check's central difference to see).
+Eigen::Vector2d zmp_reference(const Phase& p, double t) {
+  const double x = wpg::SmoothRamp(p.zmp_from.x(), p.zmp_to.x(), p.begin, p.end).at(t).v;
+  const double y = wpg::SmoothRamp(p.zmp_from.y(), p.zmp_to.y(), p.begin, p.end).at(t).v;
+  return {x, y};
+}
+
+// The feet and waist yaw of the timeline at t, the CoM left out.
+void set_feet(const robot::Robot& robot, const Timeline& tl, double rise, double t, wpg::State& st) {
+  const Phase& p = tl.at(t);
+  const int su = static_cast<int>(p.support), sw = static_cast<int>(robot::other(p.support));
+  st.foot[su] << p.support_pose.x, p.support_pose.y, 0, p.support_pose.yaw;
+  st.foot_velocity[su].setZero();
+  if (p.single_support) {
+    swing_foot(robot, p, rise, t, st.foot[sw], st.foot_velocity[sw]);
+    st.waist_yaw = wpg::SmoothRamp(p.waist_from, p.waist_to, p.begin, p.end).at(t).v;
+  } else {
+    st.foot[sw] << p.swing_from.x, p.swing_from.y, 0, p.swing_from.yaw;
+    st.foot_velocity[sw].setZero();
+    st.waist_yaw = p.waist_from;
+  }
+}
+
+// The highest waist at which every leg keeps its knee bent by knee_min_deg along the samples
+// (the waist at the CoM horizontally, with its yaw; each foot flat at its height).
+double highest_waist_along(const robot::Robot& robot, const std::vector<wpg::Sample>& samples) {
+  double highest = std::numeric_limits<double>::infinity();
+  for (const wpg::Sample& s : samples) {
+    const double c = std::cos(s.state.waist_yaw), n = std::sin(s.state.waist_yaw);
+    for (Side side : {Side::left, Side::right}) {
+      const double hy = robot::lateral_sign(side) * robot.legs.hip_offset_y;
+      const Eigen::Vector4d& f = s.state.foot[static_cast<int>(side)];
+      highest = std::min(highest, f[2] + wpg::highest_waist(robot, s.state.com.x() - n * hy, s.state.com.y() + c * hy,
+                                                             f[0], f[1]));
+    }
+  }
+  return highest;
+}
+
+// The controller's trajectory of one axis, then from tick `brake` on the degree-7 polynomial
+// from the cart's state there (its jerk over the tick before) to rest at the last reference at
+// the last tick: c(s) = sum_i a_i s^i, a_0..a_3 from the start, a_4..a_7 from c(tau) = r and
+// c', c'', c''' = 0 at tau.
+AxisTrajectory track_then_stop(const PreviewController& controller, const std::vector<double>& reference, int soft_start,
+                               std::size_t brake) {
+  std::vector<double> jerk;
+  AxisTrajectory a = controller.track(reference, soft_start, &jerk);
+  const std::size_t n = reference.size();
+  if (brake == 0 || brake + 1 >= n) return a;
+  const double dt = controller.model().dt, tau = static_cast<double>(n - 1 - brake) * dt;
+  const double z_over_g = controller.model().z_c / controller.model().g;
+  Eigen::Matrix<double, 8, 1> c = Eigen::Matrix<double, 8, 1>::Zero();
+  c[0] = a.c[brake], c[1] = a.cd[brake], c[2] = a.cdd[brake] / 2, c[3] = jerk[brake - 1] / 6;
+  // Row r: the r-th derivative at tau; column i: of s^i.
+  auto derivative = [&](int r, int i) {
+    double f = 1;
+    for (int j = 0; j < r; ++j) f *= i - j;
+    return i < r ? 0.0 : f * std::pow(tau, i - r);
+  };
+  Eigen::Matrix4d M;
+  Eigen::Vector4d rhs(reference.back(), 0, 0, 0);
+  for (int r = 0; r < 4; ++r) {
+    for (int i = 0; i < 4; ++i) rhs[r] -= derivative(r, i) * c[i];
+    for (int i = 4; i < 8; ++i) M(r, i - 4) = derivative(r, i);
+  }
+  c.tail<4>() = M.fullPivLu().solve(rhs);
+  for (std::size_t k = brake + 1; k < n; ++k) {
+    const double s = static_cast<double>(k - brake) * dt;
+    double v = 0, d = 0, dd = 0;
+    for (int i = 7; i >= 0; --i) {  // Horner for the value and both derivatives
+      dd = dd * s + 2 * d;
+      d = d * s + v;
+      v = v * s + c[i];
+    }
+    a.c[k] = v, a.cd[k] = d, a.cdd[k] = dd, a.p[k] = v - z_over_g * dd;
+  }
+  return a;
+}
+
+}  // namespace
+
+Execution ExecutionGenerator::generate(const wpg::StepsFile& steps) const {
+  const robot::GaitParameters& G = robot_.gait;
+  const ExecutionParameters& P = parameters_;
+  Execution w;
+  w.timeline = execution_timeline(robot_, steps, P.timing);
+  const double dt = P.dt, end = w.timeline.duration();
+  const std::size_t n = static_cast<std::size_t>(std::floor(end / dt + 1e-9)) + 1;
+  const std::size_t brake = static_cast<std::size_t>(std::lround((end - P.timing.settle) / dt));
+  const int soft_start = static_cast<int>(std::lround(P.soft_start / dt));
+  std::vector<double> rx(n), ry(n);
+  w.zmp_reference.resize(n);
+  w.samples.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * dt;
+    w.zmp_reference[k] = zmp_reference(w.timeline.at(t), t);
+    rx[k] = w.zmp_reference[k].x(), ry[k] = w.zmp_reference[k].y();
+    w.samples[k].t = t;
+    set_feet(robot_, w.timeline, P.timing.rise, t, w.samples[k].state);
+  }
+  // The waist drop: the CoM depends on the pendulum's height, which depends on the drop; a few
+  // rounds from no drop, each lowering the waist to what the last CoM needs (plus 1 mm) until the
+  // CoM at that height needs no more.
+  double drop = 0;
+  AxisTrajectory cx, cy;
+  for (int round = 0;; ++round) {
+    const PreviewController controller({G.z_c - drop, G.g, dt}, P.weights);
+    cx = track_then_stop(controller, rx, soft_start, brake), cy = track_then_stop(controller, ry, soft_start, brake);
+    for (std::size_t k = 0; k < n; ++k) w.samples[k].state.com = {cx.c[k], cy.c[k]};
+    const double needed = std::clamp(G.waist_height - highest_waist_along(robot_, w.samples), 0.0, G.max_waist_drop);
+    if (needed <= drop || round == 5 || drop >= G.max_waist_drop) break;
+    drop = std::min(G.max_waist_drop, needed + 1e-3);
+  }
+  w.waist_drop = drop, w.waist_z = G.waist_height - drop, w.cart_height = G.z_c - drop;
+  for (std::size_t k = 0; k < n; ++k) {
+    wpg::State& st = w.samples[k].state;
+    st.com_velocity = {cx.cd[k], cy.cd[k]};
+    st.com_acceleration = {cx.cdd[k], cy.cdd[k]};
+    st.zmp = {cx.p[k], cy.p[k]};
+    st.waist_z = w.waist_z;
+  }
+  w.duration = w.samples.back().t;
+  wpg::solve_ik(robot_, w.samples);
+  for (const wpg::Sample& s : w.samples) w.all_reachable = w.all_reachable && s.reachable;
+  return w;
+}
+
+}  // namespace footlab::planners::preview

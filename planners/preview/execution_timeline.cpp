@@ -1,0 +1,77 @@
+#include "planners/preview/execution_timeline.hpp"
+
+#include "support/error.hpp"
+
+namespace footlab::planners::preview {
+
+double swing_height(const robot::Robot& robot, const wpg::StepsFile& steps, std::size_t k) {
+  return k < steps.swing_heights.size() ? steps.swing_heights[k] : robot.gait.via_z;
+}
+
+namespace {
+Eigen::Vector2d centre(const Placement& p) { return {p.x, p.y}; }
+
+// The swing foot's via-point placement in the frame of the support foot `support` (§4.2.1).
+Placement via_point(const robot::Robot& robot, Side support, const Placement& support_pose) {
+  return wpg::compose(support_pose, {0, robot::lateral_sign(robot::other(support)) * robot.gait.via_y, 0});
+}
+}  // namespace
+
+Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& steps, const ExecutionTiming& timing) {
+  ensure(!steps.steps.empty(), "execution_timeline: no steps");
+  ensure(timing.single_support > 0 && timing.double_support > 0 && timing.first_descent > 0 && timing.final_rise > 0 &&
+             timing.settle >= 0 && timing.rise > 0,
+         "execution_timeline: durations must be positive");
+  ensure(2 * timing.rise <= timing.single_support && timing.rise <= timing.first_descent && timing.rise <= timing.final_rise,
+         "execution_timeline: the rise and the descent must fit in a swing");
+  const std::size_t n = steps.steps.size();
+  Timeline tl;
+  double t = 0;
+  auto add = [&](double duration, Phase p) {
+    p.begin = t, p.end = t + duration;
+    t = p.end;
+    if (duration > 0) tl.phases.push_back(p);
+  };
+  Side support = steps.first_support;
+  Placement stance{0, 0, 0}, swing = via_point(robot, support, stance);
+  double swing_z = swing_height(robot, steps, 0);  // the first swing starts in the air
+  for (std::size_t k = 0; k < n; ++k) {
+    const Placement landing = wpg::compose(stance, steps.steps[k]);
+    Phase ss;
+    ss.single_support = true;
+    ss.support = support, ss.support_pose = stance, ss.swing_from = swing, ss.swing_to = landing;
+    ss.swing_height = swing_height(robot, steps, k), ss.swing_from_z = swing_z, ss.swing_to_z = 0;
+    ss.zmp_from = ss.zmp_to = centre(stance);
+    ss.waist_from = stance.yaw, ss.waist_to = landing.yaw;  // §3.4.1: the stable foot's yaw -> the landing foot's
+    add(k == 0 ? timing.first_descent : timing.single_support, ss);
+    Phase ds;
+    ds.support = support, ds.support_pose = stance, ds.swing_from = ds.swing_to = landing;
+    ds.zmp_from = centre(stance), ds.zmp_to = centre(landing);
+    ds.waist_from = ds.waist_to = landing.yaw;
+    add(timing.double_support, ds);
+    // The landed foot becomes the support; the other lifts off from where it stands.
+    swing = stance, stance = landing, swing_z = 0;
+    support = robot::other(support);
+  }
+  Phase rise;
+  rise.single_support = true;
+  rise.support = support, rise.support_pose = stance, rise.swing_from = swing, rise.swing_to = via_point(robot, support, stance);
+  rise.swing_height = rise.swing_to_z = swing_height(robot, steps, n), rise.swing_from_z = 0;
+  rise.zmp_from = rise.zmp_to = centre(stance);
+  rise.waist_from = rise.waist_to = stance.yaw;
+  add(timing.final_rise, rise);
+  Phase settle = rise;
+  settle.swing_from = settle.swing_to;
+  settle.swing_from_z = settle.swing_to_z;
+  add(timing.settle, settle);
+  return tl;
+}
+
+std::size_t step_at(const Timeline& timeline, double t) {
+  std::size_t shifts = 0;
+  for (const Phase& p : timeline.phases)
+    if (!p.single_support && p.end <= t) ++shifts;
+  return shifts;
+}
+
+}  // namespace footlab::planners::preview
