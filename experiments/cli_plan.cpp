@@ -14,6 +14,7 @@
 #include "planners/scene/render.hpp"
 #include "support/error.hpp"
 #include "support/output_paths.hpp"
+#include "support/text.hpp"
 #include "support/parallel.hpp"
 
 namespace footlab::experiments {
@@ -34,13 +35,26 @@ std::string write_preview_motion(const robot::Robot& robot, const scene::Scene& 
   const scene::RobotBoxCollision boxes(robot, scene);
   const std::optional<double> clash = discrete::first_collision(robot, scene, boxes, walk.samples, &self);
   const wpg::MotionReport checks = wpg::check_motion(robot, self, walk.samples, steps.first_support, steps.steps);
-  char text[320];
+  char text[400];
   if (clash) {
+    // Whether the plan's own motion, the half-steps the planner's transitions stand for, is clear.
+    const wpg::Sequence raw = discrete::plan_walk(robot, plan);
+    const std::optional<double> raw_clash =
+        discrete::first_collision(robot, scene, boxes, wpg::sample(robot, raw, robot.gait.sample_dt), &self);
+    std::string half_steps = "clear";
+    if (raw_clash) {
+      std::size_t h = 0;
+      while (h + 1 < raw.size() && raw.start(h + 1) <= *raw_clash) ++h;
+      half_steps = "meets it too, at t = " + support::format_measured(*raw_clash) + " s (transition " +
+                   std::to_string(std::min(h / 2 + 1, steps.steps.size())) + ")";
+    }
     const std::size_t k = preview::step_at(walk.timeline, *clash);
     std::snprintf(text, sizeof text,
-                  "preview motion: meets the scene at t = %.3f s (%s %zu of %zu, swing height %.2f m): not written", *clash,
-                  k < steps.steps.size() ? "step" : "final rise after step", k < steps.steps.size() ? k + 1 : k,
-                  steps.steps.size(), preview::swing_height(robot, steps, std::min(k, steps.steps.size())));
+                  "preview motion: meets the scene at t = %.3f s (%s %zu of %zu, swing height %.2f m): not written; the "
+                  "plan's half-step motion %s",
+                  *clash, k < steps.steps.size() ? "step" : "final rise after step", k < steps.steps.size() ? k + 1 : k,
+                  steps.steps.size(), preview::swing_height(robot, steps, std::min(k, steps.steps.size())),
+                  half_steps.c_str());
     return text;
   }
   support::Json doc = preview::execution_json(robot, generator, steps, walk);

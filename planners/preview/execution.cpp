@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <Eigen/LU>
 
@@ -20,18 +21,22 @@ ExecutionGenerator::ExecutionGenerator(const robot::Robot& robot, ExecutionParam
 
 namespace {
 
-// The swing foot of a single-support phase (§4.2.1's rule, as in wpg::HalfStep): from the floor
-// it rises to its height over `rise` s and moves horizontally only once h_clear high; in the air
-// (a via-point posture) it moves from the phase's start; it comes down the same way reversed.
-void swing_foot(const robot::Robot& robot, const Phase& p, double rise, double t, Eigen::Vector4d& f,
-                Eigen::Vector4d& v) {
-  const double h = p.swing_height;
-  const double clear = rise * wpg::inverse_smooth_profile(std::min(1.0, robot.gait.h_clear / h));
-  const bool lifts = p.swing_from_z == 0, lands = p.swing_to_z == 0;
+// When the swing foot of a single-support phase moves horizontally: from the floor it first
+// rises to h_clear (over its rise of p.swing_rise s to its height), in the air (a via-point
+// posture) it moves from the phase's start; to the floor it ends at h_clear on its way down.
+std::pair<double, double> horizontal_span(const robot::Robot& robot, const Phase& p) {
+  const double clear = p.swing_rise * wpg::inverse_smooth_profile(std::min(1.0, robot.gait.h_clear / p.swing_height));
+  return {p.swing_from_z == 0 ? p.begin + clear : p.begin, p.swing_to_z == 0 ? p.end - clear : p.end};
+}
+
+// The swing foot of a single-support phase (§4.2.1's rule, as in wpg::HalfStep): z by F up
+// over the first p.swing_rise s and down over the last, x, y and yaw by F over horizontal_span.
+void swing_foot(const robot::Robot& robot, const Phase& p, double t, Eigen::Vector4d& f, Eigen::Vector4d& v) {
+  const double h = p.swing_height, rise = p.swing_rise;
   wpg::Jet z{h, 0, 0};
-  if (lifts && t < p.begin + rise) z = wpg::SmoothRamp(0, h, p.begin, p.begin + rise).at(t);
-  if (lands && t > p.end - rise) z = wpg::SmoothRamp(h, 0, p.end - rise, p.end).at(t);
-  const double b = lifts ? p.begin + clear : p.begin, e = lands ? p.end - clear : p.end;
+  if (p.swing_from_z == 0 && t < p.begin + rise) z = wpg::SmoothRamp(0, h, p.begin, p.begin + rise).at(t);
+  if (p.swing_to_z == 0 && t > p.end - rise) z = wpg::SmoothRamp(h, 0, p.end - rise, p.end).at(t);
+  const auto [b, e] = horizontal_span(robot, p);
   const wpg::Jet x = wpg::SmoothRamp(p.swing_from.x, p.swing_to.x, b, e).at(t);
   const wpg::Jet y = wpg::SmoothRamp(p.swing_from.y, p.swing_to.y, b, e).at(t);
   const wpg::Jet yaw = wpg::SmoothRamp(p.swing_from.yaw, p.swing_to.yaw, b, e).at(t);
@@ -48,14 +53,18 @@ Eigen::Vector2d zmp_reference(const Phase& p, double t) {
 }
 
 // The feet and waist yaw of the timeline at t, the CoM left out.
-void set_feet(const robot::Robot& robot, const Timeline& tl, double rise, double t, wpg::State& st) {
+void set_feet(const robot::Robot& robot, const Timeline& tl, double t, wpg::State& st) {
   const Phase& p = tl.at(t);
   const int su = static_cast<int>(p.support), sw = static_cast<int>(robot::other(p.support));
   st.foot[su] << p.support_pose.x, p.support_pose.y, 0, p.support_pose.yaw;
   st.foot_velocity[su].setZero();
   if (p.single_support) {
-    swing_foot(robot, p, rise, t, st.foot[sw], st.foot_velocity[sw]);
-    st.waist_yaw = wpg::SmoothRamp(p.waist_from, p.waist_to, p.begin, p.end).at(t).v;
+    swing_foot(robot, p, t, st.foot[sw], st.foot_velocity[sw]);
+    // The waist turns with the swing foot (same span, same profile): each hip's yaw then moves
+    // between its values at lift-off and at landing, which the transition model checked (the
+    // half-steps' upward and downward postures), and never beyond.
+    const auto [b, e] = horizontal_span(robot, p);
+    st.waist_yaw = wpg::SmoothRamp(p.waist_from, p.waist_to, b, e).at(t).v;
   } else {
     st.foot[sw] << p.swing_from.x, p.swing_from.y, 0, p.swing_from.yaw;
     st.foot_velocity[sw].setZero();
@@ -138,7 +147,7 @@ Execution ExecutionGenerator::generate(const wpg::StepsFile& steps) const {
     w.zmp_reference[k] = zmp_reference(w.timeline.at(t), t);
     rx[k] = w.zmp_reference[k].x(), ry[k] = w.zmp_reference[k].y();
     w.samples[k].t = t;
-    set_feet(robot_, w.timeline, P.timing.rise, t, w.samples[k].state);
+    set_feet(robot_, w.timeline, t, w.samples[k].state);
   }
   // The waist drop: the CoM depends on the pendulum's height, which depends on the drop; a few
   // rounds from no drop, each lowering the waist to what the last CoM needs (plus 1 mm) until the

@@ -1,5 +1,9 @@
 #include "planners/preview/execution_timeline.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#include "planners/wpg/profile.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::preview {
@@ -15,6 +19,25 @@ Eigen::Vector2d centre(const Placement& p) { return {p.x, p.y}; }
 Placement via_point(const robot::Robot& robot, Side support, const Placement& support_pose) {
   return wpg::compose(support_pose, {0, robot::lateral_sign(robot::other(support)) * robot.gait.via_y, 0});
 }
+
+// F's profile peaks at B' = 9/4 (§4.3.2): a ramp over d in s seconds peaks at (9/4) d / s.
+constexpr double kPeakSpeed = 2.25;
+
+// The rise of a swing to `height`: timing.rise, or longer so that it stays under the gait's
+// max_swing_speed.
+double rise_duration(const robot::Robot& robot, const ExecutionTiming& timing, double height) {
+  return std::max(timing.rise, kPeakSpeed * height / robot.gait.max_swing_speed);
+}
+
+// A swing lasts at least `least` s, and long enough for its sole's centre to stay under the
+// gait's max_swing_speed horizontally: a horizontal span of (9/4) d / v_max for the distance d,
+// plus the time to rise to h_clear at a lift-off and to come down from it at a landing
+// (execution.cpp's horizontal_span).
+double swing_duration(const robot::Robot& robot, double least, const Phase& p, int ends_on_floor) {
+  const double clear = p.swing_rise * wpg::inverse_smooth_profile(std::min(1.0, robot.gait.h_clear / p.swing_height));
+  const double distance = std::hypot(p.swing_to.x - p.swing_from.x, p.swing_to.y - p.swing_from.y);
+  return std::max(least, kPeakSpeed * distance / robot.gait.max_swing_speed + ends_on_floor * clear);
+}
 }  // namespace
 
 Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& steps, const ExecutionTiming& timing) {
@@ -24,6 +47,9 @@ Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& ste
          "execution_timeline: durations must be positive");
   ensure(2 * timing.rise <= timing.single_support && timing.rise <= timing.first_descent && timing.rise <= timing.final_rise,
          "execution_timeline: the rise and the descent must fit in a swing");
+  for (std::size_t k = 0; k <= steps.steps.size(); ++k)
+    ensure(2 * rise_duration(robot, timing, swing_height(robot, steps, k)) <= timing.single_support,
+           "execution_timeline: a swing height whose rise and descent do not fit in a swing");
   const std::size_t n = steps.steps.size();
   Timeline tl;
   double t = 0;
@@ -41,9 +67,10 @@ Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& ste
     ss.single_support = true;
     ss.support = support, ss.support_pose = stance, ss.swing_from = swing, ss.swing_to = landing;
     ss.swing_height = swing_height(robot, steps, k), ss.swing_from_z = swing_z, ss.swing_to_z = 0;
+    ss.swing_rise = rise_duration(robot, timing, ss.swing_height);
     ss.zmp_from = ss.zmp_to = centre(stance);
     ss.waist_from = stance.yaw, ss.waist_to = landing.yaw;  // §3.4.1: the stable foot's yaw -> the landing foot's
-    add(k == 0 ? timing.first_descent : timing.single_support, ss);
+    add(k == 0 ? swing_duration(robot, timing.first_descent, ss, 1) : swing_duration(robot, timing.single_support, ss, 2), ss);
     Phase ds;
     ds.support = support, ds.support_pose = stance, ds.swing_from = ds.swing_to = landing;
     ds.zmp_from = centre(stance), ds.zmp_to = centre(landing);
@@ -57,9 +84,10 @@ Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& ste
   rise.single_support = true;
   rise.support = support, rise.support_pose = stance, rise.swing_from = swing, rise.swing_to = via_point(robot, support, stance);
   rise.swing_height = rise.swing_to_z = swing_height(robot, steps, n), rise.swing_from_z = 0;
+  rise.swing_rise = rise_duration(robot, timing, rise.swing_height);
   rise.zmp_from = rise.zmp_to = centre(stance);
   rise.waist_from = rise.waist_to = stance.yaw;
-  add(timing.final_rise, rise);
+  add(swing_duration(robot, timing.final_rise, rise, 1), rise);
   Phase settle = rise;
   settle.swing_from = settle.swing_to;
   settle.swing_from_z = settle.swing_to_z;

@@ -13,11 +13,13 @@
 namespace footlab::planners::preview {
 
 // docs/wpg.md "Speed" says why these values.
+// A swing lasts longer than given when its foot would otherwise move faster than the gait's
+// max_swing_speed (execution_timeline.cpp).
 struct ExecutionTiming {
-  double single_support = 1.0;  // s: a swing from lift-off to landing
+  double single_support = 1.0;  // s: a swing from lift-off to landing, at least
   double double_support = 0.2;  // s: the ZMP shift from one sole's centre to the other's
-  double first_descent = 0.6;   // s: the first swing, from the via-point posture down to its placement
-  double final_rise = 0.6;      // s: the last swing, from lift-off up to the via-point posture
+  double first_descent = 0.6;   // s: the first swing, from the via-point posture down to its placement, at least
+  double final_rise = 0.6;      // s: the last swing, from lift-off up to the via-point posture, at least
   double settle = 0.6;          // s: standing in the via-point posture until the CoM is at rest
   double rise = 0.2;            // s: the swing foot's rise from the floor to its height (and descent)
 };

@@ -43,9 +43,10 @@ struct Phase {
   Eigen::Vector2d zmp_from = Eigen::Vector2d::Zero(), zmp_to = Eigen::Vector2d::Zero();
   double waist_from = 0, waist_to = 0;
   // The execution generator (execution.hpp): the swing foot's height at the phase's ends (0: on
-  // the ground; the swing height: in the via-point posture) and its via-point height SF_z(T).
-  // Unused by make_timeline's phases, whose swing rises to Timing::step_height.
-  double swing_from_z = 0, swing_to_z = 0, swing_height = 0;
+  // the ground; the swing height: in the via-point posture), its via-point height SF_z(T) and the
+  // time it takes to rise to it from the floor (or come down). Unused by make_timeline's phases,
+  // whose swing rises to Timing::step_height.
+  double swing_from_z = 0, swing_to_z = 0, swing_height = 0, swing_rise = 0;
 };
 
 struct Timeline {

@@ -44,10 +44,14 @@ Feasibility evaluate_feasibility(const robot::Robot& robot, const robot::SelfCol
 
 // The kinematic part alone (§5.1.1: "no self-collision and no joint limit violation").
 // stop_at_violation: return at the first sample that collides or leaves the limits.
+// Within the joint limits up to kJointLimitRounding: the model's steps of ±30° put a hip yaw
+// exactly on its limit, and composed in the world frame (a walk's support yaw plus the step's,
+// less the waist's) the difference rounds to a few 1e-16 rad either side of it.
+inline constexpr double kJointLimitRounding = 1e-12;  // rad
 struct KinematicSummary {
   bool reachable = true;
   double min_self_distance = 1e9, min_joint_margin = 1e9;
-  bool feasible() const { return reachable && min_self_distance > 0 && min_joint_margin >= 0; }
+  bool feasible() const { return reachable && min_self_distance > 0 && min_joint_margin >= -kJointLimitRounding; }
 };
 KinematicSummary kinematic_summary(const robot::Robot& robot, const robot::SelfCollision& collision,
                                    const std::vector<Sample>& samples, bool stop_at_violation);

@@ -1,0 +1,124 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "planners/preview/execution.hpp"
+#include "planners/wpg/motion_report.hpp"
+
+namespace footlab::planners::preview {
+namespace {
+
+const robot::Robot& R() { return robot::default_robot(); }
+
+// Ten straight steps of 0.35 m, the longest straight stride of the transition model, the feet
+// 0.19 m apart (left support first: the right foot lands on the right).
+wpg::StepsFile straight_walk(double stride = 0.35) {
+  wpg::StepsFile f;
+  for (int i = 0; i < 10; ++i) f.steps.push_back({stride, i % 2 == 0 ? -0.19 : 0.19, 0});
+  return f;
+}
+
+wpg::MotionReport checks(const Execution& w, const wpg::StepsFile& steps) {
+  static const robot::SelfCollision collision(R());
+  return wpg::check_motion(R(), collision, w.samples, steps.first_support, steps.steps);
+}
+
+TEST(Execution, StraightTenStepWalkPassesEveryCheckAtUnderPerrinsSecondsPerStep) {
+  const wpg::StepsFile steps = straight_walk();
+  const Execution w = ExecutionGenerator(R()).generate(steps);
+  const wpg::MotionReport m = checks(w, steps);
+  EXPECT_LE(m.zmp.max_error, 2e-4) << "at " << m.zmp.at;
+  EXPECT_GE(m.min_support_margin, R().gait.zmp_margin) << "at " << m.min_support_margin_at;
+  EXPECT_EQ(m.slide.violations, 0u);
+  EXPECT_TRUE(m.landing.ok());
+  EXPECT_EQ(m.landing.found, 11u);  // the first support foot, then ten landings
+  EXPECT_TRUE(m.kinematics.feasible());
+  EXPECT_LE(m.max_foot_speed, R().gait.max_swing_speed);
+  EXPECT_LT(m.max_com_velocity_jump, 1e-9);
+  EXPECT_EQ(w.samples.front().state.com_velocity.norm(), 0.0);
+  EXPECT_LT(w.samples.back().state.com_velocity.norm(), 1e-9);
+  EXPECT_TRUE(m.passes(R()));
+  // Perrin's generator: 14.34 s for 11 strides, 1.30 s a step.
+  EXPECT_LE(w.seconds_per_step(steps.steps.size()), 1.30);
+  // The CoM does not stop above the support foot: its forward speed stays well above 0 through
+  // the middle steps (the half-steps stand still there for t1 at every half-step).
+  const Phase& middle = w.timeline.phases[8];
+  ASSERT_TRUE(middle.single_support);
+  for (const wpg::Sample& s : w.samples)
+    if (s.t >= middle.begin && s.t <= middle.end) EXPECT_GT(s.state.com_velocity.x(), 0.1) << s.t;
+}
+
+TEST(Execution, TooShortAStepPutsTheZmpOutsideTheSupportPolygon) {
+  ExecutionParameters p;
+  p.timing.single_support = 0.5, p.timing.double_support = 0.1;
+  p.timing.first_descent = p.timing.final_rise = 0.5;
+  const wpg::StepsFile steps = straight_walk();
+  const Execution w = ExecutionGenerator(R(), p).generate(steps);
+  const wpg::MotionReport m = checks(w, steps);
+  EXPECT_LT(m.min_support_margin, R().gait.zmp_margin);
+  EXPECT_FALSE(m.support_ok(R()));
+  EXPECT_FALSE(m.passes(R()));
+}
+
+TEST(Execution, TheSwingFootLiftsBeforeItMovesAndLandsVertically) {
+  wpg::StepsFile steps = straight_walk();
+  steps.swing_heights.assign(steps.steps.size() + 1, 0.10);
+  steps.swing_heights[3] = 0.20;  // one high swing
+  const Execution w = ExecutionGenerator(R()).generate(steps);
+  const double h_clear = R().gait.h_clear;
+  double highest = 0;
+  for (std::size_t i = 1; i < w.samples.size(); ++i) {
+    for (int f = 0; f < 2; ++f) {
+      const Eigen::Vector4d& a = w.samples[i - 1].state.foot[f];
+      const Eigen::Vector4d& b = w.samples[i].state.foot[f];
+      const bool moves = (b.head<2>() - a.head<2>()).norm() > 0 || b[3] != a[3];
+      if (moves) EXPECT_GE(std::min(a[2], b[2]), h_clear - 1e-12) << "t = " << w.samples[i].t;
+      highest = std::max(highest, b[2]);
+    }
+  }
+  EXPECT_NEAR(highest, 0.20, 1e-12);  // the step's own swing height
+  const wpg::MotionReport m = checks(w, steps);
+  EXPECT_EQ(m.slide.violations, 0u);
+  EXPECT_TRUE(m.landing.ok());
+}
+
+TEST(Execution, ALandedFootShiftedByACentimetreFailsTheLandingCheck) {
+  const wpg::StepsFile steps = straight_walk();
+  Execution w = ExecutionGenerator(R()).generate(steps);
+  wpg::StepsFile shifted = steps;
+  shifted.steps[4].x += 0.01;
+  const robot::SelfCollision collision(R());
+  EXPECT_FALSE(wpg::check_motion(R(), collision, w.samples, shifted.first_support, shifted.steps).landing.ok());
+}
+
+TEST(Execution, StartsAndEndsInTheViaPointPostureOfTheHalfStepWalk) {
+  const wpg::StepsFile steps = straight_walk(0.2);
+  const Execution w = ExecutionGenerator(R()).generate(steps);
+  const wpg::State& first = w.samples.front().state;
+  const wpg::State& last = w.samples.back().state;
+  const int left = static_cast<int>(Side::left), right = static_cast<int>(Side::right);
+  EXPECT_EQ(first.foot[left], Eigen::Vector4d(0, 0, 0, 0));
+  EXPECT_EQ(first.foot[right], Eigen::Vector4d(0, -R().gait.via_y, R().gait.via_z, 0));
+  EXPECT_EQ(first.com, Eigen::Vector2d(0, 0));
+  // Ten steps of 0.2 m: the left foot (the last support) at x = 2.0, the right raised beside it.
+  EXPECT_NEAR(last.foot[left][0], 2.0, 1e-12);
+  EXPECT_NEAR(last.foot[right][0], 2.0, 1e-12);
+  EXPECT_NEAR(last.foot[right][2], R().gait.via_z, 1e-12);
+  EXPECT_NEAR((last.com - last.foot[left].head<2>()).norm(), 0, 1e-9);
+  EXPECT_NEAR(last.com_acceleration.norm(), 0, 1e-9);
+}
+
+TEST(Execution, TurningAndSideStepsOfTheModelPassTheChecks) {
+  constexpr double deg = 3.14159265358979323846 / 180;
+  wpg::StepsFile steps;
+  steps.first_support = Side::right;
+  const double x[8] = {0.25, 0.30, 0.20, 0.10, 0.0, 0.15, 0.30, 0.0};
+  const double yaw[8] = {0, 15, 15, 20, 0, -15, -10, 0};
+  for (int i = 0; i < 8; ++i) steps.steps.push_back({x[i], (i % 2 == 0 ? 1 : -1) * (i == 4 ? 0.30 : 0.20), yaw[i] * deg});
+  const Execution w = ExecutionGenerator(R()).generate(steps);
+  const wpg::MotionReport m = checks(w, steps);
+  EXPECT_TRUE(m.passes(R())) << m.to_json(R()).dump(1);
+}
+
+}  // namespace
+}  // namespace footlab::planners::preview
