@@ -34,7 +34,7 @@ TEST(Execution, StraightTenStepWalkPassesEveryCheckAtUnderPerrinsSecondsPerStep)
   EXPECT_EQ(m.landing.found, 11u);  // the first support foot, then ten landings
   EXPECT_TRUE(m.kinematics.feasible());
   EXPECT_LE(m.max_foot_speed, R().gait.max_swing_speed);
-  EXPECT_LT(m.max_com_velocity_jump, 1e-9);
+  EXPECT_LT(m.max_com_velocity_jump, 1e-5);  // a jump of the thesis's form: 1e-2 m/s
   EXPECT_EQ(w.samples.front().state.com_velocity.norm(), 0.0);
   EXPECT_LT(w.samples.back().state.com_velocity.norm(), 1e-9);
   EXPECT_TRUE(m.passes(R()));
@@ -49,15 +49,38 @@ TEST(Execution, StraightTenStepWalkPassesEveryCheckAtUnderPerrinsSecondsPerStep)
 }
 
 TEST(Execution, TooShortAStepPutsTheZmpOutsideTheSupportPolygon) {
+  // Swings of 0.5 s (the gait's swing-speed bound raised, or the timeline would lengthen them to
+  // keep the foot under 2 m/s) and shifts of 0.1 s: the CoM cannot follow the soles.
+  robot::Robot fast = R();
+  fast.gait.max_swing_speed = 10;
   ExecutionParameters p;
   p.timing.single_support = 0.5, p.timing.double_support = 0.1;
   p.timing.first_descent = p.timing.final_rise = 0.5;
   const wpg::StepsFile steps = straight_walk();
+  const Execution w = ExecutionGenerator(fast, p).generate(steps);
+  EXPECT_NEAR(w.seconds_per_step(steps.steps.size()), 0.71, 1e-9);
+  const robot::SelfCollision collision(fast);
+  const wpg::MotionReport m = wpg::check_motion(fast, collision, w.samples, steps.first_support, steps.steps);
+  EXPECT_LT(m.min_support_margin, 0.0);
+  EXPECT_FALSE(m.support_ok(fast));
+  EXPECT_FALSE(m.passes(fast));
+  // The default timing on the same steps keeps it inside.
+  ExecutionParameters slow = p;
+  slow.timing = {};
+  EXPECT_TRUE(wpg::check_motion(fast, collision, ExecutionGenerator(fast, slow).generate(steps).samples,
+                                steps.first_support, steps.steps)
+                  .support_ok(fast));
+}
+
+TEST(Execution, ASwingTooLongForTheSpeedBoundIsLengthened) {
+  ExecutionParameters p;
+  p.timing.single_support = 0.5;
+  const wpg::StepsFile steps = straight_walk();
   const Execution w = ExecutionGenerator(R(), p).generate(steps);
-  const wpg::MotionReport m = checks(w, steps);
-  EXPECT_LT(m.min_support_margin, R().gait.zmp_margin);
-  EXPECT_FALSE(m.support_ok(R()));
-  EXPECT_FALSE(m.passes(R()));
+  EXPECT_LE(checks(w, steps).max_foot_speed, R().gait.max_swing_speed);
+  const Phase& swing = w.timeline.phases[2];  // 0.7 m from lift-off to landing
+  ASSERT_TRUE(swing.single_support);
+  EXPECT_GT(swing.end - swing.begin, 0.9);
 }
 
 TEST(Execution, TheSwingFootLiftsBeforeItMovesAndLandsVertically) {
@@ -67,15 +90,20 @@ TEST(Execution, TheSwingFootLiftsBeforeItMovesAndLandsVertically) {
   const Execution w = ExecutionGenerator(R()).generate(steps);
   const double h_clear = R().gait.h_clear;
   double highest = 0;
-  for (std::size_t i = 1; i < w.samples.size(); ++i) {
+  std::size_t moving = 0;
+  for (const wpg::Sample& s : w.samples) {
     for (int f = 0; f < 2; ++f) {
-      const Eigen::Vector4d& a = w.samples[i - 1].state.foot[f];
-      const Eigen::Vector4d& b = w.samples[i].state.foot[f];
-      const bool moves = (b.head<2>() - a.head<2>()).norm() > 0 || b[3] != a[3];
-      if (moves) EXPECT_GE(std::min(a[2], b[2]), h_clear - 1e-12) << "t = " << w.samples[i].t;
-      highest = std::max(highest, b[2]);
+      const Eigen::Vector4d& x = s.state.foot[f];
+      const Eigen::Vector4d& v = s.state.foot_velocity[f];
+      // Moving horizontally or turning (the analytic velocity, not a difference of samples).
+      if (v.head<2>().norm() > 0 || v[3] != 0) {
+        EXPECT_GE(x[2], h_clear - 1e-12) << "t = " << s.t;
+        ++moving;
+      }
+      highest = std::max(highest, x[2]);
     }
   }
+  EXPECT_GT(moving, 10 * 100u);
   EXPECT_NEAR(highest, 0.20, 1e-12);  // the step's own swing height
   const wpg::MotionReport m = checks(w, steps);
   EXPECT_EQ(m.slide.violations, 0u);
