@@ -10,6 +10,7 @@
 #include "reductions/jumpgrid_claims.hpp"
 #include "planners/approx/claims.hpp"
 #include "planners/feasibility/claims.hpp"
+#include "planners/preview/claims.hpp"
 #include "planners/continuous/claims.hpp"
 #include "planners/discrete/planning_claims.hpp"
 #include "planners/discrete/swept_claims.hpp"
@@ -34,6 +35,7 @@ std::vector<support::Claim> all_claims() {
   claims.push_back(automata::hrp2_as_2cm_claim(hrp2_sources()));
   append(claims, reductions::subset_sum_claims());
   append(claims, planners::wpg::claims());
+  append(claims, planners::preview::claims());
   append(claims, reductions::jumpgrid_claims());
   append(claims, planners::approx::claims());
   append(claims, planners::feasibility::claims());
