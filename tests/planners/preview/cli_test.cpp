@@ -50,5 +50,38 @@ TEST(Cli, PreviewBadInputIsOneLine) {
   EXPECT_NE(h.err.find("--horizon"), std::string::npos);
 }
 
+TEST(Cli, SequenceGeneratorPreviewWritesTheSameColumnsAndPassesItsChecks) {
+  const fs::path steps = scratch("STRAIGHT.json"), csv = scratch("FAST.csv"), half = scratch("HALF.csv");
+  support::write_file_atomic(steps, R"({"first_support": "left", "steps": [[0.35, -0.19, 0, 0.1], [0.35, 0.19, 0, 0.1],
+    [0.35, -0.19, 0, 0.1], [0.35, 0.19, 0, 0.1]], "final_swing_height": 0.1})");
+  const auto r = testing::run_cli("wpg sequence " + steps.string() + " --generator preview -o " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto h = testing::run_cli("wpg sequence " + steps.string() + " -o " + half.string());
+  ASSERT_EQ(h.exit_code, 0) << h.err;
+  std::ifstream a(csv), b(half);
+  std::string header_a, header_b;
+  std::getline(a, header_a);
+  std::getline(b, header_b);
+  EXPECT_EQ(header_a, header_b);
+  const support::Json traj = support::read_json_file(scratch("FAST.json"));
+  EXPECT_EQ(traj["generator"].get<std::string>(), "preview");
+  EXPECT_TRUE(traj["checks"]["passes"].get<bool>()) << traj["checks"].dump(1);
+  EXPECT_LE(traj["seconds_per_step"].get<double>(), 1.6);  // 4 steps: the start and the stop weigh more
+  const support::Json raw = support::read_json_file(scratch("HALF.json"));
+  EXPECT_TRUE(raw["checks"]["passes"].get<bool>());
+  EXPECT_GT(raw["seconds_per_step"].get<double>(), 4.0);
+}
+
+TEST(Cli, SequenceGeneratorBadInputIsOneLine) {
+  const fs::path steps = scratch("ONE.json"), out = scratch("Y.csv");
+  support::write_file_atomic(steps, R"({"first_support": "left", "steps": [[0.2, -0.19, 0]]})");
+  fs::remove(out);
+  for (const std::string flags : {"--generator fast", "--generator preview --smooth", "--generator preview --single-support 0.1"}) {
+    const auto r = testing::run_cli("wpg sequence " + steps.string() + " " + flags + " -o " + out.string());
+    EXPECT_TRUE(testing::is_one_line_input_error(r)) << flags << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << flags;
+  }
+}
+
 }  // namespace
 }  // namespace footlab::planners::preview
