@@ -110,6 +110,27 @@ TEST(Execution, TheSwingFootLiftsBeforeItMovesAndLandsVertically) {
   EXPECT_TRUE(m.landing.ok());
 }
 
+TEST(Execution, AWaistLoweredForTheKneesLowersThePendulumWithIt) {
+  // The gait's 20-degree knee bend needs no drop on these strides; 40 degrees does.
+  robot::Robot bent = R();
+  bent.gait.knee_min_deg = 40;
+  const wpg::StepsFile steps = straight_walk();
+  const Execution w = ExecutionGenerator(bent, {}).generate(steps);
+  EXPECT_EQ(ExecutionGenerator(R()).generate(steps).waist_drop, 0.0);
+  EXPECT_GT(w.waist_drop, 0.005);
+  EXPECT_LE(w.waist_drop, bent.gait.max_waist_drop);
+  EXPECT_DOUBLE_EQ(w.cart_height, bent.gait.z_c - w.waist_drop);
+  for (const wpg::Sample& s : w.samples) ASSERT_EQ(s.state.waist_z, bent.gait.waist_height - w.waist_drop);
+  // The central difference in the general form, at the lowered CoM, agrees with the ZMP column.
+  const robot::SelfCollision collision(bent);
+  const wpg::MotionReport m = wpg::check_motion(bent, collision, w.samples, steps.first_support, steps.steps);
+  EXPECT_TRUE(m.zmp_ok()) << m.zmp.max_error;
+  // Every leg keeps its knee bent by 40 degrees at every sample (up to the 1 mm of the search).
+  double least_knee = 1e9;
+  for (const wpg::Sample& s : w.samples) least_knee = std::min({least_knee, s.q[3], s.q[9]});
+  EXPECT_GT(least_knee * 180 / 3.14159265358979323846, 39.5);
+}
+
 TEST(Execution, ALandedFootShiftedByACentimetreFailsTheLandingCheck) {
   const wpg::StepsFile steps = straight_walk();
   Execution w = ExecutionGenerator(R()).generate(steps);
