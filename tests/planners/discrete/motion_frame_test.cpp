@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/scene/plan.hpp"
@@ -36,6 +37,56 @@ TEST(PlanMotion, TrajCsvIsInTheScenesFrame) {
   EXPECT_NEAR(f.at(f.rows.size() - 1, p + "x"), last.x, 1e-9);
   EXPECT_NEAR(f.at(f.rows.size() - 1, p + "y"), last.y, 1e-9);
   EXPECT_EQ(support::read_json_file(dir / "TRAJ.json")["frame"], "scene");
+  std::filesystem::remove_all(dir);
+}
+
+// first_collision, the test a plan's motion of any generator passes before it is written: none
+// on a free floor, the time of the first sample whose bodies meet a box across the walk.
+TEST(PlanMotion, FirstCollisionFindsABoxAcrossTheWalk) {
+  const robot::Robot& robot = robot::default_robot();
+  scene::Scene scene;
+  scene.bounds = {-2, 4, -2, 4};
+  scene.start = {Side::left, 0, 0, 0};
+  scene::Plan plan;
+  plan.found = true;
+  plan.first_support = Side::left;
+  plan.steps = {{0.25, -0.19, 0}, {0.25, 0.19, 0}, {0.25, -0.19, 0}, {0.25, 0.19, 0}};
+  plan.footprints = scene::footprints_of(scene.start, plan.steps);
+  const std::vector<wpg::Sample> samples = wpg::sample(robot, plan_walk(robot, plan), robot.gait.sample_dt);
+  const robot::SelfCollision self(robot);
+  EXPECT_FALSE(first_collision(robot, scene, scene::RobotBoxCollision(robot, scene), samples, &self));
+  scene::Scene walled = scene;
+  scene::Box wall;
+  wall.centre = {0.5, 0, 0.25}, wall.size = {0.05, 2, 0.5};
+  walled.boxes.push_back(wall);
+  const std::optional<double> t = first_collision(robot, walled, scene::RobotBoxCollision(robot, walled), samples, &self);
+  ASSERT_TRUE(t);
+  EXPECT_GT(*t, 0.0);
+  EXPECT_LT(*t, samples.back().t);
+}
+
+TEST(PlanMotion, PlanDiscreteWritesThePreviewMotionOnlyClearOfTheScene) {
+  const std::filesystem::path root = FOOTLAB_SOURCE_DIR;
+  const auto dir = testing::fresh_dir("plan-motion-preview");
+  const std::string traj = (dir / "TRAJ.csv").string();
+  const auto r = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() +
+                                  " --lower-swings --jobs 2 --traj " + traj + " --generator preview");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // The default seed's plan over the cable: its preview motion is clear of the scene and passes
+  // every check (docs/wpg.md "Speed").
+  ASSERT_NE(r.out.find("preview motion, execution"), std::string::npos) << r.out;
+  ASSERT_TRUE(std::filesystem::exists(traj));
+  const support::Json doc = support::read_json_file(dir / "TRAJ.json");
+  EXPECT_EQ(doc["generator"], "preview");
+  EXPECT_EQ(doc["frame"], "scene");
+  EXPECT_TRUE(doc["scene_clear"].get<bool>());
+  EXPECT_TRUE(doc["checks"]["passes"].get<bool>()) << doc["checks"].dump(1);
+  EXPECT_LE(doc["seconds_per_step"].get<double>(), 1.3);
+  const testing::MotionFile f = testing::read_motion_file(traj);
+  testing::expect_legs_replay(f, robot::default_robot());
+  const auto bad = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() + " --traj " + traj +
+                                    " --generator preview --smooth");
+  EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
   std::filesystem::remove_all(dir);
 }
 
