@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 
 #include "planners/wpg/profile.hpp"
+#include "planners/wpg/support_polygon.hpp"
 #include "planners/wpg/waist_drop.hpp"
 #include "support/error.hpp"
 
@@ -130,14 +131,17 @@ AxisTrajectory track_then_stop(const PreviewController& controller, const std::v
 
 }  // namespace
 
-Execution ExecutionGenerator::generate(const wpg::StepsFile& steps) const {
+// The CoM of a timeline (no IK yet): the ZMP reference, the feet, the controller on both axes
+// with its soft start and exact stop, and the waist drop.
+Execution ExecutionGenerator::pendulum(const Timeline& timeline) const {
   const robot::GaitParameters& G = robot_.gait;
   const ExecutionParameters& P = parameters_;
   Execution w;
-  w.timeline = execution_timeline(robot_, steps, P.timing);
+  w.timeline = timeline;
   const double dt = P.dt, end = w.timeline.duration();
+  const double settle = w.timeline.phases.back().end - w.timeline.phases.back().begin;
   const std::size_t n = static_cast<std::size_t>(std::floor(end / dt + 1e-9)) + 1;
-  const std::size_t brake = static_cast<std::size_t>(std::lround((end - P.timing.settle) / dt));
+  const std::size_t brake = static_cast<std::size_t>(std::lround((end - settle) / dt));
   const int soft_start = static_cast<int>(std::lround(P.soft_start / dt));
   std::vector<double> rx(n), ry(n);
   w.zmp_reference.resize(n);
@@ -171,6 +175,26 @@ Execution ExecutionGenerator::generate(const wpg::StepsFile& steps) const {
     st.waist_z = w.waist_z;
   }
   w.duration = w.samples.back().t;
+  return w;
+}
+
+Execution ExecutionGenerator::generate(const wpg::StepsFile& steps) const {
+  const ExecutionParameters& P = parameters_;
+  std::vector<double> extra(2 * steps.steps.size() + 2, 0.0);
+  Execution w = pendulum(execution_timeline(robot_, steps, P.timing, extra));
+  for (int round = 0; round < P.max_lengthenings; ++round) {
+    // The first sample where the ZMP is less than zmp_margin inside the support polygon.
+    const auto low = std::find_if(w.samples.begin(), w.samples.end(), [&](const wpg::Sample& s) {
+      return wpg::zmp_support_margin(robot_, s.state) < robot_.gait.zmp_margin;
+    });
+    if (low == w.samples.end()) break;
+    const auto phase = std::find_if(w.timeline.phases.begin(), w.timeline.phases.end(),
+                                    [&](const Phase& p) { return low->t <= p.end; });
+    extra[static_cast<std::size_t>(std::min<std::ptrdiff_t>(phase - w.timeline.phases.begin(),
+                                                             static_cast<std::ptrdiff_t>(extra.size()) - 1))] += P.lengthening;
+    w = pendulum(execution_timeline(robot_, steps, P.timing, extra));
+    w.lengthened = (round + 1) * P.lengthening;
+  }
   wpg::solve_ik(robot_, w.samples);
   for (const wpg::Sample& s : w.samples) w.all_reachable = w.all_reachable && s.reachable;
   return w;

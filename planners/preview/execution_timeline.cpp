@@ -40,7 +40,8 @@ double swing_duration(const robot::Robot& robot, double least, const Phase& p, i
 }
 }  // namespace
 
-Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& steps, const ExecutionTiming& timing) {
+Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& steps, const ExecutionTiming& timing,
+                            const std::vector<double>& extra) {
   ensure(!steps.steps.empty(), "execution_timeline: no steps");
   ensure(timing.single_support > 0 && timing.double_support > 0 && timing.first_descent > 0 && timing.final_rise > 0 &&
              timing.settle >= 0 && timing.rise > 0,
@@ -54,6 +55,8 @@ Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& ste
   Timeline tl;
   double t = 0;
   auto add = [&](double duration, Phase p) {
+    const std::size_t i = tl.phases.size();
+    if (i < extra.size()) duration += extra[i];
     p.begin = t, p.end = t + duration;
     t = p.end;
     if (duration > 0) tl.phases.push_back(p);

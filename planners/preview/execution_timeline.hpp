@@ -24,9 +24,12 @@ struct ExecutionTiming {
   double rise = 0.2;            // s: the swing foot's rise from the floor to its height (and descent)
 };
 
-// The phases; phase.swing_height is the swing's via-point height (steps.swing_heights, or the
-// gait's via_z), swing_from_z / swing_to_z 0 on the floor and the swing height in the air.
-Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& steps, const ExecutionTiming& timing);
+// The phases, 2 n + 2 of them for n steps (per step a single then a double support, then the
+// final rise and the settle), phase i lengthened by extra[i] s where given;
+// phase.swing_height is the swing's via-point height (steps.swing_heights, or the gait's via_z),
+// swing_from_z / swing_to_z 0 on the floor and the swing height in the air.
+Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& steps, const ExecutionTiming& timing,
+                            const std::vector<double>& extra = {});
 
 // The via-point height of swing k (k = n: the final rise) of a walk of n steps.
 double swing_height(const robot::Robot& robot, const wpg::StepsFile& steps, std::size_t k);

@@ -96,6 +96,7 @@ support::Json execution_json(const robot::Robot& robot, const ExecutionGenerator
             {"final_rise_s", T.final_rise},
             {"settle_s", T.settle},
             {"rise_s", T.rise}}},
+          {"lengthened_s", walk.lengthened},
           {"waist_z_m", walk.waist_z},
           {"waist_drop_m", walk.waist_drop},
           {"pendulum_height_m", walk.cart_height},

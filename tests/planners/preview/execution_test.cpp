@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "planners/preview/execution.hpp"
 #include "planners/wpg/motion_report.hpp"
+#include "planners/wpg/random_walk.hpp"
 
 namespace footlab::planners::preview {
 namespace {
@@ -38,6 +40,7 @@ TEST(Execution, StraightTenStepWalkPassesEveryCheckAtUnderPerrinsSecondsPerStep)
   EXPECT_EQ(w.samples.front().state.com_velocity.norm(), 0.0);
   EXPECT_LT(w.samples.back().state.com_velocity.norm(), 1e-9);
   EXPECT_TRUE(m.passes(R()));
+  EXPECT_EQ(w.lengthened, 0.0);  // the timing as given
   // Perrin's generator: 14.34 s for 11 strides, 1.30 s a step.
   EXPECT_LE(w.seconds_per_step(steps.steps.size()), 1.30);
   // The CoM does not stop above the support foot: its forward speed stays well above 0 through
@@ -56,6 +59,7 @@ TEST(Execution, TooShortAStepPutsTheZmpOutsideTheSupportPolygon) {
   ExecutionParameters p;
   p.timing.single_support = 0.5, p.timing.double_support = 0.1;
   p.timing.first_descent = p.timing.final_rise = 0.5;
+  p.max_lengthenings = 0;  // as timed
   const wpg::StepsFile steps = straight_walk();
   const Execution w = ExecutionGenerator(fast, p).generate(steps);
   EXPECT_NEAR(w.seconds_per_step(steps.steps.size()), 0.71, 1e-9);
@@ -64,12 +68,13 @@ TEST(Execution, TooShortAStepPutsTheZmpOutsideTheSupportPolygon) {
   EXPECT_LT(m.min_support_margin, 0.0);
   EXPECT_FALSE(m.support_ok(fast));
   EXPECT_FALSE(m.passes(fast));
-  // The default timing on the same steps keeps it inside.
-  ExecutionParameters slow = p;
-  slow.timing = {};
-  EXPECT_TRUE(wpg::check_motion(fast, collision, ExecutionGenerator(fast, slow).generate(steps).samples,
-                                steps.first_support, steps.steps)
-                  .support_ok(fast));
+  // With the lengthening of the phases where the margin fails (the default), the same timing
+  // becomes a walk whose ZMP stays inside, a little slower.
+  p.max_lengthenings = ExecutionParameters{}.max_lengthenings;
+  const Execution repaired = ExecutionGenerator(fast, p).generate(steps);
+  EXPECT_GT(repaired.lengthened, 0.0);
+  EXPECT_NEAR(repaired.duration, w.duration + repaired.lengthened, 1e-9);
+  EXPECT_TRUE(wpg::check_motion(fast, collision, repaired.samples, steps.first_support, steps.steps).support_ok(fast));
 }
 
 TEST(Execution, ASwingTooLongForTheSpeedBoundIsLengthened) {
@@ -167,6 +172,37 @@ TEST(Execution, TurningAndSideStepsOfTheModelPassTheChecks) {
   const Execution w = ExecutionGenerator(R()).generate(steps);
   const wpg::MotionReport m = checks(w, steps);
   EXPECT_TRUE(m.passes(R())) << m.to_json(R()).dump(1);
+}
+
+// Random walks in the transition domain (x up to 0.35 m, turns up to 30 degrees, swing heights
+// among the gait's): the checks of the pendulum, the support polygon, the swing and the landings
+// hold on every one (IK, joint limits and self-collision are the transition model's business:
+// the box holds steps the model rejects, and the half-steps fail them there too).
+TEST(Execution, RandomWalksPassTheDynamicChecks) {
+  support::Rng rng(20261225);
+  int kinematic_failures = 0, half_step_failures = 0;
+  for (int walk = 0; walk < 40; ++walk) {
+    wpg::StepsFile steps;
+    steps.first_support = walk % 2 == 0 ? Side::left : Side::right;
+    steps.steps = wpg::random_steps(rng, steps.first_support, 6);
+    steps.swing_heights = wpg::random_swing_heights(rng, R(), 6);
+    const Execution w = ExecutionGenerator(R()).generate(steps);
+    const wpg::MotionReport m = checks(w, steps);
+    EXPECT_TRUE(m.zmp_ok()) << walk << ": " << m.zmp.max_error;
+    EXPECT_TRUE(m.support_ok(R())) << walk << ": " << m.min_support_margin << " at " << m.min_support_margin_at << " s, first step " << steps.steps[0].x << ", " << steps.steps[0].y;
+    EXPECT_EQ(m.slide.violations, 0u) << walk;
+    EXPECT_TRUE(m.landing.ok()) << walk;
+    EXPECT_TRUE(m.speed_ok(R())) << walk << ": " << m.max_foot_speed;
+    EXPECT_TRUE(m.at_rest()) << walk;
+    kinematic_failures += !m.kinematics.feasible();
+    const std::vector<wpg::Sample> half =
+        wpg::sample(R(), wpg::make_walk(R(), steps.first_support, steps.steps, wpg::BoundarySolve::at_rest, steps.swing_heights),
+                    R().gait.sample_dt);
+    static const robot::SelfCollision collision(R());
+    half_step_failures += !wpg::kinematic_summary(R(), collision, half, false).feasible();
+  }
+  std::printf("random walks with a kinematic failure: %d of 40 (the half-steps of the same walks: %d)\n",
+              kinematic_failures, half_step_failures);
 }
 
 }  // namespace
