@@ -70,10 +70,11 @@ TEST(PlanMotion, PlanDiscreteWritesThePreviewMotionOnlyClearOfTheScene) {
   const auto dir = testing::fresh_dir("plan-motion-preview");
   const std::string traj = (dir / "TRAJ.csv").string();
   const auto r = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() +
-                                  " --lower-swings --jobs 2 --traj " + traj + " --generator preview");
+                                  " --no-shorten --lower-swings --jobs 2 --traj " + traj + " --generator preview");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // The default seed's plan over the cable: its preview motion is clear of the scene and passes
-  // every check (docs/wpg.md "Speed").
+  // The default seed's first plan over the cable (the thesis's stop rule): its preview motion is
+  // clear of the scene and passes every check (docs/wpg.md "Speed"). The shortened plan's is not:
+  // its preview swing meets the cable (the next test).
   ASSERT_NE(r.out.find("preview motion, execution"), std::string::npos) << r.out;
   ASSERT_TRUE(std::filesystem::exists(traj));
   const support::Json doc = support::read_json_file(dir / "TRAJ.json");
@@ -87,6 +88,21 @@ TEST(PlanMotion, PlanDiscreteWritesThePreviewMotionOnlyClearOfTheScene) {
   const auto bad = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() + " --traj " + traj +
                                     " --generator preview --smooth");
   EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PlanMotion, ThePreviewMotionOfTheShortenedCablePlanIsRefusedAndNotWritten) {
+  // Six steps over the cable: the preview swing goes straight from lift-off to landing at h_clear
+  // and meets the cable, which the half-step swing through the via point clears. Nothing written.
+  const std::filesystem::path root = FOOTLAB_SOURCE_DIR;
+  const auto dir = testing::fresh_dir("plan-motion-preview-short");
+  const std::string traj = (dir / "TRAJ.csv").string();
+  const auto r = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() +
+                                  " --lower-swings --jobs 2 --traj " + traj + " --generator preview");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("preview motion: meets the scene"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the plan's half-step motion clear"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(traj));
   std::filesystem::remove_all(dir);
 }
 
