@@ -22,7 +22,7 @@ using namespace planners;
 void add_discrete(CLI::App& plan) {
   auto* cmd = plan.add_subcommand("discrete", "RRT variant (Algorithm 3), its global-nearest-neighbour variant, A*, ARA*");
   struct Options {
-    std::string env, planner = "rrt", swept, collision, model, output, svg, traj;
+    std::string env, planner = "rrt", swept, collision, model, output, svg, traj, heuristic = "distance-field";
     std::string robot = robot::default_robot_path().string();
     double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60;
     std::uint64_t iterations = 0, seed = kDefaultSeed;
@@ -41,13 +41,19 @@ void add_discrete(CLI::App& plan) {
   cmd->add_option("--model", o->model, "MODEL.json of `footlab wpg transitions` (default: computed; with --swept: the volumes')");
   cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit, "planning budget (s)")->capture_default_str();
-  cmd->add_option("--iterations", o->iterations, "iteration budget (0: none)")->capture_default_str();
+  cmd->add_option("--iterations", o->iterations,
+                  "iteration budget (0: none): RRT extensions, or A*/ARA* expansions (the same plan on any machine)")
+      ->capture_default_str();
   add_seed_flag(*cmd, o->seed);
   cmd->add_option("--point-spacing", o->point_spacing, "spacing of the obstacle points on the boxes (m)")
       ->capture_default_str();
   cmd->add_option("--path-factor", o->path_factor, "stop rule: steps <= ceil(factor * distance / reach)")
       ->capture_default_str();
   cmd->add_option("--cell-xy", o->search.cell_xy, "A*/ARA* lattice cell in x and y (m)")->capture_default_str();
+  cmd->add_option("--heuristic", o->heuristic,
+                  "A*/ARA* cost-to-go: euclidean (the thesis's distance / reach) or distance-field (around the "
+                  "obstacles a sole cannot cross, docs/discrete.md)")
+      ->capture_default_str();
   cmd->add_option("--cell-theta", o->search.cell_theta_deg, "A*/ARA* lattice cell in theta (degrees)")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "threads for the model and the sweeps (the plan does not depend on it)")
       ->capture_default_str();
@@ -65,6 +71,7 @@ void add_discrete(CLI::App& plan) {
     if (!(o->path_factor >= 1)) throw InputError("--path-factor", "must be at least 1");
     if (!(o->search.cell_xy > 0) || !(o->search.cell_theta_deg > 0)) throw InputError("--cell-xy", "cells must be positive");
     if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj");
+    o->search.heuristic = discrete::parse_heuristic(o->heuristic, "--heuristic");
     if (std::find(discrete::kPlannerNames.begin(), discrete::kPlannerNames.end(), o->planner) ==
         discrete::kPlannerNames.end())
       throw InputError("--planner", "unknown planner '" + o->planner + "' (rrt, rrt-global, astar, arastar)");

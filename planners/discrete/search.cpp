@@ -7,6 +7,8 @@
 #include <queue>
 #include <unordered_map>
 
+#include "support/error.hpp"
+
 namespace footlab::planners::discrete {
 
 namespace {
@@ -47,6 +49,7 @@ struct LatticeSearch::Data {
   bool has_solution = false;
   double solution_cost = kInf;
   double reach = 1;
+  std::shared_ptr<const DistanceField> field;  // with Heuristic::distance_field
 };
 
 LatticeSearch::LatticeSearch(std::string name, SearchOptions options)
@@ -63,6 +66,16 @@ SearchOptions arastar_options() {
   SearchOptions o;
   o.inflations = {3.0, 2.5, 2.0, 1.5, 1.2, 1.0};
   return o;
+}
+
+const char* to_string(Heuristic heuristic) {
+  return heuristic == Heuristic::euclidean ? "euclidean" : "distance-field";
+}
+
+Heuristic parse_heuristic(const std::string& text, const std::string& where) {
+  if (text == "euclidean") return Heuristic::euclidean;
+  if (text == "distance-field") return Heuristic::distance_field;
+  throw InputError(where, "expected euclidean or distance-field, got '" + text + "'");
 }
 
 namespace {
@@ -84,6 +97,9 @@ void LatticeSearch::reset() {
   d_ = std::make_unique<Data>();
   published_.clear();
   d_->reach = problem().model().reach();
+  if (options_.heuristic == Heuristic::distance_field)
+    d_->field = options_.field ? options_.field
+                               : std::make_shared<const DistanceField>(*problem().scene, *problem().robot, problem().model());
   State start;
   start.f = problem().scene->start;
   start.g = 0;
@@ -94,15 +110,20 @@ void LatticeSearch::reset() {
   begin_inflation();
 }
 
+double LatticeSearch::heuristic(const scene::Footprint& f) const {
+  const scene::Goal& goal = problem().scene->goal;
+  const double euclidean = std::max(0.0, std::hypot(f.x - goal.x, f.y - goal.y) - goal.radius) / d_->reach;
+  return d_->field ? std::max(euclidean, d_->field->steps_lower_bound(f)) : euclidean;
+}
+
 void LatticeSearch::begin_inflation() {
   Data& d = *d_;
-  const scene::Scene& scene = *problem().scene;
   const double eps = options_.inflations[d.round];
   d.open = {};
   for (std::uint32_t id = 0; id < d.states.size(); ++id) {
     State& s = d.states[id];
     if (!(s.open || s.in_incons)) continue;
-    const double h = std::max(0.0, std::hypot(s.f.x - scene.goal.x, s.f.y - scene.goal.y) - scene.goal.radius) / d.reach;
+    const double h = heuristic(s.f);
     s.open = true;
     s.in_incons = false;
     d.open.push({s.g + eps * h, s.g, id});
@@ -193,7 +214,7 @@ bool LatticeSearch::step() {
     if (child.closed_round == static_cast<int>(d.round)) {
       if (!child.in_incons) d.incons.push_back(c), child.in_incons = true;
     } else {
-      const double h = std::max(0.0, std::hypot(to.x - scene.goal.x, to.y - scene.goal.y) - scene.goal.radius) / d.reach;
+      const double h = heuristic(to);
       child.open = true;
       d.open.push({g + eps * h, g, c});
     }

@@ -1,7 +1,8 @@
 #pragma once
 // A* and ARA* over the lattice of support-foot states (§5.3.1): a fixed cost of 1 per
-// transition, the heuristic (|p - goal| - radius)^+ / reach (reach: the largest |(x, y)| of a
-// transition, so that it never overestimates the number of steps), and duplicate states merged
+// transition, the thesis's heuristic (|p - goal| - radius)^+ / reach (reach: the largest |(x, y)|
+// of a transition, so that it never overestimates the number of steps) or the larger one of a
+// distance field around the obstacles (distance_field.hpp), and duplicate states merged
 // on a lattice of cells (cell_xy x cell_xy x cell_theta per support foot): a state reaching an
 // occupied cell with a smaller cost takes over the cell (its footprint becomes the new one).
 //
@@ -15,18 +16,34 @@
 // A plan is published only after its transitions are replayed from the start and each checked
 // again (a reparented cell moves its footprint, so a branch below it may be stale); those checks
 // are counted like the others.
+//
+// Budgets: one iteration of Termination::max_iterations is one step(), i.e. one state popped
+// (and expanded unless it is in the goal) or the end of one inflation; a budget in iterations
+// gives the same plan on any machine.
+#include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "planners/discrete/distance_field.hpp"
 #include "planners/discrete/planner.hpp"
 
 namespace footlab::planners::discrete {
+
+// The cost-to-go of a state: the thesis's Euclidean one, or the max of it and the distance
+// field's bound (both admissible).
+enum class Heuristic { euclidean, distance_field };
+const char* to_string(Heuristic heuristic);
+Heuristic parse_heuristic(const std::string& text, const std::string& where);  // InputError naming `where`
 
 struct SearchOptions {
   double cell_xy = 0.025;        // m: half the model's grid step in x and y (0.05 m)
   double cell_theta_deg = 7.5;   // half the model's grid step in theta (15 degrees)
   std::vector<double> inflations{1.0};
   std::optional<double> stop_cost;  // A*: stop at the first goal generated within this cost
+  Heuristic heuristic = Heuristic::euclidean;
+  // The field of the problem's scene and goal (distance_field); built by setup() if empty.
+  std::shared_ptr<const DistanceField> field;
 };
 
 struct AnytimeRecord {
@@ -51,6 +68,7 @@ class LatticeSearch : public Planner {
   struct Data;
   bool publish_if_valid(std::size_t goal_state);
   void begin_inflation();
+  double heuristic(const scene::Footprint& f) const;
   std::string name_;
   SearchOptions options_;
   std::unique_ptr<Data> d_;

@@ -1,6 +1,8 @@
 #include "planners/discrete/simple_setup.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 
 #include "planners/discrete/rrt.hpp"
@@ -67,18 +69,37 @@ std::unique_ptr<Planner> make_planner(const std::string& name, const scene::Scen
   throw InputError(where, "unknown planner '" + name + "' (rrt, rrt-global, astar, arastar)");
 }
 
+struct SimpleSetup::FieldCache {
+  std::mutex mutex;
+  std::shared_ptr<const DistanceField> field;
+  double seconds = 0;
+};
+
+std::shared_ptr<const DistanceField> SimpleSetup::distance_field(double* seconds) const {
+  std::lock_guard<std::mutex> lock(field_->mutex);
+  if (!field_->field) {
+    const auto t0 = std::chrono::steady_clock::now();
+    field_->field = std::make_shared<const DistanceField>(scene_, robot_, model_);
+    field_->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  if (seconds) *seconds = field_->seconds;
+  return field_->field;
+}
+
 SimpleSetup::SimpleSetup(const robot::Robot& robot, const scene::Scene& scene, TransitionModel model, LowerLegModel legs,
                          double point_spacing, int jobs)
     : robot_(robot), scene_(scene), model_(std::move(model)), legs_(std::move(legs)), point_spacing_(point_spacing),
       points_(std::make_shared<ObstaclePoints>(scene::surface_points(scene, point_spacing))),
-      upper_(std::make_shared<UpperBodyBoxes>(robot, scene, model_, kHrp2Height, 0, jobs)) {
+      upper_(std::make_shared<UpperBodyBoxes>(robot, scene, model_, kHrp2Height, 0, jobs)),
+      field_(std::make_shared<FieldCache>()) {
   make_lower_legs();
 }
 
 SimpleSetup::SimpleSetup(const SimpleSetup& other, const scene::Scene& scene)
     : robot_(other.robot_), scene_(scene), model_(other.model_), legs_(other.legs_), point_spacing_(other.point_spacing_),
       points_(std::make_shared<ObstaclePoints>(scene::surface_points(scene, point_spacing_))),
-      upper_(std::make_shared<UpperBodyBoxes>(*other.upper_, scene)) {
+      upper_(std::make_shared<UpperBodyBoxes>(*other.upper_, scene)),
+      field_(std::make_shared<FieldCache>()) {
   make_lower_legs();
 }
 
@@ -101,7 +122,11 @@ std::unique_ptr<TransitionChecker> SimpleSetup::make_checker() const {
 SolveResult SimpleSetup::solve(const std::string& planner, std::uint64_t seed, const Termination& termination,
                                const PlannerSettings& settings) const {
   const auto checker = make_checker();
-  auto p = make_planner(planner, scene_, model_, seed, settings);
+  PlannerSettings with_field = settings;
+  if (with_field.search.heuristic == Heuristic::distance_field && !with_field.search.field &&
+      (planner == "astar" || planner == "arastar"))
+    with_field.search.field = distance_field();
+  auto p = make_planner(planner, scene_, model_, seed, with_field);
   p->setup({&scene_, &robot_, checker.get()});
   SolveResult r;
   r.status = p->solve(termination);

@@ -37,7 +37,7 @@ inline const std::vector<std::string> kPlannerNames{"rrt", "rrt-global", "astar"
 
 struct PlannerSettings {
   double path_factor = kDefaultPathFactor;  // the stop rule's constant (rrt.hpp), also A*'s stop bound
-  SearchOptions search;      // cell sizes for A* and ARA*
+  SearchOptions search;      // cell sizes and heuristic for A* and ARA*
 };
 // InputError naming `where` for an unknown planner.
 std::unique_ptr<Planner> make_planner(const std::string& name, const scene::Scene& scene, const TransitionModel& model,
@@ -73,6 +73,10 @@ class SimpleSetup {
   std::uint64_t point_tests() const;
   const ObstaclePoints& points() const { return *points_; }
   const scene::Scene& scene() const { return scene_; }
+  // The distance field of this scene and goal (distance_field.hpp), built on the first call (from
+  // any thread) and shared by every A* and ARA* of solve() that uses it; `seconds` receives its
+  // build time.
+  std::shared_ptr<const DistanceField> distance_field(double* seconds = nullptr) const;
 
  private:
   void make_lower_legs();
@@ -84,6 +88,8 @@ class SimpleSetup {
   std::shared_ptr<const ObstaclePoints> points_;
   std::shared_ptr<const UpperBodyBoxes> upper_;
   std::shared_ptr<const LowerLegTest> lower_;
+  struct FieldCache;
+  std::shared_ptr<FieldCache> field_;
 };
 
 // Replays a plan against the scene (an independent check, for tests and claims): footprints[0]
