@@ -70,8 +70,9 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   Termination rrt_budget, search_budget;
   rrt_budget.time_limit_s = ctx.quick() ? 5.0 : 60.0;
   // A* and ARA* within a budget of expansions: the same plan, found or not, on any machine; their
-  // times are reported beside it (the solving thread's CPU time).
-  search_budget.max_iterations = ctx.quick() ? 100000 : 300000;
+  // times are reported beside it (the solving thread's CPU time). The budgets are about the CPU
+  // budgets of 10 s and 60 s they replace (8,000 expansions of 265 checks per second here).
+  search_budget.max_iterations = ctx.quick() ? 100000 : 500000;
   // The RRT's budget and every time in the solving thread's CPU time, which the machine's load
   // does not change.
   rrt_budget.thread_cpu_clock = search_budget.thread_cpu_clock = true;

@@ -1,8 +1,10 @@
 // Benchmarks of the discrete planners (issue 14, item 6), each beside its baselines in the same
 // binary: planning on the reconstructed Setup 2 with the RRT variant (swept-volume approximation
 // at the obstacle points), median time to a first solution over 100 seeds, beside A* and ARA* on
-// the same scene; and the
-// smoothing of a 30-step plan with obstacle checks beside the kinematic checks alone.
+// the same scene; A* and ARA* with the thesis's Euclidean heuristic beside the distance field on
+// Setups 1 and 2 and the room, within a budget of expansions, and the field's build time on the
+// room beside one A* expansion; and the smoothing of a 30-step plan with obstacle checks beside
+// the kinematic checks alone.
 //
 // The swept volumes are built in-process with the coarse budget of SweptBuildOptions (about a
 // second per core), since a full build takes minutes; the planners read them the same way.
@@ -90,6 +92,82 @@ BENCHMARK(BM_PlanSetup2_Rrt)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanSetup2_RrtGlobal)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanSetup2_AStar)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PlanSetup2_AraStar)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// A* or ARA* with `heuristic` on `scene` within 100,000 expansions; counters: found, steps (of
+// the first and of the final plan), expansions, CPU time to the first and to the final plan (ms,
+// the solving thread's), and the field's build (ms, counted in the first plan's time).
+void search(benchmark::State& state, const char* example, const std::string& planner, discrete::Heuristic heuristic) {
+  const scene::Scene scene = scene::read_scene(scene::example_path(example));
+  for (auto _ : state) {
+    const discrete::SimpleSetup setup(R(), scene, discrete::model_of(*volumes()), discrete::LowerLegModel::approximate(volumes()),
+                                      0.1, 1);
+    double field_s = 0;
+    if (heuristic == discrete::Heuristic::distance_field) setup.distance_field(&field_s);
+    discrete::Termination t;
+    t.max_iterations = 100000;
+    t.thread_cpu_clock = true;
+    discrete::PlannerSettings settings;
+    settings.search.heuristic = heuristic;
+    const discrete::SolveResult r = setup.solve(planner, 20130701, t, settings);
+    const double first_s = r.anytime.empty() ? r.plan.time_s : r.anytime.front().time_s;
+    state.counters["found"] = r.plan.found;
+    state.counters["steps"] = static_cast<double>(r.plan.steps.size());
+    state.counters["first_steps"] = r.anytime.empty() ? static_cast<double>(r.plan.steps.size()) : r.anytime.front().cost;
+    state.counters["expansions"] = static_cast<double>(r.iterations);
+    state.counters["first_cpu_ms"] = 1e3 * (first_s + field_s);
+    state.counters["cpu_ms"] = 1e3 * (r.plan.time_s + field_s);
+    state.counters["field_ms"] = 1e3 * field_s;
+  }
+}
+
+void BM_Search(benchmark::State& state, const char* example, const char* planner, discrete::Heuristic heuristic) {
+  search(state, example, planner, heuristic);
+}
+constexpr auto kEuclidean = discrete::Heuristic::euclidean;
+constexpr auto kField = discrete::Heuristic::distance_field;
+BENCHMARK_CAPTURE(BM_Search, setup1_astar_euclidean, "setup1-bedroom.json", "astar", kEuclidean)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, setup1_astar_field, "setup1-bedroom.json", "astar", kField)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, setup1_arastar_euclidean, "setup1-bedroom.json", "arastar", kEuclidean)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, setup1_arastar_field, "setup1-bedroom.json", "arastar", kField)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, setup2_astar_euclidean, "setup2-local-minimum.json", "astar", kEuclidean)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, setup2_astar_field, "setup2-local-minimum.json", "astar", kField)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, setup2_arastar_euclidean, "setup2-local-minimum.json", "arastar", kEuclidean)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, setup2_arastar_field, "setup2-local-minimum.json", "arastar", kField)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, room_astar_euclidean, "room.json", "astar", kEuclidean)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, room_astar_field, "room.json", "astar", kField)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, room_arastar_euclidean, "room.json", "arastar", kEuclidean)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Search, room_arastar_field, "room.json", "arastar", kField)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+const scene::Scene& room() {
+  static const scene::Scene s = scene::read_scene(scene::example_path("room.json"));
+  return s;
+}
+
+// The distance field of the room (once per scene and goal), and as its baseline one A*
+// expansion on the room (265 transitions checked, measured as a 200-expansion budget).
+void BM_DistanceField_Room(benchmark::State& state) {
+  const discrete::TransitionModel model = discrete::model_of(*volumes());
+  std::size_t corners = 0, blocked = 0;
+  for (auto _ : state) {
+    const discrete::DistanceField field(room(), R(), model);
+    corners = field.corners();
+    blocked = field.blocked_cells();
+    benchmark::DoNotOptimize(field.cell_distance(1, 1));
+  }
+  state.counters["corners"] = static_cast<double>(corners);
+  state.counters["blocked_cells"] = static_cast<double>(blocked);
+}
+void BM_AStarExpansions_Room(benchmark::State& state) {
+  const discrete::SimpleSetup setup(R(), room(), discrete::model_of(*volumes()), discrete::LowerLegModel::approximate(volumes()), 0.1, 1);
+  for (auto _ : state) {
+    discrete::Termination t;
+    t.max_iterations = 200;
+    benchmark::DoNotOptimize(setup.solve("astar", 1, t).iterations);
+  }
+  state.SetItemsProcessed(state.iterations() * 200);
+}
+BENCHMARK(BM_DistanceField_Room)->Unit(benchmark::kMillisecond)->MinTime(2);
+BENCHMARK(BM_AStarExpansions_Room)->Unit(benchmark::kMillisecond)->MinTime(2);
 
 // A 30-step plan: walking forward and turning along Setup 1's free floor is scene-dependent, so
 // we take the straight walk of 30 transitions (0.2 m forward) in a corridor with boxes beside it.

@@ -200,7 +200,7 @@ TEST(PlanCli, SameSeedSamePlanAtAnyJobs) {
 
 TEST(PlanCli, BadFlagsAndScenesGiveOneLine) {
   const std::string env = std::string(FOOTLAB_SOURCE_DIR) + "/examples/bar-5cm.json";
-  for (const std::string args : {"--planner dijkstra", "--collision mesh", "--time-limit 0", "--smooth"}) {
+  for (const std::string args : {"--planner dijkstra", "--collision mesh", "--time-limit 0", "--smooth", "--heuristic manhattan"}) {
     const auto r = testing::run_cli("plan discrete " + env + " " + args);
     EXPECT_TRUE(testing::is_one_line_input_error(r)) << args << ": " << r.err;
   }
