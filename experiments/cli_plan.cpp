@@ -6,6 +6,7 @@
 #include "experiments/cli_common.hpp"
 #include "experiments/cli_group.hpp"
 #include "experiments/commands.hpp"
+#include "planners/discrete/distance_field_render.hpp"
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/simple_setup.hpp"
 #include "planners/scene/render.hpp"
@@ -22,7 +23,7 @@ using namespace planners;
 void add_discrete(CLI::App& plan) {
   auto* cmd = plan.add_subcommand("discrete", "RRT variant (Algorithm 3), its global-nearest-neighbour variant, A*, ARA*");
   struct Options {
-    std::string env, planner = "rrt", swept, collision, model, output, svg, traj, heuristic = "distance-field";
+    std::string env, planner = "rrt", swept, collision, model, output, svg, field_svg, traj, heuristic = "distance-field";
     std::string robot = robot::default_robot_path().string();
     double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60;
     std::uint64_t iterations = 0, seed = kDefaultSeed;
@@ -60,6 +61,7 @@ void add_discrete(CLI::App& plan) {
   cmd->add_flag("--json", o->json, "print PLAN.json");
   cmd->add_option("-o,--output", o->output, "PLAN.json to write");
   cmd->add_option("--svg", o->svg, "picture of the plan (.svg or .png)");
+  cmd->add_option("--field-svg", o->field_svg, "picture of the distance field of A*/ARA* with the plan (.svg or .png)");
   cmd->add_flag("--smooth", o->smooth, "smooth the motion (§5.3.2) before writing --traj");
   cmd->add_flag("--lower-swings", o->lower_swings,
                 "lower each swing to the lowest height at which the real bodies stay clear of the boxes");
@@ -78,7 +80,7 @@ void add_discrete(CLI::App& plan) {
     const std::string collision = o->collision.empty() ? (o->swept.empty() ? "direct" : "points") : o->collision;
     const discrete::CollisionMode mode = discrete::parse_collision_mode(collision, "--collision");
     if (mode != discrete::CollisionMode::direct && o->swept.empty()) throw InputError("--collision", collision + " needs --swept");
-    support::ensure_distinct_outputs({{"-o", o->output}, {"--svg", o->svg}, {"--traj", o->traj},
+    support::ensure_distinct_outputs({{"-o", o->output}, {"--svg", o->svg}, {"--field-svg", o->field_svg}, {"--traj", o->traj},
                                       {"--traj's TRAJ.json", support::beside(o->traj, ".json")}});
     const robot::Robot robot = robot::load_robot(o->robot);
     const scene::Scene scene = scene::read_scene(o->env, robot);
@@ -109,6 +111,7 @@ void add_discrete(CLI::App& plan) {
     const std::size_t lowered = o->lower_swings ? discrete::lower_swings(robot, scene, model, plan) : 0;
     if (!o->output.empty()) scene::write_plan(o->output, plan);
     if (!o->svg.empty()) scene::render_scene(o->svg, scene, robot, &plan);
+    if (!o->field_svg.empty()) discrete::render_distance_field(o->field_svg, scene, robot, *setup.distance_field(), &plan);
     std::string motion;
     if (!o->traj.empty() && plan.found) {
       wpg::Sequence seq = discrete::plan_walk(robot, plan);

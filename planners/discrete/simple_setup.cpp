@@ -1,12 +1,12 @@
 #include "planners/discrete/simple_setup.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <numbers>
 
 #include "planners/discrete/rrt.hpp"
 #include "planners/scene/surface_points.hpp"
+#include "support/cpu_time.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::discrete {
@@ -78,9 +78,9 @@ struct SimpleSetup::FieldCache {
 std::shared_ptr<const DistanceField> SimpleSetup::distance_field(double* seconds) const {
   std::lock_guard<std::mutex> lock(field_->mutex);
   if (!field_->field) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = support::thread_cpu_seconds();
     field_->field = std::make_shared<const DistanceField>(scene_, robot_, model_);
-    field_->seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    field_->seconds = support::thread_cpu_seconds() - t0;
   }
   if (seconds) *seconds = field_->seconds;
   return field_->field;

@@ -75,7 +75,7 @@ class SimpleSetup {
   const scene::Scene& scene() const { return scene_; }
   // The distance field of this scene and goal (distance_field.hpp), built on the first call (from
   // any thread) and shared by every A* and ARA* of solve() that uses it; `seconds` receives its
-  // build time.
+  // build time (the building thread's CPU time).
   std::shared_ptr<const DistanceField> distance_field(double* seconds = nullptr) const;
 
  private:
