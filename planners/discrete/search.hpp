@@ -41,7 +41,7 @@ struct SearchOptions {
   double cell_theta_deg = 7.5;   // half the model's grid step in theta (15 degrees)
   std::vector<double> inflations{1.0};
   std::optional<double> stop_cost;  // A*: stop at the first goal generated within this cost
-  Heuristic heuristic = Heuristic::euclidean;
+  Heuristic heuristic = Heuristic::euclidean;  // the thesis's; `plan discrete` defaults to distance_field
   // The field of the problem's scene and goal (distance_field); built by setup() if empty.
   std::shared_ptr<const DistanceField> field;
 };
