@@ -7,6 +7,7 @@
 #include "experiments/cli_common.hpp"
 #include "experiments/cli_group.hpp"
 #include "experiments/commands.hpp"
+#include "planners/discrete/distance_field_render.hpp"
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/simple_setup.hpp"
 #include "planners/preview/trajectory_io.hpp"
@@ -69,7 +70,8 @@ std::string write_preview_motion(const robot::Robot& robot, const scene::Scene& 
 void add_discrete(CLI::App& plan) {
   auto* cmd = plan.add_subcommand("discrete", "RRT variant (Algorithm 3), its global-nearest-neighbour variant, A*, ARA*");
   struct Options {
-    std::string env, planner = "rrt", swept, collision, model, output, svg, traj, generator = "halfstep";
+    std::string env, planner = "rrt", swept, collision, model, output, svg, field_svg, traj, generator = "halfstep",
+                heuristic = "distance-field";
     std::string robot = robot::default_robot_path().string();
     double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60;
     std::uint64_t iterations = 0, seed = kDefaultSeed;
@@ -88,7 +90,9 @@ void add_discrete(CLI::App& plan) {
   cmd->add_option("--model", o->model, "MODEL.json of `footlab wpg transitions` (default: computed; with --swept: the volumes')");
   cmd->add_option("--robot", o->robot, "Robot and gait file (YAML)")->capture_default_str();
   cmd->add_option("--time-limit", o->time_limit, "planning budget (s)")->capture_default_str();
-  cmd->add_option("--iterations", o->iterations, "iteration budget (0: none)")->capture_default_str();
+  cmd->add_option("--iterations", o->iterations,
+                  "iteration budget (0: none): RRT extensions, or A*/ARA* expansions (the same plan on any machine)")
+      ->capture_default_str();
   add_seed_flag(*cmd, o->seed);
   cmd->add_option("--point-spacing", o->point_spacing, "spacing of the obstacle points on the boxes (m)")
       ->capture_default_str();
@@ -97,12 +101,17 @@ void add_discrete(CLI::App& plan) {
   cmd->add_flag("--no-shorten", o->no_shorten,
                 "RRT: the thesis's stop rule (--path-factor) instead of stopping at the first plan and shortening it");
   cmd->add_option("--cell-xy", o->search.cell_xy, "A*/ARA* lattice cell in x and y (m)")->capture_default_str();
+  cmd->add_option("--heuristic", o->heuristic,
+                  "A*/ARA* cost-to-go: euclidean (the thesis's distance / reach) or distance-field (around the "
+                  "obstacles a sole cannot cross, docs/discrete.md)")
+      ->capture_default_str();
   cmd->add_option("--cell-theta", o->search.cell_theta_deg, "A*/ARA* lattice cell in theta (degrees)")->capture_default_str();
   cmd->add_option("--jobs", o->jobs, "threads for the model and the sweeps (the plan does not depend on it)")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print PLAN.json");
   cmd->add_option("-o,--output", o->output, "PLAN.json to write");
   cmd->add_option("--svg", o->svg, "picture of the plan (.svg or .png)");
+  cmd->add_option("--field-svg", o->field_svg, "picture of the distance field of A*/ARA* with the plan (.svg or .png)");
   cmd->add_flag("--smooth", o->smooth, "smooth the motion (§5.3.2) before writing --traj");
   cmd->add_flag("--lower-swings", o->lower_swings,
                 "lower each swing to the lowest height at which the real bodies stay clear of the boxes");
@@ -122,13 +131,14 @@ void add_discrete(CLI::App& plan) {
     if (!preview && o->generator != "halfstep")
       throw InputError("--generator", "expected halfstep or preview, got '" + o->generator + "'");
     if (preview && o->smooth) throw InputError("--generator", "preview does not take --smooth (the half-steps' smoothing)");
+    o->search.heuristic = discrete::parse_heuristic(o->heuristic, "--heuristic");
     if (std::find(discrete::kPlannerNames.begin(), discrete::kPlannerNames.end(), o->planner) ==
         discrete::kPlannerNames.end())
       throw InputError("--planner", "unknown planner '" + o->planner + "' (rrt, rrt-global, astar, arastar)");
     const std::string collision = o->collision.empty() ? (o->swept.empty() ? "direct" : "points") : o->collision;
     const discrete::CollisionMode mode = discrete::parse_collision_mode(collision, "--collision");
     if (mode != discrete::CollisionMode::direct && o->swept.empty()) throw InputError("--collision", collision + " needs --swept");
-    support::ensure_distinct_outputs({{"-o", o->output}, {"--svg", o->svg}, {"--traj", o->traj},
+    support::ensure_distinct_outputs({{"-o", o->output}, {"--svg", o->svg}, {"--field-svg", o->field_svg}, {"--traj", o->traj},
                                       {"--traj's TRAJ.json", support::beside(o->traj, ".json")}});
     const robot::Robot robot = robot::load_robot(o->robot);
     const scene::Scene scene = scene::read_scene(o->env, robot);
@@ -160,6 +170,7 @@ void add_discrete(CLI::App& plan) {
     const std::size_t lowered = o->lower_swings ? discrete::lower_swings(robot, scene, model, plan) : 0;
     if (!o->output.empty()) scene::write_plan(o->output, plan);
     if (!o->svg.empty()) scene::render_scene(o->svg, scene, robot, &plan);
+    if (!o->field_svg.empty()) discrete::render_distance_field(o->field_svg, scene, robot, *setup.distance_field(), &plan);
     std::string motion;
     if (!o->traj.empty() && plan.found && preview) {
       motion = write_preview_motion(robot, scene, plan, o->traj);

@@ -1,11 +1,15 @@
 #include "planners/discrete/search.hpp"
 
+#include "planners/discrete/lattice_cell.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <queue>
 #include <unordered_map>
+
+#include "support/error.hpp"
 
 namespace footlab::planners::discrete {
 
@@ -48,6 +52,7 @@ struct LatticeSearch::Data {
   double solution_cost = kInf;
   double reach = 1;
   bool restart = false;  // a candidate failed the exact check
+  std::shared_ptr<const DistanceField> field;  // with Heuristic::distance_field
 };
 
 LatticeSearch::LatticeSearch(std::string name, SearchOptions options)
@@ -66,16 +71,21 @@ SearchOptions arastar_options() {
   return o;
 }
 
+const char* to_string(Heuristic heuristic) {
+  return heuristic == Heuristic::euclidean ? "euclidean" : "distance-field";
+}
+
+Heuristic parse_heuristic(const std::string& text, const std::string& where) {
+  if (text == "euclidean") return Heuristic::euclidean;
+  if (text == "distance-field") return Heuristic::distance_field;
+  throw InputError(where, "expected euclidean or distance-field, got '" + text + "'");
+}
+
 namespace {
 // A state is its footprint's cell and the height of the swing in the air (states with another
 // height have other successors).
 std::uint64_t cell_key(const scene::Footprint& f, std::size_t height_index, const SearchOptions& o) {
-  const auto ix = static_cast<std::int64_t>(std::floor(f.x / o.cell_xy));
-  const auto iy = static_cast<std::int64_t>(std::floor(f.y / o.cell_xy));
-  const auto it = static_cast<std::int64_t>(std::floor((f.theta_deg + 180) / o.cell_theta_deg));
-  // 26 bits per coordinate (+-0.8 km at 2.5 cm), 7 for the angle, 1 for the foot, 4 for the height.
-  return (static_cast<std::uint64_t>(ix & 0x3FFFFFF) << 38) | (static_cast<std::uint64_t>(iy & 0x3FFFFFF) << 12) |
-         (static_cast<std::uint64_t>(it & 0x7F) << 5) | (f.foot == Side::left ? 16u : 0u) | (height_index & 0xF);
+  return LatticeCells{o.cell_xy, o.cell_theta_deg}.key(f, height_index);
 }
 }  // namespace
 
@@ -85,6 +95,9 @@ void LatticeSearch::reset() {
   d_ = std::make_unique<Data>();
   published_.clear();
   d_->reach = problem().model().reach();
+  if (options_.heuristic == Heuristic::distance_field)
+    d_->field = options_.field ? options_.field
+                               : std::make_shared<const DistanceField>(*problem().scene, *problem().robot, problem().model());
   State start;
   start.f = problem().scene->start;
   start.g = 0;
@@ -95,15 +108,20 @@ void LatticeSearch::reset() {
   begin_inflation();
 }
 
+double LatticeSearch::heuristic(const scene::Footprint& f) const {
+  const scene::Goal& goal = problem().scene->goal;
+  const double euclidean = std::max(0.0, std::hypot(f.x - goal.x, f.y - goal.y) - goal.radius) / d_->reach;
+  return d_->field ? std::max(euclidean, d_->field->steps_lower_bound(f)) : euclidean;
+}
+
 void LatticeSearch::begin_inflation() {
   Data& d = *d_;
-  const scene::Scene& scene = *problem().scene;
   const double eps = options_.inflations[d.round];
   d.open = {};
   for (std::uint32_t id = 0; id < d.states.size(); ++id) {
     State& s = d.states[id];
     if (!(s.open || s.in_incons)) continue;
-    const double h = std::max(0.0, std::hypot(s.f.x - scene.goal.x, s.f.y - scene.goal.y) - scene.goal.radius) / d.reach;
+    const double h = heuristic(s.f);
     s.open = true;
     s.in_incons = false;
     d.open.push({s.g + eps * h, s.g, id});
@@ -221,7 +239,7 @@ bool LatticeSearch::step() {
     if (child.closed_round == static_cast<int>(d.round)) {
       if (!child.in_incons) d.incons.push_back(c), child.in_incons = true;
     } else {
-      const double h = std::max(0.0, std::hypot(to.x - scene.goal.x, to.y - scene.goal.y) - scene.goal.radius) / d.reach;
+      const double h = heuristic(to);
       child.open = true;
       d.open.push({g + eps * h, g, c});
     }
