@@ -1,7 +1,5 @@
 #include "planners/discrete/search.hpp"
 
-#include "planners/discrete/lattice_cell.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -9,6 +7,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "planners/discrete/lattice_cell.hpp"
 #include "support/error.hpp"
 
 namespace footlab::planners::discrete {
