@@ -1,7 +1,7 @@
 // planners-compared: every footstep planner of footlab on the same scenes (the reconstructed
 // Setups 1 and 2 of §5.3, the room of §6.8, the stepping-over scenes of Fig. 5.8): the discrete
 // planners of Ch. 5 (the RRT with its shortening, the RRT with the thesis's stop rule, the
-// global RRT, A*, ARA*; lower legs by the direct distances, the planners' model with its swing
+// global RRT, A* and ARA* with the distance-field heuristic; lower legs by the direct distances, the planners' model with its swing
 // heights) and the continuous planner of Ch. 6 (RRT-Connect and KPIECE in phase 1). Per scene and
 // planner: success, time to the first and the final plan, steps against the best plan any
 // planner found, and checks; one OMPL benchmark log per scene and their Planner Arena database.
@@ -49,8 +49,8 @@ struct Planner {
 const std::vector<Planner> kPlanners = {{"rrt", "rrt", true},
                                         {"rrt (thesis's stop rule)", "rrt", false},
                                         {"rrt-global", "rrt-global", true},
-                                        {"astar", "astar", true},
-                                        {"arastar", "arastar", true},
+                                        {"astar (distance field)", "astar", true},
+                                        {"arastar (distance field)", "arastar", true},
                                         {"continuous rrtconnect", "continuous-rrtconnect", true},
                                         {"continuous kpiece", "continuous-kpiece", true}};
 
@@ -142,6 +142,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
       }
       d::PlannerSettings settings;
       settings.shorten = p.shorten;
+      settings.search.heuristic = d::Heuristic::distance_field;
       const bool search = p.planner == "astar" || p.planner == "arastar";
       const auto solved = d::run_trials(ctx, setup, p.planner, search ? 1 : seeds, search ? search_budget : rrt_budget,
                                         name + ": " + p.name, settings);
