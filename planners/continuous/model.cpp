@@ -108,6 +108,9 @@ robot::Robot raw_step_robot(const robot::Robot& robot, const ContinuousModel& mo
   raw.gait.lift_fraction = 0;
   raw.gait.T = model.raw.T;
   raw.gait.t1 = model.raw.t1;
+  // A transition that lowers the waist (long steps, waist_drop.hpp) needs ZMP shifts at least t1
+  // apart under smoothing, as the robot file's loader requires of the robot's own gait.
+  if (raw.gait.max_waist_drop > 0) raw.gait.min_shift_gap = std::max(raw.gait.min_shift_gap, raw.gait.t1);
   return raw;
 }
 

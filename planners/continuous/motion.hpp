@@ -14,11 +14,23 @@
 namespace footlab::planners::continuous {
 
 // Transition k (downward half-step landing footprints[k+1], upward half-step lifting
-// footprints[k]) for k = 0 .. n-2, in the world frame; the walk starts in the via-point posture
-// on footprints[0] (ENV.json's start).
+// footprints[k]) for k = 0 .. n-2, in the world frame, the waist lowered as wpg::make_walk lowers
+// it; the walk starts in the via-point posture on footprints[0] (ENV.json's start).
 std::vector<wpg::HalfStep> transition_half_steps(const robot::Robot& robot, const Footprint& support,
                                                  const Footprint& landing);
 wpg::Sequence raw_walk(const robot::Robot& robot, const std::vector<Footprint>& footprints);
+
+// One transition of the raw walk (support, then landing): f_σ (eq. 3.3) on its samples, and how far
+// a point of a leg's bodies below h_m leaves the lower box (no margin) of the placement its foot
+// stands on, leaves or reaches (0: never); with `boxes`, whether a body meets a box of the scene.
+struct RawTransitionCheck {
+  double f_sigma = 0, outside_lower_box = 0;
+  bool meets_box = false;
+  bool passes() const { return f_sigma >= 0 && outside_lower_box <= 0 && !meets_box; }
+};
+RawTransitionCheck check_raw_transition(const robot::Robot& raw, const robot::SelfCollision& self, const ContinuousModel& model,
+                                        const Footprint& support, const Footprint& landing,
+                                        const scene::RobotBoxCollision* boxes = nullptr);
 
 struct RawStepCheck {
   std::size_t transitions = 0;

@@ -83,17 +83,20 @@ gait:
 # bodies above over sampled raw steps (`footlab plan continuous-model`) and recorded here, rounded
 # up with 1-2 cm to spare; a test re-measures them.
 continuous:
-  h_m: 0.20               # highest obstacle stepped over. published (§6.7: 20 cm for HRP-2)
-  phi: {r: 0.24, h: 0.20, delta_max: 0.5, yaw_tolerance_deg: 7}  # chosen by sampling admitted pairs
-  # (f_sigma >= 0 with both gaits, 1000 pairs): r = 0.25, 0.26 fail the raw gait's 3° joint margin (rear foot
-  # lifted: ankle pitch); r = 0.22-0.24 with 10° (feet 20° apart) fail self-collision, with 8° the joint margin
-  raw_step: {via_z: 0.205, clearance: 0.0, T: 3.0, t1: 0.9}   # ∩ swing: via-point height, clearance over h_m,
+  h_m: 0.18               # highest obstacle stepped over. §6.7 takes 20 cm for HRP-2; for this robot the ∩ raw step
+  # that rises to 0.205 m before moving horizontally fails the 3° joint margin (rear foot lifted flat: ankle pitch) on
+  # steps longer than 0.13 m (r > 0.24 fails); rising to 0.185 m admits r = 0.26 (strides of 0.33 m; at 0.195 m the
+  # joint margin fails by 0.06°), to 0.155 m r = 0.28. The room's 18 cm footstool stays at h_m. assumed
+  phi: {r: 0.26, h: 0.20, delta_max: 0.25, yaw_tolerance_deg: 7}  # chosen by sampling admitted pairs
+  # (f_sigma >= 0 with both gaits, 1000 pairs): r = 0.27 fails the raw gait's 3° joint margin (rear foot lifted);
+  # delta_max 0.5 widens the upper box by 4 cm; r = 0.22-0.24 with 10° (feet 20° apart) fail self-collision
+  raw_step: {via_z: 0.185, clearance: 0.0, T: 3.0, t1: 0.9}   # ∩ swing: via-point height, clearance over h_m,
   # half-steps: a 1.2 s ZMP shift as the robot's gait (T - 2 t1; shorter moves the ZMP off the sole), a 0.9 s
-  # swing; via_z 0.22 fails the 3° joint margin on wide lateral steps with the 0.62 m waist. assumed
+  # swing. assumed
   margins: {planning: 0.03, construction: 0.01}   # §6.7.2: planning margin > construction margin. assumed
   upper_body: {length: 0.355, width: 0.621}  # HRP-2 depth x width. published (Kaneko et al. 2004: 355 x 621 mm)
-  lower_box: {length: 0.28, width: 0.19, centre_x: 0.02}              # measured up to 0.255 x 0.172, centre 0.017
-  upper_box: {length: 0.68, width: 1.04, centre_x: 0.03, top: 1.539}  # measured up to 0.635 x 1.008, centre 0.028 (1000 pairs);
+  lower_box: {length: 0.26, width: 0.18, centre_x: 0.01}              # measured up to 0.243 x 0.166, centre 0.011
+  upper_box: {length: 0.69, width: 0.99, centre_x: 0.03, top: 1.539}  # measured up to 0.667 x 0.975, centre 0.031 (1000 pairs);
   # top: HRP-2's height, published (1539 mm)
 
 # The rigid-body simulation (planners/simulation, docs/simulation.md; DART 6.12). The links, masses,

@@ -15,7 +15,7 @@ namespace {
 
 TEST(ContinuousModel, LoadsTheRobotFilesSection) {
   const ContinuousModel& m = default_continuous_model();
-  EXPECT_DOUBLE_EQ(m.h_m, 0.20);
+  EXPECT_DOUBLE_EQ(m.h_m, 0.18);
   EXPECT_GT(m.planning_margin, m.construction_margin);
   EXPECT_GT(m.lower.length, robot::default_robot().legs.foot_length);
   const double L = raw_lift_fraction(m);
