@@ -31,7 +31,7 @@ void add_continuous(CLI::App& plan) {
     double time_limit = 5, resolution = pc::PhaseOneOptions{}.resolution, range = pc::PhaseOneOptions{}.range,
            playback_speed = 100;
     std::uint64_t seed = kDefaultSeed;
-    bool json = false, smooth = false, simplify = false, realtime = false;
+    bool json = false, smooth = false, simplify = false, realtime = false, phi_steps_only = false;
   };
   auto o = std::make_shared<Options>();
   cmd->add_option("env", o->env, "ENV.json")->required();
@@ -43,6 +43,8 @@ void add_continuous(CLI::App& plan) {
       ->capture_default_str();
   CLI::Option* range = cmd->add_option("--range", o->range, "the planner's range: longest motion of one extension (m); default Φ's radius r for rrt, rrtconnect, rrtstar, informedrrtstar, OMPL's for the others");
   cmd->add_flag("--simplify", o->simplify, "simplify the continuous path with OMPL before phase 2");
+  cmd->add_flag("--phi-steps-only", o->phi_steps_only,
+                "phase 2 places Algorithm 4's steps only (both feet in Φ's parts), not the longer steps beyond Φ that f_sigma admits");
   add_seed_flag(*cmd, o->seed);
   cmd->add_flag("--json", o->json, "print PLAN.json on stdout");
   cmd->add_option("-o,--output", o->output, "PLAN.json to write");
@@ -77,6 +79,7 @@ void add_continuous(CLI::App& plan) {
     options.phase_one.resolution = o->resolution;
     options.phase_one.range = o->range;
     options.phase_one.simplify = o->simplify;
+    options.beyond_phi = !o->phi_steps_only;
     options.online = !o->traj.empty();
     options.online_options.smooth = o->smooth;
     options.online_options.playback_speed = o->playback_speed;
@@ -85,7 +88,7 @@ void add_continuous(CLI::App& plan) {
     const robot::SelfCollision self(raw);
     const planners::scene::RobotBoxCollision boxes(raw, scene);
     const planners::wpg::TrajectoryCheck check = pc::body_check(raw, self, boxes);
-    const pc::Checkers checkers(model, pc::obstacles_of(scene));
+    const pc::Checkers checkers(model, pc::obstacles_of(scene), r);
     const pc::ContinuousResult result = pc::plan_continuous(checkers, scene, options, &raw, &check);
 
     support::Json doc = pc::continuous_plan_json(result, model);
@@ -97,7 +100,8 @@ void add_continuous(CLI::App& plan) {
     if (!o->output.empty()) support::write_file_atomic(o->output, doc.dump(1) + "\n");
     if (!o->svg.empty()) pc::render_plan(o->svg, scene, r, model, result);
     if (o->json) return print_json(doc);
-    std::cout << (result.plan.found ? "found" : "not found") << ": " << result.plan.steps.size() << " steps, phase 1 "
+    std::cout << (result.plan.found ? "found" : "not found") << ": " << result.plan.steps.size() << " steps ("
+              << result.steps.count(pc::StepSource::beyond_phi) << " beyond Φ), phase 1 "
               << result.phase_one.time_s << " s (" << result.phase_one.status << ", " << result.phase_one.path.size()
               << " states), phase 2" << (o->smooth ? "+3" : "") << " " << result.phase_two_s << " s";
     if (result.online && o->smooth) std::cout << ", first step ready after " << result.online->first_step_ready_s << " s";

@@ -44,12 +44,13 @@ BenchmarkExperiment run_benchmark(const Checkers& c, const PhiConfig& start_conf
       og::PathGeometric found = *pdef->getSolutionPath()->as<og::PathGeometric>();
       if (request.simplify) og::PathSimplifier(ss->getSpaceInformation()).simplifyMax(found);
       const PathFunction path(c.construction.model(), orient_along_motion(c.planning, solution_configs(found)));
-      const StepsResult steps = set_all_steps(c.construction, path, goal, start);
+      const StepsResult steps = set_all_steps(c.construction, path, goal, start, c.steps_beyond_phi());
       r.phase_two_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       r.steps_complete = steps.complete;
       r.steps = steps.footprints.size() - 1;
       run["steps INTEGER"] = std::to_string(r.steps);
       run["steps complete BOOLEAN"] = r.steps_complete ? "1" : "0";
+      run["steps beyond phi INTEGER"] = std::to_string(steps.count(StepSource::beyond_phi));
       run["phase2 time REAL"] = std::to_string(r.phase_two_s);
     }
     result.runs[ours[planner->getName()]].push_back(r);

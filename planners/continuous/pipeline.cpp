@@ -16,8 +16,15 @@ ValidityOptions with_margin(double m) {
 }
 }  // namespace
 
-Checkers::Checkers(const ContinuousModel& model, const Obstacles& o)
-    : planning(model, o, with_margin(model.planning_margin)), construction(model, o, with_margin(model.construction_margin)) {}
+Checkers::Checkers(const ContinuousModel& model, const Obstacles& o, const robot::Robot& robot)
+    : planning(model, o, with_margin(model.planning_margin)),
+      construction(model, o, with_margin(model.construction_margin)),
+      beyond_phi(raw_step_robot(robot, model), construction) {}
+
+StepsOptions Checkers::steps_beyond_phi(StepsOptions options) const {
+  options.beyond_phi = &beyond_phi;
+  return options;
+}
 
 Obstacles obstacles_of(const scene::Scene& s) {
   Obstacles o;
@@ -61,13 +68,14 @@ ContinuousResult plan_continuous(const Checkers& c, const scene::Scene& s, const
   }
   const auto t0 = std::chrono::steady_clock::now();
   const PathFunction path(c.construction.model(), r.phase_one.path);
+  const StepsOptions steps = options.beyond_phi ? c.steps_beyond_phi(options.steps) : options.steps;
   if (options.online) {
-    r.online = run_online(*raw, c.construction, path, goal_of(s), start, *check, options.online_options, options.steps);
+    r.online = run_online(*raw, c.construction, path, goal_of(s), start, *check, options.online_options, steps);
     r.steps.footprints = r.online->footprints;
     r.steps.complete = r.online->complete;
     r.steps.failure = r.online->failure;
   } else {
-    r.steps = set_all_steps(c.construction, path, goal_of(s), start, options.steps);
+    r.steps = set_all_steps(c.construction, path, goal_of(s), start, steps);
   }
   r.phase_two_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.plan.time_s += r.phase_two_s;
@@ -89,6 +97,7 @@ support::Json continuous_plan_json(const ContinuousResult& r, const ContinuousMo
   j["range"] = r.phase_one.range ? support::Json(*r.phase_one.range) : support::Json(nullptr);
   j["validity_checks"] = r.phase_one.validity_checks;
   if (!r.steps.failure.empty()) j["phase2_failure"] = r.steps.failure;
+  j["step_sources"] = {{"phi", r.steps.count(StepSource::phi)}, {"beyond_phi", r.steps.count(StepSource::beyond_phi)}};
   if (r.online) {
     support::Json steps = support::Json::array();
     for (const OnlineStep& s : r.online->steps)

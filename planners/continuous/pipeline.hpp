@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "planners/continuous/long_steps.hpp"
 #include "planners/continuous/online.hpp"
 #include "planners/continuous/phase_one.hpp"
 #include "planners/scene/plan.hpp"
@@ -20,6 +21,7 @@ struct ContinuousOptions {
   PhaseOneOptions phase_one;
   StepsOptions steps;
   std::uint64_t seed = 1;
+  bool beyond_phi = true;  // phase 2 also tries steps beyond Φ (long_steps.hpp)
   // Phases 2 and 3 by the builder and executor threads of online.hpp (the raw ∩-shaped
   // motion, smoothed with online.smooth) instead of phase 2 alone.
   bool online = false;
@@ -35,10 +37,14 @@ struct ContinuousResult {
   scene::Plan plan;                // found = phase 1 found and phase 2 completed
 };
 
-// The two validity checkers of §6.7.2 on the scene's obstacles.
+// The two validity checkers of §6.7.2 on the scene's obstacles, and the test of steps beyond Φ
+// (the raw-step robot of `robot`, the construction checker's obstacles).
 struct Checkers {
   Validity planning, construction;
-  Checkers(const ContinuousModel& model, const Obstacles& obstacles);
+  StepFeasibility beyond_phi;
+  Checkers(const ContinuousModel& model, const Obstacles& obstacles, const robot::Robot& robot = robot::default_robot());
+  // Phase 2's options with the steps beyond Φ of these obstacles.
+  StepsOptions steps_beyond_phi(StepsOptions options = {}) const;
 };
 
 // With options.online, `raw` is the raw-step robot (raw_step_robot) and `check` the smoothing's
@@ -47,7 +53,8 @@ ContinuousResult plan_continuous(const Checkers& checkers, const scene::Scene& s
                                  const robot::Robot* raw = nullptr, const wpg::TrajectoryCheck* check = nullptr);
 
 // PLAN.json of planners/scene plus "continuous_path" ([[x, y, theta_deg, delta], ...]),
-// "phase_times_s" {"phase1", "simplify", "phase2"}, "ompl_status", "validity_checks", "model".
+// "phase_times_s" {"phase1", "simplify", "phase2"}, "ompl_status", "validity_checks", "model",
+// "step_sources" {"phi", "beyond_phi"}: the footprints each test of phase 2 admitted.
 support::Json continuous_plan_json(const ContinuousResult& result, const ContinuousModel& model);
 
 // OMPL draws every random number from one process-wide generator seeded once (ompl::RNG):

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "planners/continuous/box_sizing.hpp"
+#include "planners/continuous/long_steps.hpp"
 
 namespace footlab::planners::continuous {
 
@@ -12,6 +13,21 @@ using robot::Side;
 namespace {
 Part part_of(Side s) { return s == Side::left ? Part::left : Part::right; }
 }  // namespace
+
+const char* to_string(StepSource s) {
+  switch (s) {
+    case StepSource::start: return "start";
+    case StepSource::phi: return "phi";
+    case StepSource::beyond_phi: return "beyond_phi";
+  }
+  return "?";
+}
+
+std::size_t StepsResult::count(StepSource source) const {
+  std::size_t n = 0;
+  for (const Footprint& f : footprints) n += f.source == source;
+  return n;
+}
 
 PathFunction::PathFunction(const ContinuousModel& m, std::vector<PhiConfig> states) : states_(std::move(states)) {
   cumulative_.push_back(0);
@@ -80,6 +96,37 @@ std::optional<FootPose> StepSetter::try_step(double t_new, Side moving, bool tow
   return best;
 }
 
+std::optional<std::pair<double, FootPose>> StepSetter::step_beyond_phi(double t_found, Side moving) const {
+  const StepFeasibility* feasibility = options_.beyond_phi;
+  const double t_hi = std::min(1.0, t_ + options_.delta_max);
+  if (!feasibility || !(t_hi > t_found)) return std::nullopt;
+  const Footprint& support = *(moving == Side::left ? right_ : left_);
+  const Part part = part_of(moving);
+  int evaluations = 0;
+  for (int k = 0; k < options_.beyond_times; ++k) {
+    const double t_new = t_hi - (t_hi - t_found) * k / options_.beyond_times;  // > t_found, furthest first
+    const PhiConfig c = path_.at(t_new);
+    std::vector<FootPose> positions = v_.candidates(c, part);
+    if (const Verdict w = v_.check(c); w.valid) positions.insert(positions.begin(), *(part == Part::left ? w.left : w.right));
+    // The first pose of the part that passes the cheap tests is evaluated (one per parameter).
+    for (const FootPose& p : positions) {
+      std::optional<FootPose> pose;
+      for (double yaw : {p.theta, c.theta, support.pose.theta}) {
+        const FootPose g{p.p, yaw};
+        if (v_.pose_in_part(c, part, g) && feasibility->within_reach(support, g) && v_.lower_box_free(g)) {
+          pose = g;
+          break;
+        }
+      }
+      if (!pose) continue;
+      if (++evaluations > options_.beyond_evaluations) return std::nullopt;
+      if (feasibility->executable(support, *pose)) return std::make_pair(t_new, *pose);
+      break;
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Footprint> StepSetter::next() {
   if (done_ || !failure_.empty()) return std::nullopt;
   const Side moving = robot::other(support_);
@@ -98,7 +145,7 @@ std::optional<Footprint> StepSetter::next() {
       failure_ = "no step into the goal disk from the path's last configuration";
       return std::nullopt;
     }
-    moving_foot = Footprint{moving, *f, 1};
+    moving_foot = Footprint{moving, *f, 1, StepSource::phi};
     support_ = moving;
     return moving_foot;
   }
@@ -124,12 +171,15 @@ std::optional<Footprint> StepSetter::next() {
   if (best && t_ + options_.delta_max >= 1 && best->first < 1) {
     if (const auto f = try_step(1, moving, false)) best = {1.0, *f};
   }
+  // Steps beyond Φ, further along the path than the dichotomy's: the furthest wins.
+  StepSource source = StepSource::phi;
+  if (const auto beyond = step_beyond_phi(best ? best->first : t_, moving)) best = *beyond, source = StepSource::beyond_phi;
   if (!best || ++count_ > options_.max_steps) {
     failure_ = best ? "too many steps" : "Algorithm 4 found no next step at t = " + std::to_string(t_);
     return std::nullopt;
   }
   t_ = best->first;
-  moving_foot = Footprint{moving, best->second, t_};
+  moving_foot = Footprint{moving, best->second, t_, source};
   support_ = moving;
   return moving_foot;
 }
@@ -152,7 +202,8 @@ std::vector<wpg::Placement> relative_steps(const std::vector<Footprint>& f) {
   return out;
 }
 
-std::string check_footprints(const Validity& v, const std::vector<Footprint>& f, const GoalDisk& goal) {
+std::string check_footprints(const Validity& v, const std::vector<Footprint>& f, const GoalDisk& goal,
+                             const StepFeasibility* beyond) {
   if (f.empty()) return "no footprint";
   geometry::SteppingModel sm;
   sm.params = v.model().phi.params();
@@ -164,8 +215,14 @@ std::string check_footprints(const Validity& v, const std::vector<Footprint>& f,
     const std::string at = "footprint " + std::to_string(k);
     if (!v.lower_box_free(f[k].pose)) return at + ": its lower box is not free";
     if (k > 0 && f[k].foot == f[k - 1].foot) return at + ": the feet do not alternate";
-    if (k >= 1 && !geometry::stance_acceptable(sm, stance(f[k - 1], f[k]))) return at + ": the stance is not acceptable";
-    if (k >= 2) {
+    if (k == 0) continue;
+    if (f[k].source == StepSource::beyond_phi) {
+      if (!beyond) return at + ": a step beyond Φ, and no feasibility test to check it";
+      if (!beyond->executable(f[k - 1], f[k].pose)) return at + ": the step beyond Φ is not executable";
+      continue;
+    }
+    if (!geometry::stance_acceptable(sm, stance(f[k - 1], f[k]))) return at + ": the stance is not acceptable";
+    if (k >= 2 && f[k - 1].source != StepSource::beyond_phi) {
       // The step from (f[k-2], f[k-1]) to (f[k-1], f[k]): support f[k-1], the other foot moves.
       const std::string why = geometry::why_step_infeasible(sm, stance(f[k - 2], f[k - 1]), stance(f[k - 1], f[k]), std::nullopt);
       if (!why.empty()) return at + ": " + why;

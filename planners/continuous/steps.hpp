@@ -6,6 +6,12 @@
 // — sampled in its part of Φ(s(t_new)) — has a free lower box (construction margin) and makes an
 // acceptable stance with the support (Def. 6.5.1, exact). Feet alternate; the last footprint is
 // a support foot with its centre in the goal disk.
+//
+// Steps beyond Φ: with a StepFeasibility (long_steps.hpp), each step also tries landing poses of
+// the moving foot's part further along the path than the dichotomy's, where the support foot has
+// left its own part: admitted when the raw transition is executable (f_σ, lower boxes, bodies);
+// the one furthest along the path wins. The dichotomy's step is kept when none is found, so
+// Algorithm 4's guarantee stands.
 #include <optional>
 #include <string>
 #include <vector>
@@ -14,6 +20,8 @@
 #include "planners/wpg/half_step.hpp"
 
 namespace footlab::planners::continuous {
+
+class StepFeasibility;
 
 // s(t): the path's states joined linearly, t proportional to the bound on how far a point of
 // Φ moves (|Δc| + (1 + δ_max) r/2 |Δθ| + r/2 |Δδ|).
@@ -34,12 +42,21 @@ struct StepsOptions {
   double delta_max = 0.25;  // Δ_max of Algorithm 4, in t
   double epsilon = 1e-3;    // ε of Algorithm 4
   std::size_t max_steps = 2000;
+  const StepFeasibility* beyond_phi = nullptr;  // none: Algorithm 4's steps only
+  int beyond_times = 24;       // path parameters tried beyond the dichotomy's, furthest first
+  int beyond_evaluations = 3;  // raw transitions evaluated per step at most (each ~10 ms)
 };
+
+// Which test admitted a footprint: the start, Algorithm 4 (both feet in Φ's parts, Def. 6.5.1), or
+// the raw transition beyond Φ (StepFeasibility).
+enum class StepSource { start, phi, beyond_phi };
+const char* to_string(StepSource source);
 
 struct Footprint {
   robot::Side foot;
   FootPose pose;
   double t = 0;  // s(t) whose part holds it when it is set
+  StepSource source = StepSource::start;
 };
 
 struct StepsResult {
@@ -47,6 +64,7 @@ struct StepsResult {
   std::string failure;               // why the sequence stops, when it is not complete
   std::vector<Footprint> footprints; // footprints[0]: the start's support foot
   std::size_t dichotomy_iterations = 0;
+  std::size_t count(StepSource source) const;  // footprints admitted by that test
 };
 
 // The start's support foot is footprints[0]; the other foot is in the air (the via-point
@@ -64,6 +82,8 @@ class StepSetter {
 
  private:
   std::optional<FootPose> try_step(double t_new, robot::Side moving, bool toward_goal) const;
+  // The landing pose furthest along the path beyond t_found whose raw transition is executable.
+  std::optional<std::pair<double, FootPose>> step_beyond_phi(double t_found, robot::Side moving) const;
 
   const Validity& v_;
   const PathFunction& path_;
@@ -86,9 +106,11 @@ std::vector<wpg::Placement> relative_steps(const std::vector<Footprint>& footpri
 
 // The independent check of a footprint sequence: every stance (consecutive footprints) is
 // acceptable in the exact sense of Def. 6.5.1 (geometry::why_step_infeasible with the interiors
-// of E_L, E_R, decided with GMP), feet alternate, every lower box is free at the construction
-// margin, and the last foot is in the goal disk. Empty string when all holds.
+// of E_L, E_R, decided with GMP; the stance alone after a step beyond Φ, whose stance Def. 6.5.1
+// does not admit), a step beyond Φ is executable by `beyond` (re-evaluated), feet alternate,
+// every lower box is free at the construction margin, and the last foot is in the goal disk.
+// Empty string when all holds.
 std::string check_footprints(const Validity& construction, const std::vector<Footprint>& footprints,
-                             const GoalDisk& goal);
+                             const GoalDisk& goal, const StepFeasibility* beyond = nullptr);
 
 }  // namespace footlab::planners::continuous

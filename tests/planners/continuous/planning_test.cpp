@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "planners/continuous/long_steps.hpp"
+#include "planners/continuous/motion.hpp"
 #include "planners/continuous/phase_one.hpp"
 #include "planners/continuous/steps.hpp"
 #include "support/error.hpp"
@@ -55,6 +57,47 @@ TEST(PhaseOne, RrtConnectFindsAValidPathAndAlgorithm4FollowsIt) {
   ASSERT_TRUE(steps.complete) << steps.failure;
   EXPECT_GE(steps.footprints.size(), 6u);
   EXPECT_EQ(check_footprints(construction, steps.footprints, kGoal), "");
+}
+
+// Phase 2 with steps beyond Φ: every step the raw transition admits is re-checked by the
+// independent checker, the raw walk passes f_sigma and the lower boxes, and a step moved out of
+// the robot's reach is refused.
+TEST(PhaseTwo, StepsBeyondPhiAreExecutableAndChecked) {
+  const ContinuousModel& m = default_continuous_model();
+  const Obstacles o = corridor();
+  const Validity planning(m, o, margin(m.planning_margin)), construction(m, o, margin(m.construction_margin));
+  const robot::Robot raw = raw_step_robot(robot::default_robot(), m);
+  const StepFeasibility beyond(raw, construction);
+  const auto start = start_config(planning, kStart, robot::Side::left);
+  ASSERT_TRUE(start);
+  PhaseOneOptions opt;
+  opt.time_limit = 10;
+  const PhaseOneResult r = plan_phase_one(planning, *start, kGoal, opt);
+  ASSERT_TRUE(r.found) << r.status;
+  const PathFunction s(m, r.path);
+  StepsOptions with;
+  with.beyond_phi = &beyond;
+  const StepsResult a = set_all_steps(construction, s, kGoal, {robot::Side::left, kStart, 0}, with);
+  const StepsResult b = set_all_steps(construction, s, kGoal, {robot::Side::left, kStart, 0});
+  ASSERT_TRUE(a.complete) << a.failure;
+  ASSERT_TRUE(b.complete) << b.failure;
+  EXPECT_EQ(b.count(StepSource::beyond_phi), 0u);
+  EXPECT_EQ(a.count(StepSource::phi) + a.count(StepSource::beyond_phi) + 1, a.footprints.size());
+  EXPECT_LE(a.footprints.size(), b.footprints.size());
+  EXPECT_EQ(check_footprints(construction, a.footprints, kGoal, &beyond), "");
+  const RawStepCheck walk = check_raw_walk(raw, construction, a.footprints);
+  EXPECT_EQ(walk.failure, "") << walk.worst_f_sigma;
+  // A footprint of Algorithm 4 claimed to be a step beyond Φ without the test to check it, and a
+  // step pushed 0.6 m ahead of its support, are refused.
+  std::vector<Footprint> f = b.footprints;
+  ASSERT_GE(f.size(), 3u);
+  f[2].source = StepSource::beyond_phi;
+  EXPECT_NE(check_footprints(construction, f, kGoal), "");
+  EXPECT_EQ(check_footprints(construction, f, kGoal, &beyond).find("not executable") == std::string::npos,
+            beyond.executable(f[1], f[2].pose));
+  f[2].pose.p = f[1].pose.p + geometry::rotate(Vec2{0.6, f[2].foot == robot::Side::left ? 0.2 : -0.2}, f[1].pose.theta);
+  f[2].pose.theta = f[1].pose.theta;
+  EXPECT_FALSE(beyond.executable(f[1], f[2].pose));
 }
 
 // The planners that need a projection (KPIECE1, SBL) and the others, on the corridor's floor
@@ -177,7 +220,7 @@ TEST(Validity, AgreesWithBruteForce) {
   support::Rng rng(3);
   int agree = 0, valid = 0, missed = 0, n = 300;
   for (int i = 0; i < n; ++i) {
-    const PhiConfig c{{rng.uniform(0, 3), rng.uniform(0, 2)}, rng.uniform(-M_PI, M_PI), rng.uniform(-0.5, 0.5)};
+    const PhiConfig c{{rng.uniform(0, 3), rng.uniform(0, 2)}, rng.uniform(-M_PI, M_PI), rng.uniform(-m.phi.delta_max, m.phi.delta_max)};
     const Verdict verdict = v.check(c);
     if (verdict.valid) {
       ++valid;
