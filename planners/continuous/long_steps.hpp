@@ -13,20 +13,14 @@
 
 namespace footlab::planners::continuous {
 
-// The box of relative placements (the landing foot in the support foot's frame, lateral offset
-// toward the landing foot's side) outside which no step is evaluated: the transition model's box
-// of §5.1.1 (planners/wpg/transition_model.hpp), with the feet at least the soles' width apart.
-struct StepReach {
-  double x_max = 0.35, lateral_min = 0.15, lateral_max = 0.37, yaw_max = 30 * M_PI / 180;
-};
-
 class StepFeasibility {
  public:
-  // `raw`: the raw-step robot (raw_step_robot); the scene's boxes are those of `construction`.
-  StepFeasibility(const robot::Robot& raw, const Validity& construction, const StepReach& reach = {});
+  // `raw`: the raw-step robot (raw_step_robot); the scene's boxes are those of `construction`, the
+  // reach box its model's beyond_phi_reach.
+  StepFeasibility(const robot::Robot& raw, const Validity& construction);
   ~StepFeasibility();
 
-  // The cheap filter: the placement lies in the reach box.
+  // The cheap filter: the placement lies in the model's reach box.
   bool within_reach(const Footprint& support, const FootPose& landing) const;
   // The transition (support, landing) of the raw walk passes the three tests above.
   bool executable(const Footprint& support, const FootPose& landing) const;
@@ -36,7 +30,6 @@ class StepFeasibility {
  private:
   robot::Robot raw_;
   const Validity& construction_;
-  StepReach reach_;
   std::unique_ptr<robot::SelfCollision> self_;
   std::unique_ptr<scene::RobotBoxCollision> boxes_;
   mutable std::atomic<std::size_t> evaluations_{0};

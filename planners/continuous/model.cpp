@@ -38,7 +38,7 @@ ContinuousModel load_continuous_model(const std::filesystem::path& robot_file) {
   const support::Json doc = support::read_yaml_file(robot_file);
   const JsonField root(doc, robot_file.string());
   const JsonField c = root["continuous"];
-  c.expect_keys({"h_m", "phi", "lower_box", "upper_box", "raw_step", "margins", "upper_body"});
+  c.expect_keys({"h_m", "phi", "lower_box", "upper_box", "raw_step", "beyond_phi_reach", "margins", "upper_body"});
   ContinuousModel m;
   m.source = robot_file.string();
   m.h_m = positive(c["h_m"]);
@@ -68,6 +68,12 @@ ContinuousModel load_continuous_model(const std::filesystem::path& robot_file) {
   if (!(2 * m.raw.t1 < m.raw.T)) raw["t1"].fail("must be below T/2");
   if (!(m.raw.clearance >= 0)) raw["clearance"].fail("must be non-negative");
   if (!(m.raw.via_z > m.h_m + m.raw.clearance)) raw["via_z"].fail("must exceed h_m + clearance (∩-shaped swing)");
+
+  const JsonField reach = c["beyond_phi_reach"];
+  reach.expect_keys({"x_max", "lateral_min", "lateral_max", "yaw_max_deg"});
+  m.beyond_phi_reach = {positive(reach["x_max"]), positive(reach["lateral_min"]), positive(reach["lateral_max"]),
+                        positive(reach["yaw_max_deg"]) * std::numbers::pi / 180};
+  if (!(m.beyond_phi_reach.lateral_min < m.beyond_phi_reach.lateral_max)) reach["lateral_max"].fail("must exceed lateral_min");
 
   const JsonField mg = c["margins"];
   mg.expect_keys({"planning", "construction"});

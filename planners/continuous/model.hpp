@@ -42,12 +42,20 @@ struct RawStepGait {
   double via_z = 0, clearance = 0, T = 0, t1 = 0;
 };
 
+// The box of relative placements (the landing foot in the support foot's frame, lateral offset
+// toward the landing foot's side, yaw) outside which phase 2 evaluates no step beyond Φ
+// (long_steps.hpp): a cheap filter around the raw gait's measured reach.
+struct StepReach {
+  double x_max = 0, lateral_min = 0, lateral_max = 0, yaw_max = 0;
+};
+
 struct ContinuousModel {
   double h_m = 0;
   PhiShape phi;
   LowerBox lower;
   UpperBox upper;
   RawStepGait raw;
+  StepReach beyond_phi_reach;
   double planning_margin = 0, construction_margin = 0;  // §6.7.2: planning > construction
   double upper_body_length = 0, upper_body_width = 0;   // the body above the waist (envelope)
   std::string source;

@@ -44,7 +44,7 @@ struct StepsOptions {
   std::size_t max_steps = 2000;
   const StepFeasibility* beyond_phi = nullptr;  // none: Algorithm 4's steps only
   int beyond_times = 24;       // path parameters tried beyond the dichotomy's, furthest first
-  int beyond_evaluations = 3;  // raw transitions evaluated per step at most (each ~10 ms)
+  int beyond_evaluations = 8;  // raw transitions evaluated per step at most (1-12 ms each)
 };
 
 // Which test admitted a footprint: the start, Algorithm 4 (both feet in Φ's parts, Def. 6.5.1), or

@@ -93,6 +93,9 @@ continuous:
   raw_step: {via_z: 0.185, clearance: 0.0, T: 3.0, t1: 0.9}   # ∩ swing: via-point height, clearance over h_m,
   # half-steps: a 1.2 s ZMP shift as the robot's gait (T - 2 t1; shorter moves the ZMP off the sole), a 0.9 s
   # swing. assumed
+  beyond_phi_reach: {x_max: 0.20, lateral_min: 0.16, lateral_max: 0.28, yaw_max_deg: 20}  # phase 2 evaluates steps
+  # beyond Φ only in this box (a filter, f_sigma decides): the raw gait (`wpg step`, straight steps) passes
+  # x <= 0.18 (lateral 0.24), lateral 0.17-0.26 (x = 0), and fails x = 0.20 and lateral 0.16 and 0.28. assumed
   margins: {planning: 0.03, construction: 0.01}   # §6.7.2: planning margin > construction margin. assumed
   upper_body: {length: 0.355, width: 0.621}  # HRP-2 depth x width. published (Kaneko et al. 2004: 355 x 621 mm)
   lower_box: {length: 0.26, width: 0.18, centre_x: 0.01}              # measured up to 0.243 x 0.166, centre 0.011
