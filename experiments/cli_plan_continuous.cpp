@@ -130,7 +130,7 @@ void add_model(CLI::App& plan) {
       throw InputError("--svg", "expected a .svg or .png file");
     const robot::Robot r = robot::load_robot(o->robot);
     const pc::ContinuousModel m = pc::load_continuous_model(o->robot);
-    if (!o->svg.empty()) pc::render_model(o->svg, r, m, 0.3);
+    if (!o->svg.empty()) pc::render_model(o->svg, r, m, m.phi.delta_max);
     const pc::BoxMeasurement b = pc::measure_boxes(r, m, o->pairs, o->seed, o->jobs);
     const pc::PairVerification v = pc::verify_pairs(r, m, o->pairs, o->seed, o->jobs, true);
     support::Json doc = {{"robot", o->robot}, {"seed", o->seed}, {"measured", b.to_json()}, {"verification", v.to_json()}};
