@@ -49,7 +49,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     ++planned;
     OnlineOptions opt;
     opt.playback_speed = speed;
-    const OnlineResult on = run_online(raw, checkers.construction, PathFunction(model, path.path), goals[g].goal, goals[g].start, check, opt);
+    const OnlineResult on = run_online(raw, checkers.construction, PathFunction(model, path.path), goals[g].goal, goals[g].start, check, opt,
+                                       checkers.steps_beyond_phi());
     incomplete += !on.complete;
     worst_first = std::max(worst_first, on.first_step_ready_s);
     raw_total += on.raw_duration_s, final_total += on.final_duration_s;

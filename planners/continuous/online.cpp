@@ -74,6 +74,7 @@ OnlineResult run_online(const robot::Robot& raw, const Validity& v, const PathFu
     }
     r.complete = setter.done();
     r.failure = setter.failure();
+    r.replaced_phi_steps = setter.replaced();
     if (!half_steps.empty()) publish(half_steps.size() / 2 - 1);
     r.motion = seq;
     std::lock_guard<std::mutex> lock(board.mutex);

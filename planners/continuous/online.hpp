@@ -35,6 +35,7 @@ struct OnlineResult {
   std::vector<Footprint> footprints;
   bool complete = false;
   std::string failure;
+  std::size_t replaced_phi_steps = 0;  // StepsResult's
   std::vector<OnlineStep> steps;  // one per transition
   double first_step_ready_s = 0;
   bool all_ready_in_time = true;

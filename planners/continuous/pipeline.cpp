@@ -74,6 +74,7 @@ ContinuousResult plan_continuous(const Checkers& c, const scene::Scene& s, const
     r.steps.footprints = r.online->footprints;
     r.steps.complete = r.online->complete;
     r.steps.failure = r.online->failure;
+    r.steps.replaced_phi_steps = r.online->replaced_phi_steps;
   } else {
     r.steps = set_all_steps(c.construction, path, goal_of(s), start, steps);
   }
@@ -97,7 +98,8 @@ support::Json continuous_plan_json(const ContinuousResult& r, const ContinuousMo
   j["range"] = r.phase_one.range ? support::Json(*r.phase_one.range) : support::Json(nullptr);
   j["validity_checks"] = r.phase_one.validity_checks;
   if (!r.steps.failure.empty()) j["phase2_failure"] = r.steps.failure;
-  j["step_sources"] = {{"phi", r.steps.count(StepSource::phi)}, {"beyond_phi", r.steps.count(StepSource::beyond_phi)}};
+  j["step_sources"] = {{"phi", r.steps.count(StepSource::phi)}, {"beyond_phi", r.steps.count(StepSource::beyond_phi)},
+                       {"phi_replaced", r.steps.replaced_phi_steps}};
   if (r.online) {
     support::Json steps = support::Json::array();
     for (const OnlineStep& s : r.online->steps)

@@ -54,7 +54,8 @@ ContinuousResult plan_continuous(const Checkers& checkers, const scene::Scene& s
 
 // PLAN.json of planners/scene plus "continuous_path" ([[x, y, theta_deg, delta], ...]),
 // "phase_times_s" {"phase1", "simplify", "phase2"}, "ompl_status", "validity_checks", "model",
-// "step_sources" {"phi", "beyond_phi"}: the footprints each test of phase 2 admitted.
+// "step_sources" {"phi", "beyond_phi", "phi_replaced"}: the footprints each test of phase 2 admitted,
+// and the steps of Φ replaced because their raw transition was not executable.
 support::Json continuous_plan_json(const ContinuousResult& result, const ContinuousModel& model);
 
 // OMPL draws every random number from one process-wide generator seeded once (ompl::RNG):

@@ -54,6 +54,14 @@ void render_plan(const std::filesystem::path& file, const scene::Scene& scene, c
     fig.polygon(points(box.corners()), lower);
   }
   scene::draw_footprints(fig, r.plan.footprints, robot);
+  // Consecutive footprints overlap at the room's scale: a magnified window around the middle
+  // footprint shows them one by one.
+  if (r.steps.footprints.size() >= 4) {
+    const Vec2 m = r.steps.footprints[r.steps.footprints.size() / 2].pose.p;
+    constexpr double kHalf = 0.35;
+    fig.add_inset({m.x - kHalf, m.y - kHalf}, {m.x + kHalf, m.y + kHalf}, "0.7 m x 0.7 m around footprint " +
+                  std::to_string(r.steps.footprints.size() / 2));
+  }
   fig.set_title(scene.name + ": continuous planner (" + r.plan.planner + "), " + std::to_string(r.plan.steps.size()) +
                 " steps" + (r.plan.found ? "" : " (not found)"));
   fig.save(file);

@@ -56,7 +56,7 @@ StepSetter::StepSetter(const Validity& v, const PathFunction& path, const GoalDi
   (start.foot == Side::left ? left_ : right_) = start;
 }
 
-std::optional<FootPose> StepSetter::try_step(double t_new, Side moving, bool toward_goal) const {
+std::optional<FootPose> StepSetter::try_step(double t_new, Side moving, bool toward_goal, int* executable_budget) const {
   const PhiConfig c = path_.at(t_new);
   const std::optional<Footprint>& support = moving == Side::left ? right_ : left_;
   if (!v_.pose_in_part(c, part_of(robot::other(moving)), support->pose)) return std::nullopt;
@@ -81,19 +81,27 @@ std::optional<FootPose> StepSetter::try_step(double t_new, Side moving, bool tow
     }
   candidates.swap(poses);
   // Among the admissible poses, the one that stays longest in its part along the path (it is the
-  // next step's support: the longer it stays, the longer that step can be).
-  std::optional<FootPose> best;
-  double best_stay = -1;
+  // next step's support: the longer it stays, the longer that step can be); with a budget, the
+  // first in that order whose raw transition is executable.
+  std::vector<std::pair<double, FootPose>> admissible;  // (stay, pose)
   for (const FootPose& f : candidates) {
     const geometry::Stance stance = moving == Side::left ? geometry::Stance{f, support->pose} : geometry::Stance{support->pose, f};
     if (!v_.lower_box_free(f) || !stance_admitted(v_.model(), stance)) continue;
-    if (toward_goal) return f;
     double stay = 0;
     const double dt = options_.delta_max / 64;
-    while (stay < options_.delta_max && t_new + stay + dt <= 1 && v_.pose_in_part(path_.at(t_new + stay + dt), part, f)) stay += dt;
-    if (stay > best_stay) best_stay = stay, best = f;
+    if (!toward_goal)
+      while (stay < options_.delta_max && t_new + stay + dt <= 1 && v_.pose_in_part(path_.at(t_new + stay + dt), part, f)) stay += dt;
+    admissible.push_back({stay, f});
+    if (toward_goal && !executable_budget) break;
   }
-  return best;
+  std::stable_sort(admissible.begin(), admissible.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  if (!executable_budget) return admissible.empty() ? std::nullopt : std::optional<FootPose>(admissible.front().second);
+  for (const auto& [stay, f] : admissible) {
+    if (*executable_budget <= 0) break;
+    --*executable_budget;
+    if (options_.beyond_phi->executable(*support, f)) return f;
+  }
+  return std::nullopt;
 }
 
 std::optional<std::pair<double, FootPose>> StepSetter::step_beyond_phi(double t_found, Side moving) const {
@@ -141,6 +149,11 @@ std::optional<Footprint> StepSetter::next() {
     }
     std::optional<FootPose> f = try_step(1, moving, true);
     if (!f) f = try_step(1, moving, false);
+    if (f && options_.beyond_phi && !options_.beyond_phi->executable(*support_foot, *f)) {
+      int budget = options_.fallback_evaluations;
+      f = try_step(1, moving, true, &budget);
+      if (!f) f = try_step(1, moving, false, &budget);
+    }
     if (!f || ++count_ > options_.max_steps) {
       failure_ = "no step into the goal disk from the path's last configuration";
       return std::nullopt;
@@ -174,6 +187,20 @@ std::optional<Footprint> StepSetter::next() {
   // Steps beyond Φ, further along the path than the dichotomy's: the furthest wins.
   StepSource source = StepSource::phi;
   if (const auto beyond = step_beyond_phi(best ? best->first : t_, moving)) best = *beyond, source = StepSource::beyond_phi;
+  // Φ's stepping capability was verified on sampled pairs, which miss corners of the admitted set
+  // (docs/continuous.md): with the feasibility test, a step of Φ whose raw transition is not
+  // executable is replaced by the next candidate that is, back toward t.
+  if (best && source == StepSource::phi && options_.beyond_phi &&
+      !options_.beyond_phi->executable(*support_foot, best->second)) {
+    ++replaced_;
+    int budget = options_.fallback_evaluations;
+    const double t_found = best->first;
+    best.reset();
+    for (int k = 0; k < 16 && budget > 0 && !best; ++k) {
+      const double t_new = t_found - (t_found - t_) * k / 16;
+      if (const auto f = try_step(t_new, moving, false, &budget)) best = {t_new, *f};
+    }
+  }
   if (!best || ++count_ > options_.max_steps) {
     failure_ = best ? "too many steps" : "Algorithm 4 found no next step at t = " + std::to_string(t_);
     return std::nullopt;
@@ -193,6 +220,7 @@ StepsResult set_all_steps(const Validity& v, const PathFunction& path, const Goa
   r.complete = setter.done();
   r.failure = setter.failure();
   r.dichotomy_iterations = setter.iterations();
+  r.replaced_phi_steps = setter.replaced();
   return r;
 }
 
@@ -222,6 +250,7 @@ std::string check_footprints(const Validity& v, const std::vector<Footprint>& f,
       continue;
     }
     if (!geometry::stance_acceptable(sm, stance(f[k - 1], f[k]))) return at + ": the stance is not acceptable";
+    if (beyond && !beyond->executable(f[k - 1], f[k].pose)) return at + ": the step of Φ is not executable";
     if (k >= 2 && f[k - 1].source != StepSource::beyond_phi) {
       // The step from (f[k-2], f[k-1]) to (f[k-1], f[k]): support f[k-1], the other foot moves.
       const std::string why = geometry::why_step_infeasible(sm, stance(f[k - 2], f[k - 1]), stance(f[k - 1], f[k]), std::nullopt);

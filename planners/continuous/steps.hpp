@@ -7,7 +7,9 @@
 // acceptable stance with the support (Def. 6.5.1, exact). Feet alternate; the last footprint is
 // a support foot with its centre in the goal disk.
 //
-// Steps beyond Φ: with a StepFeasibility (long_steps.hpp), each step also tries landing poses of
+// With a StepFeasibility (long_steps.hpp) every step's raw transition is executable: a step of Φ
+// that is not (a corner of the admitted set that sampling did not cover) gives way to the next
+// candidate that is. Steps beyond Φ: each step also tries landing poses of
 // the moving foot's part further along the path than the dichotomy's, where the support foot has
 // left its own part: admitted when the raw transition is executable (f_σ, lower boxes, bodies);
 // the one furthest along the path wins. The dichotomy's step is kept when none is found, so
@@ -45,6 +47,7 @@ struct StepsOptions {
   const StepFeasibility* beyond_phi = nullptr;  // none: Algorithm 4's steps only
   int beyond_times = 24;       // path parameters tried beyond the dichotomy's, furthest first
   int beyond_evaluations = 8;  // raw transitions evaluated per step at most (1-12 ms each)
+  int fallback_evaluations = 8;  // when the chosen step of Φ is not executable: candidates evaluated
 };
 
 // Which test admitted a footprint: the start, Algorithm 4 (both feet in Φ's parts, Def. 6.5.1), or
@@ -64,6 +67,7 @@ struct StepsResult {
   std::string failure;               // why the sequence stops, when it is not complete
   std::vector<Footprint> footprints; // footprints[0]: the start's support foot
   std::size_t dichotomy_iterations = 0;
+  std::size_t replaced_phi_steps = 0;  // steps of Φ replaced (raw transition not executable)
   std::size_t count(StepSource source) const;  // footprints admitted by that test
 };
 
@@ -79,9 +83,12 @@ class StepSetter {
   bool done() const { return done_; }
   const std::string& failure() const { return failure_; }
   std::size_t iterations() const { return iterations_; }
+  std::size_t replaced() const { return replaced_; }  // steps of Φ replaced, their raw transition not executable
 
  private:
-  std::optional<FootPose> try_step(double t_new, robot::Side moving, bool toward_goal) const;
+  // With `executable_budget`, the first admissible pose (longest stay first) whose raw transition
+  // is executable, evaluating at most *executable_budget of them (decremented).
+  std::optional<FootPose> try_step(double t_new, robot::Side moving, bool toward_goal, int* executable_budget = nullptr) const;
   // The landing pose furthest along the path beyond t_found whose raw transition is executable.
   std::optional<std::pair<double, FootPose>> step_beyond_phi(double t_found, robot::Side moving) const;
 
@@ -94,7 +101,7 @@ class StepSetter {
   robot::Side support_;
   bool done_ = false;
   std::string failure_;
-  std::size_t iterations_ = 0, count_ = 0;
+  std::size_t iterations_ = 0, count_ = 0, replaced_ = 0;
 };
 
 StepsResult set_all_steps(const Validity& construction, const PathFunction& path, const GoalDisk& goal,
@@ -107,7 +114,7 @@ std::vector<wpg::Placement> relative_steps(const std::vector<Footprint>& footpri
 // The independent check of a footprint sequence: every stance (consecutive footprints) is
 // acceptable in the exact sense of Def. 6.5.1 (geometry::why_step_infeasible with the interiors
 // of E_L, E_R, decided with GMP; the stance alone after a step beyond Φ, whose stance Def. 6.5.1
-// does not admit), a step beyond Φ is executable by `beyond` (re-evaluated), feet alternate,
+// does not admit), with `beyond` every step executable (re-evaluated), feet alternate,
 // every lower box is free at the construction margin, and the last foot is in the goal disk.
 // Empty string when all holds.
 std::string check_footprints(const Validity& construction, const std::vector<Footprint>& footprints,

@@ -89,12 +89,11 @@ TEST(PhaseTwo, StepsBeyondPhiAreExecutableAndChecked) {
   EXPECT_EQ(walk.failure, "") << walk.worst_f_sigma;
   // A footprint of Algorithm 4 claimed to be a step beyond Φ without the test to check it, and a
   // step pushed 0.6 m ahead of its support, are refused.
-  std::vector<Footprint> f = b.footprints;
+  std::vector<Footprint> f = a.footprints;
   ASSERT_GE(f.size(), 3u);
   f[2].source = StepSource::beyond_phi;
   EXPECT_NE(check_footprints(construction, f, kGoal), "");
-  EXPECT_EQ(check_footprints(construction, f, kGoal, &beyond).find("not executable") == std::string::npos,
-            beyond.executable(f[1], f[2].pose));
+  EXPECT_EQ(check_footprints(construction, f, kGoal, &beyond), "");  // every step of `a` is executable
   f[2].pose.p = f[1].pose.p + geometry::rotate(Vec2{0.6, f[2].foot == robot::Side::left ? 0.2 : -0.2}, f[1].pose.theta);
   f[2].pose.theta = f[1].pose.theta;
   EXPECT_FALSE(beyond.executable(f[1], f[2].pose));
