@@ -71,7 +71,10 @@ AdmittedPair sample_admitted_pair(const ContinuousModel& m, std::uint64_t seed) 
 }
 
 wpg::Placement relative_placement(const FootPose& s, const FootPose& o) {
-  return wpg::relative({s.p.x, s.p.y, s.theta}, {o.p.x, o.p.y, o.theta});
+  wpg::Placement p = wpg::relative({s.p.x, s.p.y, s.theta}, {o.p.x, o.p.y, o.theta});
+  // Poses along a path carry unwrapped yaws (θ may pass ±π): the step turns by the shorter way.
+  p.yaw = std::remainder(p.yaw, 2 * M_PI);
+  return p;
 }
 
 namespace {

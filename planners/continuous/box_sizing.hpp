@@ -24,7 +24,7 @@ struct AdmittedPair {
 // Uniform positions in the parts, uniform yaws, rejected until the stance is acceptable.
 AdmittedPair sample_admitted_pair(const ContinuousModel& model, std::uint64_t seed);
 bool stance_admitted(const ContinuousModel& model, const geometry::Stance& stance);  // exact E sets
-// The landing foot `other` in the frame of the support foot `support` (yaw in radians).
+// The landing foot `other` in the frame of the support foot `support` (yaw in radians, in [-π, π]).
 wpg::Placement relative_placement(const geometry::FootPose& support, const geometry::FootPose& other);
 
 // The extents of the robot's bodies over the raw (∩-shaped) transitions of `pairs` admitted

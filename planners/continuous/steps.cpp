@@ -95,11 +95,19 @@ std::optional<FootPose> StepSetter::try_step(double t_new, Side moving, bool tow
     if (toward_goal && !executable_budget) break;
   }
   std::stable_sort(admissible.begin(), admissible.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  if (!executable_budget) return admissible.empty() ? std::nullopt : std::optional<FootPose>(admissible.front().second);
-  for (const auto& [stay, f] : admissible) {
+  if (!executable_budget || admissible.empty()) return admissible.empty() ? std::nullopt : std::optional<FootPose>(admissible.front().second);
+  // Two evaluations at this parameter: the longest stay, and the pose nearest the part's deepest
+  // point (furthest from the corners of the admitted set, where the infeasible pairs lie).
+  const Vec2 deepest = v_.candidates(c, part).front().p;
+  std::size_t central = 0;
+  for (std::size_t i = 1; i < admissible.size(); ++i)
+    if (distance(admissible[i].second.p, deepest) < distance(admissible[central].second.p, deepest)) central = i;
+  std::vector<std::size_t> order{0};
+  if (central != 0) order.push_back(central);
+  for (const std::size_t i : order) {
     if (*executable_budget <= 0) break;
     --*executable_budget;
-    if (options_.beyond_phi->executable(*support, f)) return f;
+    if (options_.beyond_phi->executable(*support, admissible[i].second)) return admissible[i].second;
   }
   return std::nullopt;
 }
@@ -196,8 +204,8 @@ std::optional<Footprint> StepSetter::next() {
     int budget = options_.fallback_evaluations;
     const double t_found = best->first;
     best.reset();
-    for (int k = 0; k < 16 && budget > 0 && !best; ++k) {
-      const double t_new = t_found - (t_found - t_) * k / 16;
+    for (int k = 0; k < 32 && budget > 0 && !best; ++k) {
+      const double t_new = t_found - (t_found - t_) * k / 32;
       if (const auto f = try_step(t_new, moving, false, &budget)) best = {t_new, *f};
     }
   }

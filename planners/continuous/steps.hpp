@@ -47,7 +47,7 @@ struct StepsOptions {
   const StepFeasibility* beyond_phi = nullptr;  // none: Algorithm 4's steps only
   int beyond_times = 24;       // path parameters tried beyond the dichotomy's, furthest first
   int beyond_evaluations = 8;  // raw transitions evaluated per step at most (1-12 ms each)
-  int fallback_evaluations = 8;  // when the chosen step of Φ is not executable: candidates evaluated
+  int fallback_evaluations = 24;  // when the chosen step of Φ is not executable: candidates evaluated
 };
 
 // Which test admitted a footprint: the start, Algorithm 4 (both feet in Φ's parts, Def. 6.5.1), or
@@ -86,8 +86,9 @@ class StepSetter {
   std::size_t replaced() const { return replaced_; }  // steps of Φ replaced, their raw transition not executable
 
  private:
-  // With `executable_budget`, the first admissible pose (longest stay first) whose raw transition
-  // is executable, evaluating at most *executable_budget of them (decremented).
+  // With `executable_budget`: of the admissible poses, the longest-staying one or the one nearest
+  // the part's deepest point, if its raw transition is executable (each evaluation decrements
+  // *executable_budget).
   std::optional<FootPose> try_step(double t_new, robot::Side moving, bool toward_goal, int* executable_budget = nullptr) const;
   // The landing pose furthest along the path beyond t_found whose raw transition is executable.
   std::optional<std::pair<double, FootPose>> step_beyond_phi(double t_found, robot::Side moving) const;

@@ -73,6 +73,15 @@ TEST(ContinuousModel, StanceAdmittedIsTheExactTest) {
   EXPECT_GT(near_boundary, 1000u);
 }
 
+// Poses along a path carry unwrapped yaws: a step between yaws 3.1 and -3.1 (or 3.1 + 2π) turns
+// by 0.083 rad, not by 6.2 (the raw walk would turn the waist all the way round).
+TEST(ContinuousModel, RelativePlacementTurnsTheShorterWay) {
+  const geometry::FootPose a{{1, 2}, 3.1}, b{{1.1, 2}, -3.1}, c{{1.1, 2}, 3.1 + 2 * M_PI};
+  EXPECT_NEAR(relative_placement(a, b).yaw, 2 * M_PI - 6.2, 1e-12);
+  EXPECT_NEAR(relative_placement(a, c).yaw, 0, 1e-12);
+  EXPECT_NEAR(relative_placement(b, a).yaw, 6.2 - 2 * M_PI, 1e-12);
+}
+
 TEST(ContinuousModel, BadSectionIsAnInputError) {
   const auto path = std::filesystem::temp_directory_path() / "footlab-continuous-bad.yaml";
   std::ifstream in(robot::default_robot_path());
