@@ -79,7 +79,12 @@ std::optional<scene::Plan> Replanner::plan_from(const discrete::SimpleSetup& set
   termination.max_iterations = max_iterations ? *max_iterations
                                  : improver  ? settings_.improver_iterations
                                              : settings_.iterations;
-  const discrete::SolveResult r = query.solve(name, support::derive_seed(seed_, query_index ? *query_index : queries_++), termination);
+  // A repair must take over within the step the robot is making: the RRT's first plan (the
+  // thesis's stop rule) and no shortening; the improver, in idle time, shortens.
+  discrete::PlannerSettings planner_settings;
+  planner_settings.shorten = improver;
+  const discrete::SolveResult r =
+      query.solve(name, support::derive_seed(seed_, query_index ? *query_index : queries_++), termination, planner_settings);
   (name == "astar" || name == "arastar" ? work.search_checks : work.transition_checks) += r.counts.checks;
   work.point_tests += query.point_tests();
   if (iterations) *iterations = r.iterations;
