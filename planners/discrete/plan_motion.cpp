@@ -5,6 +5,7 @@
 #include <numbers>
 #include <optional>
 
+#include "planners/discrete/step_verifier.hpp"
 #include "planners/discrete/swept_direct.hpp"
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/sampling.hpp"
@@ -89,30 +90,27 @@ std::optional<double> first_collision(const robot::Robot& robot, const scene::Sc
 std::size_t lower_swings(const robot::Robot& robot, const scene::Scene& scene, const TransitionModel& model,
                          scene::Plan& plan) {
   if (!plan.found || plan.steps.empty() || model.single_height()) return 0;
-  // The boxes grown by the lower-leg test's margin (§5.1.2's 1 cm) on every side: a lowered
-  // swing keeps the clearance the planner asked of the raised one.
-  scene::Scene grown = scene;
-  for (scene::Box& b : grown.boxes) b.size.array() += 2 * kThesisMargin;
-  const scene::RobotBoxCollision boxes(robot, grown);
+  // The exact check of the planners (boxes grown by §5.1.2's 1 cm on every side): a lowered swing
+  // keeps the clearance the planner asked of the raised one. The half-steps rest between two
+  // transitions, so a swing's motion is that of the two transitions it spans.
+  const StepVerifier verifier(robot, scene, model, kThesisMargin);
   const std::size_t n = plan.steps.size();
   // Swing k lands step k (k = n: the final rise); it rises in transition k - 1 and comes down in
   // transition k.
   auto height = [&](std::size_t k) -> double& { return k < n ? plan.steps[k].swing_height : plan.final_swing_height; };
   std::size_t lowered = 0;
   for (std::size_t k = 1; k <= n; ++k) {
-    const double current = height(k);
     for (double h : model.heights()) {
-      if (h >= current) break;
-      if (!model.find(plan.steps[k - 1], plan.footprints[k - 1].foot, {height(k - 1), h})) continue;
-      if (k < n && !model.find(plan.steps[k], plan.footprints[k].foot, {h, height(k + 1)})) continue;
-      height(k) = h;
-      const wpg::Sequence walk = plan_walk(robot, plan);
-      const double t0 = walk.start(2 * k - 1), t1 = k < n ? walk.start(2 * k) + walk.half_step(2 * k).duration() : walk.duration();
-      if (motion_free(robot, grown, boxes, walk, t0, t1)) {
-        ++lowered;
-        break;
+      if (h >= height(k)) break;
+      const auto rise = model.find(plan.steps[k - 1], plan.footprints[k - 1].foot, {height(k - 1), h});
+      if (!rise || !verifier.free(plan.footprints[k - 1], *rise)) continue;
+      if (k < n) {
+        const auto fall = model.find(plan.steps[k], plan.footprints[k].foot, {h, height(k + 1)});
+        if (!fall || !verifier.free(plan.footprints[k], *fall)) continue;
       }
-      height(k) = current;
+      height(k) = h;
+      ++lowered;
+      break;
     }
   }
   return lowered;

@@ -50,9 +50,9 @@ std::optional<double> first_collision(const robot::Robot& robot, const scene::Sc
 
 // Lowers each swing of a found plan (after the first, which leaves the start posture) to the
 // lowest via-point height of the model at which both transitions it spans are still transitions
-// of the model and the robot's real bodies stay 1 cm (kThesisMargin) clear of the boxes along
-// their raw motion (motion_free: the classical checks of §5.3.2, no swept volumes), one swing after the other
-// from the start. The planner draws heights at random; this keeps a high swing only where it
+// of the model and pass the exact check of the planners (step_verifier.hpp: the robot's real bodies
+// 1 cm, kThesisMargin, clear of the boxes along their raw motion, no swept volumes), one swing
+// after the other from the start. The planner draws heights at random; this keeps a high swing only where it
 // steps over something. Returns the number of swings lowered.
 std::size_t lower_swings(const robot::Robot& robot, const scene::Scene& scene, const TransitionModel& model,
                          scene::Plan& plan);
