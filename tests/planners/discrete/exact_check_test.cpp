@@ -13,40 +13,15 @@
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/shortening.hpp"
 #include "planners/discrete/simple_setup.hpp"
+#include "tests/planners/discrete/corridor_fixtures.hpp"
 
 namespace footlab::planners::discrete {
 namespace {
 
-const robot::Robot& hrp2() { return robot::default_robot(); }
+using namespace testing_fixtures;
 
-const TransitionModel& model() {
-  static const TransitionModel m{default_transition_model(hrp2(), 2), hrp2().gait.via_z};
-  return m;
-}
-
-const LowerLegModel& direct_legs() {
-  static const LowerLegModel legs = LowerLegModel::direct(hrp2(), model(), 2);
-  return legs;
-}
-
-scene::Box box(double x, double y, double z, double lx, double ly, double lz, double yaw = 0) {
-  scene::Box b;
-  b.centre = {x, y, z};
-  b.size = {lx, ly, lz};
-  b.yaw_deg = yaw;
-  return b;
-}
-
-// A corridor x in [0, 3], y in [-0.8, 0.8] with these boxes.
-scene::Scene corridor(std::vector<scene::Box> boxes) {
-  scene::Scene s;
-  s.bounds = {0, 3, -0.8, 0.8};
-  s.boxes = std::move(boxes);
-  s.start = {Side::left, 0.4, 0.1, 0};
-  s.goal = {2.6, 0.1, 0.2};
-  scene::validate_scene(s, "test scene");
-  return s;
-}
+// The corridor with these boxes and no hole.
+scene::Scene corridor(std::vector<scene::Box> boxes) { return testing_fixtures::corridor({}, std::move(boxes)); }
 
 // A bar of section width x height across the corridor through (1.5, 0), turned by `yaw` degrees
 // from the corridor's cross direction, long enough to span it.

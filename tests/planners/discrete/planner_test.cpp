@@ -8,6 +8,7 @@
 
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/simple_setup.hpp"
+#include "tests/planners/discrete/corridor_fixtures.hpp"
 #include "support/files.hpp"
 #include "tests/cli_runner.hpp"
 
@@ -16,37 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const robot::Robot& hrp2() { return robot::default_robot(); }
-
-const TransitionModel& model() {
-  static const TransitionModel m{default_transition_model(hrp2(), 2), hrp2().gait.via_z};
-  return m;
-}
-
-const LowerLegModel& direct_legs() {
-  static const LowerLegModel legs = LowerLegModel::direct(hrp2(), model(), 2);
-  return legs;
-}
-
-// A corridor x in [0, 3], y in [-0.8, 0.8] with the given holes and boxes.
-scene::Scene corridor(std::vector<scene::Hole> holes, std::vector<scene::Box> boxes) {
-  scene::Scene s;
-  s.bounds = {0, 3, -0.8, 0.8};
-  s.holes = std::move(holes);
-  s.boxes = std::move(boxes);
-  s.start = {Side::left, 0.4, 0.1, 0};
-  s.goal = {2.6, 0.1, 0.2};
-  scene::validate_scene(s, "test scene");
-  return s;
-}
-
-scene::Box box(double x, double y, double z, double lx, double ly, double lz, double yaw = 0) {
-  scene::Box b;
-  b.centre = {x, y, z};
-  b.size = {lx, ly, lz};
-  b.yaw_deg = yaw;
-  return b;
-}
+using namespace testing_fixtures;
 
 TEST(Model, RightSupportTransitionsAreTheMirrorImages) {
   const TransitionModel& m = model();
