@@ -15,6 +15,39 @@
 
 namespace footlab::planners::continuous {
 
+namespace {
+
+// OMPL's Benchmark runs all runs of one planner, then all of the next: a slow spell of a shared
+// machine then falls on one planner alone. This one runs the planners in rounds (every planner
+// once per round, in the order added) and keeps the rounds as one experiment of `rounds` runs, so
+// that its log reads as OMPL's own.
+class InterleavedBenchmark : public ompl::tools::Benchmark {
+ public:
+  using Benchmark::Benchmark;
+  void benchmark_in_rounds(Request request, unsigned rounds) {
+    request.runCount = 1;
+    CompleteExperiment all;
+    for (unsigned round = 0; round < rounds; ++round) {
+      benchmark(request);
+      if (round == 0) {
+        all = exp_;
+        continue;
+      }
+      for (std::size_t p = 0; p < all.planners.size(); ++p) {
+        PlannerExperiment& into = all.planners[p];
+        const PlannerExperiment& from = exp_.planners[p];
+        into.runs.insert(into.runs.end(), from.runs.begin(), from.runs.end());
+        into.runsProgressData.insert(into.runsProgressData.end(), from.runsProgressData.begin(), from.runsProgressData.end());
+      }
+      all.totalDuration += exp_.totalDuration;
+    }
+    all.runCount = rounds;
+    exp_ = std::move(all);
+  }
+};
+
+}  // namespace
+
 BenchmarkExperiment run_benchmark(const Checkers& c, const PhiConfig& start_config, const Footprint& start,
                                   const GoalDisk& goal, const BenchmarkRequest& request, const std::filesystem::path& log) {
   PhaseOneOptions options;
@@ -22,7 +55,7 @@ BenchmarkExperiment run_benchmark(const Checkers& c, const PhiConfig& start_conf
   options.resolution = request.resolution;
   options.range = request.range;
   og::SimpleSetupPtr ss = make_setup(c.planning, start_config, goal, options);
-  ompl::tools::Benchmark b(*ss, request.experiment);
+  InterleavedBenchmark b(*ss, request.experiment);
   std::map<std::string, std::string> ours;  // OMPL's planner name -> ours
   for (const std::string& name : request.planners) {
     ob::PlannerPtr p = make_planner(name, ss->getSpaceInformation(), extension_range(name, request.range, c.planning.model()));
@@ -55,8 +88,7 @@ BenchmarkExperiment run_benchmark(const Checkers& c, const PhiConfig& start_conf
     }
     result.runs[ours[planner->getName()]].push_back(r);
   });
-  ompl::tools::Benchmark::Request req(request.time_limit, 4096.0, request.runs, 0.05, false, false, false);
-  b.benchmark(req);
+  b.benchmark_in_rounds(ompl::tools::Benchmark::Request(request.time_limit, 4096.0, 1, 0.05, false, false, false), request.runs);
   b.saveResultsToFile(log.string().c_str());
   result.log = log.string();
   return result;

@@ -34,7 +34,8 @@ struct BenchmarkExperiment {
   std::string log;   // the log file written
 };
 
-// One start and goal, every planner `runs` times; the log goes to `log` (one experiment).
+// One start and goal, every planner `runs` times, in interleaved rounds (each planner once a
+// round); the log goes to `log` (one experiment of `runs` runs a planner).
 BenchmarkExperiment run_benchmark(const Checkers& checkers, const PhiConfig& start_config, const Footprint& start,
                                   const GoalDisk& goal, const BenchmarkRequest& request, const std::filesystem::path& log);
 

@@ -166,7 +166,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   }
   r.details = "Room: examples/room.json, a reconstruction (Fig. 6.17 is missing from our copy). " + std::to_string(goals.size()) +
               " consecutive random goals (seeded), " + std::to_string(runs) + " runs per goal and planner, time limit " + format_measured(time_limit) +
-              " s per run (a failed run counts with the time it used). Phase 1 is timed by ompl::tools::Benchmark (wall) and "
+              " s per run (a failed run counts with the time it used), the planners in interleaved rounds (each once a round). Phase 1 is timed by ompl::tools::Benchmark (wall) and "
               "by the process's CPU time around each run (OMPL solves in a thread of its own; nothing else runs then): the "
               "verdict compares the CPU means, two within 10 % of each other being a tie; phase 2 (Algorithm 4) "
               "runs after every solved run on the path simplified by OMPL and turned along its motion (§6.6: Φ's parts are thin across its axis, so raw planner paths give many tiny lateral steps), and gives the steps. The thesis's machine: two Intel i7 1.60 GHz CPUs.";

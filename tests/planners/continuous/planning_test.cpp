@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
+#include "planners/continuous/benchmark.hpp"
 #include "planners/continuous/long_steps.hpp"
 #include "planners/continuous/motion.hpp"
 #include "planners/continuous/phase_one.hpp"
@@ -119,6 +123,37 @@ TEST(PhaseOne, ProjectionPlannersRunByName) {
     else if (name == std::string("rrtstar")) EXPECT_EQ(r.range, m.phi.r);
     else EXPECT_GT(r.range.value_or(0), 2 * m.phi.r) << name << ": OMPL's default range";
   }
+}
+
+// ch6-planners' benchmark: the planners run in rounds, and the rounds are one experiment of the
+// OMPL log, every planner with all its runs and the run count, as Planner Arena reads it.
+TEST(Benchmark, RoundsMakeOneExperimentOfAllRuns) {
+  const ContinuousModel& m = default_continuous_model();
+  Obstacles o = corridor();
+  o.boxes.erase(o.boxes.begin(), o.boxes.begin() + 2);
+  const Checkers checkers(m, o);
+  const auto start = start_config(checkers.planning, kStart, robot::Side::left);
+  ASSERT_TRUE(start);
+  BenchmarkRequest request;
+  request.experiment = "corridor floor";
+  request.planners = {"rrtconnect", "kpiece"};
+  request.runs = 3;
+  request.time_limit = 5;
+  const std::filesystem::path log = std::filesystem::temp_directory_path() / "footlab_rounds_test.log";
+  const BenchmarkExperiment e = run_benchmark(checkers, *start, {robot::Side::left, kStart, 0}, kGoal, request, log);
+  for (const std::string& name : request.planners) {
+    ASSERT_EQ(e.runs.at(name).size(), 3u) << name;
+    for (const BenchmarkRun& r : e.runs.at(name)) EXPECT_TRUE(r.solved && r.steps_complete) << name;
+  }
+  std::ifstream in(log);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  EXPECT_NE(s.find("\n3 runs per planner\n"), std::string::npos) << s.substr(0, 600);
+  std::size_t planners_with_three_runs = 0;
+  for (std::size_t at = s.find("\n3 runs\n"); at != std::string::npos; at = s.find("\n3 runs\n", at + 1)) ++planners_with_three_runs;
+  EXPECT_EQ(planners_with_three_runs, 2u);
+  std::filesystem::remove(log);
 }
 
 // The range bounds every extension: consecutive states of RRT-Connect's path (not turned along
