@@ -46,7 +46,7 @@ const scene::Scene& reconstructed_setup(int which) {
 TrialSummary summarise(const std::vector<SolveResult>& runs) {
   TrialSummary s;
   s.trials = runs.size();
-  std::vector<double> times, iterations, steps, checks, times_first;
+  std::vector<double> times, iterations, steps, checks, times_first, checks_first;
   for (const SolveResult& r : runs) {
     times.push_back(r.plan.time_s);
     checks.push_back(static_cast<double>(r.plan.collision_checks));
@@ -61,8 +61,10 @@ TrialSummary summarise(const std::vector<SolveResult>& runs) {
     steps.push_back(static_cast<double>(r.plan.steps.size()));
     s.mean_steps_first += static_cast<double>(r.plan.steps_first.value_or(r.plan.steps.size()));
     times_first.push_back(r.plan.time_first_s.value_or(r.plan.time_s));
+    checks_first.push_back(static_cast<double>(r.plan.checks_first.value_or(r.plan.collision_checks)));
+    s.mean_checks_first += checks_first.back();
   }
-  if (s.successes) s.mean_steps /= s.successes, s.mean_steps_first /= s.successes;
+  if (s.successes) s.mean_steps /= s.successes, s.mean_steps_first /= s.successes, s.mean_checks_first /= s.successes;
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -73,6 +75,7 @@ TrialSummary summarise(const std::vector<SolveResult>& runs) {
   s.median_steps = median(steps);
   s.median_checks = median(checks);
   s.median_time_first_s = median(times_first);
+  s.median_checks_first = median(checks_first);
   return s;
 }
 
@@ -86,7 +89,7 @@ std::vector<SolveResult> run_trials(const support::ClaimContext& ctx, const Simp
 
 support::CsvTable runs_table() {
   return support::CsvTable({"setup", "planner", "seed", "found", "status", "time_s", "steps", "collision_checks",
-                            "tree_nodes", "iterations", "steps_first", "time_first_s", "exact_checks", "exact_rejections"});
+                            "tree_nodes", "iterations", "steps_first", "time_first_s", "checks_first", "exact_checks", "exact_rejections"});
 }
 
 void add_runs(support::CsvTable& table, const std::string& setup, const std::vector<SolveResult>& runs) {
@@ -97,6 +100,7 @@ void add_runs(support::CsvTable& table, const std::string& setup, const std::vec
                    static_cast<long long>(r.iterations),
                    r.plan.steps_first ? std::to_string(*r.plan.steps_first) : std::string(),
                    r.plan.time_first_s ? support::CsvTable::Cell(*r.plan.time_first_s) : support::CsvTable::Cell(std::string()),
+                   r.plan.checks_first ? std::to_string(*r.plan.checks_first) : std::string(),
                    static_cast<long long>(r.plan.exact_checks), static_cast<long long>(r.plan.exact_rejections)});
 }
 

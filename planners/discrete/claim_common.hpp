@@ -29,7 +29,9 @@ struct TrialSummary {
   double mean_time_s = 0, median_time_s = 0, max_time_s = 0;
   double mean_steps = 0, mean_checks = 0, median_iterations = 0;  // steps over the successes
   double median_steps = 0, median_checks = 0;
-  double mean_steps_first = 0, median_time_first_s = 0;  // the first plans (before shortening)
+  // The first plans (before shortening), over the successes: steps, time, and the collision
+  // checks made until then (what §5.4 counts "before finding a solution").
+  double mean_steps_first = 0, median_time_first_s = 0, mean_checks_first = 0, median_checks_first = 0;
   std::uint64_t exact_rejections = 0;                    // over all runs
   double success_rate() const { return trials ? double(successes) / trials : 0; }
 };
@@ -42,7 +44,7 @@ std::vector<SolveResult> run_trials(const support::ClaimContext& ctx, const Simp
                                     const std::string& label, const PlannerSettings& settings = {});
 
 // One CSV row per run: setup, planner, seed, found, status, time_s, steps, collision_checks,
-// tree_nodes, iterations, steps_first, time_first_s, exact_checks, exact_rejections.
+// tree_nodes, iterations, steps_first, time_first_s, checks_first, exact_checks, exact_rejections.
 support::CsvTable runs_table();
 void add_runs(support::CsvTable& table, const std::string& setup, const std::vector<SolveResult>& runs);
 

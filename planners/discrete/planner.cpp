@@ -34,6 +34,7 @@ void Planner::record_solution(std::size_t steps) {
   if (steps_first_) return;
   steps_first_ = steps;
   time_first_ = elapsed();
+  checks_first_ = problem_.checker->counts().checks - checks_before_;
 }
 
 Status Planner::solve(const Termination& termination) {
@@ -44,8 +45,10 @@ Status Planner::solve(const Termination& termination) {
   iterations_ = 0;
   steps_first_.reset();
   time_first_.reset();
+  checks_first_.reset();
   const scene::Scene& scene = *problem_.scene;
   const CheckCounts counts_before = problem_.checker->counts();
+  checks_before_ = counts_before.checks;
   plan_ = scene::Plan{};
   plan_.planner = name();
   plan_.first_support = scene.start.foot;
@@ -73,6 +76,7 @@ Status Planner::solve(const Termination& termination) {
       plan_.planner = name();
       plan_.steps_first = steps_first_ ? *steps_first_ : transitions->size();
       plan_.time_first_s = time_first_ ? *time_first_ : elapsed();
+      plan_.checks_first = checks_first_ ? *checks_first_ : problem_.checker->counts().checks - checks_before_;
       status_ = Status::exact_solution;
     } else {
       status_ = finished ? finished_status_ : Status::timeout;

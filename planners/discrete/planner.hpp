@@ -64,7 +64,7 @@ class Planner {
   // Seconds since solve() started, on the termination's clock.
   double elapsed() const;
   // A planner calls this when it has a new best plan of `steps` steps (verified): the first one's
-  // steps and time go into the plan (steps_first, time_first_s).
+  // steps, time and collision checks go into the plan (steps_first, time_first_s, checks_first).
   void record_solution(std::size_t steps);
 
   const ProblemDefinition& problem() const { return problem_; }
@@ -78,6 +78,8 @@ class Planner {
   std::uint64_t iterations_ = 0;
   std::optional<std::size_t> steps_first_;
   std::optional<double> time_first_;
+  std::optional<std::uint64_t> checks_first_;
+  std::uint64_t checks_before_ = 0;  // the checker's count when solve() started
   std::chrono::steady_clock::time_point start_;
   double start_cpu_ = 0;
   bool cpu_clock_ = false;

@@ -35,6 +35,7 @@ support::Json plan_to_json(const Plan& plan) {
   if (heights) doc["final_swing_height"] = plan.final_swing_height;
   if (plan.steps_first) doc["steps_first"] = *plan.steps_first;
   if (plan.time_first_s) doc["time_first_s"] = *plan.time_first_s;
+  if (plan.checks_first) doc["checks_first"] = *plan.checks_first;
   doc["exact_checks"] = plan.exact_checks;
   doc["exact_rejections"] = plan.exact_rejections;
   return doc;
@@ -44,7 +45,7 @@ Plan plan_from_json(const support::Json& json, const std::string& where) {
   support::JsonField root(json, where);
   root.expect_object();
   root.expect_keys({"found", "planner", "seed", "time_s", "collision_checks", "tree_nodes", "first_support", "steps",
-                    "footprints", "cost", "final_swing_height", "steps_first", "time_first_s", "exact_checks",
+                    "footprints", "cost", "final_swing_height", "steps_first", "time_first_s", "checks_first", "exact_checks",
                     "exact_rejections"});
   Plan plan;
   plan.found = root["found"].as_bool();
@@ -68,6 +69,7 @@ Plan plan_from_json(const support::Json& json, const std::string& where) {
   }
   if (root.has("steps_first")) plan.steps_first = root["steps_first"].as_uint64();
   if (root.has("time_first_s")) plan.time_first_s = root["time_first_s"].as_double();
+  if (root.has("checks_first")) plan.checks_first = root["checks_first"].as_uint64();
   if (root.has("exact_checks")) plan.exact_checks = root["exact_checks"].as_uint64();
   if (root.has("exact_rejections")) plan.exact_rejections = root["exact_rejections"].as_uint64();
   const support::JsonField fps = root["footprints"];

@@ -28,10 +28,11 @@ struct Plan {
   // The via-point height the last swing rises to (the posture the walk ends in; 0: via_z).
   double final_swing_height = 0;
   std::optional<double> cost;          // none when not found
-  // The first plan the planner had (anytime planners improve it): its steps and when (s); none
-  // when not found.
+  // The first plan the planner had (anytime planners improve it): its steps, when (s), and the
+  // collision checks made until then; none when not found.
   std::optional<std::size_t> steps_first;
   std::optional<double> time_first_s;
+  std::optional<std::uint64_t> checks_first;
   // Transitions the exact check of the candidate plans checked, and rejected (the fast tests,
   // the swept volumes, had let them through).
   std::uint64_t exact_checks = 0, exact_rejections = 0;

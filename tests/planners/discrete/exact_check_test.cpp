@@ -114,6 +114,7 @@ TEST(Shortening, NeverLongerNeverInvalid) {
   const scene::Scene s = corridor({box(1.5, -0.3, 0.3, 0.3, 0.9, 0.6), bar(0.04, 0, 0.05, 20)});
   const SimpleSetup setup(hrp2(), s, model(), direct_legs(), 0.05);
   const StepVerifier verifier(hrp2(), s, model());
+  int first_plans_within_bound = 0;
   for (std::uint64_t seed : {1, 2, 3, 4}) {
     Termination t;
     t.max_iterations = 200000;
@@ -121,6 +122,23 @@ TEST(Shortening, NeverLongerNeverInvalid) {
     ASSERT_TRUE(r.plan.found);
     ASSERT_TRUE(r.plan.steps_first);
     EXPECT_LE(r.plan.steps.size(), *r.plan.steps_first) << "seed " << seed;
+    // The checks until the first plan are part of all the checks, the shortening's come after;
+    // PLAN.json keeps them.
+    ASSERT_TRUE(r.plan.checks_first);
+    EXPECT_GT(*r.plan.checks_first, 0u);
+    EXPECT_LT(*r.plan.checks_first, r.plan.collision_checks) << "seed " << seed;
+    EXPECT_EQ(scene::plan_from_json(scene::plan_to_json(r.plan), "PLAN.json").checks_first, r.plan.checks_first);
+    // Without the shortening, a first plan within the stop rule's bound ends the search: its
+    // checks are all the checks.
+    PlannerSettings first_plan_only;
+    first_plan_only.shorten = false;
+    const SolveResult unshortened = setup.solve("rrt", seed, t, first_plan_only);
+    ASSERT_TRUE(unshortened.plan.found && unshortened.plan.checks_first && unshortened.plan.steps_first);
+    EXPECT_LE(*unshortened.plan.checks_first, unshortened.plan.collision_checks);
+    if (*unshortened.plan.steps_first <= step_bound(s, model(), first_plan_only.path_factor)) {
+      EXPECT_EQ(*unshortened.plan.checks_first, unshortened.plan.collision_checks) << "seed " << seed;
+      ++first_plans_within_bound;
+    }
     auto checker = setup.make_checker();
     EXPECT_FALSE(plan_problem(r.plan, s, model(), *checker)) << "seed " << seed;
     for (std::size_t k = 0; k < r.plan.steps.size(); ++k) {
@@ -129,6 +147,7 @@ TEST(Shortening, NeverLongerNeverInvalid) {
       EXPECT_TRUE(verifier.free(r.plan.footprints[k], *t_index)) << "seed " << seed << " step " << k;
     }
   }
+  EXPECT_GT(first_plans_within_bound, 0);
 }
 
 }  // namespace
