@@ -121,6 +121,38 @@ double longest_straight_step(const std::vector<TransitionVerdict>& v, double dow
   return best;
 }
 
+// f_sigma (§3.1, eq. 3.3) of every kept transition of every height pair: how many are also
+// feasible by Ch. 3's margins, and which term fails first when one is not.
+struct SigmaSummary {
+  std::size_t kept = 0, feasible = 0, by_sc = 0, by_jl = 0, by_zd = 0, by_vz = 0;
+  double worst = 1e9, max_zmp_deviation = 0;
+};
+SigmaSummary sigma_of_kept(const robot::Robot& robot, const std::vector<TransitionVerdict>& all, int jobs) {
+  std::vector<const TransitionVerdict*> kept;
+  for (const TransitionVerdict& t : all)
+    if (t.kept) kept.push_back(&t);
+  std::vector<Feasibility> f(kept.size());
+  const robot::SelfCollision collision(robot);
+  support::parallel_for(kept.size(), jobs, [&](std::size_t i) { f[i] = transition_feasibility(robot, collision, *kept[i]); });
+  SigmaSummary s;
+  s.kept = kept.size();
+  for (const Feasibility& x : f) {
+    s.worst = std::min(s.worst, x.f_sigma);
+    s.max_zmp_deviation = std::max(s.max_zmp_deviation, x.max_zmp_deviation);
+    if (x.f_sigma >= 0) {
+      ++s.feasible;
+      continue;
+    }
+    // The term that sets f_sigma (the smallest).
+    const double m = std::min({x.sc_term, x.jl_term, x.zd_term, x.vz_term});
+    if (x.sc_term == m) ++s.by_sc;
+    else if (x.jl_term == m) ++s.by_jl;
+    else if (x.zd_term == m) ++s.by_zd;
+    else ++s.by_vz;
+  }
+  return s;
+}
+
 support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
   const robot::Robot& robot = robot::default_robot();
   const TransitionGrid grid;  // the thesis's grid at both scales: 600 transitions take about a second
@@ -168,6 +200,14 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
                    {"longest straight step kept (theta = 0)", "not stated",
                     support::format_measured(stride) + " m (constant waist: " +
                         support::format_measured(longest_straight_step(before, via, via)) + " m)"}};
+  const SigmaSummary sigma = sigma_of_kept(robot, all, ctx.jobs);
+  r.comparisons.push_back(
+      {"kept transitions (every height pair) with f_sigma >= 0 (§3.1's margins: 2.5 cm, 3 deg, ZMP deviation)", "not stated",
+       std::to_string(sigma.feasible) + " of " + std::to_string(sigma.kept) + "; the others fail first on self-collision " +
+           std::to_string(sigma.by_sc) + ", joint limits " + std::to_string(sigma.by_jl) + ", ZMP deviation " +
+           std::to_string(sigma.by_zd) + ", its variance " + std::to_string(sigma.by_vz) + "; worst f_sigma " +
+           support::format_measured(sigma.worst) + ", largest ZMP deviation " +
+           support::format_measured(1000 * sigma.max_zmp_deviation) + " mm"});
   support::Json per_pair = support::Json::object();
   for (double down : robot.gait.swing_heights)
     for (double up : robot.gait.swing_heights) {
@@ -188,6 +228,10 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
                                     {"self_collision", then.self_collision}, {"joint_limits", then.joint_limits},
                                     {"zmp_margin", then.zmp_margin}}},
                 {"longest_straight_step_m", stride}, {"swing_height_pairs", per_pair},
+                {"f_sigma_of_kept", {{"kept", sigma.kept}, {"feasible", sigma.feasible}, {"self_collision", sigma.by_sc},
+                                     {"joint_limits", sigma.by_jl}, {"zmp_deviation", sigma.by_zd},
+                                     {"zmp_variance", sigma.by_vz}, {"worst", sigma.worst},
+                                     {"max_zmp_deviation_m", sigma.max_zmp_deviation}}},
                 {"gait", robot.to_json()["gait"]}, {"relative_difference", rel}, {"grid_spec", grid.to_json()}};
   r.details =
       "Each grid point is a downward then an upward half-step from Q_left, each at rest at both ends, sampled at 5 ms "

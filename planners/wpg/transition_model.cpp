@@ -44,6 +44,12 @@ TransitionVerdict evaluate_transition(const robot::Robot& robot, const robot::Se
   return v;
 }
 
+Feasibility transition_feasibility(const robot::Robot& robot, const robot::SelfCollision& collision,
+                                   const TransitionVerdict& t, const Margins& margins) {
+  const Sequence seq = make_walk(robot, Side::left, {t.step}, BoundarySolve::at_rest, {t.down_height, t.up_height});
+  return evaluate_feasibility(robot, collision, sample(robot, seq, robot.gait.sample_dt), margins);
+}
+
 std::vector<TransitionVerdict> evaluate_grid(const robot::Robot& robot, const TransitionGrid& grid, int jobs,
                                              bool progress, bool all_heights) {
   const robot::SelfCollision collision(robot);

@@ -52,6 +52,24 @@ TEST(WaistDrop, MakesTheLongStraightStepOfTheGridFeasible) {
   EXPECT_FALSE(evaluate_transition(constant, constant_collision, step).reachable);
 }
 
+// f_sigma (§3.1) along a transition's trajectory: a short straight step is feasible by Ch. 3's
+// margins too; a step turned by 30 degrees is kept by §5.1.1's criterion (its hip yaw reaches
+// the limit, JL = 0) but not by f_sigma's 3 degree joint margin.
+TEST(TransitionFeasibility, IsStricterThanTheModelsCriterion) {
+  const robot::SelfCollision collision(R());
+  const TransitionVerdict straight = evaluate_transition(R(), collision, {0.1, -0.19, 0});
+  ASSERT_TRUE(straight.kept);
+  const Feasibility f = transition_feasibility(R(), collision, straight);
+  EXPECT_TRUE(f.reachable);
+  EXPECT_GE(f.f_sigma, 0);
+  EXPECT_GT(f.samples, 100u);
+  const TransitionVerdict turned = evaluate_transition(R(), collision, {0.0, -0.32, 30 * kDeg});
+  ASSERT_TRUE(turned.kept);
+  const Feasibility g = transition_feasibility(R(), collision, turned);
+  EXPECT_LT(g.jl_term, 0);
+  EXPECT_LT(g.f_sigma, 0);
+}
+
 TEST(SwingHeights, EachSwingReachesItsViaPointHeight) {
   const std::vector<Placement> steps = {{0.2, -0.19, 0}, {0.2, 0.19, 0}, {0.2, -0.19, 0}};
   const std::vector<double> heights = {0.2, 0.1, 0.15, 0.2};  // the last: the final rise
