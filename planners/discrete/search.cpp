@@ -24,7 +24,9 @@ struct State {
   double height = 0;  // the via-point height of the raised swing (the model's start_height at the start)
   int closed_round = -1;
   bool open = false, in_incons = false, successors_valid = false;
-  std::vector<std::uint32_t> free_transitions;  // checked from f (valid while f is unchanged)
+  // Per follower of `height` (model().followers order), the check from f: 0 not yet made,
+  // 1 free, 2 blocked (valid while f is unchanged).
+  std::vector<std::uint8_t> checked;
 };
 
 struct Entry {
@@ -206,25 +208,31 @@ bool LatticeSearch::step() {
   d.states[id].open = false;
   d.states[id].closed_round = static_cast<int>(d.round);
   if (scene.reaches_goal(d.states[id].f.x, d.states[id].f.y)) return true;  // goal states are not expanded
+  const std::vector<std::uint32_t>& followers = problem().model().followers(d.states[id].height);
   if (!d.states[id].successors_valid) {
-    d.states[id].free_transitions.clear();
-    const scene::Footprint from = d.states[id].f;
-    for (std::uint32_t t : problem().model().followers(d.states[id].height))
-      if (problem().checker->free(from, t)) d.states[id].free_transitions.push_back(t);
+    d.states[id].checked.assign(followers.size(), 0);
     d.states[id].successors_valid = true;
   }
   const scene::Footprint from = d.states[id].f;
   const double g = d.states[id].g + 1;  // fixed cost per transition
-  const std::vector<std::uint32_t> successors = d.states[id].free_transitions;
-  for (std::uint32_t t : successors) {
+  for (std::size_t k = 0; k < followers.size(); ++k) {
+    const std::uint32_t t = followers[k];
     const scene::Footprint to = problem().model().landing(from, t);
     const double height = problem().model().height_after(t);
     const std::uint64_t key = cell_key(to, problem().model().height_index(height), options_);
-    auto [it, inserted] = d.cells.try_emplace(key, static_cast<std::uint32_t>(d.states.size()));
-    if (inserted) d.states.emplace_back();
-    const std::uint32_t c = it->second;
+    // A successor that would not improve its cell is skipped before its check: the same search
+    // as checking every successor first, with fewer checks.
+    auto found = d.cells.find(key);
+    if (found != d.cells.end() && !(g < d.states[found->second].g)) continue;
+    std::uint8_t& verdict = d.states[id].checked[k];
+    if (verdict == 0) verdict = problem().checker->free(from, t) ? 1 : 2;
+    if (verdict == 2) continue;
+    if (found == d.cells.end()) {
+      found = d.cells.emplace(key, static_cast<std::uint32_t>(d.states.size())).first;
+      d.states.emplace_back();
+    }
+    const std::uint32_t c = found->second;
     State& child = d.states[c];
-    if (!(g < child.g)) continue;
     child.g = g;
     child.parent = id;
     child.transition = t;

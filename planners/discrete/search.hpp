@@ -13,6 +13,10 @@
 // (states improved after being closed wait in INCONS), publishing a solution at the end of each
 // inflation; anytime until the budget ends.
 //
+// A successor is checked only when it would improve its cell (a lower cost than the cell's), and
+// each check is remembered by its state: the same search as checking all successors first, with
+// about a quarter of the checks (Setup 1: 377k against 1.6M, the same plan).
+//
 // A plan is published only after its transitions are replayed from the start and each checked
 // again (a reparented cell moves its footprint, so a branch below it may be stale); those checks
 // are counted like the others. It is then checked exactly (first_invalid_step); when a transition
