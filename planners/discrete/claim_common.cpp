@@ -61,10 +61,11 @@ TrialSummary summarise(const std::vector<SolveResult>& runs) {
     steps.push_back(static_cast<double>(r.plan.steps.size()));
     s.mean_steps_first += static_cast<double>(r.plan.steps_first.value_or(r.plan.steps.size()));
     times_first.push_back(r.plan.time_first_s.value_or(r.plan.time_s));
+    s.mean_time_first_s += times_first.back();
     checks_first.push_back(static_cast<double>(r.plan.checks_first.value_or(r.plan.collision_checks)));
     s.mean_checks_first += checks_first.back();
   }
-  if (s.successes) s.mean_steps /= s.successes, s.mean_steps_first /= s.successes, s.mean_checks_first /= s.successes;
+  if (s.successes) s.mean_steps /= s.successes, s.mean_steps_first /= s.successes, s.mean_checks_first /= s.successes, s.mean_time_first_s /= s.successes;
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());

@@ -31,7 +31,7 @@ struct TrialSummary {
   double median_steps = 0, median_checks = 0;
   // The first plans (before shortening), over the successes: steps, time, and the collision
   // checks made until then (what §5.4 counts "before finding a solution").
-  double mean_steps_first = 0, median_time_first_s = 0, mean_checks_first = 0, median_checks_first = 0;
+  double mean_steps_first = 0, mean_time_first_s = 0, median_time_first_s = 0, mean_checks_first = 0, median_checks_first = 0;
   std::uint64_t exact_rejections = 0;                    // over all runs
   double success_rate() const { return trials ? double(successes) / trials : 0; }
 };

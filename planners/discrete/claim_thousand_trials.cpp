@@ -40,25 +40,27 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   r.comparisons = {{"success rate", "100 % (1000 trials)", support::format_measured(100 * s.success_rate()) + " % (" + std::to_string(trials) + " trials)"},
                    {"mean time", "1.60 s (Xeon 2.40 GHz)", support::format_measured(s.mean_time_s) + " s" + medians + support::format_measured(s.median_time_s) + " s)"},
                    {"mean steps", "28.5", support::format_measured(s.mean_steps) + medians + support::format_measured(s.median_steps) + "; first plans " + support::format_measured(s.mean_steps_first) + ")"},
-                   {"mean collision checks before the first plan", "18,000", support::format_measured(s.mean_checks_first) + medians + support::format_measured(s.median_checks_first) + ")"},
-                   {"mean collision checks, shortening included", "-", support::format_measured(s.mean_checks) + medians + support::format_measured(s.median_checks) + ")"},
+                   {"mean collision checks", "18,000", support::format_measured(s.mean_checks) + medians + support::format_measured(s.median_checks) + ")"},
+                   {"the first plans: mean time, steps, checks", "-",
+                    support::format_measured(s.mean_time_first_s) + " s, " + support::format_measured(s.mean_steps_first) + " steps, " +
+                        support::format_measured(s.mean_checks_first) + " checks" + medians + support::format_measured(s.median_checks_first) + ")"},
                    {"steps the exact check refused", "-", std::to_string(s.exact_rejections)}};
   r.ours = support::format_measured(100 * s.success_rate()) + " % success, " + support::format_measured(s.mean_time_s) + " s, " + support::format_measured(s.mean_steps) +
-           " steps, " + support::format_measured(s.mean_checks_first) + " checks before the first plan (" +
-           support::format_measured(s.mean_checks) + " with the shortening) on average";
+           " steps, " + support::format_measured(s.mean_checks) + " checks on average (first plans: " +
+           support::format_measured(s.mean_steps_first) + " steps after " + support::format_measured(s.mean_checks_first) + " checks)";
   r.details = "Setup 2 reconstructed (docs/discrete.md), so steps and checks depend on our scene and model. The RRT stops "
               "growing at its first plan checked exactly and shortens it in the rest of its budget (rrt.hpp); the verdict "
-              "compares the success rate, the mean time and steps (the shortened plans, the shortening's time included) "
-              "and the checks made before the first plan (§5.4: \"18,000 collision checks were needed before finding a "
-              "solution\"; the thesis's RRT did not shorten) with the thesis's.";
+              "compares the success rate and the mean time, steps and checks of the plans returned (shortened: the "
+              "shortening's time and checks included) with the thesis's (§5.4: its RRT did not shorten; \"18,000 collision "
+              "checks were needed before finding a solution\"). The first plans, before the shortening, are shown beside.";
   const bool all = s.successes == s.trials, fast = s.mean_time_s <= 1.60, short_plans = s.mean_steps <= 28.5,
-             few_checks = s.mean_checks_first <= 18000;
+             few_checks = s.mean_checks <= 18000;
   if (all && fast && short_plans && few_checks) {
     r.verdict = support::Verdict::reproduced;
   } else {
     r.verdict = support::Verdict::deviates;
     r.reason = std::string(all ? "" : "some trials found no plan within the budget; ") + (fast ? "" : "mean time above 1.60 s; ") +
-               (short_plans ? "" : "mean steps above 28.5; ") + (few_checks ? "" : "mean checks before the first plan above 18,000");
+               (short_plans ? "" : "mean steps above 28.5; ") + (few_checks ? "" : "mean checks above 18,000");
   }
   return r;
 }
