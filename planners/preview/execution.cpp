@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <optional>
+#include <tuple>
 #include <utility>
 
 #include <Eigen/LU>
@@ -30,19 +33,52 @@ std::pair<double, double> horizontal_span(const robot::Robot& robot, const Phase
   return {p.swing_from_z == 0 ? p.begin + clear : p.begin, p.swing_to_z == 0 ? p.end - clear : p.end};
 }
 
+// The swing's horizontal path. A swing from the floor to the floor passes the via point as the
+// half-steps do ((4.24)-(4.26): (0, +-via_y) in the support foot's frame, with its orientation),
+// at the middle of its horizontal span, so that it stays beside the support foot instead of
+// cutting across what the planner's transitions step over: x, y and yaw follow the parabola
+// through lift-off, via point and landing at the progress 0, 1/2 and 1, the progress rising by F
+// over the span (so the foot is not at rest at the via point: a rest there would double its
+// speed). A swing that starts or ends in the air (the walk's first and last swings, in the
+// via-point posture) goes straight.
+struct SwingPath {
+  double begin = 0, end = 0;  // the horizontal span
+  std::optional<wpg::Placement> via;
+};
+SwingPath swing_path(const robot::Robot& robot, const Phase& p) {
+  SwingPath s;
+  std::tie(s.begin, s.end) = horizontal_span(robot, p);
+  if (p.swing_from_z == 0 && p.swing_to_z == 0)
+    s.via = via_point(robot, p.support, p.support_pose);
+  return s;
+}
+
+// The swing foot's x, y, yaw (f[0], f[1], f[3]) and their rates along the path at t.
+void swing_horizontal(const Phase& p, const SwingPath& path, double t, Eigen::Vector4d& f, Eigen::Vector4d& v) {
+  const wpg::Jet u = wpg::SmoothRamp(0, 1, path.begin, path.end).at(t);
+  const Eigen::Vector3d a{p.swing_from.x, p.swing_from.y, p.swing_from.yaw}, b{p.swing_to.x, p.swing_to.y, p.swing_to.yaw};
+  Eigen::Vector3d x = a + u.v * (b - a), dx = u.d * (b - a);
+  if (path.via) {
+    // Lagrange's quadratic through a, m, b at 0, 1/2, 1: the straight line plus 4 s (1 - s) times
+    // the via point's offset from the line's middle.
+    const Eigen::Vector3d m{path.via->x, path.via->y, path.via->yaw};
+    const Eigen::Vector3d bulge = m - (a + b) / 2;
+    x += 4 * u.v * (1 - u.v) * bulge;
+    dx += 4 * (1 - 2 * u.v) * u.d * bulge;
+  }
+  f[0] = x[0], f[1] = x[1], f[3] = x[2];
+  v[0] = dx[0], v[1] = dx[1], v[3] = dx[2];
+}
+
 // The swing foot of a single-support phase (§4.2.1's rule, as in wpg::HalfStep): z by F up
-// over the first p.swing_rise s and down over the last, x, y and yaw by F over horizontal_span.
+// over the first p.swing_rise s and down over the last, x, y and yaw by F along swing_path.
 void swing_foot(const robot::Robot& robot, const Phase& p, double t, Eigen::Vector4d& f, Eigen::Vector4d& v) {
   const double h = p.swing_height, rise = p.swing_rise;
   wpg::Jet z{h, 0, 0};
   if (p.swing_from_z == 0 && t < p.begin + rise) z = wpg::SmoothRamp(0, h, p.begin, p.begin + rise).at(t);
   if (p.swing_to_z == 0 && t > p.end - rise) z = wpg::SmoothRamp(h, 0, p.end - rise, p.end).at(t);
-  const auto [b, e] = horizontal_span(robot, p);
-  const wpg::Jet x = wpg::SmoothRamp(p.swing_from.x, p.swing_to.x, b, e).at(t);
-  const wpg::Jet y = wpg::SmoothRamp(p.swing_from.y, p.swing_to.y, b, e).at(t);
-  const wpg::Jet yaw = wpg::SmoothRamp(p.swing_from.yaw, p.swing_to.yaw, b, e).at(t);
-  f << x.v, y.v, z.v, yaw.v;
-  v << x.d, y.d, z.d, yaw.d;
+  swing_horizontal(p, swing_path(robot, p), t, f, v);
+  f[2] = z.v, v[2] = z.d;
 }
 
 // The ZMP reference: constant in single support, F from sole centre to sole centre in double
@@ -63,9 +99,9 @@ void set_feet(const robot::Robot& robot, const Timeline& tl, double t, wpg::Stat
     swing_foot(robot, p, t, st.foot[sw], st.foot_velocity[sw]);
     // The waist turns with the swing foot (same span, same profile): each hip's yaw then moves
     // between its values at lift-off and at landing, which the transition model checked (the
-    // half-steps' upward and downward postures), and never beyond.
-    const auto [b, e] = horizontal_span(robot, p);
-    st.waist_yaw = wpg::SmoothRamp(p.waist_from, p.waist_to, b, e).at(t).v;
+    // half-steps' upward and downward postures), and the via point's.
+    const SwingPath path = swing_path(robot, p);
+    st.waist_yaw = wpg::SmoothRamp(p.waist_from, p.waist_to, path.begin, path.end).at(t).v;
   } else {
     st.foot[sw] << p.swing_from.x, p.swing_from.y, 0, p.swing_from.yaw;
     st.foot_velocity[sw].setZero();
@@ -178,9 +214,41 @@ Execution ExecutionGenerator::pendulum(const Timeline& timeline) const {
   return w;
 }
 
+namespace {
+
+// The swing phases whose foot moves faster than the gait's max_swing_speed (sampled every dt),
+// by index.
+std::vector<std::size_t> fast_swings(const robot::Robot& robot, const Timeline& timeline, double dt) {
+  std::vector<std::size_t> fast;
+  const double bound = robot.gait.max_swing_speed;
+  if (!(bound > 0)) return fast;
+  for (std::size_t i = 0; i < timeline.phases.size(); ++i) {
+    const Phase& p = timeline.phases[i];
+    if (!p.single_support) continue;
+    Eigen::Vector4d f, v;
+    for (double t = p.begin; t <= p.end; t += dt) {
+      swing_foot(robot, p, t, f, v);
+      if (v.head<3>().norm() > bound) {
+        fast.push_back(i);
+        break;
+      }
+    }
+  }
+  return fast;
+}
+
+}  // namespace
+
 Execution ExecutionGenerator::generate(const wpg::StepsFile& steps) const {
   const ExecutionParameters& P = parameters_;
   std::vector<double> extra(2 * steps.steps.size() + 2, 0.0);
+  // First the swings too fast for max_swing_speed (the via point's path is longer than the
+  // straight line): each is lengthened until it is not (the feet do not depend on the CoM).
+  for (int round = 0; round < P.max_lengthenings; ++round) {
+    const std::vector<std::size_t> fast = fast_swings(robot_, execution_timeline(robot_, steps, P.timing, extra), P.dt);
+    if (fast.empty()) break;
+    for (std::size_t i : fast) extra[std::min(i, extra.size() - 1)] += P.lengthening;
+  }
   Execution w = pendulum(execution_timeline(robot_, steps, P.timing, extra));
   for (int round = 0; round < P.max_lengthenings; ++round) {
     // The first sample where the ZMP is less than zmp_margin inside the support polygon.
@@ -193,8 +261,8 @@ Execution ExecutionGenerator::generate(const wpg::StepsFile& steps) const {
     extra[static_cast<std::size_t>(std::min<std::ptrdiff_t>(phase - w.timeline.phases.begin(),
                                                              static_cast<std::ptrdiff_t>(extra.size()) - 1))] += P.lengthening;
     w = pendulum(execution_timeline(robot_, steps, P.timing, extra));
-    w.lengthened = (round + 1) * P.lengthening;
   }
+  w.lengthened = std::accumulate(extra.begin(), extra.end(), 0.0);
   wpg::solve_ik(robot_, w.samples);
   for (const wpg::Sample& s : w.samples) w.all_reachable = w.all_reachable && s.reachable;
   return w;

@@ -34,7 +34,8 @@ struct ExecutionParameters {
   double soft_start = 0.2;                    // s: the controller's jerk rises from 0 over this (cart_table.hpp)
   // Where the ZMP comes closer than the gait's zmp_margin to the support polygon's edge, the
   // phase it is in is lengthened by this much and the walk generated again, at most
-  // max_lengthenings times (a wide first step needs a slower start, a wide shift a longer one).
+  // max_lengthenings times (a wide first step needs a slower start, a wide shift a longer one);
+  // before that, in as many rounds, every swing whose foot would pass the gait's max_swing_speed.
   double lengthening = 0.1;  // s
   int max_lengthenings = 10;
 };
@@ -45,7 +46,7 @@ struct Execution {
   std::vector<Eigen::Vector2d> zmp_reference;       // per sample
   double waist_z = 0, waist_drop = 0, cart_height = 0;  // the waist's height, its drop, the pendulum's z
   double duration = 0;                              // s: the last sample's time
-  double lengthened = 0;                            // s added to the timing's phases for the ZMP margin
+  double lengthened = 0;                            // s added to the timing's phases (ZMP margin, swing speed)
   bool all_reachable = true;
   double seconds_per_step(std::size_t steps) const { return duration / static_cast<double>(steps); }
 };

@@ -12,13 +12,12 @@ double swing_height(const robot::Robot& robot, const wpg::StepsFile& steps, std:
   return k < steps.swing_heights.size() ? steps.swing_heights[k] : robot.gait.via_z;
 }
 
-namespace {
-Eigen::Vector2d centre(const Placement& p) { return {p.x, p.y}; }
-
-// The swing foot's via-point placement in the frame of the support foot `support` (§4.2.1).
 Placement via_point(const robot::Robot& robot, Side support, const Placement& support_pose) {
   return wpg::compose(support_pose, {0, robot::lateral_sign(robot::other(support)) * robot.gait.via_y, 0});
 }
+
+namespace {
+Eigen::Vector2d centre(const Placement& p) { return {p.x, p.y}; }
 
 // F's profile peaks at B' = 9/4 (§4.3.2): a ramp over d in s seconds peaks at (9/4) d / s.
 constexpr double kPeakSpeed = 2.25;

@@ -33,6 +33,9 @@ Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& ste
 
 // The via-point height of swing k (k = n: the final rise) of a walk of n steps.
 double swing_height(const robot::Robot& robot, const wpg::StepsFile& steps, std::size_t k);
+// The swing foot's via-point placement (§4.2.1: (0, +-via_y) in the frame of the support foot
+// `support`, with its orientation), in the world.
+Placement via_point(const robot::Robot& robot, Side support, const Placement& support_pose);
 
 // The step whose swing or ZMP shift contains t in a timeline of execution_timeline (n: the final
 // rise and the settle).

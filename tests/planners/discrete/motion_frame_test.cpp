@@ -91,13 +91,29 @@ TEST(PlanMotion, PlanDiscreteWritesThePreviewMotionOnlyClearOfTheScene) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(PlanMotion, ThePreviewMotionOfTheShortenedCablePlanIsRefusedAndNotWritten) {
-  // Six steps over the cable: the preview swing goes straight from lift-off to landing at h_clear
-  // and meets the cable, which the half-step swing through the via point clears. Nothing written.
+TEST(PlanMotion, ThePreviewSwingPassesTheViaPointOverTheCable) {
+  // Six steps over the cable: the preview swing passes the via point beside the support foot, as
+  // the half-steps do, and clears the cable (a straight swing from lift-off to landing met it).
   const std::filesystem::path root = FOOTLAB_SOURCE_DIR;
   const auto dir = testing::fresh_dir("plan-motion-preview-short");
   const std::string traj = (dir / "TRAJ.csv").string();
   const auto r = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() +
+                                  " --lower-swings --jobs 2 --traj " + traj + " --generator preview");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("6 steps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("clear of the scene, checks pass"), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(traj));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PlanMotion, APreviewMotionThatMeetsTheSceneIsRefusedAndNotWritten) {
+  // Setup 2's plan (default seed): the preview swing of one step, whose path is not the
+  // half-steps' (a parabola through their via point), meets the scene. Nothing written; the
+  // half-step motion is said to be clear.
+  const std::filesystem::path root = FOOTLAB_SOURCE_DIR;
+  const auto dir = testing::fresh_dir("plan-motion-preview-refused");
+  const std::string traj = (dir / "TRAJ.csv").string();
+  const auto r = testing::run_cli("plan discrete " + (root / "examples/setup2-local-minimum.json").string() +
                                   " --lower-swings --jobs 2 --traj " + traj + " --generator preview");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("preview motion: meets the scene"), std::string::npos) << r.out;

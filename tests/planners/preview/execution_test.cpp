@@ -1,9 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "planners/preview/execution.hpp"
+#include "planners/preview/execution_timeline.hpp"
 #include "planners/wpg/motion_report.hpp"
 #include "planners/wpg/random_walk.hpp"
 
@@ -113,6 +115,40 @@ TEST(Execution, TheSwingFootLiftsBeforeItMovesAndLandsVertically) {
   const wpg::MotionReport m = checks(w, steps);
   EXPECT_EQ(m.slide.violations, 0u);
   EXPECT_TRUE(m.landing.ok());
+}
+
+// The swing of a turning, crossing walk passes the half-steps' via point, (0, +-via_y) beside the
+// support foot with its orientation, at the middle of its horizontal motion, and stays under the
+// speed bound (its longer path is given a longer swing where needed); every check passes.
+TEST(Execution, TheSwingPassesTheViaPointBesideTheSupportFoot) {
+  wpg::StepsFile steps;
+  steps.steps = {{0.2, -0.22, 0.26}, {0.3, 0.27, -0.26}, {0.2, -0.17, 0.52}, {0.25, 0.25, 0}};
+  const Execution w = ExecutionGenerator(R()).generate(steps);
+  std::size_t swings = 0;
+  for (const Phase& p : w.timeline.phases) {
+    if (!p.single_support || p.swing_from_z != 0 || p.swing_to_z != 0) continue;
+    // The middle of the horizontal motion: the samples where the foot moves, first to last.
+    const int swing = static_cast<int>(robot::other(p.support));
+    double first = -1, last = -1;
+    for (const wpg::Sample& s : w.samples)
+      if (s.t >= p.begin && s.t <= p.end && s.state.foot_velocity[swing].head<2>().norm() > 0) {
+        if (first < 0) first = s.t;
+        last = s.t;
+      }
+    ASSERT_GT(last, first);
+    const double middle = (first + last) / 2;
+    const auto at = std::min_element(w.samples.begin(), w.samples.end(), [&](const wpg::Sample& a, const wpg::Sample& b) {
+      return std::abs(a.t - middle) < std::abs(b.t - middle);
+    });
+    const Placement via = via_point(R(), p.support, p.support_pose);
+    const Eigen::Vector4d& foot = at->state.foot[swing];
+    EXPECT_NEAR(foot[0], via.x, 0.01) << "swing " << swings;
+    EXPECT_NEAR(foot[1], via.y, 0.01) << "swing " << swings;
+    EXPECT_NEAR(foot[3], via.yaw, 0.02) << "swing " << swings;
+    ++swings;
+  }
+  EXPECT_EQ(swings, steps.steps.size() - 1);  // the first swing starts in the air
+  EXPECT_TRUE(checks(w, steps).passes(R())) << checks(w, steps).to_json(R()).dump(1);
 }
 
 TEST(Execution, AWaistLoweredForTheKneesLowersThePendulumWithIt) {
