@@ -132,7 +132,7 @@ struct RenderOptions {
 void run_render(RenderOptions o) {
   const ax::CompiledApproximation c = ax::load(o.file);
   const std::string mesh_path = o.mesh.empty() ? support::beside(o.output, ".obj").string() : o.mesh;
-  if (c.dimension() == 3) support::ensure_distinct_outputs({{"-o", o.output}, {o.mesh.empty() ? "-o's mesh" : "--mesh", mesh_path}});
+  if (c.dimension() == 3) support::ensure_outputs_writable({{"-o", o.output}, {o.mesh.empty() ? "-o's mesh" : "--mesh", mesh_path}});
   if (o.resolution == 0) o.resolution = c.dimension() == 2 ? 200 : 64;
   if (o.resolution < 2 || o.resolution > 1024) throw InputError("--resolution", "must lie in 2..1024");
   support::Json report = {{"figure", o.output}, {"seed", c.data().provenance.seed}};

@@ -148,7 +148,7 @@ void add_build(CLI::App& group) {
     o->b.fit_one_signed = o->one_signed == "fit";
     o->b.drop_positive_blocks = !o->all_terms;
     if (!o->no_journal) o->b.journal = o->journal.empty() ? o->output + ".journal" : o->journal;
-    support::ensure_distinct_outputs({{"-o", o->output}, {"--journal", o->b.journal}});
+    support::ensure_outputs_writable({{"-o", o->output}, {"--journal", o->b.journal}});
     // Under mpirun every rank runs the algorithm and the samples of each visit are shared over
     // the ranks (experiments/mpi_items.hpp); rank 0 keeps the journal, prints and writes the file.
     std::unique_ptr<MpiSession> mpi;
@@ -192,7 +192,7 @@ void add_region(CLI::App& group) {
   cmd->add_flag("--json", o->json, "print REGION.json");
   cmd->callback([o] {
     if (!(o->s.margin >= 0 && o->s.margin <= 0.05)) throw InputError("--margin", "must lie in [0, 0.05] m");
-    support::ensure_distinct_outputs({{"-o", o->output}, {"--figure", o->figure}});
+    support::ensure_outputs_writable({{"-o", o->output}, {"--figure", o->figure}});
     const approx::CompiledApproximation c = approx::load(o->file);
     if (c.dimension() != 4) throw InputError(o->file, "not a 4-parameter feasibility approximation");
     const feasibility::RegionResult r = feasibility::find_region(c, o->s);
@@ -236,7 +236,7 @@ void add_steer(CLI::App& group) {
       throw InputError("--budget", "must lie in 1.." + std::to_string(feasibility::kMaxBudget));
     if (o->jobs < 1) throw InputError("--jobs", "must be at least 1");
     const std::filesystem::path json_path = support::beside(o->output, ".json");
-    support::ensure_distinct_outputs({{"-o", o->output}, {"-o's WALK.json", json_path}});
+    support::ensure_outputs_writable({{"-o", o->output}, {"-o's WALK.json", json_path}});
     options.budget = static_cast<std::size_t>(o->budget);
     options.jobs = o->jobs;
     const feasibility::Stream stream = feasibility::read_stream(o->stream);

@@ -129,7 +129,7 @@ void run_phi_convert(const std::string& file, const std::string& env_path, bool 
 void run_phi_random(const std::string& kind, bool interior, std::uint64_t seed, const std::string& env_out,
                     const std::string& out) {
   using namespace geometry;
-  support::ensure_distinct_outputs({{"--env-out", env_out}, {"--out", out}});
+  support::ensure_outputs_writable({{"--env-out", env_out}, {"--out", out}});
   ModelSpec spec{claim_model(interior), Rational(4, 5)};
   support::Json doc{{"model", model_to_json(spec)}};
   Environment env;

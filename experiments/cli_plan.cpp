@@ -138,7 +138,7 @@ void add_discrete(CLI::App& plan) {
     const std::string collision = o->collision.empty() ? (o->swept.empty() ? "direct" : "points") : o->collision;
     const discrete::CollisionMode mode = discrete::parse_collision_mode(collision, "--collision");
     if (mode != discrete::CollisionMode::direct && o->swept.empty()) throw InputError("--collision", collision + " needs --swept");
-    support::ensure_distinct_outputs({{"-o", o->output}, {"--svg", o->svg}, {"--field-svg", o->field_svg}, {"--traj", o->traj},
+    support::ensure_outputs_writable({{"-o", o->output}, {"--svg", o->svg}, {"--field-svg", o->field_svg}, {"--traj", o->traj},
                                       {"--traj's TRAJ.json", support::beside(o->traj, ".json")}});
     const robot::Robot robot = robot::load_robot(o->robot);
     const scene::Scene scene = scene::read_scene(o->env, robot);

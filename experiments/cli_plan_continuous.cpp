@@ -66,7 +66,7 @@ void add_continuous(CLI::App& plan) {
     if (!o->svg.empty() && extension_of(o->svg) != ".svg" && extension_of(o->svg) != ".png")
       throw InputError("--svg", "expected a .svg or .png file");
     if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj (the smoothed motion is written there)");
-    support::ensure_distinct_outputs({{"-o", o->output}, {"--svg", o->svg}, {"--traj", o->traj}});
+    support::ensure_outputs_writable({{"-o", o->output}, {"--svg", o->svg}, {"--traj", o->traj}});
     const robot::Robot r = robot::load_robot(o->robot);
     const pc::ContinuousModel model = pc::load_continuous_model(o->robot);
     const planners::scene::Scene scene = planners::scene::read_scene(o->env, r);

@@ -41,7 +41,7 @@ void add_preview_commands(CLI::App& root) {
     const std::filesystem::path json_path = support::beside(o->output, ".json"), plot_y = o->plot;
     const std::filesystem::path plot_x =
         o->plot.empty() ? "" : plot_y.parent_path() / (plot_y.stem().string() + "_x" + plot_y.extension().string());
-    support::ensure_distinct_outputs(
+    support::ensure_outputs_writable(
         {{"-o", o->output}, {"-o's TRAJ.json", json_path}, {"--plot", plot_y}, {"--plot's FIG_x", plot_x}});
     const robot::Robot r = robot::load_robot(o->robot);
     const wpg::StepsFile steps = wpg::read_steps_file(o->steps);

@@ -37,7 +37,7 @@ void add_replan_commands(CLI::App& root) {
       ->capture_default_str();
   cmd->callback([o] {
     const std::filesystem::path json = support::beside(o->output, ".json");
-    support::ensure_distinct_outputs(
+    support::ensure_outputs_writable(
         {{"-o", o->output}, {"-o's RUN.json", json}, {"--svg", o->svg}, {"--html", o->html}});
     const robot::Robot robot = robot::load_robot(o->robot);
     const replanning::Scenario scenario = replanning::read_scenario(o->scenario, robot);

@@ -156,7 +156,7 @@ void add_sequence(CLI::App& wpg) {
       throw InputError("--single-support", "must lie in [" + std::to_string(2 * T.rise) + ", 5] s");
     if (!(T.double_support > 0 && T.double_support <= 5)) throw InputError("--double-support", "must lie in (0, 5] s");
     const std::filesystem::path json_path = support::beside(o->output, ".json");
-    support::ensure_distinct_outputs({{"-o", o->output}, {"-o's TRAJ.json", json_path}});
+    support::ensure_outputs_writable({{"-o", o->output}, {"-o's TRAJ.json", json_path}});
     const robot::Robot r = o->robot.load();
     const wpg::StepsFile steps = wpg::read_steps_file(o->steps);
     const robot::SelfCollision collision(r);

@@ -34,7 +34,15 @@ bool same_file(const fs::path& a, const fs::path& b) {
 
 }  // namespace
 
-void ensure_distinct_outputs(const std::vector<Output>& outputs) {
+void ensure_outputs_writable(const std::vector<Output>& outputs) {
+  for (const Output& o : outputs) {
+    if (o.path.empty()) continue;
+    const fs::path folder = o.path.has_parent_path() ? o.path.parent_path() : fs::path(".");
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+      throw InputError(o.name, "writes " + o.path.string() + ", but its folder " + folder.string() +
+                                   " does not exist: nothing written");
+  }
   for (std::size_t j = 0; j < outputs.size(); ++j) {
     if (outputs[j].path.empty()) continue;
     for (std::size_t i = 0; i < j; ++i) {
