@@ -109,9 +109,11 @@ continuous:
 # 0.30 x 0.40 x 0.60 m, the thigh a cylinder of radius 0.05 m and length 0.30 m, the shin one of
 # 0.045 m and 0.30 m, the foot its collision box. The hip yaw joint and the hip roll-pitch pair need
 # a link between them: hip_link, 0.1 kg at the hip centre (the model weighs 58.2 kg). Torque limits
-# per joint (N m, both signs; of the order of HRP-2's joint drives, not published values) and the
-# gains of the joint PD controller, run at control_rate (Hz) with the physics step 1/control_rate:
-# tau = kp (q_ref - q) + kd (dq_ref - dq), clamped to the torque limit. All assumed.
+# per joint (N m, both signs; of the order of HRP-2's joint drives, not published values). The
+# joints are position-controlled as HRP-2's are (high-gain servos): each is a velocity servo that
+# DART's constraint solver holds with the contacts, within its torque limit, commanded
+# dq_ref + servo_bandwidth (q_ref - q), at control_rate (Hz) with the physics step 1/control_rate.
+# All assumed.
 simulation:
   inertia:
     waist: [1.56, 1.35, 0.75]
@@ -121,10 +123,7 @@ simulation:
   hip_link: {mass: 0.1, inertia: [0.0001, 0.0001, 0.0001]}
   # hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll (the joint order above)
   torque_limit: [100, 200, 200, 300, 200, 150]
-  # Explicit at 1 kHz, the damping is bounded by the lightest subtree (a swing foot about its ankle,
-  # 0.01 kg m^2: kd dt / I < 2); the stiffness holds a single stance within its sole (standing test).
-  kp: [6000, 6000, 6000, 6000, 6000, 6000]   # N m / rad
-  kd: [20, 20, 20, 20, 20, 20]               # N m s / rad
+  servo_bandwidth: 50   # 1/s: a position error decays in 20 ms
   control_rate: 1000
   settle_time: 0.2   # s: the first posture held before the motion starts, for the contacts to settle
   hold_time: 1.0     # s: the last posture held after the motion ends (does the robot end standing?)

@@ -1,6 +1,6 @@
 // The one translation unit that includes DART: the multibody model of the lower body, the world
-// (floor, boxes, contacts with friction), the joint PD controller and the loop that records the
-// trace (docs/simulation.md).
+// (floor, boxes, contacts with friction), the joint servos and the loop that records the trace
+// (docs/simulation.md).
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -158,6 +158,9 @@ RobotModel build_robot(const robot::Robot& robot, const SimulationModel& model, 
     add_link(std::type_identity<dd::UniversalJoint>{}, m.link[thigh + 1], ankle, thigh + 2);
   }
   for (int link = 0; link < robot::kLinks; ++link) add_link_shape(m, robot, link, detector, friction);
+  // Position-controlled joints (docs/simulation.md, "The controller"): each a velocity servo that
+  // DART's constraint solver holds together with the contacts, within the joint's torque limit.
+  for (std::size_t i = 1; i < m.skeleton->getNumJoints(); ++i) m.skeleton->getJoint(i)->setActuatorType(dd::Joint::SERVO);
   for (int j = 0; j < robot::kJoints; ++j) {
     const double limit = model.torque_limit[j % robot::kLegJoints];
     m.skeleton->setForceLowerLimit(kBaseDofs + j, -limit);
@@ -228,18 +231,19 @@ Reference reference_at(const PlannedMotion& motion, std::size_t& k, double t) {
   return r;
 }
 
-// The joint PD controller tau = kp (q_ref - q) + kd (dq_ref - dq), clamped to the torque limit,
-// explicit at the control rate. (DART's implicit joint damper in place of the kd term made the
-// robot fall standing still: docs/simulation.md.)
-void apply_pd(dd::Skeleton& skeleton, const SimulationModel& model, const Reference& ref) {
-  const Eigen::VectorXd q = skeleton.getPositions(), dq = skeleton.getVelocities();
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(q.size());
+// The servos' commands: the planned velocity and the position error brought back at the servos'
+// bandwidth, dq_cmd = dq_ref + servo_bandwidth (q_ref - q). The constraint solver reaches dq_cmd
+// within the step unless the torque limit clamps, so the position error obeys
+// d(q_ref - q)/dt = -servo_bandwidth (q_ref - q): first order, no overshoot, at any link inertia.
+// (An explicit PD at 1 kHz is bounded by the lightest subtree, a swing foot: docs/simulation.md.)
+void command_servos(dd::Skeleton& skeleton, const SimulationModel& model, const Reference& ref) {
+  const Eigen::VectorXd q = skeleton.getPositions();
+  Eigen::VectorXd command = Eigen::VectorXd::Zero(q.size());
   for (int j = 0; j < robot::kJoints; ++j) {
-    const int leg_joint = j % robot::kLegJoints, i = kBaseDofs + j;
-    const double u = model.kp[leg_joint] * (ref.q[j] - q[i]) + model.kd[leg_joint] * (ref.dq[j] - dq[i]);
-    tau[i] = std::clamp(u, -model.torque_limit[leg_joint], model.torque_limit[leg_joint]);
+    const int i = kBaseDofs + j;
+    command[i] = ref.dq[j] + model.servo_bandwidth * (ref.q[j] - q[i]);
   }
-  skeleton.setForces(tau);
+  skeleton.setCommands(command);
 }
 
 // What the contacts of the last step say: per foot the floor's force and CoP, the ZMP of all the
@@ -337,7 +341,7 @@ SimulationTrace simulate(const robot::Robot& robot, const SimulationModel& model
     const double t = t0 + static_cast<double>(step) * dt;  // time before this step
     if (t > t_stop + 1e-9) break;
     const Reference ref = reference_at(motion, k, t);
-    apply_pd(skeleton, model, ref);
+    command_servos(skeleton, model, ref);
     w.world->step();
     ++trace.steps;
     const double t_after = t + dt;

@@ -23,10 +23,10 @@ Eigen::Vector3d moments(const JsonField& f) {
   if (f.expect_array(3) != 3) f.fail("expected [Ixx, Iyy, Izz]");
   return {positive(f[0]), positive(f[1]), positive(f[2])};
 }
-LegArray per_joint(const JsonField& f, bool zero_allowed) {
+LegArray per_joint(const JsonField& f) {
   if (f.expect_array(robot::kLegJoints) != robot::kLegJoints) f.fail("expected 6 values, one per joint of a leg");
   LegArray a{};
-  for (int j = 0; j < robot::kLegJoints; ++j) a[j] = zero_allowed ? non_negative(f[j]) : positive(f[j]);
+  for (int j = 0; j < robot::kLegJoints; ++j) a[j] = positive(f[j]);
   return a;
 }
 support::Json leg_json(const LegArray& a) { return support::Json(std::vector<double>(a.begin(), a.end())); }
@@ -38,7 +38,7 @@ SimulationModel load_simulation_model(const std::filesystem::path& robot_file) {
   const JsonField root(doc, robot_file.string());
   if (!root.has("simulation")) root.fail("no \"simulation\" section (the rigid-body model: docs/simulation.md)");
   const JsonField s = root["simulation"];
-  s.expect_keys({"inertia", "hip_link", "torque_limit", "kp", "kd", "control_rate", "settle_time", "hold_time"});
+  s.expect_keys({"inertia", "hip_link", "torque_limit", "servo_bandwidth", "control_rate", "settle_time", "hold_time"});
   SimulationModel m;
   m.source = robot_file.string();
   const JsonField inertia = s["inertia"];
@@ -53,9 +53,8 @@ SimulationModel load_simulation_model(const std::filesystem::path& robot_file) {
   hip.expect_keys({"mass", "inertia"});
   m.hip_link_mass = positive(hip["mass"]);
   m.hip_link_inertia = moments(hip["inertia"]);
-  m.torque_limit = per_joint(s["torque_limit"], false);
-  m.kp = per_joint(s["kp"], true);
-  m.kd = per_joint(s["kd"], true);
+  m.torque_limit = per_joint(s["torque_limit"]);
+  m.servo_bandwidth = positive(s["servo_bandwidth"]);
   m.control_rate = positive(s["control_rate"]);
   if (m.control_rate < 100) s["control_rate"].fail("must be at least 100 Hz");
   m.settle_time = non_negative(s["settle_time"]);
@@ -64,9 +63,13 @@ SimulationModel load_simulation_model(const std::filesystem::path& robot_file) {
 }
 
 support::Json SimulationModel::to_json() const {
-  return {{"file", source},          {"control_rate_hz", control_rate}, {"kp", leg_json(kp)},
-          {"kd", leg_json(kd)},      {"torque_limit", leg_json(torque_limit)},
-          {"settle_time_s", settle_time}, {"hold_time_s", hold_time}, {"hip_link_mass", hip_link_mass}};
+  return {{"file", source},
+          {"control_rate_hz", control_rate},
+          {"servo_bandwidth_per_s", servo_bandwidth},
+          {"torque_limit", leg_json(torque_limit)},
+          {"settle_time_s", settle_time},
+          {"hold_time_s", hold_time},
+          {"hip_link_mass", hip_link_mass}};
 }
 
 std::string to_string(Detector d) {

@@ -1,7 +1,7 @@
 #pragma once
 // What the rigid-body model of the lower body needs beyond the robot file's links, masses and
 // centres of mass: inertias, the link between the hip yaw and hip roll joints, joint torque
-// limits, the joint PD controller's gains and rate (the "simulation" section of the robot file,
+// limits, the joint servos' bandwidth and rate (the "simulation" section of the robot file,
 // planners/robot/hrp2.yaml; every value assumed), and the options of one run.
 #include <array>
 #include <filesystem>
@@ -20,8 +20,11 @@ struct SimulationModel {
   std::array<Eigen::Vector3d, robot::kLinks> inertia;  // principal moments about the link's CoM (link axes)
   double hip_link_mass = 0;
   Eigen::Vector3d hip_link_inertia = Eigen::Vector3d::Zero();
-  LegArray torque_limit{}, kp{}, kd{};
-  double control_rate = 1000;  // Hz: the PD controller and the physics step
+  LegArray torque_limit{};
+  // Each joint is a velocity servo (solved with the contacts, within its torque limit) commanded
+  // dq_ref + servo_bandwidth (q_ref - q): its position error decays at this rate (1/s).
+  double servo_bandwidth = 0;
+  double control_rate = 1000;  // Hz: the servos' commands and the physics step
   double settle_time = 0;      // s: first posture held before t = 0
   double hold_time = 0;        // s: last posture held after the motion
   std::string source;

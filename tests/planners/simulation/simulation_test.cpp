@@ -76,8 +76,9 @@ TEST(Simulation, AnklePitchOffsetByHalfARadianFalls) {
 }
 
 // Standing on both feet (the end of a walk's first half-step: the swing foot has landed, the CoM
-// between the feet), the right foot is commanded 4 cm forward over one second, the waist held: the
-// closed chain can only follow by sliding a loaded sole.
+// between the feet), the right foot is commanded 8 cm forward in 0.4 s, the waist held: the closed
+// chain can only follow by sliding a sole. (Slower, the stiff servos rock the robot from foot to
+// foot and each sole slides while the other one carries the weight: docs/simulation.md.)
 TEST(Simulation, ACommandedSlideOfAStanceFootIsReportedAsSlipping) {
   const PlannedMotion walk = forward_walk(1);
   const auto at_T = std::find_if(walk.samples.begin(), walk.samples.end(),
@@ -88,9 +89,9 @@ TEST(Simulation, ACommandedSlideOfAStanceFootIsReportedAsSlipping) {
   const robot::Side side = robot::Side::right;
   const robot::Pose foot = robot::foot_pose(hrp2(), side, start.waist, robot::leg_angles(start.q, side));
   for (PlannedSample& s : slide.samples) {
-    const double a = std::min(1.0, (s.t - start.t) / 1.0);
+    const double a = std::min(1.0, (s.t - start.t) / 0.4);
     robot::Pose moved = foot;
-    moved.p.x() += 0.04 * a;
+    moved.p.x() += 0.08 * a;
     const auto leg = robot::leg_ik(hrp2(), side, s.waist, moved);
     ASSERT_TRUE(leg.has_value());
     robot::set_leg_angles(s.q, side, *leg);
