@@ -26,7 +26,7 @@ void add_simulate_commands(CLI::App& root) {
   cmd->add_option("--robot", o->robot, "Robot file (YAML) with its simulation section")->capture_default_str();
   cmd->add_option("--friction", o->sim.friction, "Coulomb friction coefficient of every contact")->capture_default_str();
   cmd->add_option("--detector", o->detector, "collision detector: fcl, fcl-mesh (DART's default) or dart")->capture_default_str();
-  cmd->add_option("--plot", o->plot, "also plot planned vs simulated ZMP (FIG.svg|png) and the waist height (FIG_waist)");
+  cmd->add_option("--plot", o->plot, "also plot planned vs simulated ZMP (FIG.svg|png) the waist height (FIG_waist) and tilt (FIG_tilt)");
   cmd->add_flag("--json", o->json, "print SIM.json on stdout");
   cmd->callback([o] {
     if (!(o->sim.friction > 0 && o->sim.friction <= 10)) throw InputError("--friction", "must lie in (0, 10]");

@@ -94,7 +94,8 @@ support::Claim walk_in_simulation_claim() {
     // The ZMP and waist height of the first smoothed walk.
     const SimulationTrace first = simulate(robot, model, variant_motion(robot, steps[0], kVariants[1]), {});
     plot_simulation(first, robot, ctx.artifact("walk-in-simulation.png"));
-    r.artifacts = {"walk-in-simulation.csv", "walk-in-simulation.png", "walk-in-simulation_waist.png"};
+    r.artifacts = {"walk-in-simulation.csv", "walk-in-simulation.png", "walk-in-simulation_waist.png",
+                   "walk-in-simulation_tilt.png"};
 
     char line[400];
     auto share = [&](std::size_t v) {
@@ -123,7 +124,8 @@ support::Claim walk_in_simulation_claim() {
     }
     r.details = "Each walk: " + std::to_string(transitions) +
                 " random transitions of the half-step generator from a left support (wpg::random_steps), run by the "
-                "simulated robot (DART 6.12, joint PD at 1 kHz, Coulomb friction 0.7; docs/simulation.md). A walk "
+                "simulated robot (DART 6.12, position-controlled joint servos at 1 kHz, Coulomb friction 0.7; "
+                "docs/simulation.md). A walk "
                 "passes when the robot neither falls (waist tilt > 20 deg or waist below 0.4 m) nor slips (a loaded sole "
                 "moving > 5 mm), no centre of pressure stays at a sole's edge > 50 ms, and nothing but a sole touches "
                 "the floor, through the motion and 1 s of the last posture held.";

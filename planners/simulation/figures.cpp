@@ -1,5 +1,8 @@
 #include "planners/simulation/figures.hpp"
 
+#include <cmath>
+
+#include "planners/simulation/verdict.hpp"
 #include "support/figure.hpp"
 
 namespace footlab::planners::simulation {
@@ -31,6 +34,16 @@ void plot_simulation(const SimulationTrace& trace, const robot::Robot& robot, co
   waist.add("simulated", wt, wz, Style::line);
   waist.add("planned", {wt.front(), wt.back()}, {robot.gait.waist_height, robot.gait.waist_height}, Style::line).dashed = true;
   waist.save(path.parent_path() / (path.stem().string() + "_waist" + path.extension().string()));
+
+  support::LinePlot tilt;
+  tilt.title = "Simulated waist tilt (the angle of its z axis to the vertical; fell beyond 20 deg)";
+  tilt.x_label = "t (s)";
+  tilt.y_label = "tilt (deg)";
+  tilt.width = 1000;
+  std::vector<double> deg;
+  for (const SimulatedSample& s : trace.samples) deg.push_back(waist_tilt(s.waist) * 180 / M_PI);
+  tilt.add("simulated", wt, deg, Style::line);
+  tilt.save(path.parent_path() / (path.stem().string() + "_tilt" + path.extension().string()));
 }
 
 }  // namespace footlab::planners::simulation

@@ -1,8 +1,9 @@
 #pragma once
 // A planned motion executed by a simulated robot (DART 6.12; docs/simulation.md): the lower body
 // of the robot file as a multibody system whose waist is a free-floating base, on a static floor
-// (z <= 0) among the scene's static boxes, with Coulomb friction at every contact and a joint PD
-// controller tracking the planned joint angles at the model's control rate. DART stays inside
+// (z <= 0) among the scene's static boxes, with Coulomb friction at every contact and
+// position-controlled joints (velocity servos) tracking the planned joint angles at the model's
+// control rate. DART stays inside
 // dart_world.cpp: this header and the trace it returns are plain C++.
 #include <array>
 #include <optional>
