@@ -15,6 +15,7 @@ option(FOOTLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(FOOTLAB_TESTS "Build the GoogleTest suites" ON)
 option(FOOTLAB_BENCH "Build the Google Benchmark binaries" ON)
 option(FOOTLAB_FUZZ "Build libFuzzer binaries of the fuzz targets (clang; with ASan and UBSan)" OFF)
+option(FOOTLAB_PYTHON "Build the footlab Python module (pybind11) into build/python" ON)
 
 find_program(FOOTLAB_CCACHE ccache)
 if(FOOTLAB_CCACHE)
@@ -44,6 +45,9 @@ add_subdirectory(bounds)
 add_subdirectory(reductions)
 add_subdirectory(planners)
 add_subdirectory(experiments)
+if(FOOTLAB_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(FOOTLAB_TESTS)
   enable_testing()

@@ -5,6 +5,7 @@
 #   make bench  build and run the Google Benchmark binaries (JSON results in build/bench-results/)
 #   make fuzz   build the libFuzzer targets with clang in build-fuzz/ and run each FUZZ_SECONDS (60)
 #   make sanitize  build with ASan+UBSan in build-sanitize/ and run the test suite there
+#   make python build the Python module and copy it into the user's site-packages (docs/python.md)
 BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
@@ -13,7 +14,7 @@ REPORT ?= report
 # ccache keys on paths relative to the checkout, so that clones share the cache.
 export CCACHE_BASEDIR := $(CURDIR)
 
-.PHONY: deps configure build run reproduce-full test bench fuzz sanitize clean
+.PHONY: deps configure build run reproduce-full test bench fuzz sanitize python clean
 
 deps:
 	@bash scripts/install-deps.sh
@@ -57,6 +58,11 @@ sanitize: deps
 	cmake -S . -B build-sanitize $(GENERATOR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFOOTLAB_SANITIZE=ON -DFOOTLAB_BENCH=OFF
 	cmake --build build-sanitize -j $(JOBS)
 	cd build-sanitize && LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/sanitizers/lsan.supp:print_suppressions=0 ctest --output-on-failure -j $(JOBS)
+
+python: configure
+	cmake --build $(BUILD) -j $(JOBS) --target footlab_python
+	@site=$$(/usr/bin/python3 -m site --user-site) && mkdir -p "$$site" && \
+	  cp $(BUILD)/python/footlab*.so $(BUILD)/python/footlab.pyi "$$site"/ && echo "footlab module -> $$site"
 
 clean:
 	rm -rf $(BUILD) build-sanitize build-fuzz

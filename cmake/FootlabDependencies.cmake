@@ -95,3 +95,24 @@ if(NOT DART_FOUND)
   footlab_missing("DART 6.12 (rigid-body simulation, planners/simulation)" libdart-dev)
 endif()
 message(STATUS "footlab: DART ${DART_VERSION} found: `footlab simulate` runs walks in a rigid-body simulation")
+
+# Optional: the Python module (python3-dev, pybind11-dev; python3-numpy and python3-pytest for its
+# tests). Debian's interpreter by default, the one its python3-* packages install for (an
+# interpreter earlier on PATH, pyenv's or conda's, lacks them): -DPython3_EXECUTABLE=... to change.
+# Without Python or pybind11 the module is off, with one line.
+if(FOOTLAB_PYTHON)
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    message(STATUS "footlab: Python module on (${Python3_EXECUTABLE}, pybind11 ${pybind11_VERSION}): build/python")
+  else()
+    message(STATUS "footlab: Python module off: python3-dev or pybind11-dev missing (scripts/install-deps.sh installs them)")
+    set(FOOTLAB_PYTHON OFF)
+  endif()
+endif()

@@ -12,6 +12,8 @@ function(footlab_module name)
   target_include_directories(footlab_${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_options(footlab_${name} PRIVATE -Wall -Wextra)
   target_link_libraries(footlab_${name} PUBLIC ${ARG_DEPENDS})
+  # The Python module (a shared object) links the module libraries: position-independent code.
+  set_target_properties(footlab_${name} PROPERTIES POSITION_INDEPENDENT_CODE ${FOOTLAB_PYTHON})
   set_property(GLOBAL APPEND PROPERTY FOOTLAB_MODULE_LIBRARIES footlab_${name})
 endfunction()
 

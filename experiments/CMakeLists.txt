@@ -11,6 +11,7 @@ function(footlab_experiments_library name)
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_link_libraries(${name} PUBLIC ${ARG_DEPENDS})
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ${FOOTLAB_PYTHON})
 endfunction()
 footlab_experiments_library(footlab_experiments_core SOURCES sweep.cpp cli_common.cpp
                             DEPENDS footlab_support CLI11::CLI11)

@@ -14,6 +14,7 @@
 #include "experiments/cli_reduce.hpp"
 #include "experiments/commands.hpp"
 #include "reductions/subset_sum.hpp"
+#include "reductions/subset_sum_solve.hpp"
 #include "support/error.hpp"
 
 namespace footlab::experiments {
@@ -184,24 +185,10 @@ void run_subset_sum(const SubsetSumOptions& o) {
                        {"output", o.output.empty() ? support::Json(nullptr) : support::Json(o.output)}};
   if (o.output.empty() && o.json) doc["machine"] = automata::machine_to_json(r.machine);
   if (o.solve) {
-    automata::ReachQuery q{&r.machine, r.source, r.target};
-    o.limits.apply(q);
-    const automata::ReachResult res = automata::reach(q);
-    doc["answer"] = automata::answer_text(res);
-    doc["reachable"] = res.unknown ? support::Json(nullptr) : support::Json(res.reachable);
-    if (res.unknown) doc["unknown_reason"] = res.unknown_reason;
-    doc["resources"] = res.stats.resources;
-    doc["seconds"] = res.stats.seconds;
-    doc["subset"] = nullptr;
-    if (res.witness) {
-      const auto chosen = reductions::decode_subset(instance, *res.witness);
-      ensure(chosen && reductions::subset_total(instance, *chosen) == instance.target,
-             "reduce subset-sum: the witness does not decode to a solution");
-      support::Json subset = support::Json::array();
-      for (size_t i = 0; i < chosen->size(); ++i)
-        if ((*chosen)[i]) subset.push_back(i + 1);
-      doc["subset"] = subset;
-    }
+    automata::ReachQuery limits;
+    limits.engine = automata::Engine::smt;
+    o.limits.apply(limits);
+    doc.update(reductions::solve_subset_sum(instance, r, limits));
   }
   if (o.json) return print_json(doc);
   std::cout << "query: (" << automata::format_configuration(r.machine, r.source) << ") -> ("

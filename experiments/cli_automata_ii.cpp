@@ -6,6 +6,7 @@
 #include "automata/guarded.hpp"
 #include "automata/minsky.hpp"
 #include "automata/universal.hpp"
+#include "automata/universal_report.hpp"
 #include "automata/uturn.hpp"
 #include "experiments/cli_automata_ii.hpp"
 #include "experiments/cli_common.hpp"
@@ -71,40 +72,26 @@ void run_universal(const UniversalOptions& o) {
   const Machine m = read_machine(o.machine);
   const auto q0 = m.find_state(o.from);
   if (!q0) throw InputError("--from", "unknown state '" + o.from + "'");
-  support::Json doc;
-  std::optional<Involution> inv = given_involution(m, o.machine, o.involution);
-  doc["involution_source"] = !o.involution.empty() ? "--involution" : inv ? "uturn key" : "search";
-  if (!inv) inv = search_involution(m).involution;
-  const InvolutionCheck check = inv ? check_involution(m, *inv) : InvolutionCheck{};
-  if (!check.ok) {
-    doc["universal"] = nullptr;
-    doc["uturn"] = false;
-    doc["reason"] = "Thm 2.2.2 assumes the U-turn property and the machine lacks it: " +
-                    (inv ? check.reason : std::string("no involution satisfies conditions 1-2 of Def. 2.2.4"));
+  UniversalQuery query;
+  query.machine = &m;
+  query.source = *q0;
+  query.involution = given_involution(m, o.machine, o.involution);
+  query.involution_source = !o.involution.empty() ? "--involution" : "uturn key";
+  if (!o.witness.empty()) query.target = parse_target(m, *q0, o.witness);
+  UniversalReport report = universal_report(query);
+  support::Json& doc = report.doc;
+  if (!doc["uturn"].get<bool>()) {
     if (o.json) return print_json(doc);
     std::cout << doc["reason"].get<std::string>() << "\n";
     return;
   }
-  const UniversalResult r = decide_universal(m, *q0);
-  doc.update(universal_result_to_json(m, r));
-  doc["uturn"] = true;
-  doc["assumes"] = "condition 3 of Def. 2.2.4 (q ->*_(0,0) q^T); conditions 1-2 checked";
-  doc["involution"] = involution_to_json(m, *inv);
-  if (!o.witness.empty()) {
-    if (!r.universal) throw InputError("--witness", "the machine is not universal from " + o.from + ": " + r.reason);
-    const Configuration target = parse_target(m, *q0, o.witness);
-    UturnPaths uturn(m, *inv);
-    const Witness w = universal_witness(m, r, uturn, target);
-    doc["target"] = configuration_to_json(m, target);
-    doc["witness"] = witness_to_json(m, w);
-    doc["witness_expanded_length"] = w.expanded_length().get_str();
-    doc["witness_replayed"] = true;
-    if (o.explicit_walk.on) doc["explicit_walk"] = o.explicit_walk.walk(m, w);
-    if (!o.output.empty()) support::write_file_atomic(o.output, witness_to_json(m, w).dump(1) + "\n");
+  if (report.witness) {
+    if (o.explicit_walk.on) doc["explicit_walk"] = o.explicit_walk.walk(m, *report.witness);
+    if (!o.output.empty()) support::write_file_atomic(o.output, witness_to_json(m, *report.witness).dump(1) + "\n");
   }
   if (o.json) return print_json(doc);
-  std::cout << (r.universal ? "universal" : "not universal") << " from " << o.from << ": " << r.reason << " ("
-            << r.seconds << " s)\n";
+  std::cout << (doc["universal"].get<bool>() ? "universal" : "not universal") << " from " << o.from << ": "
+            << doc["reason"].get<std::string>() << " (" << doc["seconds"].get<double>() << " s)\n";
   if (doc.contains("witness"))
     std::cout << "witness to " << format_configuration(m, parse_target(m, *q0, o.witness)) << ": walk of "
               << doc["witness"]["walk"].size() << " transitions, " << doc["witness"]["cycles"].size()

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bounds/bound_json.hpp"
 #include "bounds/covering.hpp"
 #include "bounds/hausdorff_bound.hpp"
 #include "experiments/cli_common.hpp"
@@ -35,47 +36,6 @@ void add_common(CLI::App& cmd, CommonOptions& o) {
   cmd.add_flag("--json", o.json, "Print JSON");
 }
 
-void require_finite(double v, const std::string& flag, bool non_negative) {
-  if (!std::isfinite(v)) throw InputError(flag, "must be a finite number");
-  if (non_negative && v < 0) throw InputError(flag, "must not be negative (a norm), got " + support::format_number(v));
-}
-
-Json angles_json(const bounds::AngleBounds& a, const Parameters& p) {
-  return {{"alpha_max", a.alpha_max()},
-          {"alpha1_chord_4_46", a.alpha1},
-          {"alpha2_chord_4_47", a.alpha2},
-          {"beta_max", a.beta_max(p.lambda_max)},
-          {"beta_chord_4_48", a.beta},
-          {"delta_theta_chord_4_49", a.delta_theta}};
-}
-
-Json leg_json(const bounds::LegBound& b, const Parameters& p) {
-  Json j;
-  j["valid"] = b.valid;
-  if (!b.valid) {
-    j["bound"] = nullptr;
-    j["failed_assumption"] = bounds::to_string(b.failed);
-    j["assumption"] = bounds::describe(b.failed);
-    return j;
-  }
-  j["bound"] = b.bound;
-  Json terms = Json::array();
-  for (int i = 0; i < b.term_count; ++i) {
-    const auto& t = b.terms[static_cast<size_t>(i)];
-    terms.push_back({{"name", t.name}, {"equation", t.equation}, {"value", t.value}});
-  }
-  j["terms"] = terms;
-  j["largest_term"] = b.terms[static_cast<size_t>(b.largest)].equation;
-  j["angle_bounds"] = angles_json(b.angles, p);
-  return j;
-}
-
-// The model the answer was computed with, echoed into every JSON answer.
-void add_model(Json& j, bounds::Variant v, const Parameters& p) {
-  j["variant"] = bounds::to_string(v);
-  j["parameters"] = p.to_json();
-}
-
 void print_leg_text(const bounds::LegBound& b) {
   if (!b.valid) {
     std::cout << "no bound: assumption " << bounds::to_string(b.failed) << " fails: " << bounds::describe(b.failed) << "\n";
@@ -93,17 +53,13 @@ struct LegOptions : CommonOptions {
 };
 
 void run_leg(const LegOptions& o) {
-  require_finite(o.dL, "--dL", true);
-  require_finite(o.dtheta, "--dtheta", false);
+  bounds::require_finite(o.dL, "--dL", true);
+  bounds::require_finite(o.dtheta, "--dtheta", false);
   const Parameters p = bounds::parse_parameters(o.params, "--param");
   const bounds::Variant v = bounds::parse_variant(o.variant, "--variant");
   const bounds::LegBound b = bounds::leg_bound(p, v, o.dL, o.dtheta);
   if (!o.json) return print_leg_text(b);
-  Json j = leg_json(b, p);
-  j["dL"] = o.dL;
-  j["dtheta"] = o.dtheta;
-  add_model(j, v, p);
-  print_json(j);
+  print_json(bounds::leg_answer_json(b, p, v, o.dL, o.dtheta));
 }
 
 struct HausdorffOptions : CommonOptions {
@@ -111,9 +67,9 @@ struct HausdorffOptions : CommonOptions {
 };
 
 void run_hausdorff(const HausdorffOptions& o) {
-  require_finite(o.dx, "--dx", false);
-  require_finite(o.dy, "--dy", false);
-  require_finite(o.dtheta, "--dtheta", false);
+  bounds::require_finite(o.dx, "--dx", false);
+  bounds::require_finite(o.dy, "--dy", false);
+  bounds::require_finite(o.dtheta, "--dtheta", false);
   const Parameters p = bounds::parse_parameters(o.params, "--param");
   const bounds::Variant v = bounds::parse_variant(o.variant, "--variant");
   const bounds::HausdorffBound h = bounds::hausdorff_bound(bounds::LegBoundModel(p, v), o.dx, o.dy, o.dtheta);
@@ -123,19 +79,7 @@ void run_hausdorff(const HausdorffOptions& o) {
                 h.omega, h.leg_dL, h.leg_dtheta, h.leg.bound);
     return;
   }
-  Json j;
-  j["bound"] = h.valid() ? Json(h.bound) : Json(nullptr);
-  j["valid"] = h.valid();
-  j["com_shift"] = h.com_shift;
-  j["omega"] = h.omega;
-  j["leg_dL"] = h.leg_dL;
-  j["leg_dtheta"] = h.leg_dtheta;
-  j["leg"] = leg_json(h.leg, p);
-  j["dx"] = o.dx;
-  j["dy"] = o.dy;
-  j["dtheta"] = o.dtheta;
-  add_model(j, v, p);
-  print_json(j);
+  print_json(bounds::hausdorff_answer_json(h, p, v, o.dx, o.dy, o.dtheta));
 }
 
 struct TableOptions : CommonOptions {

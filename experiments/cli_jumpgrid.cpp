@@ -8,6 +8,7 @@
 #include "reductions/jumpgrid_3sat.hpp"
 #include "reductions/jumpgrid_3sat_render.hpp"
 #include "reductions/jumpgrid_random.hpp"
+#include "reductions/jumpgrid_report.hpp"
 #include "reductions/jumpgrid_render.hpp"
 #include "reductions/jumpgrid_solve.hpp"
 #include "support/error.hpp"
@@ -18,29 +19,11 @@ namespace footlab::experiments {
 namespace {
 using namespace reductions;
 
-support::Json points_json(const std::vector<LatticePoint>& path) {
-  support::Json out = support::Json::array();
-  for (const auto& p : path) out.push_back(support::Json::array({p.x, p.y}));
-  return out;
-}
-
-JumpSolver parse_solver(const std::string& name) {
-  if (name == "bitset") return JumpSolver::bitset;
-  if (name == "queue") return JumpSolver::queue;
-  throw InputError("--solver", "expected bitset or queue, found \"" + name + "\"");
-}
-
 Cnf3 formula_of(const JumpInstance& instance, const std::string& where) {
   if (!instance.construction.is_object() || !instance.construction.contains("dimacs") ||
       !instance.construction["dimacs"].is_string())
     throw InputError(where + ": construction.dimacs", "the instance was not made by `footlab reduce 3sat-jumpgrid`");
   return parse_dimacs_3cnf(instance.construction["dimacs"].get<std::string>(), where + ": construction.dimacs");
-}
-
-// The box's lattice points as a JSON number, or the text of box_cells_text beyond 2^64.
-support::Json box_cells_json(const JumpInstance& instance) {
-  const std::uint64_t cells = box_cells(instance);
-  return cells == UINT64_MAX ? support::Json(box_cells_text(instance)) : support::Json(cells);
 }
 
 bool is_3sat_instance(const JumpInstance& instance) {
@@ -67,37 +50,20 @@ struct SolveOptions {
 
 void run_solve(const SolveOptions& o) {
   const JumpInstance instance = read_jump_instance(o.instance);
-  const JumpSolution s = solve_instance(instance, parse_solver(o.solver), o.instance, o.max_cells);
-  if (s.jumps) {
-    const auto error = path_error(instance, s.path);
-    ensure(!error && std::int64_t(s.path.size()) - 1 == *s.jumps,
-           [&] { return "jumpgrid solve: path failed its check: " + error.value_or("wrong length"); });
-  }
-  const double seconds = s.stats.raster_seconds + s.stats.search_seconds;
-  support::Json doc = {{"instance", o.instance},
-                       {"solver", o.solver},
-                       {"jumps", s.jumps ? support::Json(*s.jumps) : support::Json()},
-                       {"path", points_json(s.path)},
-                       {"path_checked", s.jumps.has_value()},
-                       {"stats",
-                        {{"cells", s.stats.cells},
-                         {"visited", s.stats.visited},
-                         {"layers", s.stats.layers},
-                         {"point_updates", s.stats.updates},
-                         {"memory_bytes", s.stats.memory_bytes},
-                         {"raster_seconds", s.stats.raster_seconds},
-                         {"search_seconds", s.stats.search_seconds},
-                         {"cells_per_second", seconds > 0 ? double(s.stats.cells) / seconds : 0.0}}}};
-  if (instance.ref) doc["ref"] = *instance.ref;
+  support::Json doc = solve_jump_report(instance, o.solver, o.instance, o.max_cells);
+  doc["instance"] = o.instance;
   if (!o.path.empty()) support::write_file_atomic(o.path, doc.dump(1) + "\n");
   if (o.json) return print_json(doc);
-  if (s.jumps)
-    std::cout << "minimum jumps: " << *s.jumps << " (path of " << s.path.size() << " points checked)";
+  if (!doc["jumps"].is_null())
+    std::cout << "minimum jumps: " << doc["jumps"].get<std::int64_t>() << " (path of " << doc["path"].size()
+              << " points checked)";
   else
     std::cout << "unreachable";
   if (instance.ref) std::cout << ", ref " << *instance.ref;
-  std::cout << "\nbox: " << s.stats.cells << " points, raster " << s.stats.raster_seconds << " s, search "
-            << s.stats.search_seconds << " s, " << s.stats.memory_bytes / (1 << 20) << " MiB\n";
+  const support::Json& stats = doc["stats"];
+  std::cout << "\nbox: " << stats["cells"].get<std::uint64_t>() << " points, raster "
+            << stats["raster_seconds"].get<double>() << " s, search " << stats["search_seconds"].get<double>() << " s, "
+            << stats["memory_bytes"].get<std::uint64_t>() / (1 << 20) << " MiB\n";
   if (!o.path.empty()) std::cout << "path written to " << o.path << "\n";
 }
 
@@ -176,10 +142,9 @@ void run_reduce(const ReduceOptions& o) {
   const Cnf3 formula = read_dimacs_3cnf(o.formula);
   const JumpInstance instance = reduce_3sat_to_jumpgrid(formula);
   support::write_file_atomic(o.output, jump_instance_to_json(instance).dump() + "\n");
-  support::Json doc = {{"formula", o.formula},        {"instance", o.output},
-                       {"variables", formula.variables}, {"clauses", formula.clauses.size()},
-                       {"polygons", instance.polygons.size()}, {"vertices", vertex_count(instance)},
-                       {"ref", *instance.ref},        {"box_cells", box_cells_json(instance)}};
+  support::Json doc = jumpgrid_reduction_summary(formula, instance);
+  doc["formula"] = o.formula;
+  doc["instance"] = o.output;
   if (o.json) return print_json(doc);
   std::cout << "wrote " << o.output << ": " << instance.polygons.size() << " polygons, " << vertex_count(instance)
             << " vertices, ref " << *instance.ref << ", box of " << box_cells_text(instance) << " points\n";

@@ -7,7 +7,7 @@
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
 #include "planners/continuous/box_sizing.hpp"
-#include "planners/continuous/pipeline.hpp"
+#include "planners/continuous/plan_scene.hpp"
 #include "planners/continuous/render.hpp"
 #include "planners/scene/box_collision.hpp"
 #include "planners/wpg/trajectory_io.hpp"
@@ -58,11 +58,20 @@ void add_continuous(CLI::App& plan) {
                 "clock, the builder's CPU time)");
   cmd->add_option("--robot", o->robot, "Robot file (YAML) with its \"continuous\" section")->capture_default_str();
   cmd->callback([o, range] {
-    if (!pc::is_planner_name(o->planner)) throw InputError("--planner", "unknown planner '" + o->planner + "'");
-    if (!(o->time_limit > 0)) throw InputError("--time-limit", "must be positive");
-    if (!(o->resolution > 0 && o->resolution < 1)) throw InputError("--resolution", "must lie in (0, 1)");
-    if (range->count() > 0 && !(o->range > 0 && std::isfinite(o->range))) throw InputError("--range", "must be a positive length (m)");
-    if (!(o->playback_speed > 0)) throw InputError("--playback-speed", "must be positive");
+    pc::ScenePlanRequest request;
+    request.phase_one.planner = o->planner;
+    request.phase_one.time_limit = o->time_limit;
+    request.phase_one.resolution = o->resolution;
+    request.phase_one.range = o->range;
+    request.phase_one.simplify = o->simplify;
+    request.range_given = range->count() > 0;
+    request.phi_steps_only = o->phi_steps_only;
+    request.motion = !o->traj.empty();
+    request.smooth = o->smooth;
+    request.playback_speed = o->playback_speed;
+    request.realtime = o->realtime;
+    request.seed = o->seed;
+    pc::check_scene_plan_request(request);
     if (!o->svg.empty() && extension_of(o->svg) != ".svg" && extension_of(o->svg) != ".png")
       throw InputError("--svg", "expected a .svg or .png file");
     if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj (the smoothed motion is written there)");
@@ -70,32 +79,15 @@ void add_continuous(CLI::App& plan) {
     const robot::Robot r = robot::load_robot(o->robot);
     const pc::ContinuousModel model = pc::load_continuous_model(o->robot);
     const planners::scene::Scene scene = planners::scene::read_scene(o->env, r);
-    pc::seed_ompl(o->seed);
-
-    pc::ContinuousOptions options;
-    options.seed = o->seed;
-    options.phase_one.planner = o->planner;
-    options.phase_one.time_limit = o->time_limit;
-    options.phase_one.resolution = o->resolution;
-    options.phase_one.range = o->range;
-    options.phase_one.simplify = o->simplify;
-    options.beyond_phi = !o->phi_steps_only;
-    options.online = !o->traj.empty();
-    options.online_options.smooth = o->smooth;
-    options.online_options.playback_speed = o->playback_speed;
-    options.online_options.realtime = o->realtime;
-    const robot::Robot raw = pc::raw_step_robot(r, model);
-    const robot::SelfCollision self(raw);
-    const planners::scene::RobotBoxCollision boxes(raw, scene);
-    const planners::wpg::TrajectoryCheck check = pc::body_check(raw, self, boxes);
-    const pc::Checkers checkers(model, pc::obstacles_of(scene), r);
-    const pc::ContinuousResult result = pc::plan_continuous(checkers, scene, options, &raw, &check);
-
-    support::Json doc = pc::continuous_plan_json(result, model);
-    if (!o->traj.empty() && result.online && result.online->motion.size() > 0) {
-      const auto samples = planners::wpg::sample(raw, result.online->motion, raw.gait.sample_dt);
-      planners::wpg::write_trajectory_csv(o->traj, raw, samples);
-      doc["traj"] = {{"csv", o->traj}, {"smoothed", o->smooth}, {"samples", samples.size()}};
+    request.robot = &r;
+    request.model = &model;
+    request.scene = &scene;
+    pc::ScenePlanAnswer answer = pc::plan_scene(request);
+    const pc::ContinuousResult& result = answer.result;
+    support::Json& doc = answer.doc;
+    if (!answer.samples.empty()) {
+      planners::wpg::write_trajectory_csv(o->traj, answer.raw, answer.samples);
+      doc["traj"] = {{"csv", o->traj}, {"smoothed", o->smooth}, {"samples", answer.samples.size()}};
     }
     if (!o->output.empty()) support::write_file_atomic(o->output, doc.dump(1) + "\n");
     if (!o->svg.empty()) pc::render_plan(o->svg, scene, r, model, result);

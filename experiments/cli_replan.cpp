@@ -5,7 +5,7 @@
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
 #include "planners/discrete/swept_volume.hpp"
-#include "planners/replanning/collision_audit.hpp"
+#include "planners/replanning/replan_run.hpp"
 #include "planners/replanning/run_files.hpp"
 #include "support/error.hpp"
 #include "support/files.hpp"
@@ -41,19 +41,13 @@ void add_replan_commands(CLI::App& root) {
         {{"-o", o->output}, {"-o's RUN.json", json}, {"--svg", o->svg}, {"--html", o->html}});
     const robot::Robot robot = robot::load_robot(o->robot);
     const replanning::Scenario scenario = replanning::read_scenario(o->scenario, robot);
-    const discrete::TransitionModel model(discrete::default_transition_model(robot, o->jobs), robot.gait.via_z);
-    const discrete::SimpleSetup base(robot, scenario.scene, model, discrete::LowerLegModel::direct(robot, model, o->jobs),
-                                     scenario.settings.point_spacing, o->jobs);
     replanning::RunOptions options;
     options.realtime = o->realtime;
     options.seed = o->seed;
-    const replanning::Run run = replanning::run_scenario(scenario, base, options);
-    support::Json doc = replanning::run_json(run, scenario, options);
-    // The independent audit of the executed samples against the boxes as they were then.
-    const auto hits = replanning::audit_collisions(robot, scenario, run);
-    support::Json audit = support::Json::array();
-    for (const auto& h : hits) audit.push_back({{"t", h.t}, {"link", robot::link_name(h.link)}, {"box", h.box}});
-    doc["audit_collisions"] = audit;
+    const replanning::ReplanRun replan = replanning::replan(robot, scenario, options, o->jobs);
+    const replanning::Run& run = replan.run;
+    const support::Json& doc = replan.doc;
+    const auto& hits = replan.hits;
     replanning::write_run_csv(o->output, robot, run, scenario);
     support::write_file_atomic(json, doc.dump(1) + "\n");
     if (!o->svg.empty()) replanning::write_run_svg(o->svg, robot, run, scenario);

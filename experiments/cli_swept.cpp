@@ -5,6 +5,7 @@
 
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/planner_flags.hpp"
 #include "experiments/mpi_items.hpp"
 #include "planners/discrete/swept_mesh.hpp"
 #include "planners/discrete/swept_render.hpp"
@@ -31,18 +32,6 @@ struct RobotFlag {
     return r;
   }
 };
-
-robot::Side parse_side(const std::string& text) {
-  if (text == "left") return robot::Side::left;
-  if (text == "right") return robot::Side::right;
-  throw InputError("--support", "expected left or right, got '" + text + "'");
-}
-
-std::size_t check_transition(const SweptVolumes& v, long long index) {
-  if (index < 0 || static_cast<std::size_t>(index) >= v.size())
-    throw InputError("--transition", std::to_string(index) + " is not a transition index (0.." + std::to_string(v.size() - 1) + ")");
-  return static_cast<std::size_t>(index);
-}
 
 void add_build(CLI::App& swept) {
   auto* cmd = swept.add_subcommand("build", "approximate the swept volume of every transition of the model (§5.1.2)");

@@ -5,6 +5,8 @@
 
 #include "experiments/cli_common.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/planner_flags.hpp"
+#include "experiments/wpg_reports.hpp"
 #include "planners/preview/trajectory_io.hpp"
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/motion_report.hpp"
@@ -30,12 +32,6 @@ struct RobotOption {
   robot::Robot load() const { return robot::load_robot(path); }
 };
 
-robot::Side parse_side(const std::string& text, const std::string& flag) {
-  if (text == "left") return robot::Side::left;
-  if (text == "right") return robot::Side::right;
-  throw InputError(flag, "expected left or right, got '" + text + "'");
-}
-
 void add_step(CLI::App& wpg) {
   auto* cmd = wpg.add_subcommand("step", "f_sigma (eq. 3.3) of one transition <Q_support, (x, y, theta), Q_other>");
   struct Options {
@@ -56,17 +52,9 @@ void add_step(CLI::App& wpg) {
     const std::vector<double> v = parse_number_list(o->step, "--step");
     if (v.size() != 3) throw InputError("--step", "expected x,y,theta_deg");
     const robot::Robot r = o->robot.load();
-    const robot::Side support = parse_side(o->support, "--support");
-    const wpg::Placement step{v[0], v[1], v[2] * std::numbers::pi / 180};
-    const wpg::Sequence seq = wpg::make_walk(r, support, {step});
-    const robot::SelfCollision collision(r);
-    const wpg::Feasibility f = wpg::evaluate_feasibility(r, collision, wpg::sample(r, seq, r.gait.sample_dt), o->margins);
-    support::Json doc = f.to_json();
-    doc["step"] = {{"x", v[0]}, {"y", v[1]}, {"theta_deg", v[2]}, {"support", o->support}};
-    doc["margins"] = {{"sigma_sc_m", o->margins.sc}, {"sigma_jl_rad", o->margins.jl},
-                      {"sigma_zd_m", o->margins.zd}, {"sigma_vz_m2", o->margins.vz}};
-    doc["feasible"] = f.f_sigma > 0;
-    doc["robot"] = r.to_json();
+    const StepReport report = step_report(r, parse_side(o->support, "--support"), v[0], v[1], v[2], o->margins);
+    const support::Json& doc = report.doc;
+    const wpg::Feasibility& f = report.feasibility;
     if (o->json) return print_json(doc);
     std::cout << "f_sigma = " << (f.reachable ? std::to_string(f.f_sigma) : std::string("-inf (unreachable)"))
               << (f.f_sigma > 0 ? "  (feasible)\n" : "  (infeasible)\n")
@@ -109,89 +97,50 @@ void add_transitions(CLI::App& wpg) {
   });
 }
 
-// --generator preview: the execution generator of planners/preview/execution.hpp on the same
-// steps, into the same TRAJ.csv columns.
-void write_preview_sequence(const robot::Robot& r, const wpg::StepsFile& steps, const preview::ExecutionParameters& p,
-                            const std::string& csv, support::Json& doc, std::vector<wpg::Sample>& samples) {
-  const preview::ExecutionGenerator generator(r, p);
-  preview::Execution walk = generator.generate(steps);
-  wpg::write_trajectory_csv(csv, r, walk.samples);
-  doc = preview::execution_json(r, generator, steps, walk);
-  doc["csv"] = csv;
-  samples = std::move(walk.samples);
-}
-
 void add_sequence(CLI::App& wpg) {
   auto* cmd = wpg.add_subcommand("sequence", "sample a walk of transitions (STEPS.json) at 5 ms into TRAJ.csv");
   struct Options {
     RobotOption robot;
-    std::string steps, output, generator = "halfstep";
-    bool smooth = false, json = false, thesis_form = false;
-    preview::ExecutionParameters preview;
+    std::string steps, output;
+    bool json = false;
+    SequenceOptions motion;
   };
   auto o = std::make_shared<Options>();
   o->robot.add(*cmd);
   cmd->add_option("steps", o->steps, "STEPS.json")->required();
-  cmd->add_option("--generator", o->generator,
+  cmd->add_option("--generator", o->motion.generator,
                   "halfstep: the half-steps of §4.2.1 (raw, or --smooth); preview: the CoM of the whole walk by "
                   "preview control (docs/wpg.md \"Speed\")")
       ->capture_default_str();
-  cmd->add_flag("--thesis-form", o->thesis_form,
+  cmd->add_flag("--thesis-form", o->motion.thesis_form,
                 "half-steps of the thesis's form (cubic ZMP shift, CoM velocity not zero at the ends) instead of at rest");
   cmd->add_option("-o,--output", o->output, "TRAJ.csv to write (TRAJ.json beside it)")->required();
-  cmd->add_flag("--smooth", o->smooth, "set the overlaps by the dichotomy of §4.2.2");
-  cmd->add_option("--single-support", o->preview.timing.single_support, "preview: a swing's duration (s)")
+  cmd->add_flag("--smooth", o->motion.smooth, "set the overlaps by the dichotomy of §4.2.2");
+  cmd->add_option("--single-support", o->motion.preview.timing.single_support, "preview: a swing's duration (s)")
       ->capture_default_str();
-  cmd->add_option("--double-support", o->preview.timing.double_support, "preview: a ZMP shift's duration (s)")
+  cmd->add_option("--double-support", o->motion.preview.timing.double_support, "preview: a ZMP shift's duration (s)")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print TRAJ.json on stdout");
   cmd->callback([o] {
-    const bool preview = o->generator == "preview";
-    if (!preview && o->generator != "halfstep")
-      throw InputError("--generator", "expected halfstep or preview, got '" + o->generator + "'");
-    if (preview && (o->smooth || o->thesis_form))
-      throw InputError("--generator", "preview takes neither --smooth nor --thesis-form (they are the half-steps')");
-    const preview::ExecutionTiming& T = o->preview.timing;
-    if (!(T.single_support >= 2 * T.rise && T.single_support <= 5))
-      throw InputError("--single-support", "must lie in [" + std::to_string(2 * T.rise) + ", 5] s");
-    if (!(T.double_support > 0 && T.double_support <= 5)) throw InputError("--double-support", "must lie in (0, 5] s");
+    check_sequence_options(o->motion);
     const std::filesystem::path json_path = support::beside(o->output, ".json");
     support::ensure_distinct_outputs({{"-o", o->output}, {"-o's TRAJ.json", json_path}});
     const robot::Robot r = o->robot.load();
     const wpg::StepsFile steps = wpg::read_steps_file(o->steps);
-    const robot::SelfCollision collision(r);
-    std::vector<wpg::Sample> samples;
-    support::Json doc;
-    double duration = 0;
-    std::size_t pieces = 0;
-    if (preview) {
-      write_preview_sequence(r, steps, o->preview, o->output, doc, samples);
-      duration = doc["duration_s"].get<double>(), pieces = steps.steps.size();
-    } else {
-      const wpg::BoundarySolve form = o->thesis_form ? wpg::BoundarySolve::closed_form : wpg::BoundarySolve::at_rest;
-      wpg::Sequence seq = wpg::make_walk(r, steps.first_support, steps.steps, form, steps.swing_heights);
-      if (o->smooth) wpg::smooth(r, seq, wpg::kinematic_check(r, collision));
-      samples = wpg::sample(r, seq, r.gait.sample_dt);
-      bool reachable = true;
-      for (const auto& s : samples) reachable = reachable && s.reachable;
-      wpg::write_trajectory_csv(o->output, r, samples);
-      doc = wpg::trajectory_json(r, steps, seq, o->smooth, samples.size(), reachable);
-      doc["generator"] = "halfstep";
-      doc["csv"] = o->output;
-      doc["com_boundary"] = o->thesis_form ? "thesis" : "at_rest";
-      doc["seconds_per_step"] = seq.duration() / static_cast<double>(steps.steps.size());
-      duration = seq.duration(), pieces = seq.size();
-    }
-    const wpg::MotionReport checks = wpg::check_motion(r, collision, samples, steps.first_support, steps.steps);
-    doc["checks"] = checks.to_json(r);
+    SequenceReport report = sequence_report(r, steps, o->motion);
+    wpg::write_trajectory_csv(o->output, r, report.samples);
+    support::Json& doc = report.doc;
+    doc["csv"] = o->output;
     support::write_file_atomic(json_path, doc.dump(1) + "\n");
     if (o->json) return print_json(doc);
-    bool reachable = true;
-    for (const auto& s : samples) reachable = reachable && s.reachable;
+    const bool preview = o->motion.generator == "preview";
+    const std::size_t pieces = report.pieces;
+    const double duration = report.duration_s;
+    const bool reachable = report.reachable;
     std::cout << (preview ? std::to_string(pieces) + " steps (preview)" : std::to_string(pieces) + " half-steps") << ", "
-              << samples.size() << " samples, duration " << duration << " s ("
+              << report.samples.size() << " samples, duration " << duration << " s ("
               << duration / static_cast<double>(steps.steps.size()) << " s a step), checks "
-              << (checks.passes(r) ? "pass" : "FAIL") << " -> " << o->output << ", " << json_path.string()
+              << (report.checks_pass ? "pass" : "FAIL") << " -> " << o->output << ", " << json_path.string()
               << (reachable ? "" : "  (warning: IK failed at some samples; their joint angles are 0)") << "\n";
   });
 }

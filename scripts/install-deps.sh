@@ -15,6 +15,7 @@ PACKAGES=(
   chromium fonts-dejavu-core
   libtinygltf-dev libjs-three
   clang libclang-rt-14-dev
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

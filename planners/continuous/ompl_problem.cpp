@@ -1,6 +1,7 @@
 #include "planners/continuous/ompl_problem.hpp"
 #include "planners/continuous/pipeline.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -233,7 +234,11 @@ PhaseOneResult plan_phase_one(const Validity& v, const PhiConfig& start, const G
   const std::size_t checks0 = v.stats().checks;
   og::SimpleSetupPtr ss = make_setup(v, start, goal, options);
   const auto t0 = std::chrono::steady_clock::now();
-  const ob::PlannerStatus status = ss->solve(options.time_limit);
+  const std::atomic<bool>* stop = options.stop;
+  const ob::PlannerStatus status =
+      stop ? ss->solve(ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(options.time_limit),
+                                                          ob::PlannerTerminationCondition([stop] { return stop->load(); })))
+           : ss->solve(options.time_limit);
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.status = status.asString();
   r.exact = status == ob::PlannerStatus::EXACT_SOLUTION;

@@ -2,6 +2,7 @@
 // Phase 1 (§6.7, §6.8): a continuous path of Φ in R² × SO(2) × (-δ_max, δ_max), every state
 // valid (validity.hpp, at the planning margin), found by an OMPL planner chosen by name.
 // OMPL itself stays inside ompl_problem.cpp and benchmark.cpp.
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct PhaseOneOptions {
   // OMPL's default for the planners that sample within the range of a tree's state (KPIECE,
   // SBL, EST: a short range slows their growth) and for LazyPRM (docs/continuous.md).
   double range = 0;
+  // Set from another thread: the planner returns as at its time limit (OMPL's termination
+  // condition, the time limit or this flag).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct PhaseOneResult {

@@ -152,13 +152,22 @@ void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, c
 void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Scene& scene,
                   const std::vector<wpg::Sample>& samples, support::Json doc) {
   // The walk is in the frame of the start's support foot; the file in the scene's.
-  wpg::write_trajectory_csv(csv, robot, samples, {scene.start.x, scene.start.y, scene.start.theta_deg * std::numbers::pi / 180});
+  wpg::write_trajectory_csv(csv, robot, samples, walk_frame(scene));
   const std::filesystem::path json = support::beside(csv, ".json");
+  doc = in_scene_frame(std::move(doc), scene);
   doc["csv"] = csv.string();
+  support::write_file_atomic(json, doc.dump(1) + "\n");
+}
+
+wpg::Placement walk_frame(const scene::Scene& scene) {
+  return {scene.start.x, scene.start.y, scene.start.theta_deg * std::numbers::pi / 180};
+}
+
+support::Json in_scene_frame(support::Json doc, const scene::Scene& scene) {
   doc["frame"] = "scene";
   doc["start"] = {{"support", robot::to_string(scene.start.foot)}, {"x", scene.start.x}, {"y", scene.start.y},
                   {"theta_deg", scene.start.theta_deg}};
-  support::write_file_atomic(json, doc.dump(1) + "\n");
+  return doc;
 }
 
 }  // namespace footlab::planners::discrete

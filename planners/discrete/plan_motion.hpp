@@ -75,8 +75,14 @@ PlanSmoothing smooth_plan(const robot::Robot& robot, const scene::Scene& scene, 
 void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Plan& plan,
                   const scene::Scene& scene, const wpg::Sequence& seq, bool smoothed);
 // The same for samples of any generator, with `doc` (the generator's TRAJ.json) completed by the
-// file, the frame and the start.
+// file, the frame and the start (in_scene_frame).
 void write_motion(const std::filesystem::path& csv, const robot::Robot& robot, const scene::Scene& scene,
                   const std::vector<wpg::Sample>& samples, support::Json doc);
+
+// The pose of a plan's walk's frame (the start's support foot) in the scene's frame.
+wpg::Placement walk_frame(const scene::Scene& scene);
+// `doc` (a generator's TRAJ.json) with the frame its samples are written in (the scene's) and the
+// start's pose: TRAJ.json of write_motion without its "csv".
+support::Json in_scene_frame(support::Json doc, const scene::Scene& scene);
 
 }  // namespace footlab::planners::discrete

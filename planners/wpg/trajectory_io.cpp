@@ -14,7 +14,10 @@ constexpr double kDeg = std::numbers::pi / 180;
 
 StepsFile read_steps_file(const std::filesystem::path& path) {
   const support::Json doc = support::read_json_file(path);
-  const support::JsonField root(doc, path.string());
+  return steps_from_json(support::JsonField(doc, path.string()));
+}
+
+StepsFile steps_from_json(const support::JsonField& root) {
   root.expect_keys({"first_support", "steps", "final_swing_height"});
   StepsFile f;
   const std::string side = root["first_support"].as_string();

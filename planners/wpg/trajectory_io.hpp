@@ -19,6 +19,7 @@ struct StepsFile {
   std::vector<double> swing_heights;
 };
 StepsFile read_steps_file(const std::filesystem::path& path);
+StepsFile steps_from_json(const support::JsonField& root);  // errors name root's JSON path
 
 // The CSV columns, in order: t, com_x, com_y, com_z, zmp_x, zmp_y, lf_x, lf_y, lf_z, lf_theta,
 // rf_x, rf_y, rf_z, rf_theta, waist_x, waist_y, waist_z, waist_theta, q0 ... q11. The waist
