@@ -2,7 +2,8 @@
 #   make run    install dependencies, build, run `footlab reproduce --scale quick`
 #   make test   install dependencies, build, run the whole test suite through CTest
 #   make reproduce-full  the same at the thesis's scale (`--scale full`, report in report-full/)
-#   make bench  build and run the Google Benchmark binaries (JSON results in build/bench-results/)
+#   make bench  build and run the Google Benchmark binaries (JSON results in build/bench-results/) and
+#               the Python module's benchmark (bench/python/approx_eval.py)
 #   make fuzz   build the libFuzzer targets with clang in build-fuzz/ and run each FUZZ_SECONDS (60)
 #   make sanitize  build with ASan+UBSan in build-sanitize/ and run the test suite there
 #   make python build the Python module and copy it into the user's site-packages (docs/python.md)
@@ -43,6 +44,12 @@ bench: build
 	  echo "== $$b"; \
 	  "$$b" --benchmark_out=$(BUILD)/bench-results/$$(basename $$b).json --benchmark_out_format=json || exit 1; \
 	done
+	@if ls $(BUILD)/python/footlab*.so >/dev/null 2>&1; then \
+	  echo "== bench/python/approx_eval.py"; \
+	  $(BUILD)/footlab approx build --function '0.5 - sqrt(x1^2 + x2^2)' --box -1,1,-1,1 --samples 5000 \
+	    --variant farthest --seed 3 -o $(BUILD)/bench-results/disc.bin >/dev/null && \
+	  PYTHONPATH=$(BUILD)/python /usr/bin/python3 bench/python/approx_eval.py $(BUILD)/bench-results/disc.bin 1000000 || exit 1; \
+	fi
 
 FUZZ_SECONDS ?= 60
 # -O1 with line tables only: the ASan build of the readers compiles about twice as fast as -O2 -g

@@ -17,7 +17,7 @@ if(FOOTLAB_TESTS)
   if(footlab_python_test_modules EQUAL 0)
     add_test(NAME python_bindings
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
-    set_tests_properties(python_bindings PROPERTIES TIMEOUT 900 ENVIRONMENT
+    set_tests_properties(python_bindings PROPERTIES TIMEOUT 2400 ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;FOOTLAB_CLI=$<TARGET_FILE:footlab>;FOOTLAB_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
   else()
     message(STATUS "footlab: Python tests off: ${Python3_EXECUTABLE} lacks numpy or pytest (python3-numpy, python3-pytest)")

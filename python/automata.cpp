@@ -3,6 +3,7 @@
 // reach() with its replayed witness, check(), uturn(), universal().
 #include <pybind11/stl.h>
 
+#include "automata/four_vectors.hpp"
 #include "automata/reach.hpp"
 #include "automata/universal_report.hpp"
 #include "automata/uturn.hpp"
@@ -143,6 +144,9 @@ void bind_automata(py::module_& m) {
           a.query.machine = a.machine.get();
           a.query.source = to_configuration(*a.machine, source, "--from");
           a.query.target = to_configuration(*a.machine, target, "--to");
+          if (engine == "fourvec")
+            throw InputError("--engine", "fourvec answers with the four vectors of Thm 2.3.2, not a ReachResult: "
+                                         "footlab.automata.reach_fourvec");
           a.query.engine = parse_engine(engine, "--engine");
           a.query.box = box;
           if (time_limit < 0) throw InputError("--time-limit", "must be >= 0 seconds");
@@ -156,6 +160,18 @@ void bind_automata(py::module_& m) {
         py::arg("machine"), py::arg("source"), py::arg("target"), py::kw_only(), py::arg("engine") = "smt",
         py::arg("box") = 1000, py::arg("budget") = 0, py::arg("time_limit") = 0.0,
         "Is target in Access(source)? (Def. 2.2.1), as `footlab 2cm reach`");
+
+  m.def("reach_fourvec", [](py::handle machine, py::handle source, py::handle target) {
+          const MachineHandle mh = load_machine(machine);
+          const Configuration s = to_configuration(*mh, source, "--from");
+          const Configuration t = to_configuration(*mh, target, "--to");
+          const std::string where = is_path(machine) ? to_path(machine).string() : std::string("machine");
+          const FourVecResult r = without_gil([&] { return reach_fourvec(*mh, s, t, where); });
+          return to_python(fourvec_result_to_json(*mh, r));
+        },
+        py::arg("machine"), py::arg("source"), py::arg("target"),
+        "Reachability on a machine with finite guards by the four vectors of Thm 2.3.2 (App. B): the document of "
+        "`footlab 2cm reach --engine fourvec --json`");
 
   m.def("check", [](py::handle machine, py::handle source, py::handle target, py::handle witness) {
           const MachineHandle mh = load_machine(machine);

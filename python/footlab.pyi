@@ -60,6 +60,8 @@ class automata:
     def reach(machine: "automata.MachineLike", source: Configuration, target: Configuration, *, engine: str = "smt",
               box: int = 1000, budget: int = 0, time_limit: float = 0.0) -> "automata.ReachResult": ...
     @staticmethod
+    def reach_fourvec(machine: "automata.MachineLike", source: Configuration, target: Configuration) -> Json: ...
+    @staticmethod
     def check(machine: "automata.MachineLike", source: Configuration, target: Configuration,
               witness: Union["automata.Witness", "automata.ReachResult", Json, Path]) -> Json: ...
     @staticmethod
@@ -73,15 +75,36 @@ class reduce:
     def subset_sum(items: Sequence[int], target: int, *, solve: bool = False, budget: int = 0,
                    time_limit: float = 0.0) -> Json: ...
 
+class jumpgrid:
+    @staticmethod
+    def from_3sat(formula: Union[str, Path]) -> Json: ...
+    @staticmethod
+    def solve(instance: Union[Json, Path], *, solver: str = "bitset", max_cells: int = 8589934592) -> Json: ...
+
+class bounds:
+    @staticmethod
+    def leg(dL: npt.ArrayLike, dtheta: npt.ArrayLike, *, variant: str = "proof",
+            params: Optional[dict[str, float]] = None) -> Union[npt.NDArray[np.float64], float]: ...
+    @staticmethod
+    def leg_report(dL: float, dtheta: float, *, variant: str = "proof",
+                   params: Optional[dict[str, float]] = None) -> Json: ...
+    @staticmethod
+    def hausdorff(dx: npt.ArrayLike, dy: npt.ArrayLike, dtheta: npt.ArrayLike, *, variant: str = "proof",
+                  params: Optional[dict[str, float]] = None) -> Union[npt.NDArray[np.float64], float]: ...
+    @staticmethod
+    def hausdorff_report(dx: float, dy: float, dtheta: float, *, variant: str = "proof",
+                         params: Optional[dict[str, float]] = None) -> Json: ...
+
 class wpg:
     @staticmethod
-    def sequence(steps: Union[npt.ArrayLike, Json, Path], first_support: str = "left", *, smooth: bool = False,
-                 thesis_form: bool = False, robot: Optional[Path] = None) -> dict[str, Any]: ...
+    def sequence(steps: Union[npt.ArrayLike, Json, Path], first_support: str = "left", *, generator: str = "halfstep",
+                 smooth: bool = False, thesis_form: bool = False, single_support: float = 1.0,
+                 double_support: float = 0.2, robot: Optional[Path] = None) -> dict[str, Any]: ...
     @staticmethod
     def step(x: float, y: float, theta_deg: float, *, support: str = "left", sigma_zd: float = 0.06,
              sigma_vz: float = 0.001, robot: Optional[Path] = None) -> Json: ...
     @staticmethod
-    def transitions(jobs: int = ..., *, robot: Optional[Path] = None) -> Json: ...
+    def transitions(jobs: int = ..., *, swing_heights: bool = False, robot: Optional[Path] = None) -> Json: ...
 
 class approx:
     class Approximation:
@@ -108,17 +131,19 @@ class planners:
     @staticmethod
     def plan_discrete(env: Union[Json, Path], *, planner: str = "rrt", seed: int = 20130701, time_limit: float = 30.0,
                       iterations: int = 0, swept: Optional[Path] = None, collision: str = "",
-                      model: Optional[Path] = None, point_spacing: float = 0.1, path_factor: float = 6.0,
-                      cell_xy: float = 0.025, cell_theta: float = 7.5, jobs: int = ...,
+                      model: Optional[Path] = None, heuristic: str = "distance-field", point_spacing: float = 0.1,
+                      path_factor: float = 6.0, no_shorten: bool = False, cell_xy: float = 0.025,
+                      cell_theta: float = 7.5, lower_swings: bool = False, jobs: int = ...,
                       robot: Optional[Path] = None) -> Json: ...
     @staticmethod
-    def plan_motion(env: Union[Json, Path], plan: Union[Json, Path], *, smooth: bool = False,
-                    smooth_budget: float = 60.0, robot: Optional[Path] = None) -> dict[str, Any]: ...
+    def plan_motion(env: Union[Json, Path], plan: Union[Json, Path], *, generator: str = "halfstep",
+                    smooth: bool = False, smooth_budget: float = 60.0, robot: Optional[Path] = None) -> dict[str, Any]: ...
     @staticmethod
     def plan_continuous(env: Union[Json, Path], *, planner: str = "rrtconnect", seed: int = 20130701,
                         time_limit: float = 5.0, resolution: float = 0.002, range: Optional[float] = None,
-                        simplify: bool = False, motion: bool = False, smooth: bool = False,
-                        playback_speed: float = 100.0, robot: Optional[Path] = None) -> dict[str, Any]: ...
+                        simplify: bool = False, phi_steps_only: bool = False, motion: bool = False,
+                        smooth: bool = False, realtime: bool = False, playback_speed: float = 100.0,
+                        robot: Optional[Path] = None) -> dict[str, Any]: ...
     @staticmethod
     def replan(scenario: Union[Json, Path], *, seed: int = 20130701, realtime: bool = False, jobs: int = ...,
                robot: Optional[Path] = None) -> Json: ...

@@ -77,9 +77,7 @@ void bind_wpg(py::module_& m) {
                                           : to_steps(steps, first_support);
           const experiments::SequenceReport report =
               without_gil([&] { return experiments::sequence_report(r, file, options); });
-          py::dict out = trajectory_dict(r, report.samples, report.doc);
-          out["checks_pass"] = report.checks_pass;
-          return out;
+          return trajectory_dict(r, report.samples, report.doc);
         },
         py::arg("steps"), py::arg("first_support") = "left", py::kw_only(), py::arg("generator") = "halfstep",
         py::arg("smooth") = false, py::arg("thesis_form") = false,

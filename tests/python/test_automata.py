@@ -108,3 +108,15 @@ def test_subset_sum_matches_the_cli():
 def test_subset_sum_without_solution():
     got = footlab.reduce.subset_sum([4, 6, 10], 7, solve=True)
     assert got["answer"] == "unreachable" and got["subset"] is None
+
+
+def test_reach_fourvec_matches_the_cli():
+    walled = EXAMPLES / "walled.json"
+    for target in (("q", -5, 3), ("q", 0, 1)):
+        got = A.reach_fourvec(walled, ("q", 2, 0), target)
+        cli = cli_json("2cm", "reach", walled, "--from", "q,2,0", "--to", ",".join(map(str, target)), "--engine",
+                       "fourvec", "--json")
+        assert without(got, "seconds") == without(cli, "seconds")
+    assert A.reach_fourvec(walled, ("q", 2, 0), ("q", -5, 3))["reachable"] is True
+    with pytest.raises(ValueError, match=r"^--engine: fourvec"):
+        A.reach(walled, ("q", 2, 0), ("q", -5, 3), engine="fourvec")

@@ -16,12 +16,12 @@ def read_csv(path):
     return {name: np.array([float(r[i]) for r in rows[1:]]) for i, name in enumerate(rows[0])}
 
 
-@pytest.mark.parametrize("smooth", [False, True])
-def test_sequence_matches_traj_csv_and_json(tmp_path, smooth):
+@pytest.mark.parametrize("generator,smooth", [("halfstep", False), ("halfstep", True), ("preview", False)])
+def test_sequence_matches_traj_csv_and_json(tmp_path, generator, smooth):
     steps = json.loads(WALK.read_text())
-    got = footlab.wpg.sequence(np.array(steps["steps"]), steps["first_support"], smooth=smooth)
+    got = footlab.wpg.sequence(np.array(steps["steps"]), steps["first_support"], generator=generator, smooth=smooth)
     out = tmp_path / "walk.csv"
-    run_cli("wpg", "sequence", WALK, "-o", out, *(["--smooth"] if smooth else []))
+    run_cli("wpg", "sequence", WALK, "-o", out, "--generator", generator, *(["--smooth"] if smooth else []))
     columns = read_csv(out)
     for name, values in columns.items():
         assert isinstance(got[name], np.ndarray) and got[name].dtype == np.float64
@@ -29,7 +29,22 @@ def test_sequence_matches_traj_csv_and_json(tmp_path, smooth):
     traj = json.loads(out.with_suffix(".json").read_text())
     fields = {k: v for k, v in got.items() if k not in columns}
     assert fields == without(traj, "csv")
-    assert got["z_c"] == traj["z_c"] and got["smoothed"] is smooth
+    assert got["generator"] == generator and got["checks"] == traj["checks"]
+    if generator == "halfstep":
+        assert got["z_c"] == traj["z_c"] and got["smoothed"] is smooth
+
+
+def test_preview_timing_and_its_errors():
+    slow = footlab.wpg.sequence(WALK, generator="preview", single_support=1.5)
+    fast = footlab.wpg.sequence(WALK, generator="preview")
+    assert slow["duration_s"] > fast["duration_s"]
+    for flags, kwargs in ((("--generator", "preview", "--smooth"), dict(generator="preview", smooth=True)),
+                          (("--generator", "spline"), dict(generator="spline")),
+                          (("--double-support", 0), dict(double_support=0))):
+        expected = cli_error("wpg", "sequence", WALK, "-o", "unused.csv", *flags)
+        with pytest.raises(ValueError) as e:
+            footlab.wpg.sequence(WALK, **kwargs)
+        assert str(e.value) == expected
 
 
 def test_sequence_from_a_steps_file_equals_the_array_form():
