@@ -1,5 +1,7 @@
 #include "python/convert.hpp"
 
+#include <cmath>
+
 #include "support/error.hpp"
 
 namespace pybind11::detail {
@@ -34,7 +36,11 @@ py::object to_python(const support::Json& value) {
     case T::boolean: return py::bool_(value.get<bool>());
     case T::number_integer: return py::int_(value.get<std::int64_t>());
     case T::number_unsigned: return py::int_(value.get<std::uint64_t>());
-    case T::number_float: return py::float_(value.get<double>());
+    case T::number_float: {
+      // As the CLI's JSON text has it: a non-finite number is written as null.
+      const double v = value.get<double>();
+      return std::isfinite(v) ? py::object(py::float_(v)) : py::object(py::none());
+    }
     case T::string: return py::str(value.get_ref<const std::string&>());
     case T::binary: return py::bytes(std::string(value.get_binary().begin(), value.get_binary().end()));
     case T::array: {

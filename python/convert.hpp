@@ -14,7 +14,8 @@ namespace footlab::python {
 
 namespace py = pybind11;
 
-// JSON null/bool/number/string/array/object -> None/bool/int/float/str/list/dict.
+// JSON null/bool/number/string/array/object -> None/bool/int/float/str/list/dict; a non-finite
+// number -> None, as in the CLI's JSON text.
 py::object to_python(const support::Json& value);
 // The reverse: dict/list/tuple/str/bool/int/float/None, NumPy arrays and scalars (through their
 // tolist()); a Python int outside 64 bits becomes a decimal string (the formats' big integers).

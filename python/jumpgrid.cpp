@@ -53,7 +53,7 @@ void bind_jumpgrid(py::module_& m) {
         },
         py::arg("formula"),
         "The jump grid of a 3-SAT formula (App. D; DIMACS text or a path, every clause 3 literals over distinct "
-        "variables): the summary of `footlab reduce 3sat-jumpgrid --json` with the instance under \\"instance\\"");
+        "variables): the summary of `footlab reduce 3sat-jumpgrid --json` with the instance under \"instance\"");
 
   m.def("solve", [](py::handle instance, const std::string& solver, std::uint64_t max_cells) {
           const Instance given = load_instance(instance);
@@ -65,7 +65,7 @@ void bind_jumpgrid(py::module_& m) {
         py::arg("instance"), py::kw_only(), py::arg("solver") = "bitset",
         py::arg("max_cells") = reductions::kDefaultMaxCells,
         "The exact minimum number of jumps from S to G (§2.4) and one optimal path, checked: the document of "
-        "`footlab jumpgrid solve --json` (without \\"instance\\")");
+        "`footlab jumpgrid solve --json` (without \"instance\")");
 }
 
 }  // namespace footlab::python

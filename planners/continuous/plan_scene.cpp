@@ -22,7 +22,7 @@ ScenePlanAnswer plan_scene(const ScenePlanRequest& o) {
   seed_ompl(o.seed);
   ContinuousOptions options;
   options.seed = o.seed;
-  options.phase_one = p;
+  options.phase_one = o.phase_one;
   options.beyond_phi = !o.phi_steps_only;
   options.online = o.motion;
   options.online_options.smooth = o.smooth;

@@ -29,8 +29,9 @@ def test_leg_is_vectorised_and_equals_the_clis_bounds():
             else:
                 assert np.isnan(got[i, j])
     assert B.leg(0.01, 0.02) == B.leg_report(0.01, 0.02)["bound"]
-    # B grows with both arguments (Theorem 4.3.1 bounds a displacement that grows with them)
-    assert np.all(np.diff(got[1]) > 0)
+    # B grows with ||dL|| where the proof's assumptions hold (Theorem 4.3.1 bounds a displacement)
+    valid = got[1][~np.isnan(got[1])]
+    assert len(valid) >= 3 and np.all(np.diff(valid) > 0)
 
 
 def test_hausdorff_matches_the_cli():
