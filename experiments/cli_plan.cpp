@@ -96,6 +96,7 @@ void add_discrete(CLI::App& plan) {
     motion_options.generator = o->generator;
     motion_options.smooth = o->smooth;
     motion_options.smooth_budget = o->smooth_budget;
+    discrete::check_plan_numbers(request);
     if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj");
     check_discrete_motion_options(motion_options);
     discrete::check_plan_request(request);

@@ -16,11 +16,15 @@ std::string collision_name(const PlanRequest& o) {
 
 }  // namespace
 
-void check_plan_request(const PlanRequest& o) {
+void check_plan_numbers(const PlanRequest& o) {
   if (!(o.time_limit > 0)) throw InputError("--time-limit", "must be positive");
   if (!(o.point_spacing > 0)) throw InputError("--point-spacing", "must be positive");
   if (!(o.path_factor >= 1)) throw InputError("--path-factor", "must be at least 1");
   if (!(o.search.cell_xy > 0) || !(o.search.cell_theta_deg > 0)) throw InputError("--cell-xy", "cells must be positive");
+}
+
+void check_plan_request(const PlanRequest& o) {
+  check_plan_numbers(o);
   parse_heuristic(o.heuristic, "--heuristic");
   if (std::find(kPlannerNames.begin(), kPlannerNames.end(), o.planner) == kPlannerNames.end())
     throw InputError("--planner", "unknown planner '" + o.planner + "' (rrt, rrt-global, astar, arastar)");

@@ -31,7 +31,9 @@ struct PlanRequest {
   const std::atomic<bool>* stop = nullptr;  // set from another thread: solve() returns (timeout)
 };
 
-// The flags' checks alone (plan_request makes them too): the CLI makes them before it reads files.
+// The flags' checks alone (plan_request makes them too): the CLI makes them before it reads files,
+// the numbers' first (check_plan_numbers), then those of the motion flags, then the rest.
+void check_plan_numbers(const PlanRequest& request);
 void check_plan_request(const PlanRequest& request);
 
 struct PlanAnswer {
