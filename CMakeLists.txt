@@ -15,6 +15,7 @@ option(FOOTLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(FOOTLAB_TESTS "Build the GoogleTest suites" ON)
 option(FOOTLAB_BENCH "Build the Google Benchmark binaries" ON)
 option(FOOTLAB_FUZZ "Build libFuzzer binaries of the fuzz targets (clang; with ASan and UBSan)" OFF)
+option(FOOTLAB_PYTHON "Build the footlab Python module (pybind11) into build/python" ON)
 
 find_program(FOOTLAB_CCACHE ccache)
 if(FOOTLAB_CCACHE)
@@ -48,6 +49,10 @@ add_subdirectory(experiments)
 if(FOOTLAB_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After enable_testing(): the module's pytest suite is a CTest test.
+if(FOOTLAB_PYTHON)
+  add_subdirectory(python)
 endif()
 if(FOOTLAB_BENCH)
   add_subdirectory(bench)
