@@ -59,7 +59,7 @@ void swing_horizontal(const Phase& p, const SwingPath& path, double t, Eigen::Ve
   const Eigen::Vector3d a{p.swing_from.x, p.swing_from.y, p.swing_from.yaw}, b{p.swing_to.x, p.swing_to.y, p.swing_to.yaw};
   Eigen::Vector3d x = a + u.v * (b - a), dx = u.d * (b - a);
   if (path.via) {
-    // Lagrange's quadratic through a, m, b at 0, 1/2, 1: the straight line plus 4 s (1 - s) times
+    // Lagrange's quadratic through a, m, b at 0, 1/2, 1: the straight line plus 4 u (1 - u) times
     // the via point's offset from the line's middle.
     const Eigen::Vector3d m{path.via->x, path.via->y, path.via->yaw};
     const Eigen::Vector3d bulge = m - (a + b) / 2;
@@ -100,8 +100,8 @@ void set_feet(const robot::Robot& robot, const Timeline& tl, double t, wpg::Stat
     // The waist turns with the swing foot (same span, same profile): each hip's yaw then moves
     // between its values at lift-off and at landing, which the transition model checked (the
     // half-steps' upward and downward postures), and the via point's.
-    const SwingPath path = swing_path(robot, p);
-    st.waist_yaw = wpg::SmoothRamp(p.waist_from, p.waist_to, path.begin, path.end).at(t).v;
+    const auto [b, e] = horizontal_span(robot, p);
+    st.waist_yaw = wpg::SmoothRamp(p.waist_from, p.waist_to, b, e).at(t).v;
   } else {
     st.foot[sw] << p.swing_from.x, p.swing_from.y, 0, p.swing_from.yaw;
     st.foot_velocity[sw].setZero();

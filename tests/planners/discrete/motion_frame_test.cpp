@@ -91,35 +91,41 @@ TEST(PlanMotion, PlanDiscreteWritesThePreviewMotionOnlyClearOfTheScene) {
   std::filesystem::remove_all(dir);
 }
 
+// `plan discrete` on examples/<example>.json with --lower-swings and the preview generator: what
+// it printed, and whether it wrote TRAJ.csv.
+struct PreviewRun {
+  testing::CliResult cli;
+  bool written = false;
+};
+PreviewRun plan_with_preview(const std::string& example) {
+  const auto dir = testing::fresh_dir("plan-motion-preview-" + example);
+  const std::string traj = (dir / "TRAJ.csv").string();
+  const std::filesystem::path env = std::filesystem::path(FOOTLAB_SOURCE_DIR) / "examples" / (example + ".json");
+  PreviewRun run{testing::run_cli("plan discrete " + env.string() + " --lower-swings --jobs 2 --traj " + traj + " --generator preview")};
+  run.written = std::filesystem::exists(traj);
+  std::filesystem::remove_all(dir);
+  return run;
+}
+
 TEST(PlanMotion, ThePreviewSwingPassesTheViaPointOverTheCable) {
   // Six steps over the cable: the preview swing passes the via point beside the support foot, as
   // the half-steps do, and clears the cable (a straight swing from lift-off to landing met it).
-  const std::filesystem::path root = FOOTLAB_SOURCE_DIR;
-  const auto dir = testing::fresh_dir("plan-motion-preview-short");
-  const std::string traj = (dir / "TRAJ.csv").string();
-  const auto r = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() +
-                                  " --lower-swings --jobs 2 --traj " + traj + " --generator preview");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("6 steps"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("clear of the scene, checks pass"), std::string::npos) << r.out;
-  EXPECT_TRUE(std::filesystem::exists(traj));
-  std::filesystem::remove_all(dir);
+  const PreviewRun r = plan_with_preview("cable-10cm");
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.err;
+  EXPECT_NE(r.cli.out.find("6 steps"), std::string::npos) << r.cli.out;
+  EXPECT_NE(r.cli.out.find("clear of the scene, checks pass"), std::string::npos) << r.cli.out;
+  EXPECT_TRUE(r.written);
 }
 
 TEST(PlanMotion, APreviewMotionThatMeetsTheSceneIsRefusedAndNotWritten) {
   // Setup 2's plan (default seed): the preview swing of one step, whose path is not the
   // half-steps' (a parabola through their via point), meets the scene. Nothing written; the
   // half-step motion is said to be clear.
-  const std::filesystem::path root = FOOTLAB_SOURCE_DIR;
-  const auto dir = testing::fresh_dir("plan-motion-preview-refused");
-  const std::string traj = (dir / "TRAJ.csv").string();
-  const auto r = testing::run_cli("plan discrete " + (root / "examples/setup2-local-minimum.json").string() +
-                                  " --lower-swings --jobs 2 --traj " + traj + " --generator preview");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("preview motion: meets the scene"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("the plan's half-step motion clear"), std::string::npos) << r.out;
-  EXPECT_FALSE(std::filesystem::exists(traj));
-  std::filesystem::remove_all(dir);
+  const PreviewRun r = plan_with_preview("setup2-local-minimum");
+  ASSERT_EQ(r.cli.exit_code, 0) << r.cli.err;
+  EXPECT_NE(r.cli.out.find("preview motion: meets the scene"), std::string::npos) << r.cli.out;
+  EXPECT_NE(r.cli.out.find("the plan's half-step motion clear"), std::string::npos) << r.cli.out;
+  EXPECT_FALSE(r.written);
 }
 
 }  // namespace
