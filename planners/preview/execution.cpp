@@ -97,16 +97,14 @@ void set_feet(const robot::Robot& robot, const Timeline& tl, double t, wpg::Stat
   st.foot_velocity[su].setZero();
   if (p.single_support) {
     swing_foot(robot, p, t, st.foot[sw], st.foot_velocity[sw]);
-    // The waist turns with the swing foot (same span, same profile): each hip's yaw then moves
-    // between its values at lift-off and at landing, which the transition model checked (the
-    // half-steps' upward and downward postures), and the via point's.
-    const auto [b, e] = horizontal_span(robot, p);
-    st.waist_yaw = wpg::SmoothRamp(p.waist_from, p.waist_to, b, e).at(t).v;
   } else {
     st.foot[sw] << p.swing_from.x, p.swing_from.y, 0, p.swing_from.yaw;
     st.foot_velocity[sw].setZero();
-    st.waist_yaw = p.waist_from;
   }
+  // The waist's yaw is the mean of the feet's (§4.3.1, the half-steps' convention): it turns
+  // with the swing foot by half its turn, and each hip's yaw moves between its values at
+  // lift-off and at landing, which the transition model checked, and the via point's.
+  st.waist_yaw = (st.foot[su][3] + st.foot[sw][3]) / 2;
 }
 
 // The highest waist at which every leg keeps its knee bent by knee_min_deg along the samples

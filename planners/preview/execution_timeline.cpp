@@ -71,12 +71,10 @@ Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& ste
     ss.swing_height = swing_height(robot, steps, k), ss.swing_from_z = swing_z, ss.swing_to_z = 0;
     ss.swing_rise = rise_duration(robot, timing, ss.swing_height);
     ss.zmp_from = ss.zmp_to = centre(stance);
-    ss.waist_from = stance.yaw, ss.waist_to = landing.yaw;  // §3.4.1: the stable foot's yaw -> the landing foot's
     add(k == 0 ? swing_duration(robot, timing.first_descent, ss, 1) : swing_duration(robot, timing.single_support, ss, 2), ss);
     Phase ds;
     ds.support = support, ds.support_pose = stance, ds.swing_from = ds.swing_to = landing;
     ds.zmp_from = centre(stance), ds.zmp_to = centre(landing);
-    ds.waist_from = ds.waist_to = landing.yaw;
     add(timing.double_support, ds);
     // The landed foot becomes the support; the other lifts off from where it stands.
     swing = stance, stance = landing, swing_z = 0;
@@ -88,7 +86,6 @@ Timeline execution_timeline(const robot::Robot& robot, const wpg::StepsFile& ste
   rise.swing_height = rise.swing_to_z = swing_height(robot, steps, n), rise.swing_from_z = 0;
   rise.swing_rise = rise_duration(robot, timing, rise.swing_height);
   rise.zmp_from = rise.zmp_to = centre(stance);
-  rise.waist_from = rise.waist_to = stance.yaw;
   add(swing_duration(robot, timing.final_rise, rise, 1), rise);
   Phase settle = rise;
   settle.swing_from = settle.swing_to;

@@ -102,16 +102,18 @@ HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, P
     swing_x_ = {ground.x, 0, G.t2() + lift, T_};  // (4.24)
     swing_y_ = {ground.y, via_y, G.t2() + lift, T_};  // (4.25)
     swing_yaw_ = {ground.yaw, 0, G.t2() + lift, T_};  // (4.26)
-    waist_yaw_ = {0, 0, 0, T_};  // (4.15): the support foot's orientation throughout
+    // §4.3.1's convention: the waist's orientation is the mean of the feet's, so it turns with
+    // the swing foot, by half its turn (with (4.15)'s, the support hip's yaw took a whole 30°
+    // turn, on its limit; docs/wpg.md "Transition model").
+    waist_yaw_ = {ground.yaw / 2, 0, G.t2() + lift, T_};
   } else {
     waist_z_ = {G.waist_height, low, 0, G.t1};
     swing_z_ = {via_z, 0, G.t1 - rise, G.t1};
     swing_x_ = {0, ground.x, 0, G.t1 - lift};
     swing_y_ = {via_y, ground.y, 0, G.t1 - lift};
     swing_yaw_ = {0, ground.yaw, 0, G.t1 - lift};
-    // From the support foot's orientation to the landed foot's (§4.2.1), while both feet are
-    // down and the CoM shifts, [t1, t2] (assumed).
-    waist_yaw_ = {0, ground.yaw, G.t1, G.t2()};
+    // The mean of the feet's orientations (§4.3.1), as the upward half-step: its time reverse.
+    waist_yaw_ = {0, ground.yaw / 2, 0, G.t1 - lift};
   }
   swing_shares_span_ = swing_y_.same_span(swing_x_) && swing_yaw_.same_span(swing_x_);
 }

@@ -115,7 +115,7 @@ TEST(ComAxis, AtRestIsExactlyThePendulumAndC3) {  // lipm.hpp: x = a + (b - a) S
 }
 
 TEST(HalfStep, DownwardIsTheTimeReverseOfTheMatchingUpward) {  // with F's symmetry (4.29)
-  const Placement g{0.2, -0.2, 0.0};
+  const Placement g{0.2, -0.2, 0.4};
   const HalfStep up(R(), HalfStepKind::upward, Side::left, {0, 0, 0}, g);
   const HalfStep down(R(), HalfStepKind::downward, Side::left, {0, 0, 0}, g);
   const double T = up.duration();
@@ -124,7 +124,20 @@ TEST(HalfStep, DownwardIsTheTimeReverseOfTheMatchingUpward) {  // with F's symme
     EXPECT_NEAR(a.com.x(), b.com.x(), 1e-12);
     EXPECT_NEAR(a.foot[0][2], b.foot[0][2], 1e-12);
     EXPECT_NEAR(a.foot[0][1], b.foot[0][1], 1e-12);
+    EXPECT_NEAR(a.waist_yaw, b.waist_yaw, 1e-12);
   }
+}
+
+TEST(HalfStep, WaistYawIsTheMeanOfTheFeetYaws) {  // §4.3.1's convention
+  const int left = static_cast<int>(Side::left), right = static_cast<int>(Side::right);
+  for (HalfStepKind kind : {HalfStepKind::upward, HalfStepKind::downward})
+    for (double turn : {-0.5, 0.3}) {
+      const HalfStep h(R(), kind, Side::left, {0.1, 0.2, 0.3}, {0.15, -0.21, turn});
+      for (double t = 0; t <= h.duration(); t += 0.005) {
+        const State s = h.at(t);
+        EXPECT_NEAR(s.waist_yaw, (s.foot[left][3] + s.foot[right][3]) / 2, 1e-12) << t;
+      }
+    }
 }
 
 }  // namespace

@@ -63,11 +63,27 @@ TEST(TransitionFeasibility, IsStricterThanTheModelsCriterion) {
   EXPECT_TRUE(f.reachable);
   EXPECT_GE(f.f_sigma, 0);
   EXPECT_GT(f.samples, 100u);
-  const TransitionVerdict turned = evaluate_transition(R(), collision, {0.0, -0.32, 30 * kDeg});
-  ASSERT_TRUE(turned.kept);
-  const Feasibility g = transition_feasibility(R(), collision, turned);
-  EXPECT_LT(g.jl_term, 0);
+  // The longest straight stride is kept, but its multibody ZMP strays more than sigma_ZD from
+  // the pendulum's (the swing leg's mass is not in the pendulum).
+  const TransitionVerdict longest = evaluate_transition(R(), collision, {0.35, -0.22, 0});
+  ASSERT_TRUE(longest.kept);
+  const Feasibility g = transition_feasibility(R(), collision, longest);
+  EXPECT_LT(g.zd_term, 0);
   EXPECT_LT(g.f_sigma, 0);
+}
+
+// With the waist at the mean of the feet's yaws (§4.3.1) a 30° turn puts each hip yaw 15° from
+// its rest, so f_sigma's 3° joint margin holds on the widest turned step (with the support's
+// yaw, (4.15), the support hip sat on its 30° limit: jl_term < 0).
+TEST(TransitionFeasibility, ThirtyDegreeTurnsKeepTheJointMargin) {
+  const robot::SelfCollision collision(R());
+  for (double turn : {-30.0, 30.0}) {
+    const TransitionVerdict turned = evaluate_transition(R(), collision, {0.0, -0.32, turn * kDeg});
+    ASSERT_TRUE(turned.kept) << turn;
+    const Feasibility f = transition_feasibility(R(), collision, turned);
+    EXPECT_GE(f.jl_term, 0) << turn;
+    EXPECT_GE(f.f_sigma, 0) << turn;
+  }
 }
 
 TEST(SwingHeights, EachSwingReachesItsViaPointHeight) {

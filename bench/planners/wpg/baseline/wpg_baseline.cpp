@@ -181,15 +181,15 @@ HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, P
     swing_x_ = {ground.x, 0, G.t2() + lift, T_};  // (4.24)
     swing_y_ = {ground.y, via_y, G.t2() + lift, T_};  // (4.25)
     swing_yaw_ = {ground.yaw, 0, G.t2() + lift, T_};  // (4.26)
-    waist_yaw_ = {0, 0, 0, T_};  // (4.15): the support foot's orientation throughout
+    // The waist's yaw is the mean of the feet's (§4.3.1), as in today's code (the frozen code had
+    // (4.15)'s support orientation; changed so that both sample the same motion).
+    waist_yaw_ = {ground.yaw / 2, 0, G.t2() + lift, T_};
   } else {
     swing_z_ = {G.via_z, 0, G.t1 - rise, G.t1};
     swing_x_ = {0, ground.x, 0, G.t1 - lift};
     swing_y_ = {via_y, ground.y, 0, G.t1 - lift};
     swing_yaw_ = {0, ground.yaw, 0, G.t1 - lift};
-    // From the support foot's orientation to the landed foot's (§4.2.1), while both feet are
-    // down and the CoM shifts, [t1, t2] (assumed).
-    waist_yaw_ = {0, ground.yaw, G.t1, G.t2()};
+    waist_yaw_ = {0, ground.yaw / 2, 0, G.t1 - lift};  // the mean of the feet's (§4.3.1)
   }
 }
 
