@@ -92,6 +92,7 @@ DistanceField::DistanceField(const scene::Scene& scene, const robot::Robot& robo
   nx_ = static_cast<std::size_t>(std::ceil((scene.bounds.xmax + pad - x0_) / h_));
   ny_ = static_cast<std::size_t>(std::ceil((scene.bounds.ymax + pad - y0_) / h_));
   blocked_.assign(nx_ * ny_, 0);
+  in_hole_.assign(nx_ * ny_, 0);
   block_boxes(scene, robot, options.margin);
   block_holes(scene);
   compute_geodesics(scene.goal);
@@ -139,8 +140,9 @@ void DistanceField::block_holes(const scene::Scene& scene) {
         const Eigen::Vector2d c(x0_ + (i + 0.5) * h_, y0_ + (j + 0.5) * h_);
         // Depth in the hole grown by the sole radius: at least sole_radius + the distance to the
         // hole's boundary (any way out crosses the boundary, then the grown band).
-        if (inside(hole, c) && sole_radius_ + distance_to_boundary(hole, c) - half_diagonal > hole_core_)
-          blocked_[j * nx_ + i] = 1;
+        if (!inside(hole, c)) continue;
+        in_hole_[j * nx_ + i] = 1;
+        if (sole_radius_ + distance_to_boundary(hole, c) - half_diagonal > hole_core_) blocked_[j * nx_ + i] = 1;
       }
   }
 }
@@ -250,6 +252,11 @@ std::int64_t DistanceField::index(double x, double y) const {
 bool DistanceField::blocked(double x, double y) const {
   const std::int64_t k = index(x, y);
   return k >= 0 && blocked_[static_cast<std::size_t>(k)];
+}
+
+bool DistanceField::in_hole(double x, double y) const {
+  const std::int64_t k = index(x, y);
+  return k >= 0 && in_hole_[static_cast<std::size_t>(k)];
 }
 
 std::size_t DistanceField::blocked_cells() const {

@@ -74,6 +74,9 @@ class DistanceField {
   double steps_lower_bound(const scene::Footprint& support) const;
 
   bool blocked(double x, double y) const;
+  // Whether the centre of the cell of (x, y) lies in a hole (no sole centre stands there; a
+  // half-swing may pass over it).
+  bool in_hole(double x, double y) const;
   std::size_t width() const { return nx_; }
   std::size_t height() const { return ny_; }
   std::size_t blocked_cells() const;
@@ -97,7 +100,7 @@ class DistanceField {
   std::size_t nx_ = 0, ny_ = 0;
   HalfSwings swings_;
   double highest_ = 0, sole_radius_ = 0, hole_core_ = 0, via_y_ = 0, goal_radius_ = 0;
-  std::vector<std::uint8_t> blocked_;
+  std::vector<std::uint8_t> blocked_, in_hole_;
   std::vector<Eigen::Vector2d> corners_;  // where shortest paths may bend
   std::vector<double> corner_distance_;   // their shortest paths to the goal's centre
   std::vector<double> distance_;          // each cell centre's, infinity if blocked or cut off

@@ -137,7 +137,9 @@ bool Rrt::step() {
   add({problem().model().landing(near.state, transition), near_id, transition, near.depth + 1});
   if (!best_goal_) return true;
   if (options_.shorten) {  // the strict stop rule: shorten the first verified plan
-    shortener_ = std::make_unique<PlanShortener>(problem(), branch(static_cast<std::uint32_t>(*best_goal_)));
+    ShorteningOptions shortening;
+    shortening.floor = options_.floor;
+    shortener_ = std::make_unique<PlanShortener>(problem(), branch(static_cast<std::uint32_t>(*best_goal_)), shortening);
     return true;
   }
   return nodes_[*best_goal_].depth > step_bound_;

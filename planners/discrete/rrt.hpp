@@ -39,6 +39,8 @@ struct RrtOptions {
   double path_factor = kDefaultPathFactor;  // the stop rule's constant (without shortening)
   std::uint64_t seed = 1;
   bool shorten = true;                      // the strict stop rule, then shortening.hpp
+  // The problem's floor for the shortening's order (ShorteningOptions::floor); built if empty.
+  std::shared_ptr<const DistanceField> floor;
 };
 
 class Rrt : public Planner {

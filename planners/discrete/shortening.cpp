@@ -10,6 +10,11 @@ namespace footlab::planners::discrete {
 
 namespace {
 
+// The tube's order counts a move over a hole this many times its length (a half-swing may pass
+// over a hole, no foot lands in it): the order follows the floor beside a hole, and still
+// crosses one that a stride spans.
+constexpr double kOverHoleWeight = 4;
+
 struct State {
   scene::Footprint f;
   double height = 0;  // of the swing in the air
@@ -42,13 +47,15 @@ double segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, cons
 }  // namespace
 
 // The distance to the goal disk inside the tube, on a grid of `cell` (8-connected Dijkstra from
-// the cells whose centre is in the disk, through the cells whose centre is in the tube): the
-// order of the tube's search, which follows the corridor instead of being lured into its dead ends
-// by the straight-line distance (the pruning keeps the Euclidean bound, which is admissible).
+// the cells whose centre is in the disk, through the cells whose centre is in the tube, each
+// move costing its length times the weight of the cell it enters, `weight(x, y)` at the cell's
+// centre, 0 for a cell the path cannot enter): the order of the tube's search, which follows the
+// corridor instead of being lured into its dead ends by the straight-line distance (the pruning
+// keeps the Euclidean bound, which is admissible).
 class TubeField {
  public:
-  template <class InTube>
-  TubeField(const std::vector<Eigen::Vector2d>& polyline, double tube, const scene::Goal& goal, InTube in_tube) {
+  template <class Weight>
+  TubeField(const std::vector<Eigen::Vector2d>& polyline, double tube, const scene::Goal& goal, Weight weight) {
     lo_ = hi_ = polyline.front();
     for (const auto& p : polyline) lo_ = lo_.cwiseMin(p), hi_ = hi_.cwiseMax(p);
     lo_.array() -= tube + kCell;
@@ -56,15 +63,15 @@ class TubeField {
     nx_ = static_cast<int>(std::ceil((hi_.x() - lo_.x()) / kCell));
     ny_ = static_cast<int>(std::ceil((hi_.y() - lo_.y()) / kCell));
     d_.assign(static_cast<std::size_t>(nx_) * ny_, kInf);
-    std::vector<char> inside(d_.size(), 0);
+    std::vector<double> w(d_.size(), 0);
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
     for (int j = 0; j < ny_; ++j)
       for (int i = 0; i < nx_; ++i) {
         const Eigen::Vector2d c = centre(i, j);
         const int k = j * nx_ + i;
-        inside[k] = in_tube(c.x(), c.y());
-        if (inside[k] && std::hypot(c.x() - goal.x, c.y() - goal.y) <= goal.radius + kCell) queue.push({d_[k] = 0, k});
+        w[k] = weight(c.x(), c.y());
+        if (w[k] > 0 && std::hypot(c.x() - goal.x, c.y() - goal.y) <= goal.radius + kCell) queue.push({d_[k] = 0, k});
       }
     while (!queue.empty()) {
       const auto [d, k] = queue.top();
@@ -76,8 +83,8 @@ class TubeField {
           const int a = i + di, b = j + dj;
           if ((di == 0 && dj == 0) || a < 0 || b < 0 || a >= nx_ || b >= ny_) continue;
           const int n = b * nx_ + a;
-          const double w = d + kCell * std::hypot(di, dj);
-          if (inside[n] && w < d_[n]) queue.push({d_[n] = w, n});
+          const double through = d + kCell * std::hypot(di, dj) * w[n];
+          if (w[n] > 0 && through < d_[n]) queue.push({d_[n] = through, n});
         }
     }
   }
@@ -107,7 +114,9 @@ struct PlanShortener::Search {
 };
 
 PlanShortener::PlanShortener(const ProblemDefinition& problem, std::vector<std::size_t> plan, ShorteningOptions options)
-    : problem_(problem), options_(options), best_(std::move(plan)), tube_(options.tube) {
+    : problem_(problem), options_(std::move(options)), best_(std::move(plan)), tube_(options_.tube),
+      floor_(options_.floor ? options_.floor
+                            : std::make_shared<const DistanceField>(*problem.scene, *problem.robot, problem.model())) {
   begin_round();
 }
 
@@ -118,6 +127,11 @@ bool PlanShortener::in_tube(double x, double y) const {
   for (std::size_t i = 0; i + 1 < polyline_.size(); ++i)
     if (segment_distance(p, polyline_[i], polyline_[i + 1]) <= tube_) return true;
   return polyline_.size() == 1 && (p - polyline_[0]).norm() <= tube_;
+}
+
+double PlanShortener::tube_weight(double x, double y) const {
+  if (!in_tube(x, y) || !problem_.scene->bounds.contains(x, y) || floor_->blocked(x, y)) return 0;
+  return floor_->in_hole(x, y) ? kOverHoleWeight : 1;
 }
 
 void PlanShortener::begin_round() {
@@ -131,7 +145,7 @@ void PlanShortener::begin_round() {
     polyline_.push_back({at.x, at.y});
   }
   search_ = std::make_unique<Search>();
-  search_->field.emplace(polyline_, tube_, problem_.scene->goal, [this](double x, double y) { return in_tube(x, y); });
+  search_->field.emplace(polyline_, tube_, problem_.scene->goal, [this](double x, double y) { return tube_weight(x, y); });
   State start;
   start.f = problem_.scene->start;
   start.height = model.start_height;

@@ -6,8 +6,9 @@
 // lattice_cell.hpp, restricted to the footprints whose sole centre lies in the tube (a 5 cm cell
 // whose centre is within `tube` of the plan's polyline of sole centres), with lazy edge evaluation (an edge is checked when it is
 // popped, not when it is pushed: one check per pop, as in Lazy Weighted A*). Its order is the
-// distance to the goal inside the tube over the longest advance (a grid Dijkstra over the tube),
-// which follows the corridor; it is pruned by the plan to beat with the Euclidean bound of §5.3.1,
+// distance to the goal inside the tube over the longest advance (a grid Dijkstra over the tube's
+// floor: not beyond the bounds nor through what no sole centre crosses, at a higher cost over a
+// hole), which follows the corridor; it is pruned by the plan to beat with the Euclidean bound of §5.3.1,
 // (|p - goal| - radius)+ / reach, which never overestimates: g + 1 + h must leave room for one
 // step less.
 //
@@ -19,6 +20,7 @@
 #include <optional>
 #include <vector>
 
+#include "planners/discrete/distance_field.hpp"
 #include "planners/discrete/lattice_cell.hpp"
 #include "planners/discrete/planner.hpp"
 
@@ -33,6 +35,10 @@ struct ShorteningOptions {
   // exhaust the tube.
   std::size_t pops_per_step = 300;
   LatticeCells cells;
+  // What no sole centre crosses (tall boxes, the cores of wide holes) and where none stands (in
+  // a hole), for the tube's order; built from the problem when not given (one per scene and goal
+  // serves every plan).
+  std::shared_ptr<const DistanceField> floor;
 };
 
 class PlanShortener {
@@ -53,6 +59,9 @@ class PlanShortener {
   // plan's own states, -1 otherwise).
   void expand(std::uint32_t id, std::int32_t plan_step);
   bool in_tube(double x, double y) const;
+  // The weight of a cell of the tube's order (TubeField): 0 outside the tube or the floor's
+  // bounds and where floor->blocked, kOverHoleWeight over a hole, 1 elsewhere.
+  double tube_weight(double x, double y) const;
   bool finish_round(std::optional<std::vector<std::size_t>> found);
 
   ProblemDefinition problem_;
@@ -60,6 +69,7 @@ class PlanShortener {
   std::vector<std::size_t> best_;
   std::vector<Eigen::Vector2d> polyline_;  // the best plan's sole centres
   double tube_;
+  std::shared_ptr<const DistanceField> floor_;
   std::unique_ptr<Search> search_;
   std::size_t rounds_ = 0;
   bool improved_ = false, done_ = false;

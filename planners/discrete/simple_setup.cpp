@@ -54,7 +54,7 @@ TransitionModel model_of(const SweptVolumes& volumes) { return volumes.model(); 
 std::unique_ptr<Planner> make_planner(const std::string& name, const scene::Scene& scene, const TransitionModel& model,
                                       std::uint64_t seed, const PlannerSettings& settings, const std::string& where) {
   if (name == "rrt" || name == "rrt-global")
-    return std::make_unique<Rrt>(RrtOptions{name == "rrt", settings.path_factor, seed, settings.shorten});
+    return std::make_unique<Rrt>(RrtOptions{name == "rrt", settings.path_factor, seed, settings.shorten, settings.search.field});
   if (name == "astar") {
     SearchOptions o = settings.search;
     o.inflations = {1.0};
@@ -126,9 +126,11 @@ std::unique_ptr<TransitionChecker> SimpleSetup::make_checker() const {
 SolveResult SimpleSetup::solve(const std::string& planner, std::uint64_t seed, const Termination& termination,
                                const PlannerSettings& settings) const {
   const auto checker = make_checker();
+  // The field is built once per setup: A* and ARA* with Heuristic::distance_field take it as
+  // their heuristic, the RRT's shortening for its order.
   PlannerSettings with_field = settings;
-  if (with_field.search.heuristic == Heuristic::distance_field && !with_field.search.field &&
-      (planner == "astar" || planner == "arastar"))
+  const bool search = planner == "astar" || planner == "arastar";
+  if (!with_field.search.field && (search ? with_field.search.heuristic == Heuristic::distance_field : settings.shorten))
     with_field.search.field = distance_field();
   auto p = make_planner(planner, scene_, model_, seed, with_field);
   p->setup({&scene_, &robot_, checker.get()});

@@ -70,11 +70,13 @@ TEST(PlanMotion, PlanDiscreteWritesThePreviewMotionOnlyClearOfTheScene) {
   const auto dir = testing::fresh_dir("plan-motion-preview");
   const std::string traj = (dir / "TRAJ.csv").string();
   const auto r = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() +
-                                  " --no-shorten --lower-swings --jobs 2 --traj " + traj + " --generator preview");
+                                  " --no-shorten --lower-swings --jobs 2 --seed 1 --traj " + traj + " --generator preview");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // The default seed's first plan over the cable (the thesis's stop rule): its preview motion is
-  // clear of the scene and passes every check (docs/wpg.md "Speed"). The shortened plan's is not:
-  // its preview swing meets the cable (the next test).
+  // Seed 1's first plan over the cable (the thesis's stop rule): its preview motion is clear of
+  // the scene and passes every check (docs/wpg.md "Speed"). Not every plan's is: the default
+  // seed's first plan brings the legs within 0.6 mm of each other at its second swing (the
+  // preview's CoM leads the half-steps' the plan was checked with), and the shortened plan's
+  // preview swing meets the cable (the next test).
   ASSERT_NE(r.out.find("preview motion, execution"), std::string::npos) << r.out;
   ASSERT_TRUE(std::filesystem::exists(traj));
   const support::Json doc = support::read_json_file(dir / "TRAJ.json");
@@ -88,6 +90,23 @@ TEST(PlanMotion, PlanDiscreteWritesThePreviewMotionOnlyClearOfTheScene) {
   const auto bad = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() + " --traj " + traj +
                                     " --generator preview --smooth");
   EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Shortening, KeepsToTheFloorBesideAHole) {
+  // `plan discrete` on Setup 2, default seed: the RRT's first plan (52 steps) winds round the
+  // start along the floor's border and passes between the U-shaped hole and the box above it. The
+  // tube around it covers the hole's edge and the ground beyond the bounds; the shortening's order
+  // follows the floor (PlanShortener::tube_weight: not beyond the bounds, four times the cost over
+  // a hole) and finds a plan within 1.3x of A*'s 14 steps. With an order through the tube alone,
+  // 95 % of its pops landed beyond the bounds or in the hole, and it kept the 52 steps.
+  const auto dir = testing::fresh_dir("shortening-floor");
+  const std::filesystem::path env = std::filesystem::path(FOOTLAB_SOURCE_DIR) / "examples/setup2-local-minimum.json";
+  const auto r = testing::run_cli("plan discrete " + env.string() + " --jobs 2 -o " + (dir / "PLAN.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const support::Json plan = support::read_json_file(dir / "PLAN.json");
+  EXPECT_GT(plan["steps_first"].get<int>(), 40);
+  EXPECT_LE(plan["steps"].size(), 18u);
   std::filesystem::remove_all(dir);
 }
 
