@@ -84,7 +84,12 @@ void Validity::clear_cache() {
 }
 
 bool Validity::upper_box_free(const PhiConfig& c) const {
-  const Vec2 centre = c.c + rotate({model_.upper.centre_x, 0}, c.theta);
+  const Vec2 dir{std::cos(c.theta), std::sin(c.theta)};
+  const Vec2 centre = c.c + model_.upper.centre_x * dir;
+  // Over the floor, as the lower boxes are (the floor's bounds are the room's walls): its
+  // footprint grown by the margin, corner by corner.
+  const OrientedRect upper_rect(centre, dir, model_.upper.length / 2 + options_.margin, model_.upper.width / 2 + options_.margin);
+  if (!rect_inside_bounds(upper_rect, obstacles_)) return false;
   fcl::Transform3d tf = fcl::Transform3d::Identity();
   tf.linear() = Eigen::AngleAxisd(c.theta, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   tf.translation() = Eigen::Vector3d(centre.x, centre.y, (model_.h_m + model_.upper.top) / 2);

@@ -1,6 +1,7 @@
 #pragma once
 // Validity of a configuration Φ(x, y, θ, δ) (§6.7.1): the upper box, centred at Φ's centre with
-// Φ's orientation, meets no box taller than h_m (FCL); and the strong test of the lower boxes:
+// Φ's orientation, lies over the floor (inside its bounds) and meets no box taller than h_m (FCL);
+// and the strong test of the lower boxes:
 // Φ_L(δ) and Φ_R(δ) each hold a lower-box pose (a foot pose of the part, its yaw within the
 // tolerance of θ) whose box is free of every box and hole and inside the floor. The free pose is
 // searched among the last few free poses found (the cache of §6.8), then at the part's deepest
@@ -49,6 +50,7 @@ class Validity {
 
   bool valid(const PhiConfig& config) const { return check(config).valid; }
   Verdict check(const PhiConfig& config) const;
+  // The upper box (grown by the margin) inside the floor's bounds and free of the tall boxes.
   bool upper_box_free(const PhiConfig& config) const;
   bool lower_box_free(const FootPose& foot) const;
   // The pose is one of the part's: position in Φ_L(δ) / Φ_R(δ), |yaw - θ| <= tolerance.

@@ -46,6 +46,8 @@ TEST(PlanContinuousCli, ClosedRoomIsFoundFalse) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const support::Json j = support::parse_json(r.out, "stdout");
   EXPECT_FALSE(j.at("found").get<bool>());
+  // Found false by the walls around the start, not by a start that holds no valid Φ.
+  EXPECT_NE(j.at("ompl_status").get<std::string>(), "Invalid start");
 }
 
 TEST(PlanContinuousCli, BadInputIsOneLineAndExit2) {

@@ -234,6 +234,20 @@ bool brute_lower_free(const Validity& v, const FootPose& f) {
     }
   return true;
 }
+// The upper box's floor rectangle (grown by the margin), sampled along its edges, over the floor.
+bool brute_upper_over_floor(const Validity& v, const PhiConfig& c) {
+  const ContinuousModel& m = v.model();
+  const double hx = m.upper.length / 2 + v.options().margin, hy = m.upper.width / 2 + v.options().margin;
+  const Vec2 centre = c.c + rotate({m.upper.centre_x, 0}, c.theta);
+  const Obstacles& o = v.obstacles();
+  for (int i = 0; i <= 20; ++i)
+    for (const double s : {-1.0, 1.0})
+      for (const Vec2 q : {Vec2{hx * (i / 10.0 - 1), s * hy}, Vec2{s * hx, hy * (i / 10.0 - 1)}}) {
+        const Vec2 p = centre + rotate(q, c.theta);
+        if (p.x < o.xmin || p.x > o.xmax || p.y < o.ymin || p.y > o.ymax) return false;
+      }
+  return true;
+}
 bool brute_part_free(const Validity& v, const PhiConfig& c, Part part) {
   const double r = v.model().phi.r;
   for (double x = -r; x <= r; x += 0.02)
@@ -254,7 +268,8 @@ TEST(Validity, AgreesWithBruteForce) {
   support::Rng rng(3);
   int agree = 0, valid = 0, missed = 0, n = 300;
   for (int i = 0; i < n; ++i) {
-    const PhiConfig c{{rng.uniform(0, 3), rng.uniform(0, 2)}, rng.uniform(-M_PI, M_PI), rng.uniform(-m.phi.delta_max, m.phi.delta_max)};
+    // Φ's centre where its upper box fits the floor at some orientation (half its diagonal from the edges, about).
+    const PhiConfig c{{rng.uniform(0.3, 2.7), rng.uniform(0.3, 1.7)}, rng.uniform(-M_PI, M_PI), rng.uniform(-m.phi.delta_max, m.phi.delta_max)};
     const Verdict verdict = v.check(c);
     if (verdict.valid) {
       ++valid;
@@ -262,15 +277,49 @@ TEST(Validity, AgreesWithBruteForce) {
       EXPECT_TRUE(v.pose_in_part(c, Part::left, *verdict.left) && brute_lower_free(v, *verdict.left));
       EXPECT_TRUE(v.pose_in_part(c, Part::right, *verdict.right) && brute_lower_free(v, *verdict.right));
     }
-    const bool brute = v.upper_box_free(c) && brute_part_free(v, c, Part::left) && brute_part_free(v, c, Part::right);
+    // The upper box against the tall boxes is the checker's FCL test; over the floor, sampled here.
+    EXPECT_EQ(v.upper_box_free(c), v.upper_box_free(c) && brute_upper_over_floor(v, c));
+    const bool brute = brute_upper_over_floor(v, c) && v.upper_box_free(c) && brute_part_free(v, c, Part::left) &&
+                       brute_part_free(v, c, Part::right);
     agree += verdict.valid == brute;
     missed += brute && !verdict.valid;
   }
-  EXPECT_GT(valid, n / 5);
+  EXPECT_GT(valid, n / 5) << valid;
   EXPECT_GE(agree, n * 95 / 100) << agree << " of " << n;
   // The rows search whole lines of each part: a configuration that the grid finds free is
   // found free (the checker may find more: the grid's 2 cm miss thin free stretches).
   EXPECT_LE(missed, n / 100) << missed << " of " << n;
+}
+
+// The upper box stays over the floor (§6.7.1: it holds the robot above h_m, and the floor's bounds
+// are walls): Φ along the corridor's south edge, its lower boxes inside the floor, is invalid while
+// its upper box (0.99 m wide across Φ's axis) overhangs the edge, and valid on a wider floor.
+TEST(Validity, UpperBoxStaysOverTheFloor) {
+  const ContinuousModel& m = default_continuous_model();
+  ValidityOptions nocache = margin(m.planning_margin);
+  nocache.cache_size = 0;
+  Obstacles narrow = corridor(), wide = corridor();
+  wide.ymin = -1;
+  const Validity on_narrow(m, narrow, nocache), on_wide(m, wide, nocache);
+  const double half_across = m.upper.width / 2 + m.planning_margin;
+  // Φ's centre 5 cm closer to the edge than the upper box's half width: it overhangs by 5 cm.
+  const PhiConfig c{{0.8, half_across - 0.05}, 0, 0};
+  const Verdict before = on_wide.check(c);
+  ASSERT_TRUE(before.valid);
+  // Both certificate poses are free on the narrow floor too: only the upper box changes the answer.
+  EXPECT_TRUE(on_narrow.lower_box_free(*before.left));
+  EXPECT_TRUE(on_narrow.lower_box_free(*before.right));
+  const Verdict after = on_narrow.check(c);
+  EXPECT_FALSE(after.upper_free);
+  EXPECT_FALSE(after.valid);
+  // 1 mm clear of the edge it is valid again; turned by 90° (the box's 0.69 m along y) as well.
+  EXPECT_TRUE(on_narrow.valid({{0.8, half_across + 0.001}, 0, 0}));
+  EXPECT_TRUE(on_narrow.valid({{0.8, half_across - 0.05}, M_PI / 2, 0}));
+  // Turned by 45°, a corner crosses the west edge by 2 cm; 1 cm clear of it, the box is free.
+  const double reach_x = (m.upper.length / 2 + m.planning_margin + half_across) * std::cos(M_PI / 4);
+  const double x0 = reach_x - m.upper.centre_x * std::cos(M_PI / 4);  // Φ's x that puts the corner on the edge
+  EXPECT_FALSE(on_narrow.upper_box_free({{x0 - 0.02, 1.0}, M_PI / 4, 0}));
+  EXPECT_TRUE(on_narrow.upper_box_free({{x0 + 0.01, 1.0}, M_PI / 4, 0}));
 }
 
 TEST(Validity, CacheHitsAlongASegment) {
