@@ -1,7 +1,10 @@
 // ch6-planners (§6.8, Figs. 6.18 and 6.19): four OMPL planners on the reconstructed room, 8
 // consecutive random goals, N runs per goal and planner: the mean phase-1 time and the mean
 // number of steps per goal, goals sorted by difficulty. Runs through ompl::tools::Benchmark: the
-// OMPL logs and the Planner Arena database are artifacts.
+// OMPL logs and the Planner Arena database are artifacts. The verdict decides each statement by a
+// 95 % interval (support/ratio_estimate.hpp): the CPU-time ratios on paired rounds with a 10 % tie,
+// the steps' ratio over the goals both planners completed; an interval across its threshold
+// leaves the statement undecided (deviates, with that reason), never ordered by chance.
 #include <algorithm>
 #include <map>
 #include <numeric>
@@ -11,6 +14,7 @@
 #include "planners/continuous/room_goals.hpp"
 #include "support/csv.hpp"
 #include "support/figure.hpp"
+#include "support/ratio_estimate.hpp"
 #include "support/files.hpp"
 #include "support/text.hpp"
 #include "support/timing.hpp"
@@ -30,7 +34,9 @@ struct Cell {
 };
 
 support::ClaimResult run(const support::ClaimContext& ctx) {
-  const unsigned runs = ctx.quick() ? 3 : 10;
+  // Rounds: every planner once per round at each goal, side by side. The thesis ran 10; the
+  // verdict's intervals (below) say whether that is enough to order the planners.
+  const unsigned runs = ctx.quick() ? 5 : 10;
   const double time_limit = ctx.quick() ? 0.5 : 2;
   const ContinuousModel& model = default_continuous_model();
   const scene::Scene room = scene::read_scene(examples_dir() / "room.json");
@@ -42,6 +48,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   // thread: the runs are timed): a goal's runs and its OMPL log travel to every copy, and the
   // copy that writes the report writes the log.
   std::vector<std::vector<Cell>> table(goals.size(), std::vector<Cell>(kPlanners.size()));
+  std::vector<std::vector<std::vector<BenchmarkRun>>> all_runs(goals.size(), std::vector<std::vector<BenchmarkRun>>(kPlanners.size()));
   std::vector<std::filesystem::path> logs;
   for (std::size_t g = 0; g < goals.size(); ++g)
     logs.push_back(ctx.artifact("ch6-planners-goal" + std::to_string(g + 1) + ".log"));
@@ -61,7 +68,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     const auto by_planner = j.at("runs").get<std::map<std::string, std::vector<BenchmarkRun>>>();
     for (std::size_t p = 0; p < kPlanners.size(); ++p) {
       Cell& c = table[g][p];
-      const std::vector<BenchmarkRun>& rs = by_planner.at(kPlanners[p]);
+      const std::vector<BenchmarkRun>& rs = all_runs[g][p] = by_planner.at(kPlanners[p]);
       double t = 0, cpu = 0, steps = 0, solved = 0;
       for (const BenchmarkRun& r : rs) {
         t += r.time_s;  // a failed run counts with the time it used (the limit)
@@ -122,53 +129,105 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   for (std::size_t g = 0; g < goals.size(); ++g) r.artifacts.push_back("ch6-planners-goal" + std::to_string(g + 1) + ".log");
   auto index = [](const std::string& n) { return std::find(kPlanners.begin(), kPlanners.end(), n) - kPlanners.begin(); };
   const std::size_t rc = index("rrtconnect"), kp = index("kpiece");
-  // Steps are compared on the goals where both planners completed some run: each planner's mean
-  // over its own solved goals would set KPIECE's easy goals against RRT-Connect's hard ones.
-  double paired_rc = 0, paired_kp = 0;
-  std::size_t paired = 0;
-  for (std::size_t g = 0; g < goals.size(); ++g)
-    if (table[g][rc].complete && table[g][kp].complete) paired_rc += table[g][rc].mean_steps, paired_kp += table[g][kp].mean_steps, ++paired;
-  if (paired) paired_rc /= paired, paired_kp /= paired;
+  using support::Decision;
+  using support::format_estimate;
   using support::format_measured;
+  // Phase 1's CPU time of planner p in round k, averaged over the goals (a failed run counts with
+  // the time it used). The planners of a round ran side by side at each goal, so the ratio of two
+  // planners' means is estimated on paired rounds.
+  auto round_means = [&](std::size_t p) {
+    std::vector<double> t(runs, 0);
+    for (std::size_t g = 0; g < goals.size(); ++g)
+      for (std::size_t k = 0; k < runs; ++k) t[k] += all_runs[g][p].at(k).cpu_s / double(goals.size());
+    return t;
+  };
+  std::vector<std::vector<double>> rounds;
+  for (std::size_t p = 0; p < kPlanners.size(); ++p) rounds.push_back(round_means(p));
+  // Steps are compared on the goals where both planners completed phase 2 in two runs at least
+  // (each planner's mean over its own solved goals would set KPIECE's easy goals against
+  // RRT-Connect's hard ones), as the ratio of the sums of the goals' mean steps.
+  std::vector<std::vector<double>> steps_kp, steps_rc;
+  auto completed_steps = [&](std::size_t g, std::size_t p) {
+    std::vector<double> v;
+    for (const BenchmarkRun& run : all_runs[g][p])
+      if (run.steps_complete) v.push_back(double(run.steps));
+    return v;
+  };
+  double paired_rc = 0, paired_kp = 0;
+  for (std::size_t g = 0; g < goals.size(); ++g) {
+    std::vector<double> a = completed_steps(g, kp), b = completed_steps(g, rc);
+    if (a.size() < 2 || b.size() < 2) continue;
+    paired_kp += table[g][kp].mean_steps, paired_rc += table[g][rc].mean_steps;
+    steps_kp.push_back(std::move(a)), steps_rc.push_back(std::move(b));
+  }
+  const std::size_t paired = steps_kp.size();
+  if (paired) paired_rc /= double(paired), paired_kp /= double(paired);
+
   for (std::size_t p = 0; p < kPlanners.size(); ++p) {
-    r.comparisons.push_back({kPlanners[p] + ": mean phase-1 CPU time over the goals (wall)",
+    r.comparisons.push_back({kPlanners[p] + ": mean phase-1 CPU time over the goals [95 % interval] (wall)",
                              p == rc || p == kp ? "< 0.5 s" : "slower than RRT-Connect and KPIECE",
-                             format_measured(mean_cpu[p]) + " s (" + format_measured(mean_time[p]) + " s; success " +
-                                 format_measured(100 * success[p], 2) + " %)"});
+                             format_estimate(support::mean_estimate(rounds[p])) + " s (" + format_measured(mean_time[p]) +
+                                 " s; success " + format_measured(100 * success[p], 2) + " %)"});
     r.comparisons.push_back({kPlanners[p] + ": mean number of steps (its solved goals)", "-", format_measured(mean_steps[p])});
     r.measured[kPlanners[p]] = {{"mean_phase1_s", mean_time[p]}, {"mean_phase1_cpu_s", mean_cpu[p]},
-                                {"mean_steps", mean_steps[p]}, {"success", success[p]}};
+                                {"mean_steps", mean_steps[p]}, {"success", success[p]}, {"round_mean_cpu_s", rounds[p]}};
   }
-  r.comparisons.push_back({"mean steps on the " + std::to_string(paired) + " goals both solved: KPIECE / RRT-Connect", "more than RRT-Connect",
-                           paired ? format_measured(paired_kp) + " / " + format_measured(paired_rc) : "no goal solved by both"});
+  // The thesis's three statements, each decided only when its 95 % interval lies on one side of
+  // the threshold; two mean times within 10 % of each other are a tie (support/timing.hpp), which
+  // does not count against "the fastest"; steps within 10 % are not "more".
+  std::vector<std::string> against, undecided;
+  auto note = [&](Decision d, bool wanted_yes, const std::string& what) {
+    if (d == Decision::undecided) undecided.push_back(what);
+    else if ((d == Decision::yes) != wanted_yes) against.push_back(what);
+  };
+  for (const std::size_t p : {rc, kp}) {
+    const support::Estimate e = support::mean_estimate(rounds[p]);
+    note(support::above(e, 0.5), false, kPlanners[p] + " under 0.5 s (" + format_estimate(e) + " s)");
+  }
+  support::Json ratios = support::Json::object();
+  for (const std::size_t a : {rc, kp})
+    for (const std::size_t b : {index("prm"), index("sbl")}) {
+      const support::Estimate e = support::paired_ratio(rounds[a], rounds[b]);
+      const Decision slower = support::above(e, 1 + support::kTimingTie);
+      const std::string order = slower == Decision::yes ? "slower" : slower == Decision::no ? "not slower (faster or tied)" : "undecided";
+      r.comparisons.push_back({"CPU time " + kPlanners[a] + " / " + kPlanners[b] + " (paired rounds) [95 % interval]",
+                               "<= 1.1 (not slower)", format_estimate(e) + ": " + order});
+      ratios[kPlanners[a] + "/" + kPlanners[b]] = {{"ratio", e.value}, {"lo", e.lo}, {"hi", e.hi}, {"slower", support::to_string(slower)}};
+      note(slower, false, kPlanners[a] + " not slower than " + kPlanners[b] + " (CPU ratio " + format_estimate(e) + ")");
+    }
+  r.measured["cpu_ratios"] = ratios;
+  if (paired) {
+    const support::Estimate e = support::ratio_of_group_means(steps_kp, steps_rc);
+    const Decision more = support::above(e, 1 + support::kTimingTie);
+    r.comparisons.push_back({"steps KPIECE / RRT-Connect on the " + std::to_string(paired) + " goals both completed (2 runs at least) [95 % interval]",
+                             "> 1.1 (more steps)", format_estimate(e) + " (" + format_measured(paired_kp) + " / " + format_measured(paired_rc) + ")"});
+    r.measured["steps_ratio"] = {{"ratio", e.value}, {"lo", e.lo}, {"hi", e.hi}, {"more", support::to_string(more)}};
+    note(more, true, "KPIECE's paths lead to more steps than RRT-Connect's (ratio " + format_estimate(e) + ")");
+  } else {
+    r.comparisons.push_back({"steps KPIECE / RRT-Connect", "> 1.1 (more steps)", "no goal completed twice by both"});
+    undecided.push_back("KPIECE's steps against RRT-Connect's: no goal completed twice by both");
+  }
   r.measured["paired_goals"] = paired;
   r.measured["paired_mean_steps"] = {{"rrtconnect", paired_rc}, {"kpiece", paired_kp}};
   r.measured["runs_per_goal"] = runs;
   r.measured["time_limit_s"] = time_limit;
-  // CPU times, so that the machine's load does not order the planners; within 10 % of each other
-  // two means are a tie (support/timing.hpp), which does not count against "the fastest".
-  const bool fast = mean_cpu[rc] < 0.5 && mean_cpu[kp] < 0.5;
-  const bool fastest =
-      support::not_slower(std::max(mean_cpu[rc], mean_cpu[kp]), std::min(mean_cpu[index("prm")], mean_cpu[index("sbl")]));
-  const bool more_steps = paired > 0 && paired_kp > paired_rc;
+  r.measured["against"] = against;
+  r.measured["undecided"] = undecided;
   r.ours = "mean phase 1 (CPU): RRT-Connect " + format_measured(mean_cpu[rc]) + " s, KPIECE " + format_measured(mean_cpu[kp]) + " s, PRM " +
            format_measured(mean_cpu[index("prm")]) + " s, SBL " + format_measured(mean_cpu[index("sbl")]) + " s; steps on " +
-           std::to_string(paired) + " goals both solved: RRT-Connect " + format_measured(paired_rc) + ", KPIECE " + format_measured(paired_kp);
-  r.verdict = fast && fastest && more_steps ? support::Verdict::reproduced : support::Verdict::deviates;
-  if (r.verdict != support::Verdict::reproduced) {
-    std::vector<std::string> misses;
-    if (!fast) misses.push_back("RRT-Connect or KPIECE is not under 0.5 s on average");
-    if (!fastest) misses.push_back("RRT-Connect and KPIECE are not the two fastest (ties within 10 % allowed)");
-    if (!more_steps)
-      misses.push_back(paired ? "KPIECE's paths do not lead to more steps than RRT-Connect's on the goals both solved"
-                              : "no goal was solved by both RRT-Connect and KPIECE");
-    for (const std::string& m : misses) r.reason += (r.reason.empty() ? "" : "; ") + m;
+           std::to_string(paired) + " goals both completed: RRT-Connect " + format_measured(paired_rc) + ", KPIECE " + format_measured(paired_kp);
+  r.verdict = against.empty() && undecided.empty() ? support::Verdict::reproduced : support::Verdict::deviates;
+  for (const std::string& m : against) r.reason += (r.reason.empty() ? "does not hold: " : "; ") + m;
+  if (!undecided.empty()) {
+    r.reason += std::string(r.reason.empty() ? "" : ". ") + "Not decided by " + std::to_string(runs) + " rounds (the interval straddles the threshold): ";
+    for (std::size_t i = 0; i < undecided.size(); ++i) r.reason += (i ? "; " : "") + undecided[i];
   }
   r.details = "Room: examples/room.json, a reconstruction (Fig. 6.17 is missing from our copy). " + std::to_string(goals.size()) +
               " consecutive random goals (seeded), " + std::to_string(runs) + " runs per goal and planner, time limit " + format_measured(time_limit) +
               " s per run (a failed run counts with the time it used), the planners in interleaved rounds (each once a round). Phase 1 is timed by ompl::tools::Benchmark (wall) and "
               "by the process's CPU time around each run (OMPL solves in a thread of its own; nothing else runs then): the "
-              "verdict compares the CPU means, two within 10 % of each other being a tie; phase 2 (Algorithm 4) "
+              "verdict compares the CPU means of paired rounds by their ratio's 95 % interval (delta method, Student's t), two within 10 % of each other being a tie, and the steps by the "
+              "interval of the ratio of the goals' mean steps; a statement is decided only when its interval lies on one side of the threshold. Phase 2 (Algorithm 4) "
               "runs after every solved run on the path simplified by OMPL and turned along its motion (§6.6: Φ's parts are thin across its axis, so raw planner paths give many tiny lateral steps), and gives the steps. The thesis's machine: two Intel i7 1.60 GHz CPUs.";
   return r;
 }
