@@ -23,48 +23,43 @@ void render_plan(const std::filesystem::path& file, const scene::Scene& scene, c
                  const ContinuousModel& model, const ContinuousResult& r) {
   support::Scene fig;
   scene::draw_scene(fig, scene, robot);
-  const geometry::PhiParams params = model.phi.params();
   if (!r.phase_one.path.empty()) {
-    const PathFunction s(model, r.phase_one.path);
-    support::Style swept;
-    swept.stroke = support::Color{0.85, 0.65, 0.35, 0.5};
-    swept.fill = support::Color{0.95, 0.85, 0.6, 0.12};
-    swept.line_width = 0.6;
-    const int n = std::max(20, static_cast<int>(s.length() / 0.03));
-    for (int i = 0; i <= n; ++i)
-      for (Part part : {Part::left, Part::right}) fig.polygon(points(geometry::part_outline(params, s.at(double(i) / n), part, 24)), swept);
+    // The upper box at the path's states, light, and Φ's centre along the path, thin: the
+    // footprints drawn over them stay readable.
     support::Style upper;
-    upper.stroke = support::Color{0.4, 0.4, 0.8, 0.7};
+    upper.stroke = support::Color{0.4, 0.4, 0.8, 0.35};
+    upper.line_width = 0.6;
     upper.dashed = true;
     for (const PhiConfig& c : r.phase_one.path) {
       const Rect box{c.c + rotate({model.upper.centre_x, 0}, c.theta), c.theta, model.upper.length / 2, model.upper.width / 2};
       fig.polygon(points(box.corners()), upper);
     }
+    const PathFunction s(model, r.phase_one.path);
+    const int n = std::max(20, static_cast<int>(s.length() / 0.01));
     std::vector<support::Point2> centre;
     for (int i = 0; i <= n; ++i) centre.push_back({s.at(double(i) / n).c.x, s.at(double(i) / n).c.y});
     support::Style line;
-    line.stroke = support::Color{0.6, 0.3, 0.0, 1};
-    line.line_width = 1.5;
+    line.stroke = support::Color{0.6, 0.3, 0.0, 0.8};
+    line.line_width = 0.8;
     fig.polyline(centre, line);
   }
-  support::Style lower;
-  lower.stroke = support::Color{0.1, 0.5, 0.1, 0.9};
-  for (const Footprint& f : r.steps.footprints) {
-    const Rect box{f.pose.p + rotate({model.lower.centre_x, 0}, f.pose.theta), f.pose.theta, model.lower.length / 2, model.lower.width / 2};
-    fig.polygon(points(box.corners()), lower);
-  }
-  scene::draw_footprints(fig, r.plan.footprints, robot);
-  // Consecutive footprints overlap at the room's scale: a magnified window around the middle
-  // footprint shows them one by one.
-  if (r.steps.footprints.size() >= 4) {
+  // The soles as outlines, left and right alternating in two colours, numbered every k-th step
+  // (about 15 numbers over the plan).
+  const std::size_t count = r.plan.footprints.size();
+  const std::size_t every = count <= 20 ? 1 : count <= 80 ? 5 : count <= 200 ? 10 : 25;
+  scene::draw_footprints(fig, r.plan.footprints, robot, scene::FootprintDrawing{false, every, 0.9});
+  // A magnified window around the middle footprint shows consecutive soles one by one.
+  if (count >= 4) {
     const Vec2 m = r.steps.footprints[r.steps.footprints.size() / 2].pose.p;
     constexpr double kHalf = 0.35;
     fig.add_inset({m.x - kHalf, m.y - kHalf}, {m.x + kHalf, m.y + kHalf}, "0.7 m x 0.7 m around footprint " +
                   std::to_string(r.steps.footprints.size() / 2));
   }
-  fig.set_title(scene.name + ": continuous planner (" + r.plan.planner + "), " + std::to_string(r.plan.steps.size()) +
-                " steps" + (r.plan.found ? "" : " (not found)"));
-  fig.save(file);
+  const std::size_t beyond = r.steps.count(StepSource::beyond_phi);
+  fig.set_title("continuous planner (" + r.plan.planner + "): " + std::to_string(r.plan.steps.size()) + " steps" +
+                (beyond ? " (" + std::to_string(beyond) + " beyond Φ)" : std::string()) + (r.plan.found ? "" : ", not found") +
+                "; soles numbered every " + std::to_string(every) + ", Φ's path, its upper box at the path's states");
+  fig.save(file, 1000);
 }
 
 void render_model(const std::filesystem::path& file, const robot::Robot& robot, const ContinuousModel& m, double delta) {

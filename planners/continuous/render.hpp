@@ -1,7 +1,8 @@
 #pragma once
-// PLAN.svg of the continuous planner: the scene (planners/scene's drawing), the 2D shape of Φ
-// swept along the continuous path (Φ_L and Φ_R outlines at the path's states, as Fig. 6.17's
-// inset), the upper box at the path's vertices, the footprints' lower boxes and the footprints.
+// PLAN.svg of the continuous planner: the scene (planners/scene's drawing), the upper box at the
+// path's vertices (light), Φ's centre along the path (thin), and the footprints as sole outlines,
+// left and right in two colours, numbered every k-th, with a magnified window around the middle
+// footprint.
 #include <filesystem>
 
 #include "planners/continuous/pipeline.hpp"

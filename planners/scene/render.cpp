@@ -61,11 +61,19 @@ void draw_scene(support::Scene& figure, const Scene& scene, const robot::Robot& 
 
 void draw_footprints(support::Scene& figure, const std::vector<Footprint>& footprints, const robot::Robot& robot,
                      bool numbered) {
+  draw_footprints(figure, footprints, robot, FootprintDrawing{true, numbered ? 1u : 0u, 1.0});
+}
+
+void draw_footprints(support::Scene& figure, const std::vector<Footprint>& footprints, const robot::Robot& robot,
+                     const FootprintDrawing& d) {
   for (std::size_t k = 0; k < footprints.size(); ++k) {
     const Footprint& f = footprints[k];
     const support::Color c = f.foot == Side::left ? kLeft : kRight;
-    figure.polygon(outline(sole_outline(robot, f)), {c, support::Color{c.r, c.g, c.b, 0.18}, 1.0});
-    if (numbered) figure.label({f.x, f.y}, std::to_string(k), ink(c), 8);
+    support::Style sole{c, std::nullopt, d.line_width};
+    if (d.filled) sole.fill = support::Color{c.r, c.g, c.b, 0.18};
+    figure.polygon(outline(sole_outline(robot, f)), sole);
+    if (d.label_every > 0 && (k % d.label_every == 0 || k + 1 == footprints.size()))
+      figure.label({f.x, f.y}, std::to_string(k), ink(c), 8);
   }
 }
 

@@ -18,6 +18,15 @@ support::Color box_fill(const Box& box, double tallest);
 void draw_scene(support::Scene& figure, const Scene& scene, const robot::Robot& robot);
 void draw_footprints(support::Scene& figure, const std::vector<Footprint>& footprints, const robot::Robot& robot,
                      bool numbered = true);
+// For long, dense plans: the soles as outlines only (left and right in their two colours), and
+// every `label_every`-th footprint numbered, the last one too (0: none).
+struct FootprintDrawing {
+  bool filled = true;
+  std::size_t label_every = 1;
+  double line_width = 1.0;
+};
+void draw_footprints(support::Scene& figure, const std::vector<Footprint>& footprints, const robot::Robot& robot,
+                     const FootprintDrawing& drawing);
 // The whole picture to an SVG or PNG file.
 void render_scene(const std::filesystem::path& path, const Scene& scene, const robot::Robot& robot,
                   const Plan* plan = nullptr, const std::string& title = "");
