@@ -322,6 +322,43 @@ TEST(Validity, UpperBoxStaysOverTheFloor) {
   EXPECT_TRUE(on_narrow.upper_box_free({{x0 + 0.01, 1.0}, M_PI / 4, 0}));
 }
 
+// Why phase 1 cannot cross a low wall that spans the floor (examples/room-wall.json): a part of Φ
+// reaches (1 + δ_max) times its chord (0.21 m) along Φ's axis and 3.75 cm across it, and its feet
+// point along the axis (within 7°); the foot positions whose lower box meets the wall form a band
+// 0.04 + 0.26 + 0.02 m wide along the foot, 0.04 + 0.18 + 0.02 m across it (construction margin).
+// So a part never holds free poses on both sides of the wall, and along a valid path each part
+// stays on its side. Checked on a grid of configurations over the wall (with r = 0.5 the parts
+// straddle it and this test fails).
+TEST(Validity, APartNeverStraddlesALowWall) {
+  const ContinuousModel& m = default_continuous_model();
+  Obstacles o;
+  o.xmin = 0, o.xmax = 4, o.ymin = 0, o.ymax = 4;
+  o.boxes = {box(2.0, 2.0, 4.0, 0.04, 0.12)};
+  ValidityOptions nocache = margin(m.construction_margin);
+  nocache.cache_size = 0;
+  const Validity v(m, o, nocache);
+  std::size_t valid = 0, poses = 0;
+  for (double y = 1.6; y <= 2.4; y += 0.01)
+    for (int k = 0; k < 24; ++k)
+      for (const double delta : {-m.phi.delta_max, 0.0, m.phi.delta_max}) {
+        const PhiConfig c{{2.0, y}, k * M_PI / 12, delta};
+        valid += v.valid(c);
+        for (const Part part : {Part::left, Part::right}) {
+          int sides = 0;  // bit 0: a free pose south of the wall, bit 1: north
+          for (const FootPose& f : v.candidates(c, part))
+            for (const double yaw : {c.theta - m.phi.yaw_tolerance, c.theta, c.theta + m.phi.yaw_tolerance}) {
+              const FootPose g{f.p, yaw};
+              if (!v.lower_box_free(g)) continue;
+              ++poses;
+              sides |= v.lower_rect(g).centre.y < 2.0 ? 1 : 2;
+            }
+          EXPECT_NE(sides, 3) << "y " << y << " theta " << k * 15 << "° delta " << delta;
+        }
+      }
+  EXPECT_GT(valid, 100u);  // the grid reaches both sides of the wall
+  EXPECT_GT(poses, 10000u);
+}
+
 TEST(Validity, CacheHitsAlongASegment) {
   const ContinuousModel& m = default_continuous_model();
   const Validity v(m, corridor(), margin(m.planning_margin));
