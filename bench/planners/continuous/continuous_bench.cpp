@@ -56,7 +56,8 @@ std::vector<PhiConfig> segment_configs(std::size_t n) {
   support::Rng rng(5);
   std::vector<PhiConfig> out;
   while (out.size() < n) {
-    const PhiConfig a{{rng.uniform(0.3, 3.7), rng.uniform(0.3, 3.7)}, rng.uniform(-M_PI, M_PI), rng.uniform(-0.5, 0.5)};
+    const double d = room().model.phi.delta_max;
+    const PhiConfig a{{rng.uniform(0.3, 3.7), rng.uniform(0.3, 3.7)}, rng.uniform(-M_PI, M_PI), rng.uniform(-d, d)};
     const PhiConfig b{{a.c.x + rng.uniform(-0.3, 0.3), a.c.y + rng.uniform(-0.3, 0.3)}, a.theta + rng.uniform(-0.3, 0.3), a.delta};
     for (int i = 0; i <= 20; ++i) out.push_back({a.c + (i / 20.0) * (b.c - a.c), a.theta + i / 20.0 * (b.theta - a.theta), a.delta});
   }
