@@ -23,6 +23,7 @@
 #include <dart/simulation/World.hpp>
 
 #include "planners/robot/link_geometry.hpp"
+#include "planners/simulation/compliant_sole.hpp"
 #include "planners/simulation/simulator.hpp"
 #include "planners/simulation/verdict.hpp"
 #include "support/error.hpp"
@@ -78,7 +79,8 @@ dd::BodyNode* add_body(dd::Skeleton& skeleton, dd::BodyNode* parent, const typen
 // cylinder with a ball at each end. DART's own detector has no cylinder-box test either: there the
 // capsule is a row of balls of its radius along the segment, at most one radius apart (their union
 // lies inside the capsule, its surface at most 0.14 radius in).
-void add_link_shape(RobotModel& m, const robot::Robot& robot, int link, Detector detector, double friction) {
+void add_link_shape(RobotModel& m, const robot::Robot& robot, int link, Detector detector, double friction,
+                    bool rigid_soles, double sole_layer) {
   const robot::Pose offset = robot::link_geometry_offset(robot, link);
   auto attach = [&](const dd::ShapePtr& shape, const Eigen::Isometry3d& T) {
     dd::ShapeNode* node = m.link[link]->createShapeNodeWith<dd::CollisionAspect, dd::DynamicsAspect>(shape);
@@ -86,9 +88,17 @@ void add_link_shape(RobotModel& m, const robot::Robot& robot, int link, Detector
     node->getDynamicsAspect()->setFrictionCoeff(friction);
     m.body_of[node] = link;
   };
-  if (link == robot::waist || link == robot::right_foot || link == robot::left_foot) {
-    const robot::Box& b = link == robot::waist ? robot.waist_box : robot.foot_box;
-    attach(std::make_shared<dd::BoxShape>(b.size), isometry(offset));
+  if (link == robot::waist) {
+    attach(std::make_shared<dd::BoxShape>(robot.waist_box.size), isometry(offset));
+    return;
+  }
+  if (link == robot::right_foot || link == robot::left_foot) {
+    // With compliant soles the bottom `thickness` of the box is the rubber layer (compliant_sole.hpp):
+    // the rigid box above it meets the floor only when the layer has bottomed out.
+    const robot::Box& b = robot.foot_box;
+    const double layer = rigid_soles ? 0 : sole_layer;
+    attach(std::make_shared<dd::BoxShape>(Eigen::Vector3d(b.size.x(), b.size.y(), b.size.z() - layer)),
+           isometry(offset) * translation({0, 0, layer / 2}));
     return;
   }
   const robot::Capsule& c =
@@ -107,7 +117,8 @@ void add_link_shape(RobotModel& m, const robot::Robot& robot, int link, Detector
   }
 }
 
-RobotModel build_robot(const robot::Robot& robot, const SimulationModel& model, Detector detector, double friction) {
+RobotModel build_robot(const robot::Robot& robot, const SimulationModel& model, Detector detector, double friction,
+                       bool rigid_soles) {
   RobotModel m;
   m.skeleton = dd::Skeleton::create("robot");
   // Masses and centres of mass exactly as the robot file gives them: its point masses
@@ -157,7 +168,8 @@ RobotModel build_robot(const robot::Robot& robot, const SimulationModel& model, 
     ankle.mT_ChildBodyToJoint = translation({0, 0, robot.legs.ankle_height});
     add_link(std::type_identity<dd::UniversalJoint>{}, m.link[thigh + 1], ankle, thigh + 2);
   }
-  for (int link = 0; link < robot::kLinks; ++link) add_link_shape(m, robot, link, detector, friction);
+  for (int link = 0; link < robot::kLinks; ++link)
+    add_link_shape(m, robot, link, detector, friction, rigid_soles, model.sole.thickness);
   // Position-controlled joints (docs/simulation.md, "The controller"): each a velocity servo that
   // DART's constraint solver holds together with the contacts, within the joint's torque limit.
   for (std::size_t i = 1; i < m.skeleton->getNumJoints(); ++i) m.skeleton->getJoint(i)->setActuatorType(dd::Joint::SERVO);
@@ -253,11 +265,25 @@ struct ContactState {
   std::optional<Eigen::Vector2d> zmp;
   std::vector<std::pair<int, int>> others;  // (link, other body)
 };
-ContactState read_contacts(const dart::collision::CollisionResult& result, const RobotModel& m) {
+// With compliant soles, `soles` holds the rubber layers' forces of the step; DART's contacts of a
+// foot's box with the floor (a layer that has bottomed out) add to them.
+ContactState read_contacts(const dart::collision::CollisionResult& result, const RobotModel& m,
+                           const std::array<SoleForces, 2>* soles) {
   ContactState c;
   Eigen::Vector2d moment = Eigen::Vector2d::Zero();
   double normal = 0;
   std::array<Eigen::Vector2d, 2> foot_moment{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
+  if (soles) {
+    for (int side = 0; side < 2; ++side) {
+      const SoleForces& f = (*soles)[side];
+      c.foot[side].force = f.force;
+      c.foot[side].contacts = f.contacts;
+      // The layer presses on the floor's plane z = 0: the forces' horizontal parts have no moment there.
+      moment += f.force.z() * f.cop;
+      normal += f.force.z();
+      foot_moment[side] = f.force.z() * f.cop;
+    }
+  }
   for (const dart::collision::Contact& contact : result.getContacts()) {
     const auto a = m.body_of.find(contact.collisionObject1->getShapeFrame());
     const auto b = m.body_of.find(contact.collisionObject2->getShapeFrame());
@@ -300,7 +326,7 @@ World build_world(const robot::Robot& robot, const SimulationModel& model, const
   w.world->setGravity(Eigen::Vector3d(0, 0, -robot.gait.g));
   w.world->setTimeStep(model.control_dt());
   w.world->getConstraintSolver()->setCollisionDetector(make_detector(options.detector));
-  w.robot = build_robot(robot, model, options.detector, options.friction);
+  w.robot = build_robot(robot, model, options.detector, options.friction, options.rigid_soles);
   w.world->addSkeleton(w.robot.skeleton);
   // The floor: the plane z = 0 as the top of a 0.2 m thick box reaching 3 m beyond the waist's
   // path on every side (holes are not modelled).
@@ -335,6 +361,9 @@ SimulationTrace simulate(const robot::Robot& robot, const SimulationModel& model
   std::size_t k = 0, next_sample = 0;
   double next_hold = t_end + hold_dt;
   std::vector<std::pair<int, int>> touching;  // other contacts at the previous step
+  const SoleGrid grid = sole_grid(robot.foot_box, model.sole);
+  std::array<SoleContactState, 2> sole_state;
+  std::array<SoleForces, 2> sole_forces_now;
   // Steps are counted from t0 - settle_time, so that the physics time is exact in steps.
   const long settle_steps = std::lround(model.settle_time / dt);
   for (long step = -settle_steps;; ++step) {
@@ -342,10 +371,23 @@ SimulationTrace simulate(const robot::Robot& robot, const SimulationModel& model
     if (t > t_stop + 1e-9) break;
     const Reference ref = reference_at(motion, k, t);
     command_servos(skeleton, model, ref);
+    if (!options.rigid_soles) {
+      skeleton.clearExternalForces();
+      for (int foot : {robot::right_foot, robot::left_foot}) {
+        dd::BodyNode* body = w.robot.link[foot];
+        const int side = static_cast<int>(foot == robot::left_foot ? Side::left : Side::right);
+        SoleForces& f = sole_forces_now[side];
+        f = sole_forces(grid, model.sole, options.friction, pose(body->getWorldTransform()), body->getLinearVelocity(),
+                        body->getAngularVelocity(), sole_state[side]);
+        for (const SoleForces::Point& p : f.points) body->addExtForce(p.force, p.local, false, true);
+        body->addExtTorque(f.torque, false);
+      }
+    }
     w.world->step();
     ++trace.steps;
     const double t_after = t + dt;
-    const ContactState c = read_contacts(w.world->getLastCollisionResult(), w.robot);
+    const ContactState c =
+        read_contacts(w.world->getLastCollisionResult(), w.robot, options.rigid_soles ? nullptr : &sole_forces_now);
     std::vector<std::pair<int, int>> now = c.others;
     std::sort(now.begin(), now.end());
     now.erase(std::unique(now.begin(), now.end()), now.end());
@@ -381,7 +423,7 @@ SimulationTrace simulate(const robot::Robot& robot, const SimulationModel& model
 
 std::array<robot::Pose, robot::kLinks> model_link_frames(const robot::Robot& robot, const SimulationModel& model,
                                                          const robot::Pose& waist, const robot::JointVector& q) {
-  RobotModel m = build_robot(robot, model, Detector::fcl, 0.7);
+  RobotModel m = build_robot(robot, model, Detector::fcl, 0.7, false);
   set_configuration(*m.skeleton, waist, q);
   std::array<robot::Pose, robot::kLinks> frames;
   for (int link = 0; link < robot::kLinks; ++link) frames[link] = pose(m.link[link]->getWorldTransform());

@@ -38,7 +38,7 @@ SimulationModel load_simulation_model(const std::filesystem::path& robot_file) {
   const JsonField root(doc, robot_file.string());
   if (!root.has("simulation")) root.fail("no \"simulation\" section (the rigid-body model: docs/simulation.md)");
   const JsonField s = root["simulation"];
-  s.expect_keys({"inertia", "hip_link", "torque_limit", "servo_bandwidth", "control_rate", "settle_time", "hold_time"});
+  s.expect_keys({"inertia", "hip_link", "torque_limit", "servo_bandwidth", "control_rate", "settle_time", "hold_time", "sole"});
   SimulationModel m;
   m.source = robot_file.string();
   const JsonField inertia = s["inertia"];
@@ -59,6 +59,19 @@ SimulationModel load_simulation_model(const std::filesystem::path& robot_file) {
   if (m.control_rate < 100) s["control_rate"].fail("must be at least 100 Hz");
   m.settle_time = non_negative(s["settle_time"]);
   m.hold_time = non_negative(s["hold_time"]);
+  const JsonField sole = s["sole"];
+  sole.expect_keys({"thickness", "stiffness", "damping", "tangential_stiffness", "tangential_damping", "grid"});
+  m.sole.thickness = positive(sole["thickness"]);
+  m.sole.stiffness = positive(sole["stiffness"]);
+  m.sole.damping = non_negative(sole["damping"]);
+  m.sole.tangential_stiffness = positive(sole["tangential_stiffness"]);
+  m.sole.tangential_damping = non_negative(sole["tangential_damping"]);
+  const JsonField grid = sole["grid"];
+  if (grid.expect_array(2) != 2) grid.fail("expected [points along the length, points across the width]");
+  m.sole.grid_x = static_cast<int>(grid[0].as_int64());
+  m.sole.grid_y = static_cast<int>(grid[1].as_int64());
+  if (m.sole.grid_x < 2 || m.sole.grid_y < 2 || m.sole.grid_x > 100 || m.sole.grid_y > 100)
+    grid.fail("expected 2 to 100 points each way");
   return m;
 }
 
@@ -69,7 +82,14 @@ support::Json SimulationModel::to_json() const {
           {"torque_limit", leg_json(torque_limit)},
           {"settle_time_s", settle_time},
           {"hold_time_s", hold_time},
-          {"hip_link_mass", hip_link_mass}};
+          {"hip_link_mass", hip_link_mass},
+          {"sole",
+           {{"thickness_m", sole.thickness},
+            {"stiffness_n_per_m", sole.stiffness},
+            {"damping_ns_per_m", sole.damping},
+            {"tangential_stiffness_n_per_m", sole.tangential_stiffness},
+            {"tangential_damping_ns_per_m", sole.tangential_damping},
+            {"grid", {sole.grid_x, sole.grid_y}}}}};
 }
 
 std::string to_string(Detector d) {

@@ -16,6 +16,18 @@ namespace footlab::planners::simulation {
 
 using LegArray = std::array<double, robot::kLegJoints>;  // per joint of one leg, the robot file's order
 
+// The rubber layer under each sole (planners/simulation/compliant_sole.hpp): its normal stiffness
+// and damping for the whole sole, spread over a grid_x x grid_y grid of points across the sole's
+// face (edges included), and the tangential stiffness and damping of its friction spring.
+struct SoleCompliance {
+  double thickness = 0;             // m: the layer, the bottom of the foot's box; it bottoms out there
+  double stiffness = 0;             // N/m
+  double damping = 0;               // N s/m
+  double tangential_stiffness = 0;  // N/m
+  double tangential_damping = 0;    // N s/m
+  int grid_x = 0, grid_y = 0;       // points along the sole's length and width
+};
+
 struct SimulationModel {
   std::array<Eigen::Vector3d, robot::kLinks> inertia;  // principal moments about the link's CoM (link axes)
   double hip_link_mass = 0;
@@ -27,6 +39,7 @@ struct SimulationModel {
   double control_rate = 1000;  // Hz: the servos' commands and the physics step
   double settle_time = 0;      // s: first posture held before t = 0
   double hold_time = 0;        // s: last posture held after the motion
+  SoleCompliance sole;
   std::string source;
   double control_dt() const { return 1 / control_rate; }
   support::Json to_json() const;  // recorded in SIM.json
@@ -46,6 +59,9 @@ struct SimulationOptions {
   Detector detector = Detector::fcl;
   // Stop once the robot has fallen (the rest of the motion cannot change the verdict).
   bool stop_at_fall = true;
+  // Rigid soles: the feet's whole boxes on the floor through DART's contacts, without the rubber
+  // layer (the model before the compliant soles, kept for comparison: docs/simulation.md).
+  bool rigid_soles = false;
 };
 
 }  // namespace footlab::planners::simulation

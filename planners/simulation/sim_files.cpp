@@ -66,6 +66,7 @@ support::Json simulation_json(const SimulationModel& model, const SimulationOpti
   doc["model"]["total_mass_kg"] = trace.total_mass;
   doc["friction"] = options.friction;
   doc["collision_detector"] = to_string(options.detector);
+  doc["soles"] = options.rigid_soles ? "rigid" : "compliant";
   doc["simulated_s"] = trace.simulated_seconds;
   doc["steps"] = trace.steps;
   doc["samples"] = trace.samples.size();

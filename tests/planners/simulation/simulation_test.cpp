@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planners/simulation/compliant_sole.hpp"
 #include "planners/simulation/simulator.hpp"
 #include "planners/simulation/verdict.hpp"
 #include "planners/wpg/sequence.hpp"
@@ -75,30 +76,20 @@ TEST(Simulation, AnklePitchOffsetByHalfARadianFalls) {
   EXPECT_FALSE(v.passed());
 }
 
-// Standing on both feet (the end of a walk's first half-step: the swing foot has landed, the CoM
-// between the feet), the right foot is commanded 8 cm forward in 0.4 s, the waist held: the closed
-// chain can only follow by sliding a sole. (Slower, the stiff servos rock the robot from foot to
-// foot and each sole slides while the other one carries the weight: docs/simulation.md.)
-TEST(Simulation, ACommandedSlideOfAStanceFootIsReportedAsSlipping) {
-  const PlannedMotion walk = forward_walk(1);
-  const auto at_T = std::find_if(walk.samples.begin(), walk.samples.end(),
-                                 [](const PlannedSample& s) { return s.t >= hrp2().gait.T - 1e-9; });
-  ASSERT_NE(at_T, walk.samples.end());
-  const PlannedSample start = *at_T;
-  PlannedMotion slide = standing_motion(start, 1.5, hrp2().gait.sample_dt);
-  const robot::Side side = robot::Side::right;
-  const robot::Pose foot = robot::foot_pose(hrp2(), side, start.waist, robot::leg_angles(start.q, side));
-  for (PlannedSample& s : slide.samples) {
-    const double a = std::min(1.0, (s.t - start.t) / 0.4);
-    robot::Pose moved = foot;
-    moved.p.x() += 0.08 * a;
-    const auto leg = robot::leg_ik(hrp2(), side, s.waist, moved);
-    ASSERT_TRUE(leg.has_value());
-    robot::set_leg_angles(s.q, side, *leg);
-  }
-  const SimulationVerdict v = judge(hrp2(), simulate(hrp2(), model(), slide, {}));
-  EXPECT_TRUE(v.slipped) << "largest slide " << v.max_slip << " m";
-  EXPECT_FALSE(v.passed());
+// A walk on a slippery floor (mu = 0.03, wet ice): the stance foot's friction cannot carry the
+// horizontal force of the CoM's motion (m ddc, up to 0.1 of the weight in a ZMP shift), the sole
+// slides while loaded. The same walk at mu = 0.7 does not slip. (A slide commanded to a stance
+// foot in double support does not do: the robot rocks onto the other foot and moves the unloaded
+// one, with compliant soles as with rigid ones: docs/simulation.md.)
+TEST(Simulation, AWalkOnASlipperyFloorIsReportedAsSlipping) {
+  const PlannedMotion walk = forward_walk(2);
+  SimulationOptions ice;
+  ice.friction = 0.03;
+  const SimulationVerdict on_ice = judge(hrp2(), simulate(hrp2(), model(), walk, {}, ice));
+  EXPECT_TRUE(on_ice.slipped) << "largest slide " << on_ice.max_slip << " m";
+  EXPECT_FALSE(on_ice.passed());
+  const SimulationVerdict dry = judge(hrp2(), simulate(hrp2(), model(), walk, {}));
+  EXPECT_FALSE(dry.slipped) << "largest slide " << dry.max_slip << " m";
 }
 
 TEST(Simulation, AWalkThroughABoxReportsTheContact) {
@@ -111,6 +102,72 @@ TEST(Simulation, AWalkThroughABoxReportsTheContact) {
   ASSERT_GT(v.obstacle_contacts, 0);
   EXPECT_EQ(trace.obstacle_contacts.front().other, box_body(0));
   EXPECT_FALSE(v.passed());
+}
+
+// The compliant sole, standing on one foot (the first posture of a walk: the swing foot up):
+// statically the layer's springs carry the weight, so their weighted mean compression is the
+// weight over the stiffness (19 um). The tolerance: the 2 % to which the floor carries the weight
+// when standing (the sway of the stance), and 1 % for the layer's damping and the time average.
+TEST(CompliantSole, CompressesUnderTheStandingRobotByTheWeightOverItsStiffness) {
+  const PlannedMotion stand = standing_motion(forward_walk(1).samples.front(), 2.0, hrp2().gait.sample_dt);
+  const SimulationTrace trace = simulate(hrp2(), model(), stand, {});
+  const SoleGrid grid = sole_grid(hrp2().foot_box, model().sole);
+  double compression = 0, force = 0;
+  int n = 0;
+  for (const SimulatedSample& s : trace.samples) {
+    if (s.t < trace.samples.back().t - 1) continue;
+    for (const FootRecord& f : s.foot)
+      for (std::size_t i = 0; i < grid.point.size(); ++i) compression += grid.weight[i] * std::max(0.0, -f.sole.apply(grid.point[i]).z());
+    force += s.foot[0].force.z() + s.foot[1].force.z();
+    ++n;
+  }
+  const double weight = trace.total_mass * hrp2().gait.g;
+  EXPECT_NEAR(force / n, weight, 0.02 * weight);
+  EXPECT_NEAR(compression / n, weight / model().sole.stiffness, 0.03 * weight / model().sole.stiffness);
+}
+
+// Standing still on both feet at postures of a ZMP shift (the CoM a quarter, half and three
+// quarters of the way from the left foot to the right one): the layer's springs decide how the
+// weight is shared, and the share follows the statics of the lever: the right foot carries the
+// fraction of the weight that puts the robot's centre of mass (its point masses, at the simulated
+// posture) where it is between the feet's centres. The soles' tilt stiffness carries moments too
+// (in roll k W^2/12 against the feet's k (d/2)^2: 1 to 5), so within 0.1 of the lever's share;
+// and no centre of pressure at an edge.
+TEST(CompliantSole, ADoubleSupportSharesTheWeightAsTheLeverDoes) {
+  const PlannedMotion walk = forward_walk(1);
+  const double t1 = hrp2().gait.t1, t2 = hrp2().gait.T - hrp2().gait.t1;
+  for (double a : {0.25, 0.5, 0.75}) {
+    const double t = t1 + a * (t2 - t1);
+    const auto at = std::find_if(walk.samples.begin(), walk.samples.end(), [&](const PlannedSample& s) { return s.t >= t - 1e-9; });
+    ASSERT_NE(at, walk.samples.end());
+    const PlannedMotion stand = standing_motion(*at, 1.5, hrp2().gait.sample_dt);
+    const SimulationTrace trace = simulate(hrp2(), model(), stand, {});
+    const SimulationVerdict v = judge(hrp2(), trace);
+    EXPECT_TRUE(v.passed()) << (v.reasons.empty() ? "" : v.reasons.front());
+    const SimulatedSample& s = trace.samples.back();
+    const robot::MassPoints masses = robot::mass_points(hrp2(), robot::body_frames(hrp2(), s.waist, s.q));
+    Eigen::Vector2d com = Eigen::Vector2d::Zero();
+    for (int link = 0; link < robot::kLinks; ++link) com += masses.mass[link] * masses.position[link].head<2>();
+    com /= hrp2().total_mass();
+    const Eigen::Vector2d right = s.foot[0].sole.apply(hrp2().foot_box.centre).head<2>();
+    const Eigen::Vector2d left = s.foot[1].sole.apply(hrp2().foot_box.centre).head<2>();
+    const double lever = (com - left).dot(right - left) / (right - left).squaredNorm();
+    const double share = s.foot[0].force.z() / (s.foot[0].force.z() + s.foot[1].force.z());
+    EXPECT_NEAR(share, lever, 0.1) << "CoM " << a << " of the way";
+  }
+}
+
+// The layer's tilt stiffness is that of a uniform layer: k W^2 / 12 in roll and k L^2 / 12 in
+// pitch, plus the trapezoidal rule's error on n points, exact for y^2: h^2 / 6 on the mean with
+// h = W / (n - 1), that is a factor 1 + 2 / (n - 1)^2 (5.6 % on the 7 points across, 3.1 % on
+// the 9 along).
+TEST(CompliantSole, TiltStiffnessIsThatOfAUniformLayer) {
+  const robot::Box& b = hrp2().foot_box;
+  const SoleCompliance& c = model().sole;
+  const Eigen::Vector2d k = sole_tilt_stiffness(b, c);
+  const double roll = c.stiffness * b.size.y() * b.size.y() / 12, pitch = c.stiffness * b.size.x() * b.size.x() / 12;
+  EXPECT_NEAR(k.x(), roll * (1 + 2.0 / ((c.grid_y - 1) * (c.grid_y - 1))), 1e-9 * roll);
+  EXPECT_NEAR(k.y(), pitch * (1 + 2.0 / ((c.grid_x - 1) * (c.grid_x - 1))), 1e-9 * pitch);
 }
 
 // The judge alone, on a made-up trace: a loaded foot that moves 6 mm has slipped, 4 mm has not;
