@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "planners/continuous/claims.hpp"
+#include "planners/continuous/online_claim_runs.hpp"
 #include "planners/continuous/pipeline.hpp"
 #include "planners/continuous/room_goals.hpp"
 #include "planners/view/walk_view.hpp"
@@ -20,18 +21,11 @@ namespace footlab::planners::continuous {
 namespace {
 
 support::ClaimResult run(const support::ClaimContext& ctx) {
-  const std::size_t goal_count = ctx.quick() ? 2 : 8;
-  const double speed = ctx.quick() ? 20 : 4;
-  const ContinuousModel& model = default_continuous_model();
-  const robot::Robot& robot = robot::default_robot();
-  const scene::Scene room = scene::read_scene(examples_dir() / "room.json");
-  const Checkers checkers(model, obstacles_of(room));
-  seed_ompl(ctx.seed);
-  const std::vector<RoomGoal> goals = random_goals(checkers, room, 8, ctx.seed);
-  const robot::Robot raw = raw_step_robot(robot, model);
-  const robot::SelfCollision self(raw);
-  const scene::RobotBoxCollision boxes(raw, room);
-  const wpg::TrajectoryCheck check = body_check(raw, self, boxes);
+  const std::size_t goal_count = online_claim_goals(ctx);
+  const double speed = online_claim_playback_speed(ctx);
+  const std::unique_ptr<OnlineClaimSetup> setup = online_claim_setup(ctx);
+  const scene::Scene& room = setup->room;
+  const robot::Robot& raw = setup->raw;
 
   support::CsvTable csv({"goal", "step", "build_s", "duration_s", "ready_at_s", "needed_at_s"});
   support::Progress bar("ch6-online goals", goal_count, ctx.progress);
@@ -40,17 +34,11 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   std::vector<double> xs, builds, durations;
   std::vector<std::string> views;  // the 3D view of the first goal's motion
   for (std::size_t g = 0; g < goal_count; ++g) {
-    PhaseOneOptions p1;
-    p1.time_limit = 10;
-    p1.simplify = true;
-    const PhaseOneResult path = plan_phase_one(checkers.planning, goals[g].start_config, goals[g].goal, p1);
+    const std::optional<OnlineResult> online = online_claim_goal(*setup, g, speed);
     bar.advance();
-    if (!path.found) continue;
+    if (!online) continue;
     ++planned;
-    OnlineOptions opt;
-    opt.playback_speed = speed;
-    const OnlineResult on = run_online(raw, checkers.construction, PathFunction(model, path.path), goals[g].goal, goals[g].start, check, opt,
-                                       checkers.steps_beyond_phi());
+    const OnlineResult& on = *online;
     incomplete += !on.complete;
     worst_first = std::max(worst_first, on.first_step_ready_s);
     raw_total += on.raw_duration_s, final_total += on.final_duration_s;

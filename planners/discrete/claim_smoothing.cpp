@@ -3,6 +3,7 @@
 // it can run while the robot walks: Setup 1 14.4 s vs 31.1 s, Setup 2 13.4 s vs 41.6 s (means
 // over 10 plans each).
 #include "planners/discrete/claim_common.hpp"
+#include "planners/discrete/claim_motions.hpp"
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/plan_view.hpp"
 #include "planners/discrete/planning_claims.hpp"
@@ -15,10 +16,8 @@ namespace {
 support::ClaimResult run(const support::ClaimContext& ctx) {
   const robot::Robot& robot = robot::default_robot();
   const auto volumes = claim_volumes(ctx);
-  const std::size_t plans = ctx.quick() ? 2 : 10;
-  Termination budget;
-  budget.time_limit_s = ctx.quick() ? 5.0 : 30.0;
-  budget.thread_cpu_clock = true;  // the load and the thread count do not change what a trial can do
+  const std::size_t plans = smoothing_claim_plans(ctx);
+  const Termination budget = smoothing_claim_budget(ctx);
   support::ClaimResult r;
   support::CsvTable table({"setup", "seed", "steps", "smoothing_s", "raw_duration_s", "smoothed_duration_s",
                            "overlaps_set", "overlaps"});
@@ -29,15 +28,15 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   std::vector<std::string> views;  // the 3D views' artifacts
   for (int which = 1; which <= 2; ++which) {
     const scene::Scene& scene = reconstructed_setup(which);
-    const SimpleSetup setup(robot, scene, model_of(*volumes), LowerLegModel::approximate(volumes), kSetupPointSpacing,
-                            ctx.jobs);
+    const SimpleSetup setup = smoothing_claim_setup(ctx, robot, which, volumes);
     const auto runs = run_trials(ctx, setup, "rrt", plans, budget, "setup" + std::to_string(which) + " plans");
     std::vector<PlanSmoothing> smoothings(runs.size());
     std::vector<wpg::Sequence> walks(runs.size());
     support::for_each_item(ctx, "setup" + std::to_string(which) + " smoothing", runs.size(), [&](std::size_t i) {
       if (!runs[i].plan.found) return;
-      walks[i] = plan_walk(robot, runs[i].plan);
-      smoothings[i] = smooth_plan(robot, scene, walks[i]);
+      PlanMotions m = plan_motions(robot, scene, runs[i].plan);
+      walks[i] = std::move(m.smoothed);
+      smoothings[i] = m.smoothing;
     });
     // The 3D view of the setup's first smoothed plan.
     for (std::size_t i = 0; i < runs.size(); ++i)

@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "planners/discrete/claim_common.hpp"
+#include "planners/discrete/claim_motions.hpp"
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/plan_view.hpp"
 #include "planners/discrete/planning_claims.hpp"
@@ -23,16 +24,7 @@ namespace footlab::planners::discrete {
 
 namespace {
 
-struct SteppingScene {
-  const char* label;
-  const char* file;
-};
-constexpr SteppingScene kScenes[] = {{"bar 5 cm above the floor, 8 x 8 cm (Fig. 5.8 left)", "bar-5cm.json"},
-                                     {"cable 10 cm above the floor, 1 cm (Fig. 5.8 right)", "cable-10cm.json"},
-                                     {"bar 8 x 8 cm lying on the floor", "bar-floor-8cm.json"}};
-// Obstacle points every 2 cm on the boxes' surfaces: a 1 cm cable is thinner than the spacing of
-// the reconstructed setups (10 cm), and the points are what the swept volumes are tested at.
-constexpr double kPointSpacing = 0.02;
+
 
 // The x-z outline of one leg's foot box and shin capsule axis at one sample, in the world, when
 // that foot is in the air above the obstacle's stretch of floor (x in [x0, x1]): the side view of
@@ -103,9 +95,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   double build_s = 0;
   const auto volumes = claim_volumes(ctx, &build_s, true);
   const TransitionModel model = model_of(*volumes);
-  const std::size_t trials = ctx.quick() ? 2 : 10;
-  Termination budget;
-  budget.time_limit_s = ctx.quick() ? 20.0 : 60.0;
+  const std::size_t trials = stepping_over_trials(ctx);
+  const Termination budget = stepping_over_budget(ctx);
   support::ClaimResult r;
   support::CsvTable table({"scene", "lower_legs", "seed", "found", "steps", "steps_lower_bound", "high_swings", "time_s",
                            "collision_checks", "raw_motion_free", "smoothed_motion_free", "raw_duration_s",
@@ -115,11 +106,11 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const LowerLegModel direct = LowerLegModel::direct(robot, model, ctx.jobs);
   bool all_swept = true, all_direct = true;
   std::size_t scene_index = 0, figure_index = 0;
-  for (const SteppingScene& spec : kScenes)
+  for (const SteppingScene& spec : stepping_over_scenes())
     for (const bool swept : {true, false}) {
     const scene::Scene scene = scene::read_scene(scene::example_path(spec.file), robot);
     const char* mode = swept ? "swept volumes" : "direct distances";
-    const SimpleSetup setup(robot, scene, model, swept ? LowerLegModel::approximate(volumes) : direct, kPointSpacing,
+    const SimpleSetup setup(robot, scene, model, swept ? LowerLegModel::approximate(volumes) : direct, kSteppingPointSpacing,
                             ctx.jobs);
     const auto runs = run_trials(ctx, setup, "rrt", trials, budget,
                                  std::string("stepping over: ") + spec.file + ", " + mode);
@@ -138,12 +129,11 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
       if (plan.found) {
         ++o.found;
         for (const scene::Step& s : plan.steps) o.high_drawn += s.swing_height > robot.gait.via_z;
-        scene::Plan lowered = plan;
-        lower_swings(robot, scene, model, lowered);
+        const PlanMotions motions = plan_motions(robot, scene, plan, &model);
+        const scene::Plan& lowered = motions.plan;
         for (const scene::Step& s : lowered.steps) high += s.swing_height > robot.gait.via_z;
-        const wpg::Sequence raw = plan_walk(robot, lowered);
-        wpg::Sequence smoothed = raw;
-        smooth_plan(robot, scene, smoothed);
+        const wpg::Sequence& raw = motions.raw;
+        const wpg::Sequence& smoothed = motions.smoothed;
         raw_ok = motion_free(robot, scene, boxes, raw, 0, raw.duration());
         smooth_ok = motion_free(robot, scene, boxes, smoothed, 0, smoothed.duration());
         raw_s = raw.duration(), smooth_s = smoothed.duration();

@@ -67,9 +67,13 @@ PlannedMotion read_planned_motion(const std::filesystem::path& path, const robot
   return motion;
 }
 
-PlannedMotion planned_motion(const robot::Robot& robot, const std::vector<wpg::Sample>& samples) {
+PlannedMotion planned_motion(const robot::Robot& robot, const std::vector<wpg::Sample>& samples,
+                             const robot::Pose& frame) {
   PlannedMotion m;
-  for (const wpg::Sample& s : samples) m.samples.push_back({s.t, wpg::waist_pose(robot, s.state), s.q, s.state.zmp});
+  for (const wpg::Sample& s : samples) {
+    const Eigen::Vector3d zmp = frame.apply(Eigen::Vector3d(s.state.zmp.x(), s.state.zmp.y(), 0));
+    m.samples.push_back({s.t, frame * wpg::waist_pose(robot, s.state), s.q, zmp.head<2>()});
+  }
   return m;
 }
 

@@ -30,8 +30,11 @@ struct PlannedMotion {
 // pitch and roll zero, yaw waist_theta. InputError naming the file, line and column.
 PlannedMotion read_planned_motion(const std::filesystem::path& path, const robot::Robot& robot);
 
-// The samples of the pattern generator (wpg::sample), the waist where the sampling puts it.
-PlannedMotion planned_motion(const robot::Robot& robot, const std::vector<wpg::Sample>& samples);
+// The samples of the pattern generator (wpg::sample), the waist where the sampling puts it; with
+// `frame`, moved from the walk's frame into the scene's (frame: the walk's frame in the scene, as
+// the start footprint of a plan).
+PlannedMotion planned_motion(const robot::Robot& robot, const std::vector<wpg::Sample>& samples,
+                             const robot::Pose& frame = {});
 
 // Standing still: the posture of `at` held for `duration` seconds, sampled at `dt`.
 PlannedMotion standing_motion(const PlannedSample& at, double duration, double dt);

@@ -1,8 +1,9 @@
 // The simulation's speed (docs/simulation.md): a 30-step raw walk of the half-step generator
 // (the 0.2 m forward steps of the tests) simulated at the model's 1 kHz with each collision
 // detector, side by side in the same binary: FCL with its primitive shapes (footlab's default),
-// FCL with every shape a mesh (DART's default world) and DART's own detector. Our target: the
-// thread CPU time at most 10 % of the walk's duration ("cpu_share" <= 0.1) on one core.
+// FCL with every shape a mesh (DART's default world) and DART's own detector; each with the
+// compliant soles (the default) and with rigid soles (DART's contacts for the feet). Our target:
+// the thread CPU time at most 10 % of the walk's duration ("cpu_share" <= 0.1) on one core.
 #include <benchmark/benchmark.h>
 
 #include "planners/simulation/simulator.hpp"
@@ -30,6 +31,7 @@ void BM_Simulate30StepWalk(benchmark::State& state) {
   const simulation::SimulationModel model = simulation::load_simulation_model(robot::default_robot_path());
   simulation::SimulationOptions options;
   options.detector = static_cast<simulation::Detector>(state.range(0));
+  options.rigid_soles = state.range(1) != 0;
   options.stop_at_fall = false;  // the whole walk is simulated, whether or not the robot stays up
   const simulation::PlannedMotion& walk = thirty_step_walk();
   double cpu = 0;
@@ -41,7 +43,8 @@ void BM_Simulate30StepWalk(benchmark::State& state) {
   }
   const double per_run = cpu / static_cast<double>(state.iterations());
   const simulation::SimulationVerdict v = simulation::judge(R(), trace);
-  state.SetLabel(simulation::to_string(options.detector) + (v.passed() ? ", passed" : ", failed: " + v.reasons.front()));
+  state.SetLabel(simulation::to_string(options.detector) + (options.rigid_soles ? ", rigid soles" : ", compliant soles") +
+                 (v.passed() ? ", passed" : ", failed: " + v.reasons.front()));
   state.counters["walk_s"] = walk.duration();
   state.counters["simulated_s"] = trace.simulated_seconds;  // settling and the held posture included
   state.counters["cpu_s"] = per_run;
@@ -49,9 +52,9 @@ void BM_Simulate30StepWalk(benchmark::State& state) {
   state.counters["us_per_step"] = 1e6 * per_run / static_cast<double>(trace.steps);
 }
 BENCHMARK(BM_Simulate30StepWalk)
-    ->Arg(static_cast<int>(simulation::Detector::fcl))
-    ->Arg(static_cast<int>(simulation::Detector::fcl_mesh))
-    ->Arg(static_cast<int>(simulation::Detector::dart))
+    ->ArgsProduct({{static_cast<int>(simulation::Detector::fcl), static_cast<int>(simulation::Detector::fcl_mesh),
+                    static_cast<int>(simulation::Detector::dart)},
+                   {0, 1}})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
