@@ -147,7 +147,11 @@ support::Claim walk_in_simulation_claim() {
                      {"thesis's form (CoM velocity not zero at the ends), raw", "-", share(2)},
                      {"thesis's form, smoothed", "-", share(3)}};
     for (const ClaimShare& c : shares) {
-      std::snprintf(line, sizeof line, "%d of %d (worst |ZMP - planned| %.3f m)", c.passed, c.motions, c.worst_zmp);
+      if (c.motions > 0)
+        std::snprintf(line, sizeof line, "%d of %d (worst |ZMP - planned| %.3f m)", c.passed, c.motions, c.worst_zmp);
+      else
+        std::snprintf(line, sizeof line, "%s", ctx.quick() && c.claim == "ch5-stepping-over" ? "not run at quick scale"
+                                                                                              : "no plan found");
       r.comparisons.push_back({"motions of " + c.claim + " in their scenes: ending standing, no slip, no contact",
                                "all (executed)", line});
       r.measured[c.claim] = {{"passed", c.passed}, {"motions", c.motions}, {"worst_zmp_distance_m", c.worst_zmp}};
