@@ -132,8 +132,8 @@ simulation:
   # carry the foot on the floor, and a stick-slip friction spring capped by Coulomb's law. All
   # assumed. stiffness: normal, for the whole sole (N/m): 3e7 compresses the layer by 19 um under
   # the robot's weight and gives it 5.2e4 N m/rad in roll and 1.5e5 in pitch (k sum w y^2, k sum w x^2
-  # over the grid), of the order of a 5 mm rubber sole bonded to the foot (E ~ 1 MPa, its shape
-  # factor ~9 makes it 100 times stiffer in compression than E A / t); damping: 0.3 of critical for
+  # over the grid), E A / t of a 5 mm rubber layer of E = 4.5 MPa free to bulge (bonded, it would be
+  # stiffer by its shape factor); damping: 0.3 of critical for
   # the whole robot on one sole (2 0.3 sqrt(k 58 kg)); the friction spring: 1.3 mm at mu N of the
   # whole weight. The forces are explicit: stable for k dt^2 / m + 2 c dt / m < 4 with m the mass
   # a sole carries (1.4 at 58 kg; 1e8 N/m or 1.0 of critical damping is not). The walks' results
