@@ -108,7 +108,7 @@ TEST(Simulation, AWalkThroughABoxReportsTheContact) {
 // statically the layer's springs carry the weight, so their weighted mean compression is the
 // weight over the stiffness (19 um). The tolerance: the 2 % to which the floor carries the weight
 // when standing (the sway of the stance), and 1 % for the layer's damping and the time average.
-TEST(CompliantSole, CompressesUnderTheStandingRobotByTheWeightOverItsStiffness) {
+TEST(SimulationCompliantSole, CompressesUnderTheStandingRobotByTheWeightOverItsStiffness) {
   const PlannedMotion stand = standing_motion(forward_walk(1).samples.front(), 2.0, hrp2().gait.sample_dt);
   const SimulationTrace trace = simulate(hrp2(), model(), stand, {});
   const SoleGrid grid = sole_grid(hrp2().foot_box, model().sole);
@@ -133,7 +133,7 @@ TEST(CompliantSole, CompressesUnderTheStandingRobotByTheWeightOverItsStiffness) 
 // posture) where it is between the feet's centres. The soles' tilt stiffness carries moments too
 // (in roll k W^2/12 against the feet's k (d/2)^2: 1 to 5), so within 0.1 of the lever's share;
 // and no centre of pressure at an edge.
-TEST(CompliantSole, ADoubleSupportSharesTheWeightAsTheLeverDoes) {
+TEST(SimulationCompliantSole, ADoubleSupportSharesTheWeightAsTheLeverDoes) {
   const PlannedMotion walk = forward_walk(1);
   const double t1 = hrp2().gait.t1, t2 = hrp2().gait.T - hrp2().gait.t1;
   for (double a : {0.25, 0.5, 0.75}) {
@@ -161,7 +161,7 @@ TEST(CompliantSole, ADoubleSupportSharesTheWeightAsTheLeverDoes) {
 // pitch, plus the trapezoidal rule's error on n points, exact for y^2: h^2 / 6 on the mean with
 // h = W / (n - 1), that is a factor 1 + 2 / (n - 1)^2 (5.6 % on the 7 points across, 3.1 % on
 // the 9 along).
-TEST(CompliantSole, TiltStiffnessIsThatOfAUniformLayer) {
+TEST(SimulationCompliantSole, TiltStiffnessIsThatOfAUniformLayer) {
   const robot::Box& b = hrp2().foot_box;
   const SoleCompliance& c = model().sole;
   const Eigen::Vector2d k = sole_tilt_stiffness(b, c);
