@@ -172,7 +172,9 @@ TEST(DistanceField, TheSameExpansionBudgetGivesTheSamePlanTwice) {
         EXPECT_EQ(a.plan.footprints[k].x, b.plan.footprints[k].x);
         EXPECT_EQ(a.plan.footprints[k].y, b.plan.footprints[k].y);
       }
-      if (budget == 40u) EXPECT_LE(a.iterations, 40u);
+      if (budget == 40u) {
+        EXPECT_LE(a.iterations, 40u);
+      }
       if (budget == 100000u) {
         EXPECT_TRUE(a.plan.found) << planner;
         const auto problem = plan_problem(a.plan, scene, setup.model(), *setup.make_checker());

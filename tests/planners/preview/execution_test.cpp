@@ -50,7 +50,9 @@ TEST(Execution, StraightTenStepWalkPassesEveryCheckAtUnderPerrinsSecondsPerStep)
   const Phase& middle = w.timeline.phases[8];
   ASSERT_TRUE(middle.single_support);
   for (const wpg::Sample& s : w.samples)
-    if (s.t >= middle.begin && s.t <= middle.end) EXPECT_GT(s.state.com_velocity.x(), 0.1) << s.t;
+    if (s.t >= middle.begin && s.t <= middle.end) {
+      EXPECT_GT(s.state.com_velocity.x(), 0.1) << s.t;
+    }
 }
 
 TEST(Execution, TooShortAStepPutsTheZmpOutsideTheSupportPolygon) {
