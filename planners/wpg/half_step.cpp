@@ -102,18 +102,12 @@ HalfStep::HalfStep(const robot::Robot& robot, HalfStepKind kind, Side support, P
     swing_x_ = {ground.x, 0, G.t2() + lift, T_};  // (4.24)
     swing_y_ = {ground.y, via_y, G.t2() + lift, T_};  // (4.25)
     swing_yaw_ = {ground.yaw, 0, G.t2() + lift, T_};  // (4.26)
-    // §4.3.1's convention: the waist's orientation is the mean of the feet's, so it turns with
-    // the swing foot, by half its turn (with (4.15)'s, the support hip's yaw took a whole 30°
-    // turn, on its limit; docs/wpg.md "Transition model").
-    waist_yaw_ = {ground.yaw / 2, 0, G.t2() + lift, T_};
   } else {
     waist_z_ = {G.waist_height, low, 0, G.t1};
     swing_z_ = {via_z, 0, G.t1 - rise, G.t1};
     swing_x_ = {0, ground.x, 0, G.t1 - lift};
     swing_y_ = {via_y, ground.y, 0, G.t1 - lift};
     swing_yaw_ = {0, ground.yaw, 0, G.t1 - lift};
-    // The mean of the feet's orientations (§4.3.1), as the upward half-step: its time reverse.
-    waist_yaw_ = {0, ground.yaw / 2, 0, G.t1 - lift};
   }
   swing_shares_span_ = swing_y_.same_span(swing_x_) && swing_yaw_.same_span(swing_x_);
 }
@@ -136,7 +130,6 @@ void HalfStep::at(double t, State& st) const {
   st.com_velocity = rotate(cx.d, cy.d);
   st.com_acceleration = rotate(cx.dd, cy.dd);
   st.zmp = origin + rotate(px.v, py.v);
-  st.waist_yaw = support_pose_.yaw + waist_yaw_.at(t).v;
   st.waist_z = waist_z_.at(t).v;
   // The swing foot's x, y and yaw ramps share their span: one B for the three.
   Jet fx, fy, fyaw;
@@ -150,6 +143,10 @@ void HalfStep::at(double t, State& st) const {
   const int sw = static_cast<int>(robot::other(support_)), su = static_cast<int>(support_);
   const Eigen::Vector2d p = origin + rotate(fx.v, fy.v), v = rotate(fx.d, fy.d);
   st.foot[sw] << p.x(), p.y(), fz.v, support_pose_.yaw + fyaw.v;
+  // §4.3.1's convention: the waist's yaw is the mean of the feet's, so it turns with the swing
+  // foot by half its turn (with (4.15)'s support orientation the support hip's yaw took the whole
+  // 30° of a turn, on its limit; docs/wpg.md "Transition model").
+  st.waist_yaw = support_pose_.yaw + fyaw.v / 2;
   st.foot_velocity[sw] << v.x(), v.y(), fz.d, fyaw.d;
   st.foot[su] << support_pose_.x, support_pose_.y, 0, support_pose_.yaw;
   st.foot_velocity[su].setZero();
@@ -185,11 +182,9 @@ void HalfStep::at(double t, State& st) const {
   rotate_vector_into(cxd, cyd, field::com_vx, field::com_vy);
   rotate_vector_into(cxdd, cydd, field::com_ax, field::com_ay);
   rotate_into(pxv, pyv, ox, oy, field::zmp_x, field::zmp_y);
-  // The waist yaw and the swing foot's ramps (the x, y and yaw ramps share one B per sample
-  // when they share their span); cxd, cxdd, ... are reused as scratch.
+  // The swing foot's ramps (the x, y and yaw ramps share one B per sample when they share their
+  // span); cxd, cxdd, ... are reused as scratch.
   double *rv = cxv, *rd = cxd, *pv = cxdd, *pd = pxv;
-  waist_yaw_.at_each(t, m, rv, rd);
-  for (int i = 0; i < m; ++i) out.f[field::waist_yaw][i] = yaw + rv[i];
   waist_z_.at_each(t, m, out.f[field::waist_z], rd);
   const int sw = static_cast<int>(robot::other(support_)), su = static_cast<int>(support_);
   const int foot = field::foot + 4 * sw, velocity = field::foot_velocity + 4 * sw;
@@ -205,7 +200,8 @@ void HalfStep::at(double t, State& st) const {
   }
   rotate_into(xv, yv, ox, oy, foot, foot + 1);
   rotate_vector_into(xd, yd, velocity, velocity + 1);
-  for (int i = 0; i < m; ++i) out.f[foot + 3][i] = yaw + rv[i], out.f[velocity + 3][i] = rd[i];
+  for (int i = 0; i < m; ++i)
+    out.f[foot + 3][i] = yaw + rv[i], out.f[velocity + 3][i] = rd[i], out.f[field::waist_yaw][i] = yaw + rv[i] / 2;
   swing_z_.at_each(t, m, out.f[foot + 2], out.f[velocity + 2]);
   const int support_foot = field::foot + 4 * su, support_velocity = field::foot_velocity + 4 * su;
   const double support[4] = {support_pose_.x, support_pose_.y, 0, yaw};

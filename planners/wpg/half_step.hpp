@@ -29,7 +29,7 @@ Placement relative(const Placement& frame, const Placement& world);  // frame^-1
 struct State {
   Eigen::Vector2d com = Eigen::Vector2d::Zero(), com_velocity = Eigen::Vector2d::Zero(),
                   com_acceleration = Eigen::Vector2d::Zero(), zmp = Eigen::Vector2d::Zero();
-  double waist_yaw = 0, waist_z = 0;
+  double waist_yaw = 0, waist_z = 0;  // waist_yaw: a half-step's, the mean of the feet's yaws (§4.3.1)
   std::array<Eigen::Vector4d, 2> foot{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
   std::array<Eigen::Vector4d, 2> foot_velocity{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
 
@@ -102,7 +102,7 @@ class HalfStep {
   HalfStepShape shape_;
   double T_, cos_yaw_ = 1, sin_yaw_ = 0;
   ComAxis com_x_, com_y_;
-  SmoothRamp waist_yaw_, waist_z_, swing_x_, swing_y_, swing_yaw_, swing_z_;
+  SmoothRamp waist_z_, swing_x_, swing_y_, swing_yaw_, swing_z_;
   bool swing_shares_span_ = false;  // swing_x_, swing_y_, swing_yaw_: one B per sample
 };
 
