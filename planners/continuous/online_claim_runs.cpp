@@ -20,12 +20,16 @@ std::unique_ptr<OnlineClaimSetup> online_claim_setup(const support::ClaimContext
   return std::make_unique<OnlineClaimSetup>(ctx.seed);
 }
 
-std::optional<OnlineResult> online_claim_goal(const OnlineClaimSetup& setup, std::size_t g, double playback_speed) {
+PhaseOneResult online_claim_path(const OnlineClaimSetup& setup, std::size_t g) {
   PhaseOneOptions p1;
   p1.time_limit = 10;
   p1.simplify = true;
+  return plan_phase_one(setup.checkers.planning, setup.goals[g].start_config, setup.goals[g].goal, p1);
+}
+
+std::optional<OnlineResult> online_claim_goal(const OnlineClaimSetup& setup, std::size_t g, double playback_speed) {
   const RoomGoal& goal = setup.goals[g];
-  const PhaseOneResult path = plan_phase_one(setup.checkers.planning, goal.start_config, goal.goal, p1);
+  const PhaseOneResult path = online_claim_path(setup, g);
   if (!path.found) return std::nullopt;
   OnlineOptions opt;
   opt.playback_speed = playback_speed;

@@ -32,8 +32,11 @@ double online_claim_playback_speed(const support::ClaimContext& ctx);  // the ex
 // claim when the goals are planned in order.
 std::unique_ptr<OnlineClaimSetup> online_claim_setup(const support::ClaimContext& ctx);
 
-// Goal g: phase 1's path (RRT-Connect, 10 s, simplified), then the online builder and executor;
-// none when phase 1 finds no path. The motion (OnlineResult::motion) is in the room's frame.
+// Goal g's phase 1 (RRT-Connect, 10 s, simplified): the only part that draws from OMPL's seeded
+// generator, so a goal skipped needs only this for the next goals to get the claim's paths.
+PhaseOneResult online_claim_path(const OnlineClaimSetup& setup, std::size_t g);
+// Goal g: its phase 1, then the online builder and executor; none when phase 1 finds no path.
+// The motion (OnlineResult::motion) is in the room's frame.
 std::optional<OnlineResult> online_claim_goal(const OnlineClaimSetup& setup, std::size_t g, double playback_speed);
 
 }  // namespace footlab::planners::continuous

@@ -63,8 +63,11 @@ std::vector<ScenarioMotion> planning_claim_motions(const support::ClaimContext& 
     const std::shared_ptr<const robot::Robot> raw = std::make_shared<const robot::Robot>(setup->raw);
     // The goals are planned in order from the seeded OMPL, as the claim plans them.
     for (std::size_t g = 0; g < continuous::online_claim_goals(ctx); ++g) {
+      if (ctx.quick() && g != kQuickOnlineGoal) {
+        continuous::online_claim_path(*setup, g);  // the claim's draws, for the next goals' paths
+        continue;
+      }
       const auto on = continuous::online_claim_goal(*setup, g, continuous::online_claim_playback_speed(ctx));
-      if (ctx.quick() && g != kQuickOnlineGoal) continue;
       if (!on || !on->complete || on->motion.size() == 0) continue;
       // The online motion is in the room's frame already.
       out.push_back({"ch6-online", "room, goal " + std::to_string(g + 1), raw,
