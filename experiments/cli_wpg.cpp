@@ -38,7 +38,7 @@ void add_step(CLI::App& wpg) {
     RobotOption robot;
     std::string step, support = "left";
     wpg::Margins margins;
-    bool json = false;
+    bool json = false, filter = false;
   };
   auto o = std::make_shared<Options>();
   o->robot.add(*cmd);
@@ -47,12 +47,14 @@ void add_step(CLI::App& wpg) {
   cmd->add_option("--sigma-zd", o->margins.zd, "sigma_ZD: bound on the max ZMP deviation (m)")->capture_default_str();
   cmd->add_option("--sigma-vz", o->margins.vz, "sigma_VZ: bound on the mean squared ZMP deviation (m^2)")
       ->capture_default_str();
+  cmd->add_flag("--dynamic-filter", o->filter,
+                "f_sigma after the dynamic filter has moved the waist so that the multibody ZMP follows the pendulum's");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o] {
     const std::vector<double> v = parse_number_list(o->step, "--step");
     if (v.size() != 3) throw InputError("--step", "expected x,y,theta_deg");
     const robot::Robot r = o->robot.load();
-    const StepReport report = step_report(r, parse_side(o->support, "--support"), v[0], v[1], v[2], o->margins);
+    const StepReport report = step_report(r, parse_side(o->support, "--support"), v[0], v[1], v[2], o->margins, o->filter);
     const support::Json& doc = report.doc;
     const wpg::Feasibility& f = report.feasibility;
     if (o->json) return print_json(doc);
@@ -116,6 +118,9 @@ void add_sequence(CLI::App& wpg) {
                 "half-steps of the thesis's form (cubic ZMP shift, CoM velocity not zero at the ends) instead of at rest");
   cmd->add_option("-o,--output", o->output, "TRAJ.csv to write (TRAJ.json beside it)")->required();
   cmd->add_flag("--smooth", o->motion.smooth, "set the overlaps by the dichotomy of §4.2.2");
+  cmd->add_flag("--dynamic-filter", o->motion.dynamic_filter,
+                "move the waist so that the multibody ZMP follows the pendulum's (Kajita et al. 2003's dynamic filter, "
+                "over the whole walk; TRAJ.json's \"dynamic_filter\")");
   cmd->add_option("--single-support", o->motion.preview.timing.single_support, "preview: a swing's duration (s)")
       ->capture_default_str();
   cmd->add_option("--double-support", o->motion.preview.timing.double_support, "preview: a ZMP shift's duration (s)")

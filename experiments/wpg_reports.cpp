@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "planners/preview/trajectory_io.hpp"
+#include "planners/wpg/dynamic_filter.hpp"
 #include "planners/wpg/motion_report.hpp"
 #include "planners/wpg/smoothing.hpp"
 #include "support/error.hpp"
@@ -13,12 +14,20 @@ using planners::robot::Side;
 namespace preview = planners::preview;
 
 StepReport step_report(const planners::robot::Robot& r, Side support, double x, double y, double theta_deg,
-                       const wpg::Margins& margins) {
+                       const wpg::Margins& margins, bool dynamic_filter) {
   const wpg::Placement step{x, y, theta_deg * std::numbers::pi / 180};
   const wpg::Sequence seq = wpg::make_walk(r, support, {step});
   const planners::robot::SelfCollision collision(r);
-  const wpg::Feasibility f = wpg::evaluate_feasibility(r, collision, wpg::sample(r, seq, r.gait.sample_dt), margins);
+  std::vector<wpg::Sample> samples = wpg::sample(r, seq, r.gait.sample_dt);
+  support::Json filter_doc;
+  if (dynamic_filter) {
+    wpg::DynamicFilterOptions options;
+    options.margins = margins;
+    filter_doc = wpg::filter_waist(r, collision, samples, options).to_json();
+  }
+  const wpg::Feasibility f = wpg::evaluate_feasibility(r, collision, samples, margins);
   support::Json doc = f.to_json();
+  if (dynamic_filter) doc["dynamic_filter"] = filter_doc;
   doc["step"] = {{"x", x}, {"y", y}, {"theta_deg", theta_deg}, {"support", support == Side::left ? "left" : "right"}};
   doc["margins"] = {{"sigma_sc_m", margins.sc}, {"sigma_jl_rad", margins.jl},
                     {"sigma_zd_m", margins.zd}, {"sigma_vz_m2", margins.vz}};
@@ -31,8 +40,9 @@ void check_sequence_options(const SequenceOptions& o) {
   const bool preview = o.generator == "preview";
   if (!preview && o.generator != "halfstep")
     throw InputError("--generator", "expected halfstep or preview, got '" + o.generator + "'");
-  if (preview && (o.smooth || o.thesis_form))
-    throw InputError("--generator", "preview takes neither --smooth nor --thesis-form (they are the half-steps')");
+  if (preview && (o.smooth || o.thesis_form || o.dynamic_filter))
+    throw InputError("--generator",
+                     "preview takes none of --smooth, --thesis-form, --dynamic-filter (they are the half-steps')");
   const preview::ExecutionTiming& T = o.preview.timing;
   if (!(T.single_support >= 2 * T.rise && T.single_support <= 5))
     throw InputError("--single-support", "must lie in [" + std::to_string(2 * T.rise) + ", 5] s");
@@ -55,9 +65,12 @@ SequenceReport sequence_report(const planners::robot::Robot& r, const wpg::Steps
     wpg::Sequence seq = wpg::make_walk(r, steps.first_support, steps.steps, form, steps.swing_heights);
     if (o.smooth) wpg::smooth(r, seq, wpg::kinematic_check(r, collision));
     out.samples = wpg::sample(r, seq, r.gait.sample_dt);
+    support::Json filter_doc;
+    if (o.dynamic_filter) filter_doc = wpg::filter_waist(r, collision, out.samples).to_json();
     bool reachable = true;
     for (const auto& s : out.samples) reachable = reachable && s.reachable;
     out.doc = wpg::trajectory_json(r, steps, seq, o.smooth, out.samples.size(), reachable);
+    if (o.dynamic_filter) out.doc["dynamic_filter"] = filter_doc;
     out.doc["generator"] = "halfstep";
     out.doc["com_boundary"] = o.thesis_form ? "thesis" : "at_rest";
     out.doc["seconds_per_step"] = seq.duration() / static_cast<double>(steps.steps.size());

@@ -19,13 +19,16 @@ struct StepReport {
   wpg::Feasibility feasibility;
   support::Json doc;
 };
+// With `dynamic_filter`, f_sigma of the motion after the dynamic filter (wpg/dynamic_filter.hpp),
+// and the filter's report in the document.
 StepReport step_report(const planners::robot::Robot& robot, planners::robot::Side support, double x, double y,
-                       double theta_deg, const wpg::Margins& margins);
+                       double theta_deg, const wpg::Margins& margins, bool dynamic_filter = false);
 
 // The flags of `footlab wpg sequence` that choose the motion.
 struct SequenceOptions {
   std::string generator = "halfstep";  // halfstep or preview
   bool smooth = false, thesis_form = false;
+  bool dynamic_filter = false;  // the half-steps' waist moved by wpg/dynamic_filter.hpp
   planners::preview::ExecutionParameters preview;
 };
 // InputError naming the CLI's flag when the options do not go together.

@@ -127,13 +127,16 @@ struct SigmaSummary {
   std::size_t kept = 0, feasible = 0, by_sc = 0, by_jl = 0, by_zd = 0, by_vz = 0;
   double worst = 1e9, max_zmp_deviation = 0;
 };
-SigmaSummary sigma_of_kept(const robot::Robot& robot, const std::vector<TransitionVerdict>& all, int jobs) {
+// `filtered`: of the motions after the dynamic filter (dynamic_filter.hpp).
+SigmaSummary sigma_of_kept(const robot::Robot& robot, const std::vector<TransitionVerdict>& all, int jobs,
+                           bool filtered) {
   std::vector<const TransitionVerdict*> kept;
   for (const TransitionVerdict& t : all)
     if (t.kept) kept.push_back(&t);
   std::vector<Feasibility> f(kept.size());
   const robot::SelfCollision collision(robot);
-  support::parallel_for(kept.size(), jobs, [&](std::size_t i) { f[i] = transition_feasibility(robot, collision, *kept[i]); });
+  support::parallel_for(kept.size(), jobs,
+                        [&](std::size_t i) { f[i] = transition_feasibility(robot, collision, *kept[i], {}, filtered); });
   SigmaSummary s;
   s.kept = kept.size();
   for (const Feasibility& x : f) {
@@ -200,14 +203,25 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
                    {"longest straight step kept (theta = 0)", "not stated",
                     support::format_measured(stride) + " m (constant waist: " +
                         support::format_measured(longest_straight_step(before, via, via)) + " m)"}};
-  const SigmaSummary sigma = sigma_of_kept(robot, all, ctx.jobs);
+  const SigmaSummary sigma = sigma_of_kept(robot, all, ctx.jobs, false), filtered = sigma_of_kept(robot, all, ctx.jobs, true);
+  auto sigma_text = [](const SigmaSummary& s) {
+    return std::to_string(s.feasible) + " of " + std::to_string(s.kept) + "; the others fail first on self-collision " +
+           std::to_string(s.by_sc) + ", joint limits " + std::to_string(s.by_jl) + ", ZMP deviation " +
+           std::to_string(s.by_zd) + ", its variance " + std::to_string(s.by_vz) + "; worst f_sigma " +
+           support::format_measured(s.worst) + ", largest ZMP deviation " +
+           support::format_measured(1000 * s.max_zmp_deviation) + " mm";
+  };
   r.comparisons.push_back(
       {"kept transitions (every height pair) with f_sigma >= 0 (§3.1's margins: 2.5 cm, 3 deg, ZMP deviation)", "not stated",
-       std::to_string(sigma.feasible) + " of " + std::to_string(sigma.kept) + "; the others fail first on self-collision " +
-           std::to_string(sigma.by_sc) + ", joint limits " + std::to_string(sigma.by_jl) + ", ZMP deviation " +
-           std::to_string(sigma.by_zd) + ", its variance " + std::to_string(sigma.by_vz) + "; worst f_sigma " +
-           support::format_measured(sigma.worst) + ", largest ZMP deviation " +
-           support::format_measured(1000 * sigma.max_zmp_deviation) + " mm"});
+       sigma_text(sigma)});
+  r.comparisons.push_back({"the same after the dynamic filter (the waist moved so that the multibody ZMP follows the "
+                           "pendulum's; planners/wpg/dynamic_filter.hpp)",
+                           "not stated", sigma_text(filtered)});
+  const SigmaSummary via_raw = sigma_of_kept(robot, v, ctx.jobs, false), via_filtered = sigma_of_kept(robot, v, ctx.jobs, true);
+  r.comparisons.push_back({"kept transitions at the default via point with f_sigma >= 0, as generated / after the dynamic filter",
+                           "not stated",
+                           std::to_string(via_raw.feasible) + " / " + std::to_string(via_filtered.feasible) + " of " +
+                               std::to_string(via_raw.kept)});
   support::Json per_pair = support::Json::object();
   for (double down : robot.gait.swing_heights)
     for (double up : robot.gait.swing_heights) {
@@ -232,6 +246,13 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
                                      {"joint_limits", sigma.by_jl}, {"zmp_deviation", sigma.by_zd},
                                      {"zmp_variance", sigma.by_vz}, {"worst", sigma.worst},
                                      {"max_zmp_deviation_m", sigma.max_zmp_deviation}}},
+                {"f_sigma_of_kept_filtered", {{"kept", filtered.kept}, {"feasible", filtered.feasible},
+                                              {"self_collision", filtered.by_sc}, {"joint_limits", filtered.by_jl},
+                                              {"zmp_deviation", filtered.by_zd}, {"zmp_variance", filtered.by_vz},
+                                              {"worst", filtered.worst},
+                                              {"max_zmp_deviation_m", filtered.max_zmp_deviation}}},
+                {"f_sigma_of_kept_at_via", {{"kept", via_raw.kept}, {"feasible", via_raw.feasible},
+                                            {"feasible_filtered", via_filtered.feasible}}},
                 {"gait", robot.to_json()["gait"]}, {"relative_difference", rel}, {"grid_spec", grid.to_json()}};
   r.details =
       "Each grid point is a downward then an upward half-step from Q_left, each at rest at both ends, sampled at 5 ms "

@@ -12,7 +12,8 @@ namespace {
 bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 bool same_waist(const State& a, const State& b) {
   return same_bits(a.com.x(), b.com.x()) && same_bits(a.com.y(), b.com.y()) && same_bits(a.waist_z, b.waist_z) &&
-         same_bits(a.waist_yaw, b.waist_yaw);
+         same_bits(a.waist_yaw, b.waist_yaw) && same_bits(a.waist_offset.x(), b.waist_offset.x()) &&
+         same_bits(a.waist_offset.y(), b.waist_offset.y());
 }
 bool same_leg(const robot::JointVector& a, const robot::JointVector& b, Side side) {
   for (int j = 0; j < robot::kLegJoints; ++j)

@@ -30,6 +30,10 @@ struct State {
   Eigen::Vector2d com = Eigen::Vector2d::Zero(), com_velocity = Eigen::Vector2d::Zero(),
                   com_acceleration = Eigen::Vector2d::Zero(), zmp = Eigen::Vector2d::Zero();
   double waist_yaw = 0, waist_z = 0;  // waist_yaw: a half-step's, the mean of the feet's yaws (§4.3.1)
+  // The waist's horizontal offset from the CoM: zero in every half-step (§4.2: the waist carries
+  // the CoM), set only by the dynamic filter (dynamic_filter.hpp) on a sampled motion. Not part
+  // of the sums of a sequence (operator+=, -=).
+  Eigen::Vector2d waist_offset = Eigen::Vector2d::Zero();
   std::array<Eigen::Vector4d, 2> foot{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
   std::array<Eigen::Vector4d, 2> foot_velocity{Eigen::Vector4d::Zero(), Eigen::Vector4d::Zero()};
 

@@ -8,7 +8,7 @@
 namespace footlab::planners::wpg {
 
 robot::Pose waist_pose(const robot::Robot&, const State& s) {
-  return robot::yaw_pose(s.com.x(), s.com.y(), s.waist_z, s.waist_yaw);
+  return robot::yaw_pose(s.com.x() + s.waist_offset.x(), s.com.y() + s.waist_offset.y(), s.waist_z, s.waist_yaw);
 }
 
 robot::Pose foot_pose(const State& s, Side side) {
@@ -120,8 +120,11 @@ void solve_ik(const robot::Robot& robot, std::vector<Sample>& out) {
   for (std::size_t begin = 0; begin < out.size(); begin += K) {
     const int m = static_cast<int>(std::min<std::size_t>(K, out.size() - begin));
     for (int i = 0; i < m; ++i) {
-      const StateFields x = to_fields(out[begin + i].state);
+      const State& state = out[begin + i].state;
+      const StateFields x = to_fields(state);
       for (int f = 0; f < field::count; ++f) states.f[f][i] = x[f];
+      states.f[field::com_x][i] += state.waist_offset.x();  // the waist's place (solve_block)
+      states.f[field::com_y][i] += state.waist_offset.y();
     }
     solve_block(robot, states, m, legs);
     for (int i = 0; i < m; ++i) set_angles(legs, i, out[begin + i]);

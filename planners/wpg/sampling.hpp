@@ -22,7 +22,8 @@ robot::Pose foot_pose(const State& s, Side side);
 // Samples at t_begin, t_begin + dt, ... and always the end time t_end (< 0: the duration).
 std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, double dt,
                            double t_begin = 0, double t_end = -1);
-// The joint angles q (and `reachable`) of samples whose states are set, by the flat-foot IK.
+// The joint angles q (and `reachable`) of samples whose states are set, by the flat-foot IK, the
+// waist at the CoM plus the state's waist_offset (the dynamic filter's, dynamic_filter.hpp).
 void solve_ik(const robot::Robot& robot, std::vector<Sample>& samples);
 
 }  // namespace footlab::planners::wpg

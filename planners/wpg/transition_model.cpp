@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "planners/wpg/dynamic_filter.hpp"
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/sampling.hpp"
 #include "planners/wpg/support_polygon.hpp"
@@ -45,9 +46,15 @@ TransitionVerdict evaluate_transition(const robot::Robot& robot, const robot::Se
 }
 
 Feasibility transition_feasibility(const robot::Robot& robot, const robot::SelfCollision& collision,
-                                   const TransitionVerdict& t, const Margins& margins) {
+                                   const TransitionVerdict& t, const Margins& margins, bool filtered) {
   const Sequence seq = make_walk(robot, Side::left, {t.step}, BoundarySolve::at_rest, {t.down_height, t.up_height});
-  return evaluate_feasibility(robot, collision, sample(robot, seq, robot.gait.sample_dt), margins);
+  std::vector<Sample> samples = sample(robot, seq, robot.gait.sample_dt);
+  if (filtered) {
+    DynamicFilterOptions options;
+    options.margins = margins;
+    filter_waist(robot, collision, samples, options);
+  }
+  return evaluate_feasibility(robot, collision, samples, margins);
 }
 
 std::vector<TransitionVerdict> evaluate_grid(const robot::Robot& robot, const TransitionGrid& grid, int jobs,

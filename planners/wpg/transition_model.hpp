@@ -46,9 +46,11 @@ TransitionVerdict evaluate_transition(const robot::Robot& robot, const robot::Se
 
 // f_sigma of §3.1, eq. (3.3), with its margins, along the same sampled trajectory (the whole of
 // it): Ch. 3's step feasibility, stricter than §5.1.1's criterion (2.5 cm from self-collision, 3
-// degrees from the joint limits, the multibody ZMP near the reference).
+// degrees from the joint limits, the multibody ZMP near the reference). With `filtered`, of the
+// trajectory after the dynamic filter (dynamic_filter.hpp) has moved its waist.
 Feasibility transition_feasibility(const robot::Robot& robot, const robot::SelfCollision& collision,
-                                   const TransitionVerdict& transition, const Margins& margins = {});
+                                   const TransitionVerdict& transition, const Margins& margins = {},
+                                   bool filtered = false);
 // Every grid point at the gait's via_z (all_heights false), or at every pair (down, up) of the
 // gait's swing_heights: grid point i, pair (a, b) at index (i * H + a) * H + b.
 std::vector<TransitionVerdict> evaluate_grid(const robot::Robot& robot, const TransitionGrid& grid, int jobs,

@@ -3,13 +3,14 @@
 // dichotomy), a transition sampled at 5 ms with IK and f_sigma of one transition (both vs the
 // frozen code of commit 068dd43, baseline/wpg_baseline.hpp; besides, numeric IK, every FCL pair
 // at every sample, and the timing and form used before the at-rest half-steps, T = 1.0 s,
-// t1 = 0.35 s), one leg IK (analytic vs Newton).
+// t1 = 0.35 s), the dynamic filter (vs f_sigma without it), one leg IK (analytic vs Newton).
 #include <benchmark/benchmark.h>
 
 #include <time.h>
 #include <functional>
 
 #include "bench/planners/wpg/baseline/wpg_baseline.hpp"
+#include "planners/wpg/dynamic_filter.hpp"
 #include "planners/wpg/feasibility.hpp"
 #include "planners/wpg/gait_cost.hpp"
 #include "planners/wpg/sampling.hpp"
@@ -133,6 +134,25 @@ void BM_FSigma(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_FSigma)->Unit(benchmark::kMicrosecond);
+
+// The dynamic filter of one transition with f_sigma of its result, beside f_sigma of the
+// transition as generated (its baseline: what the filter adds to judging a step).
+void BM_DynamicFilter(benchmark::State& state) {
+  const robot::SelfCollision collision(R());
+  const auto ours = [&] {
+    const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
+    std::vector<wpg::Sample> samples = wpg::sample(R(), seq, R().gait.sample_dt);
+    wpg::filter_waist(R(), collision, samples);
+    benchmark::DoNotOptimize(wpg::evaluate_feasibility(R(), collision, samples));
+  };
+  const auto unfiltered = [&] {
+    const wpg::Sequence seq = wpg::make_walk(R(), robot::Side::left, {kStep});
+    benchmark::DoNotOptimize(wpg::evaluate_feasibility(R(), collision, wpg::sample(R(), seq, R().gait.sample_dt)));
+  };
+  for (auto _ : state) ours();
+  report_against(state, ours, unfiltered);
+}
+BENCHMARK(BM_DynamicFilter)->Unit(benchmark::kMillisecond);
 
 void BM_LegIK(benchmark::State& state) {
   const robot::Pose waist = robot::yaw_pose(0.05, -0.05, R().gait.waist_height, 0.1);

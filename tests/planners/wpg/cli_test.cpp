@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -47,6 +49,33 @@ TEST(Cli, SequenceWritesTheCsvColumnsAndTrajJson) {
   const testing::MotionFile f = testing::read_motion_file(csv);
   testing::expect_first_support_at(f, robot::Side::left, 0, 0, 0);
   testing::expect_legs_replay(f, robot::default_robot());
+}
+
+// --dynamic-filter: the waist columns leave the CoM's, the legs still replay from them onto the
+// soles' columns, and TRAJ.json says what the filter did; the preview generator refuses it.
+TEST(Cli, SequenceWithTheDynamicFilterMovesTheWaist) {
+  const fs::path steps = scratch("FILTER_STEPS.json"), csv = scratch("FILTER.csv");
+  support::write_file_atomic(steps, R"({"first_support": "left", "steps": [[0.2, -0.19, 0], [0.2, 0.19, 10]]})");
+  const auto r = run_cli("wpg sequence " + steps.string() + " --dynamic-filter -o " + csv.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const support::Json traj = support::read_json_file(scratch("FILTER.json"));
+  ASSERT_TRUE(traj.contains("dynamic_filter")) << traj.dump();
+  const support::Json& filter = traj["dynamic_filter"];
+  EXPECT_LT(filter["max_zmp_deviation_after_m"].get<double>(), 0.5 * filter["max_zmp_deviation_before_m"].get<double>());
+  const testing::MotionFile f = testing::read_motion_file(csv);
+  double largest = 0;
+  for (std::size_t i = 0; i < f.rows.size(); ++i)
+    largest = std::max(largest, std::hypot(f.at(i, "waist_x") - f.at(i, "com_x"), f.at(i, "waist_y") - f.at(i, "com_y")));
+  EXPECT_NEAR(largest, filter["max_waist_offset_m"].get<double>(), 1e-6);
+  EXPECT_GT(largest, 0.01);
+  testing::expect_legs_replay(f, robot::default_robot());
+  const auto preview = run_cli("wpg sequence " + steps.string() + " --generator preview --dynamic-filter -o " + csv.string());
+  EXPECT_TRUE(is_one_line_input_error(preview)) << preview.err;
+  const auto step = run_cli("wpg step --step 0.2,-0.22,0 --dynamic-filter --json");
+  ASSERT_EQ(step.exit_code, 0) << step.err;
+  const support::Json answer = support::Json::parse(step.out);
+  EXPECT_EQ(answer["dynamic_filter"]["scale"].get<double>(), 1.0) << step.out;
+  EXPECT_LT(answer["terms"]["zmp_deviation"]["max_m"].get<double>(), 0.01) << step.out;
 }
 
 TEST(Cli, StepAndBadInput) {
