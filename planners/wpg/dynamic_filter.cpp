@@ -60,8 +60,8 @@ bool all_reachable(const std::vector<Sample>& samples) {
   return std::all_of(samples.begin(), samples.end(), [](const Sample& s) { return s.reachable; });
 }
 
-double max_deviation(const robot::Robot& robot, const std::vector<Sample>& samples) {
-  const std::vector<Eigen::Vector2d> zmp = multibody_zmp(robot, samples);
+// The largest distance between the planned ZMP and `zmp`, the multibody ZMP of the samples.
+double max_deviation(const std::vector<Sample>& samples, const std::vector<Eigen::Vector2d>& zmp) {
   double d = 0;
   for (std::size_t i = 0; i < samples.size(); ++i) d = std::max(d, (samples[i].state.zmp - zmp[i]).norm());
   return d;
@@ -99,7 +99,8 @@ DynamicFilterReport filter_waist(const robot::Robot& robot, const robot::SelfCol
     report.scale = 0;
     return report;
   }
-  report.deviation_before = report.deviation_after = max_deviation(robot, samples);
+  std::vector<Eigen::Vector2d> zmp = multibody_zmp(robot, samples);
+  report.deviation_before = report.deviation_after = max_deviation(samples, zmp);
   const std::vector<Sample> given = samples;
   std::vector<double> t(n);
   for (std::size_t i = 0; i < n; ++i) t[i] = samples[i].t;
@@ -109,7 +110,6 @@ DynamicFilterReport filter_waist(const robot::Robot& robot, const robot::SelfCol
   double best_deviation = report.deviation_before;
   std::vector<double> ex(n), ey(n);
   for (int pass = 1; pass <= options.iterations; ++pass) {
-    const std::vector<Eigen::Vector2d> zmp = multibody_zmp(robot, samples);
     for (std::size_t i = 0; i < n; ++i) {
       const Eigen::Vector2d e = samples[i].state.zmp - zmp[i];
       ex[i] = e.x(), ey[i] = e.y();
@@ -130,27 +130,33 @@ DynamicFilterReport filter_waist(const robot::Robot& robot, const robot::SelfCol
       if ((reached = all_reachable(samples))) offset = std::move(trial);
     }
     if (!reached) break;
-    const double deviation = max_deviation(robot, samples);
+    zmp = multibody_zmp(robot, samples);
+    const double deviation = max_deviation(samples, zmp);
     if (deviation < best_deviation) best_deviation = deviation, best = offset, report.passes = pass;
   }
 
   // The share of the offsets kept: the one of 1, 3/4, 1/2, 1/4, 0 whose motion has the largest
   // f_sigma (eq. 3.3: moving the waist trades the ZMP's deviation for the joints' margins), among
-  // those that keep §5.1.1's criterion (reachability alone if the motion as given broke it).
-  const bool given_feasible = kinematic_summary(robot, collision, given, true).feasible();
-  double best_f = -std::numeric_limits<double>::infinity();
-  report.scale = -1;
-  for (double scale : {1.0, 0.75, 0.5, 0.25, 0.0}) {
-    set_offsets(robot, given, best, scale, samples);
-    if (!all_reachable(samples) || (given_feasible && !kinematic_summary(robot, collision, samples, true).feasible()))
-      continue;
-    const double f = evaluate_feasibility(robot, collision, samples, options.margins).f_sigma;
-    if (report.scale >= 0 && !(f > best_f)) continue;
-    best_f = f, report.scale = scale;
+  // those that keep §5.1.1's criterion (reachability alone if the motion as given broke it); one
+  // evaluation of eq. 3.3 per share gives both, its minima being §5.1.1's distances.
+  auto keeps_criterion = [](const Feasibility& f) {
+    return f.reachable && f.min_self_distance > 0 && f.min_joint_margin >= -kJointLimitRounding;
+  };
+  constexpr double kShares[] = {1.0, 0.75, 0.5, 0.25, 0.0};
+  std::vector<Feasibility> f;
+  for (double share : kShares) {
+    set_offsets(robot, given, best, share, samples);
+    f.push_back(evaluate_feasibility(robot, collision, samples, options.margins));
   }
-  if (report.scale < 0) report.scale = 0;  // the motion as given breaks §5.1.1 at every share
+  const bool given_feasible = keeps_criterion(f.back());
+  std::size_t chosen = f.size();  // none yet; ties go to the larger share (the earlier)
+  for (std::size_t k = 0; k < f.size(); ++k) {
+    const bool allowed = k + 1 == f.size() || (f[k].reachable && (!given_feasible || keeps_criterion(f[k])));
+    if (allowed && (chosen == f.size() || f[k].f_sigma > f[chosen].f_sigma)) chosen = k;
+  }
+  report.scale = kShares[chosen];
   set_offsets(robot, given, best, report.scale, samples);
-  report.deviation_after = max_deviation(robot, samples);
+  report.deviation_after = f[chosen].max_zmp_deviation;
   for (const Eigen::Vector2d& o : best) report.max_offset = std::max(report.max_offset, report.scale * o.norm());
   if (report.scale == 0) report.passes = 0;
   return report;

@@ -50,10 +50,20 @@ double max_swing_speed(const robot::Robot& robot, const Sequence& seq, double t_
   return v;
 }
 
+namespace {
+constexpr double kSpeedMargin = 1e-3;  // relative: see swing_foot_acceptable
+}  // namespace
+
 bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, double t_begin, double t_end,
                            double max_speed) {
   const double dt = robot.gait.sample_dt;
-  const double vmax2 = max_speed * max_speed;
+  // The speed is tested at the output's sample times and halfway between them, against the
+  // bound less kSpeedMargin: the output is sampled at other phases of a half-step than the ones
+  // tested here (an overlap shifts every later half-step in time), and the motion's check
+  // measures the speed between two samples (motion_report.cpp), which a peak between the tested
+  // times raises by at most |v''| (dt/4)^2 / 2: within the margin for |v''| up to 2,500 m/s^3
+  // (the swings' is of the order of 200 m/s^3).
+  const double vmax2 = std::pow(max_speed * (1 - kSpeedMargin), 2);
   // A foot moves horizontally (or turns) at t when the horizontal ramp of a half-step that
   // swings it is running: exact, from the ramps' times, so that a ramp starting between two
   // samples is seen too (the times just after each ramp starts and before it ends are checked).
@@ -74,8 +84,11 @@ bool swing_foot_acceptable(const robot::Robot& robot, const Sequence& seq, doubl
     }
     return true;
   };
-  for (double i = std::ceil(t_begin / dt - 1e-9); i * dt <= t_end + 1e-12; ++i)
+  for (double i = std::ceil(t_begin / dt - 1e-9); i * dt <= t_end + 1e-12; ++i) {
     if (!acceptable_at(i * dt)) return false;
+    const double half = (i + 0.5) * dt;
+    if (half <= t_end && !acceptable_at(half)) return false;
+  }
   for (std::size_t j = 0; j < seq.size(); ++j) {
     const HalfStep& h = seq.half_step(j);
     for (double t : {seq.start(j) + h.horizontal_begin() + 1e-9, seq.start(j) + h.horizontal_end() - 1e-9})

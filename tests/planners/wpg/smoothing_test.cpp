@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "planners/wpg/feasibility.hpp"
+#include "planners/wpg/motion_report.hpp"
 #include "planners/wpg/smoothing.hpp"
 #include "planners/wpg/transition_model.hpp"
 
@@ -65,6 +66,22 @@ TEST(Smoothing, ShortensAndStaysFeasible) {
                             << seq.overlaps()[0] << " " << seq.overlaps()[1] << " " << seq.overlaps()[2];
   EXPECT_TRUE(ground_contact_acceptable(R(), seq));
   for (double t = 0; t < seq.duration(); t += 0.001) EXPECT_LT(std::min(seq.at(t).foot[0][2], seq.at(t).foot[1][2]), 1e-9) << t;
+}
+
+// Ten of the longest straight strides, smoothed: the swing speed peaks between samples, at other
+// phases than the smoothing tests (each overlap shifts the later half-steps in time); the walk
+// still keeps the bound between every two of its samples (it went 0.035 % over when only the
+// sample times were tested).
+TEST(Smoothing, TheLongestStridesKeepTheSpeedBoundBetweenSamples) {
+  const robot::SelfCollision collision(R());
+  std::vector<Placement> steps;
+  for (int i = 0; i < 10; ++i) steps.push_back({0.35, i % 2 == 0 ? -0.22 : 0.22, 0});
+  Sequence seq = make_walk(R(), Side::left, steps);
+  smooth(R(), seq, kinematic_check(R(), collision));
+  const MotionReport report = check_motion(R(), collision, sample(R(), seq, R().gait.sample_dt), Side::left, steps);
+  EXPECT_LE(report.max_foot_speed, R().gait.max_swing_speed);
+  EXPECT_GT(report.max_foot_speed, 0.99 * R().gait.max_swing_speed);  // the bound binds: the test can fail
+  EXPECT_TRUE(report.passes(R()));
 }
 
 TEST(Smoothing, PredicateRejectingEverythingKeepsTheRawSequence) {
