@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "planners/wpg/claims.hpp"
+#include "planners/wpg/dynamic_filter.hpp"
 #include "planners/wpg/smoothing.hpp"
 #include "planners/wpg/support_polygon.hpp"
 #include "planners/wpg/random_walk.hpp"
@@ -112,6 +113,43 @@ Reasons reasons(const robot::Robot& robot, const std::vector<TransitionVerdict>&
   return r;
 }
 
+// The distance between the multibody ZMP and the planned one along two straight transitions, as
+// generated and after the dynamic filter, with the filter's waist offset: a short step, filtered
+// in full, and the longest stride, which the legs' reach stops short.
+void figure_dynamic_filter(const robot::Robot& robot, const std::filesystem::path& path) {
+  const robot::SelfCollision collision(robot);
+  support::LinePlot plot;
+  plot.title = "Multibody ZMP to planned ZMP: generated (dashed), filtered (solid)";
+  plot.x_label = "t (s)";
+  plot.y_label = "mm";
+  std::size_t colour = 0;
+  for (const Placement& step : {Placement{0.20, -0.22, 0}, Placement{0.35, -0.22, 0}}) {
+    std::vector<Sample> samples = sample(robot, make_walk(robot, Side::left, {step}), robot.gait.sample_dt);
+    const std::vector<Sample> given = samples;
+    filter_waist(robot, collision, samples);
+    const std::vector<Eigen::Vector2d> before = multibody_zmp(robot, given), after = multibody_zmp(robot, samples);
+    std::vector<double> t, d0, d1, offset;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      t.push_back(samples[i].t);
+      d0.push_back(1000 * (before[i] - given[i].state.zmp).norm());
+      d1.push_back(1000 * (after[i] - samples[i].state.zmp).norm());
+      offset.push_back(1000 * samples[i].state.waist_offset.norm());
+    }
+    char name[96];
+    std::snprintf(name, sizeof name, "step (%.2f, %.2f, 0)", step.x, step.y);
+    const support::Color c = support::palette(colour++);
+    auto& a = plot.add(std::string(name) + ": as generated", t, d0, support::Series::Style::line);
+    a.color = c, a.dashed = true;
+    plot.add(std::string(name) + ": filtered", t, d1, support::Series::Style::line).color = c;
+    auto& o = plot.add(std::string(name) + ": waist offset |Delta|", t, offset, support::Series::Style::line);
+    o.color = support::Color{c.r, c.g, c.b, 0.4};
+  }
+  const double end = plot.series.front().x.back();
+  auto& sigma = plot.add("sigma_ZD", {0, end}, {1000 * Margins{}.zd, 1000 * Margins{}.zd}, support::Series::Style::line);
+  sigma.color = support::Color{0.5, 0.5, 0.5, 1}, sigma.dashed = true;
+  plot.save(path);
+}
+
 // The longest straight step kept (x with |theta| = 0 and y nearest the gait's via_y), and the
 // toe-to-heel gap it leaves between the feet for an obstacle.
 double longest_straight_step(const std::vector<TransitionVerdict>& v, double down, double up) {
@@ -176,12 +214,14 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
                  static_cast<long long>(t.reachable), t.min_self_distance, t.min_joint_margin, t.min_zmp_margin,
                  static_cast<long long>(t.kept)});
   figure_transition_swing(robot, {0.2, -0.22, 10 * kDeg}, ctx.artifact("transition_swing_height.png"));
+  figure_dynamic_filter(robot, ctx.artifact("dynamic_filter.png"));
   csv.write(ctx.artifact("transitions.csv"));
   support::write_file_atomic(ctx.artifact("MODEL.json"), model_json(robot, grid, all).dump(1) + "\n");
   figure_5_2(robot, grid, v, ctx.artifact("fig5_2_transition_model.svg"));
 
   support::ClaimResult r;
-  r.artifacts = {"fig5_2_transition_model.svg", "transition_swing_height.png", "transitions.csv", "MODEL.json"};
+  r.artifacts = {"fig5_2_transition_model.svg", "transition_swing_height.png", "dynamic_filter.png", "transitions.csv",
+                 "MODEL.json"};
   const std::size_t kept = now.kept;
   const double rel = (static_cast<double>(kept) - kThesisKept) / kThesisKept;
   char line[256];
