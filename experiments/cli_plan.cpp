@@ -30,7 +30,7 @@ void add_discrete(CLI::App& plan) {
     double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60;
     std::uint64_t iterations = 0, seed = kDefaultSeed;
     int jobs = support::hardware_jobs();
-    bool json = false, smooth = false, lower_swings = false, no_shorten = false;
+    bool json = false, smooth = false, lower_swings = false, no_shorten = false, dynamic_filter = false;
     discrete::SearchOptions search;
   };
   auto o = std::make_shared<Options>();
@@ -67,6 +67,9 @@ void add_discrete(CLI::App& plan) {
   cmd->add_option("--svg", o->svg, "picture of the plan (.svg or .png)");
   cmd->add_option("--field-svg", o->field_svg, "picture of the distance field of A*/ARA* with the plan (.svg or .png)");
   cmd->add_flag("--smooth", o->smooth, "smooth the motion (§5.3.2) before writing --traj");
+  cmd->add_flag("--dynamic-filter", o->dynamic_filter,
+                "move the waist of --traj's motion so that the multibody ZMP follows the pendulum's (kept if the "
+                "motion stays clear of the scene)");
   cmd->add_flag("--lower-swings", o->lower_swings,
                 "lower each swing to the lowest height at which the real bodies stay clear of the boxes");
   cmd->add_option("--smooth-budget", o->smooth_budget, "anytime budget of the smoothing (s)")->capture_default_str();
@@ -96,8 +99,10 @@ void add_discrete(CLI::App& plan) {
     motion_options.generator = o->generator;
     motion_options.smooth = o->smooth;
     motion_options.smooth_budget = o->smooth_budget;
+    motion_options.dynamic_filter = o->dynamic_filter;
     discrete::check_plan_numbers(request);
     if (o->smooth && o->traj.empty()) throw InputError("--smooth", "needs --traj");
+    if (o->dynamic_filter && o->traj.empty()) throw InputError("--dynamic-filter", "needs --traj");
     check_discrete_motion_options(motion_options);
     discrete::check_plan_request(request);
     support::ensure_outputs_writable({{"-o", o->output}, {"--svg", o->svg}, {"--field-svg", o->field_svg}, {"--traj", o->traj},

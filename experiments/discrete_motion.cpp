@@ -6,6 +6,7 @@
 
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/preview/trajectory_io.hpp"
+#include "planners/wpg/dynamic_filter.hpp"
 #include "planners/wpg/motion_report.hpp"
 #include "support/error.hpp"
 #include "support/text.hpp"
@@ -61,9 +62,33 @@ DiscreteMotion preview_motion(const robot::Robot& robot, const scene::Scene& sce
   return out;
 }
 
-// The plan's half-steps, raw or smoothed (§5.3.2).
+// The dynamic filter on the samples of a plan's half-steps, kept only if the filtered motion is
+// still clear of the scene body by body (the legs move with the waist); TRAJ.json's
+// "dynamic_filter" says what it did.
+std::string filter_plan_motion(const robot::Robot& robot, const scene::Scene& scene, std::vector<wpg::Sample>& samples,
+                               support::Json& doc) {
+  const robot::SelfCollision self(robot);
+  const std::vector<wpg::Sample> given = samples;
+  const wpg::DynamicFilterReport report = wpg::filter_waist(robot, self, samples);
+  doc["dynamic_filter"] = report.to_json();
+  const scene::RobotBoxCollision boxes(robot, scene);
+  if (report.scale > 0) {
+    if (const std::optional<double> clash = discrete::first_collision(robot, scene, boxes, samples, &self)) {
+      samples = given;
+      doc["dynamic_filter"]["kept"] = false;
+      doc["dynamic_filter"]["meets_the_scene_at_s"] = *clash;
+      return "; dynamic filter not kept: the filtered motion meets the scene at t = " + support::format_measured(*clash) + " s";
+    }
+  }
+  doc["dynamic_filter"]["kept"] = report.scale > 0;
+  return "; dynamic filter: ZMP deviation " + support::format_measured(1000 * report.deviation_before) + " -> " +
+         support::format_measured(1000 * report.deviation_after) + " mm (share " + support::format_measured(report.scale) +
+         ")";
+}
+
+// The plan's half-steps, raw or smoothed (§5.3.2), and with `filter` after the dynamic filter.
 DiscreteMotion halfstep_motion(const robot::Robot& robot, const scene::Scene& scene, const scene::Plan& plan,
-                               bool smooth, double smooth_budget) {
+                               bool smooth, double smooth_budget, bool filter) {
   wpg::Sequence seq = discrete::plan_walk(robot, plan);
   char text[256];
   if (smooth) {
@@ -80,6 +105,7 @@ DiscreteMotion halfstep_motion(const robot::Robot& robot, const scene::Scene& sc
   bool reachable = true;
   for (const auto& s : out.samples) reachable = reachable && s.reachable;
   out.doc = wpg::trajectory_json(robot, discrete::steps_file(robot, plan), seq, smooth, out.samples.size(), reachable);
+  if (filter) out.summary += filter_plan_motion(robot, scene, out.samples, out.doc);
   return out;
 }
 
@@ -89,7 +115,8 @@ void check_discrete_motion_options(const DiscreteMotionOptions& o) {
   const bool preview = o.generator == "preview";
   if (!preview && o.generator != "halfstep")
     throw InputError("--generator", "expected halfstep or preview, got '" + o.generator + "'");
-  if (preview && o.smooth) throw InputError("--generator", "preview does not take --smooth (the half-steps' smoothing)");
+  if (preview && (o.smooth || o.dynamic_filter))
+    throw InputError("--generator", "preview takes neither --smooth nor --dynamic-filter (they are the half-steps')");
 }
 
 DiscreteMotion discrete_motion(const robot::Robot& robot, const scene::Scene& scene, const scene::Plan& plan,
@@ -97,7 +124,7 @@ DiscreteMotion discrete_motion(const robot::Robot& robot, const scene::Scene& sc
   check_discrete_motion_options(o);
   if (!plan.found) throw InputError("plan", "has no steps (the planner found no plan)");
   if (o.generator == "preview") return preview_motion(robot, scene, plan);
-  return halfstep_motion(robot, scene, plan, o.smooth, o.smooth_budget);
+  return halfstep_motion(robot, scene, plan, o.smooth, o.smooth_budget, o.dynamic_filter);
 }
 
 }  // namespace footlab::experiments

@@ -17,6 +17,7 @@ struct DiscreteMotionOptions {
   std::string generator = "halfstep";  // halfstep or preview (--generator)
   bool smooth = false;                 // halfstep only (--smooth)
   double smooth_budget = 60;           // s (--smooth-budget)
+  bool dynamic_filter = false;         // halfstep only (--dynamic-filter): wpg/dynamic_filter.hpp
 };
 // InputError naming the CLI's flag when the options do not go together.
 void check_discrete_motion_options(const DiscreteMotionOptions& options);

@@ -2,6 +2,8 @@
 // sample's support foot on the start (footprints[0]), the waist columns replaying the legs.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 
@@ -90,6 +92,35 @@ TEST(PlanMotion, PlanDiscreteWritesThePreviewMotionOnlyClearOfTheScene) {
   const auto bad = testing::run_cli("plan discrete " + (root / "examples/cable-10cm.json").string() + " --traj " + traj +
                                     " --generator preview --smooth");
   EXPECT_TRUE(testing::is_one_line_input_error(bad)) << bad.err;
+  std::filesystem::remove_all(dir);
+}
+
+// --dynamic-filter on a plan's half-steps: the filtered motion is kept only if it stays clear of
+// the scene; TRAJ.json says what the filter did, and the legs replay from the moved waist.
+TEST(PlanMotion, DynamicFilterOnAPlansHalfSteps) {
+  const std::filesystem::path root = FOOTLAB_SOURCE_DIR;
+  const auto dir = testing::fresh_dir("plan-motion-filter");
+  const std::string traj = (dir / "TRAJ.csv").string(), env = (root / "examples/setup1-bedroom.json").string();
+  const auto r = testing::run_cli("plan discrete " + env + " --jobs 2 --seed 1 --traj " + traj + " --dynamic-filter");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("dynamic filter"), std::string::npos) << r.out;
+  const support::Json doc = support::read_json_file(dir / "TRAJ.json");
+  ASSERT_TRUE(doc.contains("dynamic_filter")) << doc.dump(1);
+  const support::Json& filter = doc["dynamic_filter"];
+  // This plan's strides reach 0.35 m: the legs stop the filter after its first pass (docs/wpg.md).
+  EXPECT_LT(filter["max_zmp_deviation_after_m"].get<double>(), filter["max_zmp_deviation_before_m"].get<double>());
+  EXPECT_TRUE(filter["kept"].get<bool>()) << filter.dump();
+  const testing::MotionFile f = testing::read_motion_file(traj);
+  double largest = 0;
+  for (std::size_t i = 0; i < f.rows.size(); ++i)
+    largest = std::max(largest, std::hypot(f.at(i, "waist_x") - f.at(i, "com_x"), f.at(i, "waist_y") - f.at(i, "com_y")));
+  EXPECT_GT(largest, 0.001);
+  EXPECT_NEAR(largest, filter["max_waist_offset_m"].get<double>(), 1e-6);
+  testing::expect_legs_replay(f, robot::default_robot());
+  for (const std::string& flags : {std::string(" --dynamic-filter"), " --traj " + traj + " --dynamic-filter --generator preview"}) {
+    const auto bad = testing::run_cli("plan discrete " + env + flags);
+    EXPECT_TRUE(testing::is_one_line_input_error(bad)) << flags << ": " << bad.err;
+  }
   std::filesystem::remove_all(dir);
 }
 
