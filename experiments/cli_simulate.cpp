@@ -29,6 +29,8 @@ void add_simulate_commands(CLI::App& root) {
   cmd->add_option("--plot", o->plot, "also plot planned vs simulated ZMP (FIG.svg|png) the waist height (FIG_waist) and tilt (FIG_tilt)");
   cmd->add_flag("--rigid-soles", o->sim.rigid_soles,
                 "the feet's boxes on the floor as rigid contacts, without the soles' rubber layer (for comparison)");
+  cmd->add_flag("--open-loop", o->sim.open_loop,
+                "the planned joint angles alone, without the stabilizer's ankle corrections (docs/simulation.md)");
   cmd->add_flag("--json", o->json, "print SIM.json on stdout");
   cmd->callback([o] {
     if (!(o->sim.friction > 0 && o->sim.friction <= 10)) throw InputError("--friction", "must lie in (0, 10]");

@@ -145,3 +145,17 @@ simulation:
     tangential_stiffness: 3.0e5
     tangential_damping: 2500
     grid: [9, 7]
+  # The stabilizer (planners/simulation/stabilizer.hpp, docs/simulation.md): ankle damping control
+  # as HRP-2's stabilizer has it (Kajita et al. 2010). Each loaded foot's ankle pitch and roll
+  # references are corrected by d(dq)/dt = tau / D - dq / relax_time, tau the floor's moment on the
+  # foot about its desired centre of pressure (desired_zmp shared by the feet the plan has on the
+  # floor, at least cop_margin inside the sole's outline). All assumed.
+  # ankle_*_damping (N m s/rad): the sole's tilt stiffness over it is the correction's bandwidth
+  # (pitch 1.5e5 / 2500 = 60 /s, roll 5.2e4 / 1500 = 35 /s, those of the robot's rocking on the
+  # layer, where a damper in series with the layer's spring damps that rocking most).
+  stabilizer:
+    desired_zmp: multibody   # or planned (TRAJ.csv's)
+    ankle_pitch_damping: 2500
+    ankle_roll_damping: 1500
+    relax_time: 0.2     # s: the correction's steady stiffness D / relax_time is 12500 (pitch), 7500 (roll) N m/rad
+    cop_margin: 0.02    # m

@@ -25,6 +25,7 @@
 #include "planners/robot/link_geometry.hpp"
 #include "planners/simulation/compliant_sole.hpp"
 #include "planners/simulation/simulator.hpp"
+#include "planners/simulation/stabilizer.hpp"
 #include "planners/simulation/verdict.hpp"
 #include "support/error.hpp"
 
@@ -223,15 +224,20 @@ std::shared_ptr<dart::collision::CollisionDetector> make_detector(Detector d) {
   return fcl;
 }
 
-// The reference at time t: the planned angles interpolated linearly, their velocity the slope.
+// The reference at time t: the planned angles and the stabilizer's desired ZMP interpolated
+// linearly, the angles' velocity the slope; a foot supports when the plan has it on the floor at
+// both ends of the interval.
 struct Reference {
   robot::JointVector q{}, dq{};
+  Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
+  std::array<bool, 2> support{};
 };
-Reference reference_at(const PlannedMotion& motion, std::size_t& k, double t) {
+Reference reference_at(const PlannedMotion& motion, const StabilizerReference& stab, std::size_t& k, double t) {
   const auto& s = motion.samples;
   Reference r;
   if (t <= s.front().t || t >= s.back().t) {
-    r.q = t <= s.front().t ? s.front().q : s.back().q;
+    const std::size_t end = t <= s.front().t ? 0 : s.size() - 1;
+    r.q = s[end].q, r.zmp = stab.zmp[end], r.support = stab.support[end];
     return r;
   }
   while (k + 1 < s.size() && s[k + 1].t <= t) ++k;
@@ -240,6 +246,8 @@ Reference reference_at(const PlannedMotion& motion, std::size_t& k, double t) {
     r.q[j] = s[k].q[j] + a * (s[k + 1].q[j] - s[k].q[j]);
     r.dq[j] = (s[k + 1].q[j] - s[k].q[j]) / h;
   }
+  r.zmp = stab.zmp[k] + a * (stab.zmp[k + 1] - stab.zmp[k]);
+  for (int side = 0; side < 2; ++side) r.support[side] = stab.support[k][side] && stab.support[k + 1][side];
   return r;
 }
 
@@ -364,12 +372,26 @@ SimulationTrace simulate(const robot::Robot& robot, const SimulationModel& model
   const SoleGrid grid = sole_grid(robot.foot_box, model.sole);
   std::array<SoleContactState, 2> sole_state;
   std::array<SoleForces, 2> sole_forces_now;
+  // The stabilizer reads the feet's forces of the last step (a 1 ms old measurement) and corrects
+  // the servos' references before this one.
+  AnkleStabilizer stabilizer(robot, model.stabilizer);
+  const StabilizerReference stab_ref = stabilizer_reference(robot, motion, model.stabilizer.desired_zmp);
+  std::array<FootRecord, 2> measured{};
   // Steps are counted from t0 - settle_time, so that the physics time is exact in steps.
   const long settle_steps = std::lround(model.settle_time / dt);
   for (long step = -settle_steps;; ++step) {
     const double t = t0 + static_cast<double>(step) * dt;  // time before this step
     if (t > t_stop + 1e-9) break;
-    const Reference ref = reference_at(motion, k, t);
+    Reference ref = reference_at(motion, stab_ref, k, t);
+    if (!options.open_loop) {
+      std::array<FootMeasurement, 2> feet;
+      for (int side = 0; side < 2; ++side) {
+        const int foot = side == static_cast<int>(Side::left) ? robot::left_foot : robot::right_foot;
+        feet[side] = {measured[side].force.z(), measured[side].cop, pose(w.robot.link[foot]->getWorldTransform())};
+      }
+      stabilizer.step(feet, ref.zmp, ref.support, dt);
+      stabilizer.correct(ref.q, ref.dq);
+    }
     command_servos(skeleton, model, ref);
     if (!options.rigid_soles) {
       skeleton.clearExternalForces();
@@ -388,6 +410,7 @@ SimulationTrace simulate(const robot::Robot& robot, const SimulationModel& model
     const double t_after = t + dt;
     const ContactState c =
         read_contacts(w.world->getLastCollisionResult(), w.robot, options.rigid_soles ? nullptr : &sole_forces_now);
+    measured = c.foot;
     std::vector<std::pair<int, int>> now = c.others;
     std::sort(now.begin(), now.end());
     now.erase(std::unique(now.begin(), now.end()), now.end());
@@ -405,7 +428,12 @@ SimulationTrace simulate(const robot::Robot& robot, const SimulationModel& model
     s.waist = pose(w.robot.link[robot::waist]->getWorldTransform());
     const Eigen::VectorXd q = skeleton.getPositions();
     for (int j = 0; j < robot::kJoints; ++j) s.q[j] = q[kBaseDofs + j];
-    s.q_ref = reference_at(motion, k, t_after).q;
+    Reference tracked = reference_at(motion, stab_ref, k, t_after);
+    if (!options.open_loop) {
+      stabilizer.correct(tracked.q, tracked.dq);
+      s.ankle_correction = stabilizer.correction();
+    }
+    s.q_ref = tracked.q;
     s.foot = c.foot;
     s.foot[static_cast<int>(Side::right)].sole = pose(w.robot.link[robot::right_foot]->getWorldTransform());
     s.foot[static_cast<int>(Side::left)].sole = pose(w.robot.link[robot::left_foot]->getWorldTransform());

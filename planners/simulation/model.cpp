@@ -38,7 +38,8 @@ SimulationModel load_simulation_model(const std::filesystem::path& robot_file) {
   const JsonField root(doc, robot_file.string());
   if (!root.has("simulation")) root.fail("no \"simulation\" section (the rigid-body model: docs/simulation.md)");
   const JsonField s = root["simulation"];
-  s.expect_keys({"inertia", "hip_link", "torque_limit", "servo_bandwidth", "control_rate", "settle_time", "hold_time", "sole"});
+  s.expect_keys({"inertia", "hip_link", "torque_limit", "servo_bandwidth", "control_rate", "settle_time", "hold_time", "sole",
+                 "stabilizer"});
   SimulationModel m;
   m.source = robot_file.string();
   const JsonField inertia = s["inertia"];
@@ -72,6 +73,15 @@ SimulationModel load_simulation_model(const std::filesystem::path& robot_file) {
   m.sole.grid_y = static_cast<int>(grid[1].as_int64());
   if (m.sole.grid_x < 2 || m.sole.grid_y < 2 || m.sole.grid_x > 100 || m.sole.grid_y > 100)
     grid.fail("expected 2 to 100 points each way");
+  const JsonField st = s["stabilizer"];
+  st.expect_keys({"desired_zmp", "ankle_pitch_damping", "ankle_roll_damping", "relax_time", "cop_margin"});
+  const std::string desired = st["desired_zmp"].as_string();
+  if (desired != "planned" && desired != "multibody") st["desired_zmp"].fail("expected \"planned\" or \"multibody\"");
+  m.stabilizer.desired_zmp = desired == "planned" ? DesiredZmp::planned : DesiredZmp::multibody;
+  m.stabilizer.pitch_damping = positive(st["ankle_pitch_damping"]);
+  m.stabilizer.roll_damping = positive(st["ankle_roll_damping"]);
+  m.stabilizer.relax_time = positive(st["relax_time"]);
+  m.stabilizer.cop_margin = non_negative(st["cop_margin"]);
   return m;
 }
 
@@ -89,7 +99,13 @@ support::Json SimulationModel::to_json() const {
             {"damping_ns_per_m", sole.damping},
             {"tangential_stiffness_n_per_m", sole.tangential_stiffness},
             {"tangential_damping_ns_per_m", sole.tangential_damping},
-            {"grid", {sole.grid_x, sole.grid_y}}}}};
+            {"grid", {sole.grid_x, sole.grid_y}}}},
+          {"stabilizer",
+           {{"desired_zmp", stabilizer.desired_zmp == DesiredZmp::planned ? "planned" : "multibody"},
+            {"ankle_pitch_damping_nms_per_rad", stabilizer.pitch_damping},
+            {"ankle_roll_damping_nms_per_rad", stabilizer.roll_damping},
+            {"relax_time_s", stabilizer.relax_time},
+            {"cop_margin_m", stabilizer.cop_margin}}}};
 }
 
 std::string to_string(Detector d) {

@@ -28,6 +28,21 @@ struct SoleCompliance {
   int grid_x = 0, grid_y = 0;       // points along the sole's length and width
 };
 
+// The stabilizer's gains (stabilizer.hpp, the robot file's simulation.stabilizer; assumed): the
+// ankle's damping against the floor's moment on the foot in pitch and roll, the time constant of
+// the relaxation back to the planned angles, and the margin inside the sole's outline that bounds
+// a desired centre of pressure.
+// The ZMP the feet's desired CoPs share: TRAJ.csv's planned ZMP (the pendulum's), or the
+// multibody ZMP of the planned motion (its point masses, by finite differences of the samples).
+enum class DesiredZmp { planned, multibody };
+struct StabilizerGains {
+  DesiredZmp desired_zmp = DesiredZmp::multibody;
+  double pitch_damping = 0;  // N m s/rad
+  double roll_damping = 0;   // N m s/rad
+  double relax_time = 0;     // s
+  double cop_margin = 0;     // m
+};
+
 struct SimulationModel {
   std::array<Eigen::Vector3d, robot::kLinks> inertia;  // principal moments about the link's CoM (link axes)
   double hip_link_mass = 0;
@@ -40,6 +55,7 @@ struct SimulationModel {
   double settle_time = 0;      // s: first posture held before t = 0
   double hold_time = 0;        // s: last posture held after the motion
   SoleCompliance sole;
+  StabilizerGains stabilizer;
   std::string source;
   double control_dt() const { return 1 / control_rate; }
   support::Json to_json() const;  // recorded in SIM.json
@@ -62,6 +78,8 @@ struct SimulationOptions {
   // Rigid soles: the feet's whole boxes on the floor through DART's contacts, without the rubber
   // layer (the model before the compliant soles, kept for comparison: docs/simulation.md).
   bool rigid_soles = false;
+  // Open loop: the planned joint angles alone, without the stabilizer (stabilizer.hpp).
+  bool open_loop = false;
 };
 
 }  // namespace footlab::planners::simulation

@@ -29,6 +29,8 @@ std::vector<std::string> simulation_columns() {
     for (const char* field : {"_fx", "_fy", "_fz", "_cop_x", "_cop_y", "_contacts"}) c.push_back(std::string(foot) + field);
   for (const char* name : {"zmp_x", "zmp_y", "planned_zmp_x", "planned_zmp_y", "other_contacts", "max_joint_error"})
     c.emplace_back(name);
+  for (const char* foot : {"rf", "lf"})
+    for (const char* field : {"_ankle_pitch_correction", "_ankle_roll_correction"}) c.push_back(std::string(foot) + field);
   return c;
 }
 
@@ -50,6 +52,8 @@ void write_simulation_csv(const std::filesystem::path& path, const SimulationTra
     double error = 0;
     for (int j = 0; j < robot::kJoints; ++j) error = std::max(error, std::abs(s.q[j] - s.q_ref[j]));
     row.emplace_back(error);
+    for (int side : {static_cast<int>(robot::Side::right), static_cast<int>(robot::Side::left)})
+      row.insert(row.end(), {s.ankle_correction[side].x(), s.ankle_correction[side].y()});
     table.add_row(std::move(row));
   }
   table.write(path);
@@ -67,6 +71,7 @@ support::Json simulation_json(const SimulationModel& model, const SimulationOpti
   doc["friction"] = options.friction;
   doc["collision_detector"] = to_string(options.detector);
   doc["soles"] = options.rigid_soles ? "rigid" : "compliant";
+  doc["controller"] = options.open_loop ? "open loop" : "stabilized";
   doc["simulated_s"] = trace.simulated_seconds;
   doc["steps"] = trace.steps;
   doc["samples"] = trace.samples.size();

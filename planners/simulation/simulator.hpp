@@ -32,7 +32,9 @@ struct SimulatedSample {
   double t = 0;                   // the planned sample's time (> the motion's end: held posture)
   robot::Pose waist;
   robot::JointVector q{};         // simulated joint angles
-  robot::JointVector q_ref{};     // tracked angles
+  robot::JointVector q_ref{};     // tracked angles: the planned ones with the stabilizer's correction
+  // The stabilizer's correction of each ankle [robot::Side], (pitch, roll) in rad (zero open loop).
+  std::array<Eigen::Vector2d, 2> ankle_correction{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   std::array<FootRecord, 2> foot;  // [robot::Side]
   std::optional<Eigen::Vector2d> zmp;  // of the floor's contact forces (none without normal force)
   std::optional<Eigen::Vector2d> planned_zmp;  // none in the held posture
