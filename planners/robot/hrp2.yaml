@@ -146,16 +146,19 @@ simulation:
     tangential_damping: 2500
     grid: [9, 7]
   # The stabilizer (planners/simulation/stabilizer.hpp, docs/simulation.md): ankle damping control
-  # as HRP-2's stabilizer has it (Kajita et al. 2010). Each loaded foot's ankle pitch and roll
-  # references are corrected by d(dq)/dt = tau / D - dq / relax_time, tau the floor's moment on the
-  # foot about its desired centre of pressure (desired_zmp shared by the feet the plan has on the
-  # floor, at least cop_margin inside the sole's outline). All assumed.
-  # ankle_*_damping (N m s/rad): the sole's tilt stiffness over it is the correction's bandwidth
-  # (pitch 1.5e5 / 2500 = 60 /s, roll 5.2e4 / 1500 = 35 /s, those of the robot's rocking on the
-  # layer, where a damper in series with the layer's spring damps that rocking most).
+  # as HRP-2's stabilizer has it (Kajita et al. 2010). Each ankle's pitch and roll references are
+  # corrected by d(dq)/dt = tau / D(f_z) - dq / relax_time, tau the floor's moment on the foot about
+  # its desired centre of pressure: desired_zmp (multibody: that of the planned motion's point
+  # masses; planned: TRAJ.csv's) shared by the feet the plan has on the floor, at least cop_margin
+  # inside the sole's outline. D(f_z) = D min(f_z, W) / W with W the robot's weight, at least
+  # D light_load / W. All assumed. ankle_*_damping (N m s/rad): the sole's tilt stiffness over it
+  # is the correction's bandwidth (pitch 1.5e5 / 2500 = 60 /s, roll 5.2e4 / 1500 = 35 /s, those of
+  # the robot's rocking on the layer: a damper in series with the layer's spring damps that
+  # rocking most near them).
   stabilizer:
-    desired_zmp: multibody   # or planned (TRAJ.csv's)
+    desired_zmp: multibody
     ankle_pitch_damping: 2500
     ankle_roll_damping: 1500
-    relax_time: 0.2     # s: the correction's steady stiffness D / relax_time is 12500 (pitch), 7500 (roll) N m/rad
+    relax_time: 0.2     # s: with it the correction's steady stiffness D / relax_time, 12500 (pitch), 7500 (roll) N m/rad
+    light_load: 50      # N: 9 % of the weight (the loop's rate k dt / D(f_z) stays below 1 at 1 kHz)
     cop_margin: 0.02    # m

@@ -74,13 +74,14 @@ SimulationModel load_simulation_model(const std::filesystem::path& robot_file) {
   if (m.sole.grid_x < 2 || m.sole.grid_y < 2 || m.sole.grid_x > 100 || m.sole.grid_y > 100)
     grid.fail("expected 2 to 100 points each way");
   const JsonField st = s["stabilizer"];
-  st.expect_keys({"desired_zmp", "ankle_pitch_damping", "ankle_roll_damping", "relax_time", "cop_margin"});
+  st.expect_keys({"desired_zmp", "ankle_pitch_damping", "ankle_roll_damping", "relax_time", "light_load", "cop_margin"});
   const std::string desired = st["desired_zmp"].as_string();
   if (desired != "planned" && desired != "multibody") st["desired_zmp"].fail("expected \"planned\" or \"multibody\"");
   m.stabilizer.desired_zmp = desired == "planned" ? DesiredZmp::planned : DesiredZmp::multibody;
   m.stabilizer.pitch_damping = positive(st["ankle_pitch_damping"]);
   m.stabilizer.roll_damping = positive(st["ankle_roll_damping"]);
   m.stabilizer.relax_time = positive(st["relax_time"]);
+  m.stabilizer.light_load = positive(st["light_load"]);
   m.stabilizer.cop_margin = non_negative(st["cop_margin"]);
   return m;
 }
@@ -105,6 +106,7 @@ support::Json SimulationModel::to_json() const {
             {"ankle_pitch_damping_nms_per_rad", stabilizer.pitch_damping},
             {"ankle_roll_damping_nms_per_rad", stabilizer.roll_damping},
             {"relax_time_s", stabilizer.relax_time},
+            {"light_load_n", stabilizer.light_load},
             {"cop_margin_m", stabilizer.cop_margin}}}};
 }
 

@@ -30,8 +30,9 @@ struct SoleCompliance {
 
 // The stabilizer's gains (stabilizer.hpp, the robot file's simulation.stabilizer; assumed): the
 // ankle's damping against the floor's moment on the foot in pitch and roll, the time constant of
-// the relaxation back to the planned angles, and the margin inside the sole's outline that bounds
-// a desired centre of pressure.
+// the relaxation back to the planned angles, the load below which the damping stops decreasing
+// with the load (stabilizer.hpp), and the margin inside the sole's outline that bounds a desired
+// centre of pressure.
 // The ZMP the feet's desired CoPs share: TRAJ.csv's planned ZMP (the pendulum's), or the
 // multibody ZMP of the planned motion (its point masses, by finite differences of the samples).
 enum class DesiredZmp { planned, multibody };
@@ -40,6 +41,7 @@ struct StabilizerGains {
   double pitch_damping = 0;  // N m s/rad
   double roll_damping = 0;   // N m s/rad
   double relax_time = 0;     // s
+  double light_load = 0;     // N
   double cop_margin = 0;     // m
 };
 

@@ -84,9 +84,14 @@ void AnkleStabilizer::step(const std::array<FootMeasurement, 2>& feet, const Eig
       const Eigen::Vector3d world(e.y() * f.normal, -e.x() * f.normal, 0);
       moment = (f.sole.R.transpose() * world).head<2>();
     }
+    // The damping at the foot's load: D with the robot's weight W on it, in proportion below it
+    // down to light_load, so that a lightly loaded foot (a landing, a brief touch: its moment is at
+    // most its load times the sole's half-length) flattens as fast as a loaded one.
+    const double weight = robot_.total_mass() * robot_.gait.g;
+    const double load = std::clamp(f.normal, std::min(gains_.light_load, weight), weight) / weight;
     // d(dq)/dt = a - dq / T with a = (tau_pitch / D_pitch, tau_roll / D_roll), constant over the
     // step: dq(t + dt) = a T + (dq(t) - a T) exp(-dt / T).
-    const Eigen::Vector2d a(moment.y() / gains_.pitch_damping, moment.x() / gains_.roll_damping);
+    const Eigen::Vector2d a(moment.y() / (load * gains_.pitch_damping), moment.x() / (load * gains_.roll_damping));
     const Eigen::Vector2d next = a * gains_.relax_time + (dq_[side] - a * gains_.relax_time) * decay;
     rate_[side] = (next - dq_[side]) / dt;
     dq_[side] = next;

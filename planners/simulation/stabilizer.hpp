@@ -4,9 +4,11 @@
 // based on linear inverted pendulum tracking", §III-C). Each foot's ankle pitch and roll references
 // are corrected by a first-order law driven by the error between the moment of the floor's
 // pressure on that foot about its desired centre of pressure and zero:
-//   d(dq)/dt = tau / D - dq / T_relax,   tau = R_foot^T ((cop - cop_desired) x (0, 0, f_z)),
-// the foot yields to the moment like a damper D (N m s/rad) in series with the sole, and the
-// correction relaxes back to the planned angles with the time constant T_relax. The desired CoPs
+//   d(dq)/dt = tau / D(f_z) - dq / T_relax,   tau = R_foot^T ((cop - cop_desired) x (0, 0, f_z)),
+// the foot yields to the moment like a damper in series with the sole, and the correction relaxes
+// back to the planned angles with the time constant T_relax. The damping D(f_z) is D with the
+// robot's weight W on the foot and D f_z / W below, down to light_load (ours: a lightly loaded
+// foot's moment is bounded by its load, and with a fixed D it would flatten too slowly). The desired CoPs
 // are the planned ZMP distributed to the loaded feet (desired_cops). Plain C++: dart_world.cpp
 // measures the feet and applies the corrections to the servos' references.
 #include <array>
