@@ -15,7 +15,8 @@ void add_simulate_commands(CLI::App& root) {
   using namespace planners;
   auto* cmd = root.add_subcommand("simulate", "run a planned walk (TRAJ.csv) in a rigid-body simulation (DART): does the robot fall, slip or touch a box?");
   struct Options {
-    std::string robot = robot::default_robot_path().string(), trajectory, env, output, plot, detector = "fcl";
+    std::string robot = robot::default_robot_path().string(), trajectory, env, output, plot, plot_compare, detector = "fcl";
+    std::vector<double> window;
     simulation::SimulationOptions sim;
     bool json = false;
   };
@@ -27,6 +28,9 @@ void add_simulate_commands(CLI::App& root) {
   cmd->add_option("--friction", o->sim.friction, "Coulomb friction coefficient of every contact")->capture_default_str();
   cmd->add_option("--detector", o->detector, "collision detector: fcl, fcl-mesh (DART's default) or dart")->capture_default_str();
   cmd->add_option("--plot", o->plot, "also plot planned vs simulated ZMP (FIG.svg|png) the waist height (FIG_waist) and tilt (FIG_tilt)");
+  cmd->add_option("--plot-compare", o->plot_compare,
+                  "also run the motion open loop and plot its ZMP, the stabilized one's and the planned one (FIG.svg|png: y, FIG_x: x)");
+  cmd->add_option("--window", o->window, "T0 T1: the time window (s) of --plot-compare")->expected(2);
   cmd->add_flag("--rigid-soles", o->sim.rigid_soles,
                 "the feet's boxes on the floor as rigid contacts, without the soles' rubber layer (for comparison)");
   cmd->add_flag("--open-loop", o->sim.open_loop,
@@ -35,6 +39,9 @@ void add_simulate_commands(CLI::App& root) {
   cmd->callback([o] {
     if (!(o->sim.friction > 0 && o->sim.friction <= 10)) throw InputError("--friction", "must lie in (0, 10]");
     o->sim.detector = simulation::parse_detector(o->detector, "--detector");
+    if (!o->plot_compare.empty() && o->sim.open_loop)
+      throw InputError("--plot-compare", "compares the stabilized robot with the open-loop one: drop --open-loop");
+    if (!o->window.empty() && !(o->window[0] < o->window[1])) throw InputError("--window", "expected T0 < T1");
     const robot::Robot r = robot::load_robot(o->robot);
     const simulation::SimulationModel model = simulation::load_simulation_model(o->robot);
     const simulation::PlannedMotion motion = simulation::read_planned_motion(o->trajectory, r);
@@ -55,6 +62,14 @@ void add_simulate_commands(CLI::App& root) {
       support::write_file_atomic(json_path, doc.dump(1) + "\n");
     }
     if (!o->plot.empty()) simulation::plot_simulation(trace, r, o->plot);
+    if (!o->plot_compare.empty()) {
+      simulation::SimulationOptions open_loop = o->sim;
+      open_loop.open_loop = true;
+      std::optional<std::array<double, 2>> window;
+      if (!o->window.empty()) window = std::array<double, 2>{o->window[0], o->window[1]};
+      simulation::plot_zmp_with_and_without_stabilizer(trace, simulation::simulate(r, model, motion, boxes, open_loop),
+                                                       o->plot_compare, window);
+    }
     if (o->json) return print_json(doc);
     std::cout << (verdict.passed() ? "passed" : "failed") << ": " << motion.duration() << " s planned, "
               << trace.simulated_seconds << " s simulated; fell " << (verdict.fell ? "yes" : "no") << ", slipped "

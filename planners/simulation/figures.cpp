@@ -46,4 +46,32 @@ void plot_simulation(const SimulationTrace& trace, const robot::Robot& robot, co
   tilt.save(path.parent_path() / (path.stem().string() + "_tilt" + path.extension().string()));
 }
 
+void plot_zmp_with_and_without_stabilizer(const SimulationTrace& stabilized, const SimulationTrace& open_loop,
+                                          const std::filesystem::path& path,
+                                          const std::optional<std::array<double, 2>>& window) {
+  using Style = support::Series::Style;
+  auto in_window = [&](double t) { return !window || (t >= (*window)[0] && t <= (*window)[1]); };
+  for (int axis : {1, 0}) {
+    support::LinePlot plot;
+    plot.title = std::string("ZMP ") + (axis ? "y" : "x") + ": planned, simulated open loop and with the stabilizer";
+    plot.x_label = "t (s)";
+    plot.y_label = std::string(axis ? "y" : "x") + " (m)";
+    plot.width = 1000;
+    plot.x_range = window;
+    std::vector<double> t, planned;
+    for (const SimulatedSample& s : stabilized.samples)
+      if (s.planned_zmp && in_window(s.t)) t.push_back(s.t), planned.push_back((*s.planned_zmp)[axis]);
+    auto simulated = [&](const SimulationTrace& trace, const char* name, support::Color color) {
+      std::vector<double> ts, v;
+      for (const SimulatedSample& s : trace.samples)
+        if (s.zmp && in_window(s.t)) ts.push_back(s.t), v.push_back((*s.zmp)[axis]);
+      plot.add(name, ts, v, Style::line).color = color;
+    };
+    simulated(open_loop, "simulated, open loop", support::Color{0.95, 0.6, 0.45, 1});
+    simulated(stabilized, "simulated, stabilized", support::Color{0.2, 0.45, 0.85, 1});
+    plot.add("planned", t, planned, Style::line).color = support::Color{0, 0, 0, 1};
+    plot.save(axis ? path : path.parent_path() / (path.stem().string() + "_x" + path.extension().string()));
+  }
+}
+
 }  // namespace footlab::planners::simulation

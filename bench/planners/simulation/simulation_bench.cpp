@@ -2,7 +2,8 @@
 // (the 0.2 m forward steps of the tests) simulated at the model's 1 kHz with each collision
 // detector, side by side in the same binary: FCL with its primitive shapes (footlab's default),
 // FCL with every shape a mesh (DART's default world) and DART's own detector; each with the
-// compliant soles (the default) and with rigid soles (DART's contacts for the feet). Our target:
+// compliant soles (the default) and with rigid soles (DART's contacts for the feet); and with FCL's
+// primitives and the compliant soles open loop (without the stabilizer), its cost. Our target:
 // the thread CPU time at most 10 % of the walk's duration ("cpu_share" <= 0.1) on one core.
 #include <benchmark/benchmark.h>
 
@@ -32,6 +33,7 @@ void BM_Simulate30StepWalk(benchmark::State& state) {
   simulation::SimulationOptions options;
   options.detector = static_cast<simulation::Detector>(state.range(0));
   options.rigid_soles = state.range(1) != 0;
+  options.open_loop = state.range(2) != 0;
   options.stop_at_fall = false;  // the whole walk is simulated, whether or not the robot stays up
   const simulation::PlannedMotion& walk = thirty_step_walk();
   double cpu = 0;
@@ -44,7 +46,7 @@ void BM_Simulate30StepWalk(benchmark::State& state) {
   const double per_run = cpu / static_cast<double>(state.iterations());
   const simulation::SimulationVerdict v = simulation::judge(R(), trace);
   state.SetLabel(simulation::to_string(options.detector) + (options.rigid_soles ? ", rigid soles" : ", compliant soles") +
-                 (v.passed() ? ", passed" : ", failed: " + v.reasons.front()));
+                 (options.open_loop ? ", open loop" : ", stabilized") + (v.passed() ? ", passed" : ", failed: " + v.reasons.front()));
   state.counters["walk_s"] = walk.duration();
   state.counters["simulated_s"] = trace.simulated_seconds;  // settling and the held posture included
   state.counters["cpu_s"] = per_run;
@@ -54,7 +56,9 @@ void BM_Simulate30StepWalk(benchmark::State& state) {
 BENCHMARK(BM_Simulate30StepWalk)
     ->ArgsProduct({{static_cast<int>(simulation::Detector::fcl), static_cast<int>(simulation::Detector::fcl_mesh),
                     static_cast<int>(simulation::Detector::dart)},
-                   {0, 1}})
+                   {0, 1},
+                   {0}})
+    ->Args({static_cast<int>(simulation::Detector::fcl), 0, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
