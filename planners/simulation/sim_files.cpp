@@ -31,6 +31,8 @@ std::vector<std::string> simulation_columns() {
     c.emplace_back(name);
   for (const char* foot : {"rf", "lf"})
     for (const char* field : {"_ankle_pitch_correction", "_ankle_roll_correction"}) c.push_back(std::string(foot) + field);
+  for (const char* foot : {"rf", "lf"})
+    for (const char* field : {"_x", "_y", "_z", "_yaw"}) c.push_back(std::string(foot) + field);
   return c;
 }
 
@@ -54,6 +56,10 @@ void write_simulation_csv(const std::filesystem::path& path, const SimulationTra
     row.emplace_back(error);
     for (int side : {static_cast<int>(robot::Side::right), static_cast<int>(robot::Side::left)})
       row.insert(row.end(), {s.ankle_correction[side].x(), s.ankle_correction[side].y()});
+    for (int side : {static_cast<int>(robot::Side::right), static_cast<int>(robot::Side::left)}) {
+      const robot::Pose& sole = s.foot[side].sole;
+      row.insert(row.end(), {sole.p.x(), sole.p.y(), sole.p.z(), roll_pitch_yaw(sole.R).z()});
+    }
     table.add_row(std::move(row));
   }
   table.write(path);
