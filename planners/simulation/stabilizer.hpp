@@ -8,9 +8,10 @@
 // the foot yields to the moment like a damper in series with the sole, and the correction relaxes
 // back to the planned angles with the time constant T_relax. The damping D(f_z) is D with the
 // robot's weight W on the foot and D f_z / W below, down to light_load (ours: a lightly loaded
-// foot's moment is bounded by its load, and with a fixed D it would flatten too slowly). The desired CoPs
-// are the planned ZMP distributed to the loaded feet (desired_cops). Plain C++: dart_world.cpp
-// measures the feet and applies the corrections to the servos' references.
+// foot's moment is bounded by its load, and with a fixed D it would flatten too slowly). The
+// desired CoPs are the desired ZMP (stabilizer_reference) distributed to the feet the plan has on
+// the floor (desired_cops). Plain C++: dart_world.cpp measures the feet and applies the
+// corrections to the servos' references.
 #include <array>
 #include <vector>
 
