@@ -18,22 +18,24 @@ namespace {
 using namespace planners;
 
 // The plan's motion by the execution generator, checked body by body against the scene's boxes
-// and holes and for IK, joint limits and self-collision.
+// (grown by the planners' margin: discrete::clearance_scene) and holes and for IK, joint limits
+// and self-collision.
 DiscreteMotion preview_motion(const robot::Robot& robot, const scene::Scene& scene, const scene::Plan& plan) {
   const wpg::StepsFile steps = discrete::steps_file(robot, plan);
   const preview::ExecutionGenerator generator(robot);
   preview::Execution walk = generator.generate(steps);
   const robot::SelfCollision self(robot);
-  const scene::RobotBoxCollision boxes(robot, scene);
-  const std::optional<double> clash = discrete::first_collision(robot, scene, boxes, walk.samples, &self);
+  const scene::Scene clear = discrete::clearance_scene(scene);  // the bodies the planners' margin away
+  const scene::RobotBoxCollision boxes(robot, clear);
+  const std::optional<double> clash = discrete::first_collision(robot, clear, boxes, walk.samples, &self);
   const wpg::MotionReport checks = wpg::check_motion(robot, self, walk.samples, steps.first_support, steps.steps);
-  char text[400];
+  char text[480];
   DiscreteMotion out;
   if (clash) {
     // Whether the plan's own motion, the half-steps the planner's transitions stand for, is clear.
     const wpg::Sequence raw = discrete::plan_walk(robot, plan);
     const std::optional<double> raw_clash =
-        discrete::first_collision(robot, scene, boxes, wpg::sample(robot, raw, robot.gait.sample_dt), &self);
+        discrete::first_collision(robot, clear, boxes, wpg::sample(robot, raw, robot.gait.sample_dt), &self);
     std::string half_steps = "clear";
     if (raw_clash) {
       std::size_t h = 0;
@@ -43,7 +45,7 @@ DiscreteMotion preview_motion(const robot::Robot& robot, const scene::Scene& sce
     }
     const std::size_t k = preview::step_at(walk.timeline, *clash);
     std::snprintf(text, sizeof text,
-                  "preview motion: meets the scene at t = %.3f s (%s %zu of %zu, swing height %.2f m): not written; the "
+                  "preview motion: meets the scene (a body within 1 cm of a box, or a sole off the floor) at t = %.3f s (%s %zu of %zu, swing height %.2f m): not written; the "
                   "plan's half-step motion %s",
                   *clash, k < steps.steps.size() ? "step" : "final rise after step", k < steps.steps.size() ? k + 1 : k,
                   steps.steps.size(), preview::swing_height(robot, steps, std::min(k, steps.steps.size())),
@@ -63,7 +65,8 @@ DiscreteMotion preview_motion(const robot::Robot& robot, const scene::Scene& sce
 }
 
 // The dynamic filter on the samples of a plan's half-steps, kept only if the filtered motion is
-// still clear of the scene body by body (the legs move with the waist); TRAJ.json's
+// still clear of the scene body by body, the planners' margin from the boxes (the legs move with
+// the waist); TRAJ.json's
 // "dynamic_filter" says what it did.
 std::string filter_plan_motion(const robot::Robot& robot, const scene::Scene& scene, std::vector<wpg::Sample>& samples,
                                support::Json& doc) {
@@ -71,9 +74,10 @@ std::string filter_plan_motion(const robot::Robot& robot, const scene::Scene& sc
   const std::vector<wpg::Sample> given = samples;
   const wpg::DynamicFilterReport report = wpg::filter_waist(robot, self, samples);
   doc["dynamic_filter"] = report.to_json();
-  const scene::RobotBoxCollision boxes(robot, scene);
+  const scene::Scene clear = discrete::clearance_scene(scene);
+  const scene::RobotBoxCollision boxes(robot, clear);
   if (report.scale > 0) {
-    if (const std::optional<double> clash = discrete::first_collision(robot, scene, boxes, samples, &self)) {
+    if (const std::optional<double> clash = discrete::first_collision(robot, clear, boxes, samples, &self)) {
       samples = given;
       doc["dynamic_filter"]["kept"] = false;
       doc["dynamic_filter"]["meets_the_scene_at_s"] = *clash;

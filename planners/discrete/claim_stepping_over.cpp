@@ -118,7 +118,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
     o.plans = runs.size();
     o.lower_bound = std::ceil((std::hypot(scene.goal.x - scene.start.x, scene.goal.y - scene.start.y) - scene.goal.radius) /
                               model.reach());
-    const scene::RobotBoxCollision boxes(robot, scene);
+    const scene::Scene clear = clearance_scene(scene);  // the bodies 1 cm from the boxes
+    const scene::RobotBoxCollision boxes(robot, clear);
     bool figure_drawn = false;
     for (const SolveResult& run : runs) {
       const scene::Plan& plan = run.plan;
@@ -134,8 +135,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
         for (const scene::Step& s : lowered.steps) high += s.swing_height > robot.gait.via_z;
         const wpg::Sequence& raw = motions.raw;
         const wpg::Sequence& smoothed = motions.smoothed;
-        raw_ok = motion_free(robot, scene, boxes, raw, 0, raw.duration());
-        smooth_ok = motion_free(robot, scene, boxes, smoothed, 0, smoothed.duration());
+        raw_ok = motion_free(robot, clear, boxes, raw, 0, raw.duration());
+        smooth_ok = motion_free(robot, clear, boxes, smoothed, 0, smoothed.duration());
         raw_s = raw.duration(), smooth_s = smoothed.duration();
         o.raw_free += raw_ok, o.smoothed_free += smooth_ok, o.high_swings += high;
         o.mean_steps += static_cast<double>(plan.steps.size());
@@ -193,7 +194,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
               "previous one raised, at random; each swing is then lowered to the lowest height at which the real "
               "bodies stay clear (lower_swings). Obstacle points every 2 cm. Each found plan's raw walk and its "
               "smoothing (§5.3.2, the real bodies against the boxes) are checked at every 5 ms sample: every link of the robot file "
-              "(waist box, thigh and shin capsules, foot boxes) against every box by FCL, and every sole on the floor "
+              "(waist box, thigh and shin capsules, foot boxes) against every box grown by the 1 cm margin by FCL (so "
+              "that no body comes nearer a box than the margin, between the samples too), and every sole on the floor "
               "against the holes and bounds. The long steps lower the waist during their swings (waist_drop.hpp).";
   if (all_swept) {
     r.verdict = support::Verdict::reproduced;

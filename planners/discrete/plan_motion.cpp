@@ -116,15 +116,20 @@ std::size_t lower_swings(const robot::Robot& robot, const scene::Scene& scene, c
   return lowered;
 }
 
+scene::Scene clearance_scene(const scene::Scene& scene) { return scene::grow_boxes(scene, kThesisMargin); }
+
 PlanSmoothing smooth_plan(const robot::Robot& robot, const scene::Scene& scene, wpg::Sequence& seq,
                           double time_budget_s) {
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   const robot::SelfCollision self(robot);
-  const scene::RobotBoxCollision boxes(robot, scene);
+  // The real bodies kept the planners' margin away from the boxes, as in the exact check of the
+  // steps: the raw plan (overlap 0) passes it, so the smoothing is never worse than the raw plan.
+  const scene::Scene clear = clearance_scene(scene);
+  const scene::RobotBoxCollision boxes(robot, clear);
   const wpg::TrajectoryCheck kinematic = wpg::kinematic_check(robot, self);
   const wpg::TrajectoryCheck check = [&](const wpg::Sequence& s, double a, double b) {
-    return motion_free(robot, scene, boxes, s, a, b) && kinematic(s, a, b);
+    return motion_free(robot, clear, boxes, s, a, b) && kinematic(s, a, b);
   };
   wpg::SmoothingOptions options;
   options.stop = [&] { return elapsed() >= time_budget_s; };

@@ -20,6 +20,12 @@ namespace footlab::planners::discrete {
 
 using robot::Side;
 
+// The scene a plan's motion must clear: every box grown by the planners' margin (kThesisMargin,
+// 1 cm, §5.1.2) on every side, as the exact check of the steps (step_verifier.hpp) grows them. A
+// body moves at most about 1 cm between two 5 ms samples (the 2 m/s swing-speed bound), so a
+// motion clear of these boxes at its samples does not touch the boxes between them.
+scene::Scene clearance_scene(const scene::Scene& scene);
+
 // The steps of a plan as a STEPS.json (yaw in radians; swing heights when the plan has them).
 wpg::StepsFile steps_file(const robot::Robot& robot, const scene::Plan& plan);
 wpg::Sequence plan_walk(const robot::Robot& robot, const scene::Plan& plan);

@@ -5,16 +5,9 @@
 
 namespace footlab::planners::discrete {
 
-namespace {
-scene::Scene grown_by(scene::Scene scene, double margin) {
-  for (scene::Box& b : scene.boxes) b.size.array() += 2 * margin;
-  return scene;
-}
-}  // namespace
-
 StepVerifier::StepVerifier(const robot::Robot& robot, const scene::Scene& scene, const TransitionModel& model,
                            double margin)
-    : robot_(robot), scene_(scene), model_(model), margin_(margin), grown_(grown_by(scene, margin)),
+    : robot_(robot), scene_(scene), model_(model), margin_(margin), grown_(scene::grow_boxes(scene, margin)),
       boxes_(robot, grown_) {}
 
 bool StepVerifier::free(const scene::Footprint& support, std::size_t transition) const {

@@ -93,6 +93,9 @@ std::array<Eigen::Vector2d, 4> foot_outline(const robot::Robot& robot, const Foo
 bool foot_meets_boxes(const Scene& scene, const robot::Robot& robot, const Footprint& foot, double margin);
 // Both tests: the foot may stand there.
 bool sole_free(const Scene& scene, const robot::Robot& robot, const Footprint& foot);
+// The scene with every box grown by `margin` on every side (what a body must clear to stay
+// `margin` away from the boxes).
+Scene grow_boxes(Scene scene, double margin);
 
 // Reads and validates ENV.json (InputError naming the file and field): unknown keys, bounds
 // that are empty, holes with fewer than 3 vertices or not simple, boxes with a non-positive

@@ -116,4 +116,9 @@ bool sole_free(const Scene& scene, const robot::Robot& robot, const Footprint& f
   return sole_inside_bounds(scene, sole) && !sole_meets_holes(scene, sole);
 }
 
+Scene grow_boxes(Scene scene, double margin) {
+  for (Box& b : scene.boxes) b.size.array() += 2 * margin;
+  return scene;
+}
+
 }  // namespace footlab::planners::scene
