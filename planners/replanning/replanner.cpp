@@ -110,12 +110,13 @@ void Replanner::resmooth(Motion& m, const scene::Scene& world, std::size_t first
                          Work& work) {
   const robot::Robot& robot = base_.robot();
   const robot::SelfCollision self(robot);
-  const scene::RobotBoxCollision boxes(robot, world);
+  const scene::Scene clear = discrete::clearance_scene(world);  // the planners' margin from the boxes
+  const scene::RobotBoxCollision boxes(robot, clear);
   ++work.setups;
   const double dt = robot.gait.sample_dt;
   const wpg::TrajectoryCheck check = [&](const wpg::Sequence& s, double a, double b) {
     work.motion_samples += static_cast<std::uint64_t>(std::max(0.0, (b - a) / dt)) + 1;
-    return discrete::motion_free(robot, world, boxes, s, a, b, &self);  // and the kinematic check
+    return discrete::motion_free(robot, clear, boxes, s, a, b, &self);  // and the kinematic check
   };
   last = std::min(last, m.seq.overlaps().size());
   for (std::size_t j = first; j < last; ++j) {
@@ -148,7 +149,9 @@ bool Replanner::motion_free_after(const Motion& motion, const scene::Scene& worl
   // read to check for potential collisions" along the planned trajectory): the obstacle points of
   // the planners' checks are a sampling of the boxes' surfaces that a foot can slip between.
   const robot::Robot& robot = base_.robot();
-  scene::Scene ws = world;
+  // With the planners' margin, as the motion was planned and smoothed: a box moved within 1 cm
+  // of the motion asks for a repair.
+  scene::Scene ws = discrete::clearance_scene(world);
   ws.start = motion.start;
   const scene::RobotBoxCollision boxes(robot, ws);
   ++work.setups;
