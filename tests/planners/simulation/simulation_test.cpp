@@ -7,17 +7,15 @@
 
 #include "planners/simulation/compliant_sole.hpp"
 #include "planners/simulation/simulator.hpp"
+#include "tests/planners/simulation/model_fixture.hpp"
 #include "planners/simulation/verdict.hpp"
 #include "planners/wpg/sequence.hpp"
 
 namespace footlab::planners::simulation {
 namespace {
 
-const robot::Robot& hrp2() { return robot::default_robot(); }
-const SimulationModel& model() {
-  static const SimulationModel m = load_simulation_model(robot::default_robot_path());
-  return m;
-}
+using fixture::hrp2;
+using fixture::model;
 
 // A forward walk of `steps` transitions from a left support, 0.2 m each.
 PlannedMotion forward_walk(int steps, double length = 0.2) {

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "planners/simulation/simulator.hpp"
+#include "tests/planners/simulation/model_fixture.hpp"
 #include "planners/simulation/stabilizer.hpp"
 #include "planners/simulation/verdict.hpp"
 #include "planners/wpg/sequence.hpp"
@@ -16,11 +17,8 @@
 namespace footlab::planners::simulation {
 namespace {
 
-const robot::Robot& hrp2() { return robot::default_robot(); }
-const SimulationModel& model() {
-  static const SimulationModel m = load_simulation_model(robot::default_robot_path());
-  return m;
-}
+using fixture::hrp2;
+using fixture::model;
 double weight() { return hrp2().total_mass() * hrp2().gait.g; }
 
 Eigen::Vector2d centre_of(const robot::Pose& sole) {
