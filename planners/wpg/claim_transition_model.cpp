@@ -165,19 +165,28 @@ struct SigmaSummary {
   std::size_t kept = 0, feasible = 0, by_sc = 0, by_jl = 0, by_zd = 0, by_vz = 0;
   double worst = 1e9, max_zmp_deviation = 0;
 };
+// f_sigma of each kept transition of `all` (aligned with it; the others left default);
 // `filtered`: of the motions after the dynamic filter (dynamic_filter.hpp).
-SigmaSummary sigma_of_kept(const robot::Robot& robot, const std::vector<TransitionVerdict>& all, int jobs,
-                           bool filtered) {
-  std::vector<const TransitionVerdict*> kept;
-  for (const TransitionVerdict& t : all)
-    if (t.kept) kept.push_back(&t);
-  std::vector<Feasibility> f(kept.size());
+std::vector<Feasibility> feasibility_of_kept(const robot::Robot& robot, const std::vector<TransitionVerdict>& all,
+                                             int jobs, bool filtered) {
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].kept) kept.push_back(i);
+  std::vector<Feasibility> f(all.size());
   const robot::SelfCollision collision(robot);
-  support::parallel_for(kept.size(), jobs,
-                        [&](std::size_t i) { f[i] = transition_feasibility(robot, collision, *kept[i], {}, filtered); });
+  support::parallel_for(kept.size(), jobs, [&](std::size_t k) {
+    f[kept[k]] = transition_feasibility(robot, collision, all[kept[k]], {}, filtered);
+  });
+  return f;
+}
+// The summary over the kept transitions of `all` (only those of the via heights (via, via) when
+// via > 0), with f = feasibility_of_kept(all).
+SigmaSummary sigma_of_kept(const std::vector<TransitionVerdict>& all, const std::vector<Feasibility>& f, double via = -1) {
   SigmaSummary s;
-  s.kept = kept.size();
-  for (const Feasibility& x : f) {
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (!all[i].kept || (via > 0 && (all[i].down_height != via || all[i].up_height != via))) continue;
+    const Feasibility& x = f[i];
+    ++s.kept;
     s.worst = std::min(s.worst, x.f_sigma);
     s.max_zmp_deviation = std::max(s.max_zmp_deviation, x.max_zmp_deviation);
     if (x.f_sigma >= 0) {
@@ -243,7 +252,10 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
                    {"longest straight step kept (theta = 0)", "not stated",
                     support::format_measured(stride) + " m (constant waist: " +
                         support::format_measured(longest_straight_step(before, via, via)) + " m)"}};
-  const SigmaSummary sigma = sigma_of_kept(robot, all, ctx.jobs, false), filtered = sigma_of_kept(robot, all, ctx.jobs, true);
+  // f_sigma once per kept transition, as generated and filtered; the default via point's are among them.
+  const std::vector<Feasibility> f_raw = feasibility_of_kept(robot, all, ctx.jobs, false),
+                                 f_filtered = feasibility_of_kept(robot, all, ctx.jobs, true);
+  const SigmaSummary sigma = sigma_of_kept(all, f_raw), filtered = sigma_of_kept(all, f_filtered);
   auto sigma_text = [](const SigmaSummary& s) {
     return std::to_string(s.feasible) + " of " + std::to_string(s.kept) + "; the others fail first on self-collision " +
            std::to_string(s.by_sc) + ", joint limits " + std::to_string(s.by_jl) + ", ZMP deviation " +
@@ -257,7 +269,7 @@ support::ClaimResult run_transition_model(const support::ClaimContext& ctx) {
   r.comparisons.push_back({"the same after the dynamic filter (the waist moved so that the multibody ZMP follows the "
                            "pendulum's; planners/wpg/dynamic_filter.hpp)",
                            "not stated", sigma_text(filtered)});
-  const SigmaSummary via_raw = sigma_of_kept(robot, v, ctx.jobs, false), via_filtered = sigma_of_kept(robot, v, ctx.jobs, true);
+  const SigmaSummary via_raw = sigma_of_kept(all, f_raw, via), via_filtered = sigma_of_kept(all, f_filtered, via);
   r.comparisons.push_back({"kept transitions at the default via point with f_sigma >= 0, as generated / after the dynamic filter",
                            "not stated",
                            std::to_string(via_raw.feasible) + " / " + std::to_string(via_filtered.feasible) + " of " +

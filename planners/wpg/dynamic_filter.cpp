@@ -72,7 +72,7 @@ std::vector<double> pendulum_heights(const robot::Robot& robot, const std::vecto
   const std::size_t n = s.size();
   const robot::GaitParameters& G = robot.gait;
   std::vector<double> z(n), h(n);
-  for (std::size_t i = 0; i < n; ++i) z[i] = G.z_c - (G.waist_height - s[i].state.waist_z);
+  for (std::size_t i = 0; i < n; ++i) z[i] = com_height(robot, s[i].state);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t c = std::clamp<std::size_t>(i, 1, n - 2);
     const double hm = s[c].t - s[c - 1].t, hp = s[c + 1].t - s[c].t;

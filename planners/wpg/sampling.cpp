@@ -11,6 +11,10 @@ robot::Pose waist_pose(const robot::Robot&, const State& s) {
   return robot::yaw_pose(s.com.x() + s.waist_offset.x(), s.com.y() + s.waist_offset.y(), s.waist_z, s.waist_yaw);
 }
 
+double com_height(const robot::Robot& robot, const State& s) {
+  return robot.gait.z_c - (robot.gait.waist_height - s.waist_z);
+}
+
 robot::Pose foot_pose(const State& s, Side side) {
   const Eigen::Vector4d& f = s.foot[static_cast<int>(side)];
   return robot::yaw_pose(f[0], f[1], f[2], f[3]);

@@ -18,6 +18,8 @@ struct Sample {
 
 robot::Pose waist_pose(const robot::Robot& robot, const State& s);
 robot::Pose foot_pose(const State& s, Side side);
+// The pendulum's CoM height: z_c with the waist at the gait's waist_height, lowered with the waist.
+double com_height(const robot::Robot& robot, const State& s);
 
 // Samples at t_begin, t_begin + dt, ... and always the end time t_end (< 0: the duration).
 std::vector<Sample> sample(const robot::Robot& robot, const Sequence& seq, double dt,

@@ -79,8 +79,7 @@ std::vector<support::CsvTable::Cell> trajectory_row(const robot::Robot& robot, c
   const Placement lf = placed(l[0], l[1], l[3]), rf = placed(r[0], r[1], r[3]);
   const Eigen::Vector3d waist = waist_pose(robot, x).p;  // where the IK put the floating base
   const Placement w = placed(waist.x(), waist.y(), x.waist_yaw);
-  // The CoM's height: the pendulum's z_c with the waist at waist_height, lowered with it.
-  const double com_z = robot.gait.z_c - (robot.gait.waist_height - x.waist_z);
+  const double com_z = com_height(robot, x);
   std::vector<support::CsvTable::Cell> row = {s.t,  com.x, com.y, com_z, zmp.x, zmp.y, lf.x,      lf.y,
                                               l[2], lf.yaw, rf.x, rf.y, r[2],  rf.yaw, w.x,       w.y,
                                               waist.z(), w.yaw};
