@@ -27,7 +27,8 @@ void add_discrete(CLI::App& plan) {
     std::string env, planner = "rrt", swept, collision, model, output, svg, field_svg, traj, generator = "halfstep",
                 heuristic = "distance-field";
     std::string robot = robot::default_robot_path().string();
-    double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60;
+    double time_limit = 30, point_spacing = 0.1, path_factor = discrete::kDefaultPathFactor, smooth_budget = 60,
+           turn_weight = discrete::ShorteningOptions{}.turn_weight;
     std::uint64_t iterations = 0, seed = kDefaultSeed;
     int jobs = support::hardware_jobs();
     bool json = false, smooth = false, lower_swings = false, no_shorten = false, dynamic_filter = false;
@@ -54,6 +55,10 @@ void add_discrete(CLI::App& plan) {
       ->capture_default_str();
   cmd->add_flag("--no-shorten", o->no_shorten,
                 "RRT: the thesis's stop rule (--path-factor) instead of stopping at the first plan and shortening it");
+  cmd->add_option("--turn-weight", o->turn_weight,
+                  "RRT's shortening: steps a radian of the feet's turn costs when it straightens the plan (0: not "
+                  "straightened; docs/discrete.md)")
+      ->capture_default_str();
   cmd->add_option("--cell-xy", o->search.cell_xy, "A*/ARA* lattice cell in x and y (m)")->capture_default_str();
   cmd->add_option("--heuristic", o->heuristic,
                   "A*/ARA* cost-to-go: euclidean (the thesis's distance / reach) or distance-field (around the "
@@ -92,6 +97,7 @@ void add_discrete(CLI::App& plan) {
     request.seed = o->seed;
     request.jobs = o->jobs;
     request.shorten = !o->no_shorten;
+    request.turn_weight = o->turn_weight;
     request.lower_swings = o->lower_swings;
     request.distance_field = !o->field_svg.empty();
     request.search = o->search;

@@ -1,6 +1,7 @@
 #include "planners/discrete/plan_request.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "planners/discrete/plan_motion.hpp"
 #include "planners/discrete/swept_volume.hpp"
@@ -20,6 +21,7 @@ void check_plan_numbers(const PlanRequest& o) {
   if (!(o.time_limit > 0)) throw InputError("--time-limit", "must be positive");
   if (!(o.point_spacing > 0)) throw InputError("--point-spacing", "must be positive");
   if (!(o.path_factor >= 1)) throw InputError("--path-factor", "must be at least 1");
+  if (!(o.turn_weight >= 0) || !std::isfinite(o.turn_weight)) throw InputError("--turn-weight", "must be 0 or more");
   if (!(o.search.cell_xy > 0) || !(o.search.cell_theta_deg > 0)) throw InputError("--cell-xy", "cells must be positive");
 }
 
@@ -60,6 +62,7 @@ PlanAnswer plan_request(const PlanRequest& o) {
   PlannerSettings settings;
   settings.path_factor = o.path_factor;
   settings.shorten = o.shorten;
+  settings.turn_weight = o.turn_weight;
   settings.search = o.search;
   settings.search.heuristic = parse_heuristic(o.heuristic, "--heuristic");
   answer.result = setup.solve(o.planner, o.seed, termination, settings);

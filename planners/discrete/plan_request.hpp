@@ -25,6 +25,7 @@ struct PlanRequest {
   std::uint64_t seed = 0;
   int jobs = 1;
   bool shorten = true;                  // false: the thesis's stop rule (--no-shorten)
+  double turn_weight = ShorteningOptions{}.turn_weight;  // --turn-weight (0: no straightening)
   bool lower_swings = false;            // lower each swing of the plan (plan_motion.hpp)
   bool distance_field = false;          // keep the distance field of A*/ARA* in the answer
   SearchOptions search;                 // cell sizes (the heuristic is `heuristic`'s)

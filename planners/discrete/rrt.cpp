@@ -139,6 +139,7 @@ bool Rrt::step() {
   if (options_.shorten) {  // the strict stop rule: shorten the first verified plan
     ShorteningOptions shortening;
     shortening.floor = options_.floor;
+    shortening.turn_weight = options_.turn_weight;
     shortener_ = std::make_unique<PlanShortener>(problem(), branch(static_cast<std::uint32_t>(*best_goal_)), shortening);
     return true;
   }

@@ -39,6 +39,7 @@ struct RrtOptions {
   double path_factor = kDefaultPathFactor;  // the stop rule's constant (without shortening)
   std::uint64_t seed = 1;
   bool shorten = true;                      // the strict stop rule, then shortening.hpp
+  double turn_weight = ShorteningOptions{}.turn_weight;  // of the shortening's straightening
   // The problem's floor for the shortening's order (ShorteningOptions::floor); built if empty.
   std::shared_ptr<const DistanceField> floor;
 };

@@ -18,13 +18,14 @@ constexpr double kOverHoleWeight = 4;
 struct State {
   scene::Footprint f;
   double height = 0;  // of the swing in the air
+  double turn = 0;    // the turns of the transitions from the start (TransitionModel::turn, rad)
   std::int64_t parent = -1;
   std::uint32_t transition = 0, g = 0;
 };
 
 // An edge waiting to be checked: transition `transition` from state `from`.
 struct Edge {
-  double key;
+  double key, turn;  // turn: the state's it leads to
   std::uint32_t g, from, transition;
   std::int32_t plan_step = -1;  // an edge of the plan itself: the index of the footprint it lands
   // Smallest key first; ties: deeper first, then by state and transition (a total order, so the
@@ -137,6 +138,7 @@ double PlanShortener::tube_weight(double x, double y) const {
 void PlanShortener::begin_round() {
   ++rounds_;
   const TransitionModel& model = problem_.model();
+  best_turn_ = model.turn(best_);
   polyline_.clear();
   scene::Footprint at = problem_.scene->start;
   polyline_.push_back({at.x, at.y});
@@ -162,14 +164,20 @@ void PlanShortener::expand(std::uint32_t id, std::int32_t plan_step) {
   const scene::Scene& scene = *problem_.scene;
   const State at = s.states[id];
   const double reach = model.reach();
-  const double limit = static_cast<double>(best_.size()) - 1;  // the plan to find has at most this many steps
+  // The plan to find costs at most this much: one step less, or (straightening) the best plan's
+  // steps and turn less the least gain.
+  const double w = straightening_ ? options_.turn_weight : 0;
+  const double limit = straightening_ ? static_cast<double>(best_.size()) + w * (best_turn_ - options_.min_turn_gain)
+                                      : static_cast<double>(best_.size()) - 1;
   auto push = [&](std::uint32_t t, std::int32_t on_plan) {
     const scene::Footprint next = model.landing(at.f, t);
     const double h = std::max(0.0, std::hypot(next.x - scene.goal.x, next.y - scene.goal.y) - scene.goal.radius) / reach;
-    if (at.g + 1 + h > limit) return;
+    const double turn = at.turn + model.turn(t);
+    if (at.g + 1 + h + w * turn > limit + 1e-9) return;  // h never overestimates, turns only add up
+    if (straightening_ && on_plan < 0 && model.turn(t) > options_.straightening_max_turn + 1e-9) return;
     if (on_plan < 0 && s.closed.count(options_.cells.key(next, model.height_index(model.height_after(t))))) return;
     const double order = s.field->at(next.x, next.y) / reach;
-    if (std::isfinite(order)) s.open.push({at.g + 1 + options_.inflation * order, at.g + 1, id, t, on_plan});
+    if (std::isfinite(order)) s.open.push({at.g + 1 + w * turn + options_.inflation * order, turn, at.g + 1, id, t, on_plan});
   };
   for (std::uint32_t t : model.followers(at.height)) push(t, -1);
   // The plan's own next step: its states are kept apart from the lattice's cells, so that the
@@ -180,8 +188,13 @@ void PlanShortener::expand(std::uint32_t id, std::int32_t plan_step) {
 
 bool PlanShortener::finish_round(std::optional<std::vector<std::size_t>> found) {
   if (found) {
-    if (first_invalid_step(problem_, *found)) {
-      // The edge that failed is now refused by the checker: the same tube again.
+    if (const auto k = first_invalid_step(problem_, *found)) {
+      // The edge that failed is now refused by the checker, and by the remembered verdicts: the
+      // same tube again.
+      const TransitionModel& model = problem_.model();
+      scene::Footprint at = problem_.scene->start;
+      for (std::size_t i = 0; i < *k; ++i) at = model.landing(at, (*found)[i]);
+      checked_[ExactEdge::of(at, (*found)[*k])] = false;
       begin_round();
       return true;
     }
@@ -190,7 +203,15 @@ bool PlanShortener::finish_round(std::optional<std::vector<std::size_t>> found) 
     begin_round();
     return true;
   }
-  if (tube_ * 2 > options_.max_tube + 1e-12) {
+  // The straightening searches the first tube only.
+  if (straightening_ || tube_ * 2 > options_.max_tube + 1e-12) {
+    // No fewer steps in the widest tube: then a lower cost with the turn, if it can.
+    if (!straightening_ && options_.turn_weight > 0 && best_turn_ >= options_.min_turn_gain) {
+      straightening_ = true;
+      tube_ = options_.tube;
+      begin_round();
+      return true;
+    }
     done_ = true;
     search_.reset();
     return false;
@@ -206,7 +227,8 @@ bool PlanShortener::step() {
   Search& s = *search_;
   const TransitionModel& model = problem_.model();
   const scene::Scene& scene = *problem_.scene;
-  while (!s.open.empty() && s.pops < options_.pops_per_step * best_.size()) {
+  const std::size_t pops = straightening_ ? options_.straightening_pops_per_step : options_.pops_per_step;
+  while (!s.open.empty() && s.pops < pops * best_.size()) {
     const Edge e = s.open.top();
     s.open.pop();
     const State from = s.states[e.from];
@@ -216,11 +238,14 @@ bool PlanShortener::step() {
     // Reached already (by a key no larger).
     if (e.plan_step >= 0 ? s.plan_closed[e.plan_step] != 0 : s.closed.count(key) != 0) continue;
     ++s.pops;
-    if (!problem_.checker->free(from.f, e.transition)) return true;  // one check: one unit of work
+    // One unit of work; a check, unless an earlier round checked this edge.
+    const auto [verdict, unchecked] = checked_.try_emplace(ExactEdge::of(from.f, e.transition), false);
+    if (unchecked) verdict->second = problem_.checker->free(from.f, e.transition);
+    if (!verdict->second) return true;
     const auto id = static_cast<std::uint32_t>(s.states.size());
     if (e.plan_step >= 0) s.plan_closed[e.plan_step] = 1;
     s.closed.try_emplace(key, id);
-    s.states.push_back({to, height, e.from, e.transition, e.g});
+    s.states.push_back({to, height, e.turn, e.from, e.transition, e.g});
     if (scene.reaches_goal(to.x, to.y)) {
       std::vector<std::size_t> plan;
       for (std::int64_t n = id; s.states[n].parent >= 0; n = s.states[n].parent) plan.push_back(s.states[n].transition);

@@ -14,13 +14,22 @@
 //
 // Rounds: a plan found is checked exactly (first_invalid_step), becomes the best, and the next
 // round searches the tube around it; a round that finds nothing shorter within its pops doubles
-// the tube, up to `max_tube`; then the shortening is done. A plan is only ever replaced by a verified one with
-// fewer steps, so the result is never worse than the plan it started from.
+// the tube, up to `max_tube`. Then the plan is straightened: a round searches the first tube
+// again for a plan of a lower cost steps + turn_weight * turn (TransitionModel::turn summed over
+// the plan), lower by at least turn_weight * min_turn_gain, as long as it finds one; then the
+// shortening is done. A transition checked in one round is not checked again in another.
+// The turn is in the cost as the angle difference is in the step cost of graph-search footstep
+// planners (the diff_angle_cost of Hornung et al.'s footstep_planner), for a reason of the half-steps: the swing foot passes the via point parallel to the support foot
+// (§4.2.1), so each landing's turn is made twice, and a plan of toe-out steps swings the feet and
+// the waist back and forth, a yaw moment the stance foot's friction does not hold at these
+// strides (docs/simulation.md). A plan is only ever replaced by a verified one with fewer steps,
+// or of a lower cost in the straightening, which may add a step to save 1 / turn_weight rad.
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "planners/discrete/distance_field.hpp"
+#include "planners/discrete/exact_edge.hpp"
 #include "planners/discrete/lattice_cell.hpp"
 #include "planners/discrete/planner.hpp"
 
@@ -34,6 +43,15 @@ struct ShorteningOptions {
   // the last steps saved cost the most, and a search that cannot beat the plan would otherwise
   // exhaust the tube.
   std::size_t pops_per_step = 300;
+  // The straightening: the steps a radian of turn costs (0: no straightening; 1: a step for
+  // 57 deg), the least gain in turn a plan must make (rad; one 15 deg grid step of the model), the
+  // largest turn of a transition it adds (rad; the plan's own may turn more), and its pops per
+  // step of the plan, in the first tube only (docs/discrete.md: 300 pops and both tubes save
+  // 11 % more turn for 44 % more checks).
+  double turn_weight = 1;
+  double min_turn_gain = 0.2617993877991494;
+  double straightening_max_turn = 0.2617993877991494;
+  std::size_t straightening_pops_per_step = 100;
   LatticeCells cells;
   // What no sole centre crosses (tall boxes, the cores of wide holes) and where none stands (in
   // a hole), for the tube's order; built from the problem when not given (one per scene and goal
@@ -46,7 +64,7 @@ class PlanShortener {
   PlanShortener(const ProblemDefinition& problem, std::vector<std::size_t> plan, ShorteningOptions options = {});
   ~PlanShortener();
   // One unit of work (a pop of the current round's search); false when the shortening is done.
-  // Returns true and sets improved() when this step produced a shorter verified plan.
+  // Returns true and sets improved() when this step produced a shorter (or straighter) verified plan.
   bool step();
   bool improved() const { return improved_; }
   const std::vector<std::size_t>& best() const { return best_; }
@@ -71,7 +89,12 @@ class PlanShortener {
   double tube_;
   std::shared_ptr<const DistanceField> floor_;
   std::unique_ptr<Search> search_;
+  // The collision checks' verdicts of every round, by exact footprint and transition: a round
+  // that searches a tube again (wider, or to straighten) does not check an edge twice.
+  ExactEdgeMap<bool> checked_;
   std::size_t rounds_ = 0;
+  double best_turn_ = 0;       // the best plan's turn (rad)
+  bool straightening_ = false;  // searching for as many steps that turn less
   bool improved_ = false, done_ = false;
 };
 

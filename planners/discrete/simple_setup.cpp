@@ -54,7 +54,8 @@ TransitionModel model_of(const SweptVolumes& volumes) { return volumes.model(); 
 std::unique_ptr<Planner> make_planner(const std::string& name, const scene::Scene& scene, const TransitionModel& model,
                                       std::uint64_t seed, const PlannerSettings& settings, const std::string& where) {
   if (name == "rrt" || name == "rrt-global")
-    return std::make_unique<Rrt>(RrtOptions{name == "rrt", settings.path_factor, seed, settings.shorten, settings.search.field});
+    return std::make_unique<Rrt>(
+        RrtOptions{name == "rrt", settings.path_factor, seed, settings.shorten, settings.turn_weight, settings.search.field});
   if (name == "astar") {
     SearchOptions o = settings.search;
     o.inflations = {1.0};

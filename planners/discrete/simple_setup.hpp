@@ -39,6 +39,7 @@ inline const std::vector<std::string> kPlannerNames{"rrt", "rrt-global", "astar"
 struct PlannerSettings {
   double path_factor = kDefaultPathFactor;  // the stop rule's constant (rrt.hpp), also A*'s stop bound
   bool shorten = true;       // the RRT's strict stop rule and shortening (rrt.hpp)
+  double turn_weight = ShorteningOptions{}.turn_weight;  // the shortening's steps per radian of turn
   SearchOptions search;      // cell sizes and heuristic for A* and ARA*
 };
 // InputError naming `where` for an unknown planner.

@@ -1,7 +1,5 @@
 #include "planners/discrete/transition_checker.hpp"
 
-#include <bit>
-
 #include "planners/discrete/step_verifier.hpp"
 
 namespace footlab::planners::discrete {
@@ -12,19 +10,9 @@ TransitionChecker::TransitionChecker(const robot::Robot& robot, const scene::Sce
     : robot_(robot), scene_(scene), model_(std::move(model)), lower_legs_(std::move(lower_legs)),
       upper_(std::move(upper)) {}
 
-std::size_t TransitionChecker::EdgeHash::operator()(const Edge& e) const {
-  auto mix = [](std::uint64_t h, std::uint64_t v) {
-    h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    return h * 0xff51afd7ed558ccdull;
-  };
-  std::uint64_t h = mix(static_cast<std::uint64_t>(e.foot), e.transition);
-  for (double v : {e.x, e.y, e.theta_deg}) h = mix(h, std::bit_cast<std::uint64_t>(v));
-  return h;
-}
-
 bool TransitionChecker::verified(const scene::Footprint& support, std::size_t transition) {
   if (!verifier_) return true;
-  const auto [it, inserted] = verdicts_.try_emplace(Edge::of(support, transition), true);
+  const auto [it, inserted] = verdicts_.try_emplace(ExactEdge::of(support, transition), true);
   if (inserted) {
     ++counts_.exact_checks;
     it->second = verifier_->free(support, transition);
@@ -36,7 +24,7 @@ bool TransitionChecker::verified(const scene::Footprint& support, std::size_t tr
 bool TransitionChecker::free(const scene::Footprint& support, std::size_t transition) {
   ++counts_.checks;
   if (!verdicts_.empty()) {
-    const auto it = verdicts_.find(Edge::of(support, transition));
+    const auto it = verdicts_.find(ExactEdge::of(support, transition));
     if (it != verdicts_.end() && !it->second) return false;
   }
   if (!scene::sole_free(scene_, robot_, model_.landing(support, transition))) {

@@ -9,6 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "planners/discrete/exact_edge.hpp"
 #include "planners/discrete/transition_model.hpp"
 #include "planners/discrete/upper_body.hpp"
 #include "planners/scene/box_collision.hpp"
@@ -66,17 +67,7 @@ class TransitionChecker {
   std::shared_ptr<const UpperBodyBoxes> upper_;
   std::shared_ptr<const StepVerifier> verifier_;
   // verified()'s answers, by the exact footprint and transition.
-  struct Edge {
-    Side foot;
-    double x, y, theta_deg;
-    std::size_t transition;
-    bool operator==(const Edge&) const = default;
-    static Edge of(const scene::Footprint& f, std::size_t t) { return {f.foot, f.x, f.y, f.theta_deg, t}; }
-  };
-  struct EdgeHash {
-    std::size_t operator()(const Edge& e) const;
-  };
-  std::unordered_map<Edge, bool, EdgeHash> verdicts_;
+  ExactEdgeMap<bool> verdicts_;
   CheckCounts counts_;
 };
 

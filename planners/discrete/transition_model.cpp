@@ -70,4 +70,10 @@ double TransitionModel::reach() const {
   return r;
 }
 
+double TransitionModel::turn(const std::vector<std::size_t>& plan) const {
+  double sum = 0;
+  for (std::size_t i : plan) sum += turn(i);
+  return sum;
+}
+
 }  // namespace footlab::planners::discrete

@@ -5,6 +5,7 @@
 // of the one it raises, so that a plan can swing high only where it steps over something: a
 // transition may follow another only if it brings down the swing that one raised (the height of
 // the via-point posture between them).
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -38,6 +39,12 @@ struct TransitionModel {
   }
   // The largest |(x, y)| of a transition: how far one step can move the support foot's centre.
   double reach() const;
+  // How far transition i turns the landing foot from the support foot's orientation (rad, >= 0).
+  // The swing foot passes the via point parallel to the support foot (Q_left, Q_right of
+  // §4.2.1), so it turns by this much on the way down, and again on the next step's way up.
+  double turn(std::size_t i) const { return std::abs(left[i].yaw); }
+  // The sum of turn() over a plan's transitions (rad).
+  double turn(const std::vector<std::size_t>& plan) const;
   // The transitions that may follow one that raised its swing to `up` (or the start posture:
   // start_height): those that bring a swing of that height down. Their indices, increasing.
   const std::vector<std::uint32_t>& followers(double up) const;

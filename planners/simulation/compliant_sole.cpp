@@ -84,6 +84,7 @@ SoleForces sole_forces(const SoleGrid& grid, const SoleCompliance& c, double fri
   const double yaw_stiffness = c.tangential_stiffness * grid.polar, yaw_damping = c.tangential_damping * grid.polar;
   const double twist = std::remainder(yaw - state.anchor_yaw, 2 * std::numbers::pi);
   double tz = -yaw_stiffness * twist - yaw_damping * w.z();
+  f.yaw_limit = limit * lever;
   if (std::abs(tz) > limit * lever) {
     tz = std::copysign(limit * lever, tz);
     state.anchor_yaw = yaw + tz / yaw_stiffness;

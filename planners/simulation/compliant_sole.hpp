@@ -31,6 +31,7 @@ struct SoleForces {
   };
   std::vector<Point> points;                        // the layer's pressing points, then friction
   Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // friction's moment about the vertical (world)
+  double yaw_limit = 0;  // the largest moment friction gives about the vertical: mu N times the mean lever
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // the floor's total force on the foot (world)
   Eigen::Vector2d cop = Eigen::Vector2d::Zero();     // centre of pressure (world x, y), when force.z() > 0
   int contacts = 0;                                  // pressing points

@@ -286,6 +286,8 @@ ContactState read_contacts(const dart::collision::CollisionResult& result, const
       const SoleForces& f = (*soles)[side];
       c.foot[side].force = f.force;
       c.foot[side].contacts = f.contacts;
+      c.foot[side].yaw_moment = f.torque.z();
+      c.foot[side].yaw_moment_limit = f.yaw_limit;
       // The layer presses on the floor's plane z = 0: the forces' horizontal parts have no moment there.
       moment += f.force.z() * f.cop;
       normal += f.force.z();

@@ -33,6 +33,8 @@ std::vector<std::string> simulation_columns() {
     for (const char* field : {"_ankle_pitch_correction", "_ankle_roll_correction"}) c.push_back(std::string(foot) + field);
   for (const char* foot : {"rf", "lf"})
     for (const char* field : {"_x", "_y", "_z", "_yaw"}) c.push_back(std::string(foot) + field);
+  for (const char* foot : {"rf", "lf"})
+    for (const char* field : {"_yaw_moment", "_yaw_moment_limit"}) c.push_back(std::string(foot) + field);
   return c;
 }
 
@@ -60,6 +62,8 @@ void write_simulation_csv(const std::filesystem::path& path, const SimulationTra
       const robot::Pose& sole = s.foot[side].sole;
       row.insert(row.end(), {sole.p.x(), sole.p.y(), sole.p.z(), roll_pitch_yaw(sole.R).z()});
     }
+    for (int side : {static_cast<int>(robot::Side::right), static_cast<int>(robot::Side::left)})
+      row.insert(row.end(), {s.foot[side].yaw_moment, s.foot[side].yaw_moment_limit});
     table.add_row(std::move(row));
   }
   table.write(path);

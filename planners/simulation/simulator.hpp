@@ -21,6 +21,9 @@ struct FootRecord {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();   // floor's contact force on the foot (world)
   Eigen::Vector2d cop = Eigen::Vector2d::Zero();     // its centre of pressure (world x, y); when force.z() > 0
   int contacts = 0;                                  // contact points with the floor
+  // The compliant sole's friction moment about the vertical and the most friction gives (N m; 0
+  // with rigid soles): a stance foot twists when the first reaches the second.
+  double yaw_moment = 0, yaw_moment_limit = 0;
 };
 
 // Bodies of the world: the robot's links (robot::Link), the floor, the scene's boxes.

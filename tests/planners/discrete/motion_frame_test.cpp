@@ -101,7 +101,7 @@ TEST(PlanMotion, DynamicFilterOnAPlansHalfSteps) {
   const std::filesystem::path root = FOOTLAB_SOURCE_DIR;
   const auto dir = testing::fresh_dir("plan-motion-filter");
   const std::string traj = (dir / "TRAJ.csv").string(), env = (root / "examples/setup1-bedroom.json").string();
-  const auto r = testing::run_cli("plan discrete " + env + " --jobs 2 --seed 1 --traj " + traj + " --dynamic-filter");
+  const auto r = testing::run_cli("plan discrete " + env + " --jobs 2 --seed 2 --traj " + traj + " --dynamic-filter");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("dynamic filter"), std::string::npos) << r.out;
   const support::Json doc = support::read_json_file(dir / "TRAJ.json");

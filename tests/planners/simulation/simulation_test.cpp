@@ -168,6 +168,39 @@ TEST(SimulationCompliantSole, TiltStiffnessIsThatOfAUniformLayer) {
   EXPECT_NEAR(k.y(), pitch * (1 + 2.0 / ((c.grid_x - 1) * (c.grid_x - 1))), 1e-9 * pitch);
 }
 
+// A sole pressed flat and evenly: friction's largest moment about the vertical is mu N times the
+// mean distance of a uniform pressure from the sole's centre (integrated here on a fine grid, not
+// the layer's 9 x 7 points: within 3 %); a small twist is held by the layer's spring, below it, and
+// a large one slides at it.
+TEST(SimulationCompliantSole, FrictionsYawMomentIsMuNTimesTheMeanLever) {
+  const robot::Box& b = hrp2().foot_box;
+  const SoleCompliance& c = model().sole;
+  const SoleGrid grid = sole_grid(b, c);
+  const double depth = 1e-5, mu = 0.7;
+  const double bottom = b.centre.z() - b.size.z() / 2;
+  double lever = 0;
+  const int n = 400;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      lever += std::hypot(b.size.x() * ((i + 0.5) / n - 0.5), b.size.y() * ((j + 0.5) / n - 0.5));
+  lever /= n * n;
+  auto forces = [&](double yaw, SoleContactState& state) {
+    robot::Pose foot = robot::yaw_pose(0, 0, 0, yaw);
+    foot.p.z() = -bottom - depth;
+    return sole_forces(grid, c, mu, foot, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), state);
+  };
+  SoleContactState state;
+  const SoleForces rest = forces(0, state);
+  const double normal = c.stiffness * depth;
+  ASSERT_NEAR(rest.force.z(), normal, 1e-9 * normal);
+  EXPECT_NEAR(rest.yaw_limit, mu * normal * lever, 0.03 * mu * normal * lever);
+  const SoleForces held = forces(0.001, state);
+  EXPECT_LT(std::abs(held.torque.z()), held.yaw_limit);
+  EXPECT_LT(held.torque.z(), 0);  // against the twist
+  const SoleForces slid = forces(0.05, state);
+  EXPECT_NEAR(slid.torque.z(), -slid.yaw_limit, 1e-12);
+}
+
 // The judge alone, on a made-up trace: a loaded foot that moves 6 mm has slipped, 4 mm has not;
 // an unloaded one may move freely.
 SimulationTrace sliding_trace(double slide, double force) {
