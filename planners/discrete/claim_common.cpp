@@ -58,6 +58,7 @@ TrialSummary summarise(const std::vector<SolveResult>& runs) {
     if (!r.plan.found) continue;
     ++s.successes;
     s.mean_steps += static_cast<double>(r.plan.steps.size());
+    s.mean_turn_deg += scene::total_turn_deg(r.plan);
     steps.push_back(static_cast<double>(r.plan.steps.size()));
     s.mean_steps_first += static_cast<double>(r.plan.steps_first.value_or(r.plan.steps.size()));
     times_first.push_back(r.plan.time_first_s.value_or(r.plan.time_s));
@@ -65,7 +66,7 @@ TrialSummary summarise(const std::vector<SolveResult>& runs) {
     checks_first.push_back(static_cast<double>(r.plan.checks_first.value_or(r.plan.collision_checks)));
     s.mean_checks_first += checks_first.back();
   }
-  if (s.successes) s.mean_steps /= s.successes, s.mean_steps_first /= s.successes, s.mean_checks_first /= s.successes, s.mean_time_first_s /= s.successes;
+  if (s.successes) s.mean_steps /= s.successes, s.mean_turn_deg /= s.successes, s.mean_steps_first /= s.successes, s.mean_checks_first /= s.successes, s.mean_time_first_s /= s.successes;
   auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -90,7 +91,7 @@ std::vector<SolveResult> run_trials(const support::ClaimContext& ctx, const Simp
 
 support::CsvTable runs_table() {
   return support::CsvTable({"setup", "planner", "seed", "found", "status", "time_s", "steps", "collision_checks",
-                            "tree_nodes", "iterations", "steps_first", "time_first_s", "checks_first", "exact_checks", "exact_rejections"});
+                            "tree_nodes", "iterations", "steps_first", "time_first_s", "checks_first", "exact_checks", "exact_rejections", "turn_deg"});
 }
 
 void add_runs(support::CsvTable& table, const std::string& setup, const std::vector<SolveResult>& runs) {
@@ -102,7 +103,8 @@ void add_runs(support::CsvTable& table, const std::string& setup, const std::vec
                    r.plan.steps_first ? std::to_string(*r.plan.steps_first) : std::string(),
                    r.plan.time_first_s ? support::CsvTable::Cell(*r.plan.time_first_s) : support::CsvTable::Cell(std::string()),
                    r.plan.checks_first ? std::to_string(*r.plan.checks_first) : std::string(),
-                   static_cast<long long>(r.plan.exact_checks), static_cast<long long>(r.plan.exact_rejections)});
+                   static_cast<long long>(r.plan.exact_checks), static_cast<long long>(r.plan.exact_rejections),
+                   scene::total_turn_deg(r.plan)});
 }
 
 }  // namespace footlab::planners::discrete

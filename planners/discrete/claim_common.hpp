@@ -32,6 +32,7 @@ struct TrialSummary {
   // The first plans (before shortening), over the successes: steps, time, and the collision
   // checks made until then (what §5.4 counts "before finding a solution").
   double mean_steps_first = 0, mean_time_first_s = 0, median_time_first_s = 0, mean_checks_first = 0, median_checks_first = 0;
+  double mean_turn_deg = 0;  // scene::total_turn_deg, over the successes
   std::uint64_t exact_rejections = 0;                    // over all runs
   double success_rate() const { return trials ? double(successes) / trials : 0; }
 };

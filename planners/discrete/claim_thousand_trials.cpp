@@ -34,7 +34,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
                 {"median_steps", s.median_steps}, {"mean_collision_checks", s.mean_checks},
                 {"median_collision_checks", s.median_checks}, {"mean_steps_first_plan", s.mean_steps_first},
                 {"median_time_first_plan_s", s.median_time_first_s}, {"mean_checks_first_plan", s.mean_checks_first},
-                {"median_checks_first_plan", s.median_checks_first}, {"exact_check_rejections", s.exact_rejections},
+                {"median_checks_first_plan", s.median_checks_first}, {"exact_check_rejections", s.exact_rejections}, {"mean_turn_deg", s.mean_turn_deg},
                 {"budget_s", *budget.time_limit_s}};
   const std::string medians = " (median " ;
   r.comparisons = {{"success rate", "100 % (1000 trials)", support::format_measured(100 * s.success_rate()) + " % (" + std::to_string(trials) + " trials)"},
@@ -44,7 +44,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
                    {"the first plans: mean time, steps, checks", "-",
                     support::format_measured(s.mean_time_first_s) + " s, " + support::format_measured(s.mean_steps_first) + " steps, " +
                         support::format_measured(s.mean_checks_first) + " checks" + medians + support::format_measured(s.median_checks_first) + ")"},
-                   {"steps the exact check refused", "-", std::to_string(s.exact_rejections)}};
+                   {"steps the exact check refused", "-", std::to_string(s.exact_rejections)},
+                   {"the feet's turn per plan (sum of |theta|, straightened)", "-", support::format_measured(s.mean_turn_deg) + " deg"}};
   r.ours = support::format_measured(100 * s.success_rate()) + " % success, " + support::format_measured(s.mean_time_s) + " s, " + support::format_measured(s.mean_steps) +
            " steps, " + support::format_measured(s.mean_checks) + " checks on average (first plans: " +
            support::format_measured(s.mean_steps_first) + " steps after " + support::format_measured(s.mean_checks_first) + " checks)";

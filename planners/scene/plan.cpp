@@ -12,6 +12,12 @@ std::vector<Footprint> footprints_of(const Footprint& start, const std::vector<S
   return out;
 }
 
+double total_turn_deg(const Plan& plan) {
+  double sum = 0;
+  for (const Step& s : plan.steps) sum += std::abs(s.theta_deg);
+  return sum;
+}
+
 support::Json plan_to_json(const Plan& plan) {
   support::Json steps = support::Json::array(), footprints = support::Json::array();
   bool heights = plan.final_swing_height > 0;

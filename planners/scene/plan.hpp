@@ -41,6 +41,10 @@ struct Plan {
 // Footprints from the start by successor(); the plan's own footprints must agree with them.
 std::vector<Footprint> footprints_of(const Footprint& start, const std::vector<Step>& steps);
 
+// How far the plan's feet turn: the sum of |theta| of its steps (degrees; each landing's turn from
+// its support foot, docs/discrete.md "Straightening").
+double total_turn_deg(const Plan& plan);
+
 support::Json plan_to_json(const Plan& plan);
 // Reads and checks a plan: the fields above, feet alternating from first_support, and every
 // footprint within 1e-6 m and 1e-6 degree of successor() of the previous one (the file holds

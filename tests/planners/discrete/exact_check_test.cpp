@@ -139,13 +139,7 @@ TEST(Shortening, NeverLongerNeverInvalid) {
       EXPECT_EQ(*unshortened.plan.checks_first, unshortened.plan.collision_checks) << "seed " << seed;
       ++first_plans_within_bound;
     }
-    auto checker = setup.make_checker();
-    EXPECT_FALSE(plan_problem(r.plan, s, model(), *checker)) << "seed " << seed;
-    for (std::size_t k = 0; k < r.plan.steps.size(); ++k) {
-      const auto t_index = model().find(r.plan.steps[k], r.plan.footprints[k].foot, model().swings[0]);
-      ASSERT_TRUE(t_index);
-      EXPECT_TRUE(verifier.free(r.plan.footprints[k], *t_index)) << "seed " << seed << " step " << k;
-    }
+    expect_plan_valid(setup, verifier, s, r.plan, "seed " + std::to_string(seed));
   }
   EXPECT_GT(first_plans_within_bound, 0);
 }

@@ -47,13 +47,7 @@ TEST(Straightening, NeverCostsMoreNeverInvalid) {
       EXPECT_LE(cost_b, cost_a - w * ShorteningOptions{}.min_turn_gain + 1e-9) << "seed " << seed;
       ++straighter;
     }
-    auto checker = setup.make_checker();
-    EXPECT_FALSE(plan_problem(b.plan, s, model(), *checker)) << "seed " << seed;
-    for (std::size_t k = 0; k < b.plan.steps.size(); ++k) {
-      const auto index = model().find(b.plan.steps[k], b.plan.footprints[k].foot, model().swings[0]);
-      ASSERT_TRUE(index);
-      EXPECT_TRUE(verifier.free(b.plan.footprints[k], *index)) << "seed " << seed << " step " << k;
-    }
+    expect_plan_valid(setup, verifier, s, b.plan, "seed " + std::to_string(seed));
   }
   EXPECT_GT(straighter, 0);
 }
