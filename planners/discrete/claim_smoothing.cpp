@@ -19,7 +19,7 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
   const std::size_t plans = smoothing_claim_plans(ctx);
   const Termination budget = smoothing_claim_budget(ctx);
   support::ClaimResult r;
-  support::CsvTable table({"setup", "seed", "steps", "smoothing_s", "raw_duration_s", "smoothed_duration_s",
+  support::CsvTable table({"setup", "seed", "steps", "turn_deg", "smoothing_s", "raw_duration_s", "smoothed_duration_s",
                            "overlaps_set", "overlaps"});
   const char* thesis[2][2] = {{"14.4 s", "31.1 s"}, {"13.4 s", "41.6 s"}};
   const double thesis_execution[2] = {31.1, 41.6};
@@ -58,7 +58,8 @@ support::ClaimResult run(const support::ClaimContext& ctx) {
       mean_execution += s.smoothed_duration_s;
       all_faster = all_faster && s.smoothing_time_s < s.smoothed_duration_s;
       table.add_row({"setup" + std::to_string(which), std::to_string(runs[i].plan.seed),
-                     static_cast<long long>(runs[i].plan.steps.size()), s.smoothing_time_s, s.raw_duration_s,
+                     static_cast<long long>(runs[i].plan.steps.size()), scene::total_turn_deg(runs[i].plan),
+                     s.smoothing_time_s, s.raw_duration_s,
                      s.smoothed_duration_s, static_cast<long long>(s.overlaps_set),
                      static_cast<long long>(s.result.searches.size())});
     }
