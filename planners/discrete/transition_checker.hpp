@@ -6,7 +6,6 @@
 // the upper body (above the knees) against the boxes by one bounding box. Counts its checks.
 #include <cstdint>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include "planners/discrete/exact_edge.hpp"

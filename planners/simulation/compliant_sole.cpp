@@ -85,8 +85,8 @@ SoleForces sole_forces(const SoleGrid& grid, const SoleCompliance& c, double fri
   const double twist = std::remainder(yaw - state.anchor_yaw, 2 * std::numbers::pi);
   double tz = -yaw_stiffness * twist - yaw_damping * w.z();
   f.yaw_limit = limit * lever;
-  if (std::abs(tz) > limit * lever) {
-    tz = std::copysign(limit * lever, tz);
+  if (std::abs(tz) > f.yaw_limit) {
+    tz = std::copysign(f.yaw_limit, tz);
     state.anchor_yaw = yaw + tz / yaw_stiffness;
   }
   f.points.push_back({foot.R.transpose() * (centre - foot.p), Eigen::Vector3d(ft.x(), ft.y(), 0)});
